@@ -1,0 +1,7 @@
+file(GLOB AIRBRUSH_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(airbrush ${AIRBRUSH_CLI_SOURCES})
+target_link_libraries(airbrush PRIVATE airbrush_core CLI11::CLI11)
+if(TARGET airbrush_render)
+  target_link_libraries(airbrush PRIVATE airbrush_render)
+  target_compile_definitions(airbrush PRIVATE AIRBRUSH_HAVE_RENDER=1)
+endif()

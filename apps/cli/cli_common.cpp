@@ -1,0 +1,58 @@
+#include "cli_common.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/load_mesh.h"
+
+namespace airbrush::cli {
+
+glm::vec3 parse_vec3(const std::string& text, const std::string& option) {
+  glm::vec3 v(0.0f);
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = text.find(',', start);
+    if ((k < 2) == (comma == std::string::npos)) throw Error(option, "expected X,Y,Z, got '" + text + "'");
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const char* first = part.data();
+    if (!part.empty() && part[0] == '+') ++first;
+    auto [ptr, ec] = std::from_chars(first, part.data() + part.size(), v[k]);
+    if (ec != std::errc() || ptr != part.data() + part.size() || !std::isfinite(v[k]))
+      throw Error(option, "expected X,Y,Z, got '" + text + "'");
+    start = comma + 1;
+  }
+  return v;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+LoadedMesh load_topology(const std::string& path, const TopologyOptions& options) {
+  LoadedMesh out;
+  auto t0 = std::chrono::steady_clock::now();
+  Mesh mesh = load_mesh(path);
+  out.load_ms = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  out.topology = build_topology(mesh, options);
+  out.topology_ms = ms_since(t0);
+  if (out.topology.face_count() == 0) throw Error(path, "every face is degenerate; nothing is left to draw");
+  return out;
+}
+
+void print_json(const nlohmann::json& json) {
+  std::cout << json.dump(2) << std::endl;
+}
+
+}  // namespace airbrush::cli

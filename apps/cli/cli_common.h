@@ -1,0 +1,39 @@
+// Helpers shared by the airbrush subcommands: option parsing, mesh loading, timing, output.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "airbrush/geometry/topology.h"
+
+namespace airbrush::cli {
+
+/// Parses "X,Y,Z" into a vector; throws Error naming `option` otherwise.
+glm::vec3 parse_vec3(const std::string& text, const std::string& option);
+
+/// Loads a mesh (path or builtin:NAME) and builds its topology, logging the times to stderr when verbose.
+struct LoadedMesh {
+  MeshTopology topology;
+  double load_ms = 0;
+  double topology_ms = 0;
+};
+LoadedMesh load_topology(const std::string& path, const TopologyOptions& options);
+
+/// Milliseconds since `start`.
+double ms_since(std::chrono::steady_clock::time_point start);
+/// The median of `values` (which it sorts); 0 for none.
+double median(std::vector<double> values);
+
+/// Prints `json` to stdout, the only thing a --json command writes there.
+void print_json(const nlohmann::json& json);
+
+// Each subcommand registers itself on the app.
+void add_info_command(CLI::App& app);
+void add_lines_command(CLI::App& app);
+
+}  // namespace airbrush::cli

@@ -1,0 +1,30 @@
+// airbrush: the command-line tool. Each subcommand lives in its own file (cmd_*.cpp).
+#include <iostream>
+
+#include "airbrush/core/error.h"
+#include "cli_common.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "airbrush: air-brushed portrait rendering of 3-D meshes (lit-sphere shading, soft warm/cool lines)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "airbrush 0.1.0");
+  airbrush::cli::add_info_command(app);
+  airbrush::cli::add_lines_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const airbrush::Error& e) {
+    std::cerr << "airbrush: " << e.what() << std::endl;
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "airbrush: out of memory" << std::endl;
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "airbrush: internal error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,133 @@
+#include "airbrush/geometry/load_mesh.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/mesh_readers.h"
+#include "airbrush/geometry/procedural.h"
+
+namespace airbrush {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Decompressed files larger than this are refused rather than exhausting memory.
+constexpr std::size_t kMaxInflatedBytes = std::size_t{8} << 30;
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw Error(path, "no such file");
+  if (fs::is_directory(status)) throw Error(path, "is a directory, not a mesh file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open for reading");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path, "read failed");
+  if (bytes.empty()) throw Error(path, "file is empty");
+  return bytes;
+}
+
+bool is_gzip(const std::string& bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+std::string gunzip(const std::string& bytes, const std::string& where) {
+  z_stream zs{};
+  if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK)
+    throw Error(where, "zlib initialisation failed", Error::Kind::internal);
+  std::string out;
+  out.resize(std::max<std::size_t>(bytes.size() * 4, 1 << 16));
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  zs.avail_in = static_cast<uInt>(bytes.size());
+  int rc = Z_OK;
+  std::size_t produced = 0;
+  while (rc != Z_STREAM_END) {
+    if (produced == out.size()) {
+      if (out.size() >= kMaxInflatedBytes) {
+        inflateEnd(&zs);
+        throw Error(where, "decompresses to more than 8 GiB");
+      }
+      out.resize(out.size() * 2);
+    }
+    zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
+    zs.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
+    rc = inflate(&zs, Z_NO_FLUSH);
+    produced = static_cast<std::size_t>(reinterpret_cast<char*>(zs.next_out) - out.data());
+    if (rc == Z_STREAM_END) break;
+    if (rc == Z_BUF_ERROR && zs.avail_in == 0) {
+      inflateEnd(&zs);
+      throw Error(where, "gzip stream is truncated");
+    }
+    if (rc != Z_OK && rc != Z_BUF_ERROR) {
+      inflateEnd(&zs);
+      throw Error(where, std::string("gzip data is corrupt (") + (zs.msg ? zs.msg : "inflate failed") + ")");
+    }
+  }
+  inflateEnd(&zs);
+  out.resize(produced);
+  if (out.empty()) throw Error(where, "decompresses to an empty file");
+  return out;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// The format's extension, lower case, with a trailing .gz removed.
+std::string format_extension(const std::string& path) {
+  fs::path p(path);
+  std::string ext = lower(p.extension().string());
+  if (ext == ".gz") ext = lower(p.stem().extension().string());
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+void validate(const Mesh& mesh, const std::string& where) {
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3& p = mesh.positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(where, "vertex " + std::to_string(i) + " has a non-finite (NaN or inf) coordinate");
+  }
+  const auto nv = mesh.positions.size();
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (mesh.triangles[f][k] >= nv)
+        throw Error(where, "face " + std::to_string(f) + " has out-of-range vertex index " +
+                               std::to_string(mesh.triangles[f][k]));
+  if (mesh.triangles.empty()) throw Error(where, "holds no triangles");
+}
+
+}  // namespace
+
+Mesh load_mesh(const std::string& path) {
+  if (path.rfind("builtin:", 0) == 0) return make_builtin(path);
+  std::string bytes = read_file(path);
+  if (is_gzip(bytes)) bytes = gunzip(bytes, path);
+  std::string ext = format_extension(path);
+  // Sniff the two formats with a magic word, so a misnamed file still reads.
+  if (bytes.rfind("ply", 0) == 0) ext = "ply";
+  Mesh mesh;
+  if (ext == "ply") {
+    mesh = detail::read_ply(bytes, path);
+  } else if (ext == "off") {
+    mesh = detail::read_off(bytes, path);
+  } else if (ext == "obj") {
+    mesh = detail::read_obj(bytes, path);
+  } else if (ext.empty()) {
+    throw Error(path, "no file extension to tell the format by (use .obj, .ply, .off, .stl, .gltf or .glb)");
+  } else {
+    mesh = detail::read_with_assimp(bytes, ext, path);
+  }
+  validate(mesh, path);
+  mesh.source = path;
+  return mesh;
+}
+
+}  // namespace airbrush

@@ -1,0 +1,16 @@
+// polygonize: a closed triangle mesh of the zero set of a scalar field, by marching tetrahedra.
+#pragma once
+
+#include <functional>
+
+#include "airbrush/geometry/mesh.h"
+
+namespace airbrush {
+
+/// Samples `field` (negative inside) on a regular grid over `box` with cells of size `cell`, splits each cell
+/// into six tetrahedra (Kuhn), and returns the zero set as an indexed mesh oriented outwards (towards
+/// positive values). Shared grid edges give shared vertices, so the result is watertight where the field is
+/// negative only strictly inside the box. `field` is called from several threads at once.
+Mesh polygonize(const std::function<float(const glm::vec3&)>& field, const Bounds& box, float cell);
+
+}  // namespace airbrush

@@ -1,0 +1,268 @@
+// PLY reader (ASCII, binary little- and big-endian).
+//
+// Written here rather than taken from assimp because assimp 5.2 aborts the process (ai_assert) on a truncated
+// binary PLY and cannot report which element was short; no PLY library is packaged in Debian 12.
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/mesh_readers.h"
+#include "text_scanner.h"
+
+namespace airbrush::detail {
+namespace {
+
+enum class Scalar { i8, u8, i16, u16, i32, u32, f32, f64 };
+
+std::optional<Scalar> parse_scalar(std::string_view name) {
+  if (name == "char" || name == "int8") return Scalar::i8;
+  if (name == "uchar" || name == "uint8") return Scalar::u8;
+  if (name == "short" || name == "int16") return Scalar::i16;
+  if (name == "ushort" || name == "uint16") return Scalar::u16;
+  if (name == "int" || name == "int32") return Scalar::i32;
+  if (name == "uint" || name == "uint32") return Scalar::u32;
+  if (name == "float" || name == "float32") return Scalar::f32;
+  if (name == "double" || name == "float64") return Scalar::f64;
+  return std::nullopt;
+}
+
+std::size_t scalar_size(Scalar s) {
+  switch (s) {
+    case Scalar::i8:
+    case Scalar::u8:
+      return 1;
+    case Scalar::i16:
+    case Scalar::u16:
+      return 2;
+    case Scalar::i32:
+    case Scalar::u32:
+    case Scalar::f32:
+      return 4;
+    case Scalar::f64:
+      return 8;
+  }
+  return 0;
+}
+
+struct Property {
+  std::string name;
+  Scalar type = Scalar::f32;
+  bool is_list = false;
+  Scalar count_type = Scalar::u8;
+};
+
+struct Element {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Property> properties;
+};
+
+enum class Format { ascii, binary_le, binary_be };
+
+// Reads values one at a time from the body, ASCII or binary.
+class BodyReader {
+ public:
+  BodyReader(std::string_view body, Format format, const std::string& where)
+      : body_(body), format_(format), text_(body, where), where_(where) {}
+
+  double read(Scalar type, const char* what) {
+    if (format_ == Format::ascii) return text_.next_number(what);
+    const std::size_t n = scalar_size(type);
+    if (pos_ + n > body_.size()) throw Error(where_, std::string("file is truncated while reading ") + what);
+    unsigned char raw[8];
+    std::memcpy(raw, body_.data() + pos_, n);
+    pos_ += n;
+    const bool swap = (format_ == Format::binary_be) == (std::endian::native == std::endian::little);
+    if (swap) std::reverse(raw, raw + n);
+    switch (type) {
+      case Scalar::i8:
+        return static_cast<double>(static_cast<std::int8_t>(raw[0]));
+      case Scalar::u8:
+        return raw[0];
+      case Scalar::i16:
+        return load<std::int16_t>(raw);
+      case Scalar::u16:
+        return load<std::uint16_t>(raw);
+      case Scalar::i32:
+        return load<std::int32_t>(raw);
+      case Scalar::u32:
+        return load<std::uint32_t>(raw);
+      case Scalar::f32:
+        return load<float>(raw);
+      case Scalar::f64:
+        return load<double>(raw);
+    }
+    return 0.0;
+  }
+
+ private:
+  template <class T>
+  static double load(const unsigned char* raw) {
+    T v;
+    std::memcpy(&v, raw, sizeof v);
+    return static_cast<double>(v);
+  }
+
+  std::string_view body_;
+  Format format_;
+  TextScanner text_;
+  std::string where_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+Mesh read_ply(std::string_view bytes, const std::string& where) {
+  const std::size_t header_end = bytes.find("end_header");
+  if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos)
+    throw Error(where, "not a PLY file (no 'ply' magic or no end_header)");
+  std::size_t body_start = bytes.find('\n', header_end);
+  if (body_start == std::string_view::npos) throw Error(where, "file is truncated after end_header");
+  ++body_start;
+
+  TextScanner header(bytes.substr(3, header_end - 3), where);
+  Format format = Format::ascii;
+  bool have_format = false;
+  std::vector<Element> elements;
+  while (auto word = header.next_word()) {
+    if (*word == "comment" || *word == "obj_info") {
+      header.skip_line();
+    } else if (*word == "format") {
+      const auto f = header.next_word().value_or("");
+      if (f == "ascii")
+        format = Format::ascii;
+      else if (f == "binary_little_endian")
+        format = Format::binary_le;
+      else if (f == "binary_big_endian")
+        format = Format::binary_be;
+      else
+        throw Error(where, "unknown PLY format '" + std::string(f) + "'");
+      header.skip_line();
+      have_format = true;
+    } else if (*word == "element") {
+      Element e;
+      e.name = std::string(header.next_word().value_or(""));
+      const double count = header.next_number("element count");
+      if (count < 0 || count > 4.0e9) throw Error(where, "element '" + e.name + "' has an impossible count");
+      e.count = static_cast<std::size_t>(count);
+      elements.push_back(std::move(e));
+    } else if (*word == "property") {
+      if (elements.empty()) throw Error(where, "PLY property before any element");
+      Property p;
+      auto type = header.next_word().value_or("");
+      if (type == "list") {
+        p.is_list = true;
+        auto ct = parse_scalar(header.next_word().value_or(""));
+        auto it = parse_scalar(header.next_word().value_or(""));
+        if (!ct || !it) throw Error(where, "bad PLY list property type");
+        p.count_type = *ct;
+        p.type = *it;
+      } else {
+        auto t = parse_scalar(type);
+        if (!t) throw Error(where, "unknown PLY property type '" + std::string(type) + "'");
+        p.type = *t;
+      }
+      p.name = std::string(header.next_word().value_or(""));
+      elements.back().properties.push_back(std::move(p));
+    } else {
+      throw Error(where, "unexpected PLY header keyword '" + std::string(*word) + "'");
+    }
+  }
+  if (!have_format) throw Error(where, "PLY header has no format line");
+
+  // Refuse counts the body cannot possibly hold before allocating anything for them.
+  // A binary record takes at least the sum of its scalar sizes, an ASCII one at least two bytes a property.
+  const std::size_t body_size = bytes.size() - body_start;
+  std::size_t min_body = 0;
+  for (const Element& e : elements) {
+    std::size_t min_record = 0;
+    for (const Property& p : e.properties)
+      min_record += format == Format::ascii ? 2 : scalar_size(p.is_list ? p.count_type : p.type);
+    if (min_record > 0 && e.count > (body_size - std::min(min_body, body_size)) / min_record + 1)
+      throw Error(where, "file is truncated: element '" + e.name + "' claims " + std::to_string(e.count) +
+                             " records");
+    min_body += e.count * min_record;
+  }
+
+  Mesh mesh;
+  BodyReader body(bytes.substr(body_start), format, where);
+  bool have_vertices = false;
+  for (const Element& e : elements) {
+    if (e.name == "vertex") {
+      int ix = -1, iy = -1, iz = -1;
+      for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+        const auto& n = e.properties[i].name;
+        if (n == "x") ix = i;
+        if (n == "y") iy = i;
+        if (n == "z") iz = i;
+      }
+      if (ix < 0 || iy < 0 || iz < 0) throw Error(where, "PLY vertex element lacks x, y or z");
+      mesh.positions.resize(e.count);
+      for (std::size_t v = 0; v < e.count; ++v) {
+        float xyz[3] = {0, 0, 0};
+        for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+          const Property& p = e.properties[i];
+          if (p.is_list) {
+            const auto n = static_cast<std::size_t>(body.read(p.count_type, "a vertex list"));
+            for (std::size_t k = 0; k < n; ++k) body.read(p.type, "a vertex list");
+            continue;
+          }
+          const double value = body.read(p.type, "vertex data");
+          if (i == ix) xyz[0] = static_cast<float>(value);
+          if (i == iy) xyz[1] = static_cast<float>(value);
+          if (i == iz) xyz[2] = static_cast<float>(value);
+        }
+        mesh.positions[v] = {xyz[0], xyz[1], xyz[2]};
+      }
+      have_vertices = true;
+    } else if (e.name == "face") {
+      if (!have_vertices) throw Error(where, "PLY faces come before vertices");
+      const std::size_t nv = mesh.positions.size();
+      mesh.triangles.reserve(e.count);
+      std::vector<std::uint32_t> poly;
+      for (std::size_t f = 0; f < e.count; ++f) {
+        for (const Property& p : e.properties) {
+          if (!p.is_list) {
+            body.read(p.type, "face data");
+            continue;
+          }
+          const double count = body.read(p.count_type, "a face");
+          if (count < 0 || count > 1.0e6)
+            throw Error(where, "face " + std::to_string(f) + " has a bad vertex count");
+          const auto n = static_cast<std::size_t>(count);
+          const bool is_index = p.name == "vertex_indices" || p.name == "vertex_index";
+          poly.clear();
+          for (std::size_t k = 0; k < n; ++k) {
+            const double idx = body.read(p.type, "a face");
+            if (!is_index) continue;
+            if (idx < 0 || idx >= static_cast<double>(nv))
+              throw Error(where, "face " + std::to_string(f) + " has out-of-range vertex index " +
+                                     std::to_string(static_cast<long long>(idx)));
+            poly.push_back(static_cast<std::uint32_t>(idx));
+          }
+          if (!is_index) continue;
+          if (poly.size() < 3) {
+            ++mesh.skipped_primitives;
+            continue;
+          }
+          for (std::size_t k = 1; k + 1 < poly.size(); ++k)
+            mesh.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+        }
+      }
+    } else {
+      for (std::size_t r = 0; r < e.count; ++r)
+        for (const Property& p : e.properties) {
+          const auto n = p.is_list ? static_cast<std::size_t>(body.read(p.count_type, e.name.c_str())) : 1;
+          for (std::size_t k = 0; k < n; ++k) body.read(p.type, e.name.c_str());
+        }
+    }
+  }
+  if (!have_vertices) throw Error(where, "PLY file has no vertex element");
+  return mesh;
+}
+
+}  // namespace airbrush::detail

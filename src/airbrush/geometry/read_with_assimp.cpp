@@ -1,0 +1,56 @@
+// Reader for STL, glTF/GLB and the other formats assimp knows, from memory.
+//
+// No assimp post-processing step runs but validation: TriangulateProcess aborts the process on some malformed
+// input, so polygons are fan-triangulated here instead.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/mesh_readers.h"
+
+namespace airbrush::detail {
+namespace {
+
+void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, Mesh& mesh) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& src = *scene.mMeshes[node.mMeshes[m]];
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    for (unsigned v = 0; v < src.mNumVertices; ++v) {
+      const aiVector3D p = transform * src.mVertices[v];
+      mesh.positions.push_back({p.x, p.y, p.z});
+    }
+    for (unsigned f = 0; f < src.mNumFaces; ++f) {
+      const aiFace& face = src.mFaces[f];
+      if (face.mNumIndices < 3) {
+        ++mesh.skipped_primitives;
+        continue;
+      }
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
+        mesh.triangles.push_back(
+            {base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], transform, mesh);
+}
+
+}  // namespace
+
+Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                                     aiProcess_ValidateDataStructure, extension.c_str());
+  if (!scene) {
+    std::string message = importer.GetErrorString();
+    if (message.empty()) message = "not a readable " + extension + " file";
+    throw Error(where, message.substr(0, message.find('\n')));
+  }
+  if (!scene->mRootNode) throw Error(where, "file holds no scene");
+  Mesh mesh;
+  append_node(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+  return mesh;
+}
+
+}  // namespace airbrush::detail

@@ -1,0 +1,302 @@
+#include "airbrush/geometry/topology.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+namespace airbrush {
+namespace {
+
+// Exact-position welding. Sorting (not hashing) keeps it deterministic; -0 and +0 weld together.
+std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& in, std::vector<glm::vec3>& out) {
+  const std::size_t n = in.size();
+  auto key = [&](std::uint32_t i) {
+    const glm::vec3 p = in[i] + glm::vec3(0.0f);  // adding +0 turns -0 into +0
+    return std::array<float, 3>{p.x, p.y, p.z};
+  };
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : a < b;
+  });
+  // Each group of equal positions is represented by its lowest source index (the first in the group).
+  std::vector<std::uint32_t> representative(n);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && key(order[j]) == key(order[i])) ++j;
+    for (std::size_t k = i; k < j; ++k) representative[order[k]] = order[i];
+    i = j;
+  }
+  std::vector<std::uint32_t> remap(n);
+  out.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (representative[i] == i) {
+      remap[i] = static_cast<std::uint32_t>(out.size());
+      out.push_back(in[i]);
+    } else {
+      remap[i] = remap[representative[i]];
+    }
+  }
+  return remap;
+}
+
+bool is_degenerate(const glm::uvec3& t, const std::vector<glm::vec3>& p) {
+  if (t.x == t.y || t.y == t.z || t.x == t.z) return true;
+  const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
+  const glm::dvec3 e1 = b - a, e2 = c - a;
+  const double cross2 = glm::dot(glm::cross(e1, e2), glm::cross(e1, e2));
+  // Zero area up to float precision: the sine of the angle between the edges is below 1e-7.
+  return cross2 <= 1e-14 * glm::dot(e1, e1) * glm::dot(e2, e2);
+}
+
+struct HalfEdge {
+  std::uint32_t high;  // the larger vertex index (the smaller one is the bucket)
+  std::uint32_t face;
+  std::uint8_t forward;  // 1 when the face runs low -> high
+};
+
+// Union-find over faces, for components.
+struct DisjointSets {
+  std::vector<std::uint32_t> parent;
+  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+void build_edges(MeshTopology& t, std::vector<std::uint8_t>& halfedge_forward) {
+  const std::size_t nv = t.positions.size(), nf = t.triangles.size();
+  // Bucket the 3F half-edges by their lower vertex (a counting sort), then sort each small bucket.
+  std::vector<std::uint32_t> bucket_start(nv + 1, 0);
+  for (const auto& tri : t.triangles)
+    for (int k = 0; k < 3; ++k) ++bucket_start[std::min(tri[k], tri[(k + 1) % 3]) + 1];
+  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+  std::vector<HalfEdge> half(3 * nf);
+  {
+    std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::uint32_t f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t.triangles[f][k], b = t.triangles[f][(k + 1) % 3];
+        half[fill[std::min(a, b)]++] = {std::max(a, b), f, static_cast<std::uint8_t>(a < b)};
+      }
+  }
+  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+    std::sort(half.begin() + bucket_start[v], half.begin() + bucket_start[v + 1],
+              [](const HalfEdge& x, const HalfEdge& y) {
+                return x.high != y.high ? x.high < y.high : x.face < y.face;
+              });
+  });
+
+  t.incident_faces.resize(half.size());
+  halfedge_forward.resize(half.size());
+  t.incident_offsets.clear();
+  t.edge_vertices.clear();
+  t.incident_offsets.reserve(nf * 3 / 2 + 2);
+  t.edge_vertices.reserve(nf * 3 / 2 + 1);
+  for (std::uint32_t v = 0; v < nv; ++v)
+    for (std::uint32_t i = bucket_start[v]; i < bucket_start[v + 1]; ++i) {
+      if (i == bucket_start[v] || half[i].high != half[i - 1].high) {
+        t.incident_offsets.push_back(i);
+        t.edge_vertices.push_back({v, half[i].high});
+      }
+      t.incident_faces[i] = half[i].face;
+      halfedge_forward[i] = half[i].forward;
+    }
+  t.incident_offsets.push_back(static_cast<std::uint32_t>(half.size()));
+
+  const std::size_t ne = t.edge_vertices.size();
+  t.edge_faces.resize(ne);
+  t.boundary_edges = t.nonmanifold_edges = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const std::uint32_t b = t.incident_offsets[e], n = t.incident_offsets[e + 1] - b;
+    const std::uint32_t f0 = t.incident_faces[b];
+    if (n == 1) {
+      t.edge_faces[e] = {f0, kBoundaryEdge};
+      ++t.boundary_edges;
+    } else if (n == 2) {
+      t.edge_faces[e] = {f0, t.incident_faces[b + 1]};
+    } else {
+      t.edge_faces[e] = {f0, kNonmanifoldEdge};
+      ++t.nonmanifold_edges;
+    }
+  }
+}
+
+// Chooses a winding per face so that the faces across every manifold edge agree, component by component.
+// Returns per-face flips; fills the component ids and counts.
+std::vector<std::uint8_t> orient(MeshTopology& t, const std::vector<std::uint8_t>& forward, bool keep) {
+  const std::size_t nf = t.triangles.size(), ne = t.edge_vertices.size();
+  DisjointSets sets(nf);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::uint32_t i = t.incident_offsets[e] + 1; i < t.incident_offsets[e + 1]; ++i)
+      sets.unite(t.incident_faces[t.incident_offsets[e]], t.incident_faces[i]);
+  t.face_component.assign(nf, 0);
+  std::vector<std::uint32_t> root_to_id(nf, 0xFFFFFFFFu);
+  t.component_count = 0;
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    const std::uint32_t r = sets.find(f);
+    if (root_to_id[r] == 0xFFFFFFFFu) root_to_id[r] = static_cast<std::uint32_t>(t.component_count++);
+    t.face_component[f] = root_to_id[r];
+  }
+
+  // Face adjacency across manifold edges, as a CSR list of (neighbour, same_direction).
+  std::vector<std::uint32_t> adj_start(nf + 1, 0);
+  for (std::size_t e = 0; e < ne; ++e)
+    if (t.edge_faces[e].y < kNonmanifoldEdge)
+      ++adj_start[t.edge_faces[e].x + 1], ++adj_start[t.edge_faces[e].y + 1];
+  std::partial_sum(adj_start.begin(), adj_start.end(), adj_start.begin());
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> adj(adj_start.back());
+  {
+    std::vector<std::uint32_t> fill(adj_start.begin(), adj_start.end() - 1);
+    for (std::size_t e = 0; e < ne; ++e) {
+      if (t.edge_faces[e].y >= kNonmanifoldEdge) continue;
+      const std::uint32_t b = t.incident_offsets[e];
+      const std::uint8_t same = forward[b] == forward[b + 1];
+      if (same) ++t.inconsistent_edges;
+      adj[fill[t.edge_faces[e].x]++] = {t.edge_faces[e].y, same};
+      adj[fill[t.edge_faces[e].y]++] = {t.edge_faces[e].x, same};
+    }
+  }
+
+  std::vector<std::uint8_t> flip(nf, 0);
+  if (keep) return flip;
+  std::vector<std::uint8_t> seen(nf, 0);
+  std::vector<std::uint32_t> stack, members;
+  std::vector<std::uint8_t> component_bad(t.component_count, 0);
+  for (std::uint32_t seed = 0; seed < nf; ++seed) {
+    if (seen[seed]) continue;
+    members.clear();
+    stack.assign(1, seed);
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t f = stack.back();
+      stack.pop_back();
+      members.push_back(f);
+      for (std::uint32_t i = adj_start[f]; i < adj_start[f + 1]; ++i) {
+        const auto [g, same] = adj[i];
+        const std::uint8_t want = flip[f] ^ same;
+        if (!seen[g]) {
+          seen[g] = 1;
+          flip[g] = want;
+          stack.push_back(g);
+        } else if (flip[g] != want) {
+          component_bad[t.face_component[f]] = 1;
+        }
+      }
+    }
+    // A patch (faces reached across manifold edges) keeps the winding most of its faces had, unless it is a
+    // whole closed component, which is turned outwards below.
+    const std::size_t flips = std::count_if(members.begin(), members.end(), [&](auto f) { return flip[f]; });
+    if (2 * flips > members.size())
+      for (auto f : members) flip[f] ^= 1;
+  }
+  t.nonorientable_components = std::count(component_bad.begin(), component_bad.end(), 1);
+  return flip;
+}
+
+}  // namespace
+
+std::size_t MeshTopology::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
+  return bytes(positions) + bytes(triangles) + bytes(face_normals) + bytes(face_offsets) +
+         bytes(vertex_normals) + bytes(face_component) + bytes(edge_vertices) + bytes(edge_faces) +
+         bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces);
+}
+
+MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
+  MeshTopology t;
+  t.source_triangles = mesh.triangles.size();
+  const std::vector<std::uint32_t> remap = weld_by_position(mesh.positions, t.positions);
+  t.triangles.reserve(mesh.triangles.size());
+  for (const auto& tri : mesh.triangles) {
+    const glm::uvec3 w(remap[tri.x], remap[tri.y], remap[tri.z]);
+    if (is_degenerate(w, t.positions)) {
+      ++t.dropped_faces;
+      continue;
+    }
+    t.triangles.push_back(w);
+  }
+
+  std::vector<std::uint8_t> forward;
+  build_edges(t, forward);
+  std::vector<std::uint8_t> flip = orient(t, forward, options.keep_orientation);
+
+  // Closed components (no boundary or non-manifold edge) are turned so that they enclose positive volume.
+  std::vector<std::uint8_t> open(t.component_count, 0);
+  for (std::size_t e = 0; e < t.edge_count(); ++e)
+    if (t.edge_faces[e].y >= kNonmanifoldEdge) open[t.face_component[t.edge_faces[e].x]] = 1;
+  t.closed_component_count = std::count(open.begin(), open.end(), 0);
+  if (!options.keep_orientation) {
+    std::vector<double> volume(t.component_count, 0.0);
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const glm::dvec3 a(t.positions[t.triangles[f].x]), b(t.positions[t.triangles[f].y]),
+          c(t.positions[t.triangles[f].z]);
+      const double v = glm::dot(a, glm::cross(b, c));
+      volume[t.face_component[f]] += flip[f] ? -v : v;
+    }
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      if (!open[t.face_component[f]] && volume[t.face_component[f]] < 0) flip[f] ^= 1;
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      if (flip[f]) {
+        std::swap(t.triangles[f].y, t.triangles[f].z);
+        ++t.flipped_faces;
+      }
+  }
+
+  const std::size_t nf = t.face_count(), nv = t.vertex_count(), ne = t.edge_count();
+  t.face_normals.resize(nf);
+  t.face_offsets.resize(nf);
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+    const glm::vec3 a = t.positions[t.triangles[f].x], b = t.positions[t.triangles[f].y],
+                    c = t.positions[t.triangles[f].z];
+    const glm::dvec3 n = glm::cross(glm::dvec3(b - a), glm::dvec3(c - a));
+    const double len = glm::length(n);
+    t.face_normals[f] = len > 0 ? glm::vec3(n / len) : glm::vec3(0, 0, 1);
+    t.face_offsets[f] = glm::dot(t.face_normals[f], (a + b + c) / 3.0f);
+  });
+
+  // Angle-weighted vertex normals (Thürmer and Wüthrich).
+  std::vector<glm::dvec3> accum(nv, glm::dvec3(0.0));
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 p(t.positions[t.triangles[f][k]]), q(t.positions[t.triangles[f][(k + 1) % 3]]),
+          r(t.positions[t.triangles[f][(k + 2) % 3]]);
+      const glm::dvec3 u = glm::normalize(q - p), w = glm::normalize(r - p);
+      const double angle = std::acos(std::clamp(glm::dot(u, w), -1.0, 1.0));
+      accum[t.triangles[f][k]] += angle * glm::dvec3(t.face_normals[f]);
+    }
+  t.vertex_normals.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const double len = glm::length(accum[v]);
+    t.vertex_normals[v] = len > 0 ? glm::vec3(accum[v] / len) : glm::vec3(0, 0, 1);
+  }
+
+  t.edge_cos_angle.assign(ne, 1.0f);
+  t.edge_convex.assign(ne, 0);
+  tbb::parallel_for(std::size_t{0}, ne, [&](std::size_t e) {
+    const glm::uvec2 f = t.edge_faces[e];
+    if (f.y >= kNonmanifoldEdge) return;
+    t.edge_cos_angle[e] = std::clamp(glm::dot(t.face_normals[f.x], t.face_normals[f.y]), -1.0f, 1.0f);
+    const glm::uvec3 tri = t.triangles[f.y];
+    const glm::uvec2 ev = t.edge_vertices[e];
+    const std::uint32_t far = (tri.x != ev.x && tri.x != ev.y)   ? tri.x
+                              : (tri.y != ev.x && tri.y != ev.y) ? tri.y
+                                                                 : tri.z;
+    const glm::vec3 p = t.positions[ev.x];
+    t.edge_convex[e] = glm::dot(t.face_normals[f.x], t.positions[far] - p) < 0.0f;
+  });
+  return t;
+}
+
+}  // namespace airbrush

@@ -1,0 +1,73 @@
+// MeshTopology: a welded, cleaned, consistently oriented mesh with its edges and derived per-mesh data.
+//
+// Built once per mesh (build_topology) and then read by every per-view pass. Everything is flat arrays so a
+// per-view pass is a tight loop with no allocation per edge and no hash lookups.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/geometry/mesh.h"
+
+namespace airbrush {
+
+/// Stands in edge_faces[e].y for an edge with one face (boundary) or three and more (non-manifold).
+inline constexpr std::uint32_t kBoundaryEdge = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kNonmanifoldEdge = 0xFFFFFFFEu;
+
+struct TopologyOptions {
+  /// Keep the faces' winding as loaded instead of re-orienting each component consistently.
+  bool keep_orientation = false;
+};
+
+struct MeshTopology {
+  /// #V welded positions: one per distinct exact position, in order of first use in the source.
+  std::vector<glm::vec3> positions;
+  /// #F triangles over `positions`, with repeated-index and zero-area faces dropped, consistently oriented.
+  std::vector<glm::uvec3> triangles;
+  /// #F unit face normals (counter-clockwise), and #F plane offsets dot(normal, any point of the face).
+  std::vector<glm::vec3> face_normals;
+  std::vector<float> face_offsets;
+  /// #V unit vertex normals, weighted by the angle of each incident face at the vertex.
+  std::vector<glm::vec3> vertex_normals;
+  /// #F component id of each face, 0 .. component_count-1, in order of each component's first face.
+  std::vector<std::uint32_t> face_component;
+
+  /// #E unique undirected edges as (low, high) vertex index, sorted.
+  std::vector<glm::uvec2> edge_vertices;
+  /// #E incident faces: (f0, f1) for a manifold edge, (f0, kBoundaryEdge), or (f0, kNonmanifoldEdge).
+  std::vector<glm::uvec2> edge_faces;
+  /// #E cosine of the angle between the two face normals of a manifold edge (1 elsewhere).
+  std::vector<float> edge_cos_angle;
+  /// #E 1 where a manifold edge is convex (each face's far vertex lies behind the other's plane), else 0.
+  std::vector<std::uint8_t> edge_convex;
+  /// All incident faces of edge e: incident_faces[incident_offsets[e] .. incident_offsets[e+1]).
+  std::vector<std::uint32_t> incident_offsets;
+  std::vector<std::uint32_t> incident_faces;
+
+  std::size_t source_triangles = 0;          ///< triangles in the source mesh
+  std::size_t dropped_faces = 0;             ///< repeated-index or zero-area faces removed
+  std::size_t flipped_faces = 0;             ///< faces whose winding was reversed to orient them consistently
+  std::size_t inconsistent_edges = 0;        ///< manifold edges whose faces disagree in orientation, as built
+  std::size_t nonorientable_components = 0;  ///< components that no choice of windings makes consistent
+  std::size_t boundary_edges = 0;
+  std::size_t nonmanifold_edges = 0;
+  std::size_t component_count = 0;
+  std::size_t closed_component_count = 0;
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t face_count() const { return triangles.size(); }
+  std::size_t edge_count() const { return edge_vertices.size(); }
+  /// Bytes held by all the arrays above.
+  std::size_t memory_bytes() const;
+};
+
+/// Welds `mesh` by exact position (so uv or normal seams never become boundaries), drops degenerate faces,
+/// builds the edges, components and normals, and orients each component consistently (outwards where it is
+/// closed; otherwise the way most of its faces already face) unless options.keep_orientation.
+MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options = {});
+
+}  // namespace airbrush

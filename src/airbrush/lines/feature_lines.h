@@ -1,0 +1,30 @@
+// FeatureLines: the per-view edges to draw, as vertex index pairs, one list per kind.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace airbrush {
+
+enum class LineKind : std::uint8_t { silhouette_warm, silhouette_cool, boundary, nonmanifold, ridge, valley };
+inline constexpr std::size_t kLineKindCount = 6;
+
+/// The JSON and CLI name of a kind: "silhouette_warm", ..., "valley".
+std::string_view line_kind_name(LineKind kind);
+
+struct FeatureLines {
+  /// edges[kind]: (low, high) welded vertex indices of each edge of that kind, in increasing edge order.
+  std::array<std::vector<glm::uvec2>, kLineKindCount> edges;
+
+  std::vector<glm::uvec2>& operator[](LineKind k) { return edges[static_cast<std::size_t>(k)]; }
+  const std::vector<glm::uvec2>& operator[](LineKind k) const { return edges[static_cast<std::size_t>(k)]; }
+  std::size_t count(LineKind k) const { return (*this)[k].size(); }
+  std::size_t total() const;
+  bool operator==(const FeatureLines&) const = default;
+};
+
+}  // namespace airbrush

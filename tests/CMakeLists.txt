@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
+add_executable(airbrush_core_tests ${AIRBRUSH_CORE_TESTS} test_support.cpp)
+target_link_libraries(airbrush_core_tests PRIVATE airbrush_core GTest::gtest_main)
+target_compile_definitions(airbrush_core_tests PRIVATE
+  AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+  AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
+add_dependencies(airbrush_core_tests airbrush)
+gtest_discover_tests(airbrush_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

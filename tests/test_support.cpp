@@ -1,0 +1,53 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace airbrush::test {
+
+std::filesystem::path shared_data() {
+  const std::filesystem::path p(AIRBRUSH_SHARED_DATA);
+  return std::filesystem::is_directory(p / "meshes") ? p : std::filesystem::path();
+}
+
+std::filesystem::path output_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(AIRBRUSH_TEST_OUTPUT) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+static std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const auto dir = std::filesystem::path(AIRBRUSH_TEST_OUTPUT) / "cli";
+  std::filesystem::create_directories(dir);
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const auto out = dir / ("out_" + tag), err = dir / ("err_" + tag);
+  const std::string cmd = std::string("'") + AIRBRUSH_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace airbrush::test

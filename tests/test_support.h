@@ -1,0 +1,33 @@
+// Helpers for the test suite: where the shared data and the test outputs are, and running the CLI.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace airbrush::test {
+
+/// ../shared/data beside the project root, or an empty path when it is absent.
+std::filesystem::path shared_data();
+/// A fresh folder under the build tree for this test's outputs.
+std::filesystem::path output_dir(const std::string& name);
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+/// Runs the airbrush CLI with `args` (shell-quoted by the caller), capturing stdout and stderr.
+CliResult run_cli(const std::string& args);
+
+/// Writes `text` to `path` (binary), creating folders.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace airbrush::test
+
+/// Skips the test, with a message, when ../shared/data is absent.
+#define AIRBRUSH_REQUIRE_SHARED_DATA()                                                     \
+  do {                                                                                     \
+    if (airbrush::test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent"; \
+  } while (0)
