@@ -5,10 +5,46 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/geometry/mesh_readers.h"
+#include "text_scanner.h"
+
+#include <cmath>
 
 namespace airbrush::detail {
+namespace {
+
+// tinyobjloader reads "nan", "inf" and garbage coordinates as 0 without a word, so vertex lines are checked
+// here first: every "v" line must hold at least three finite numbers.
+void check_vertex_lines(std::string_view text, const std::string& where) {
+  std::size_t line_no = 0, pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos || line[first] != 'v' || first + 1 >= line.size() ||
+        (line[first + 1] != ' ' && line[first + 1] != '\t'))
+      continue;
+    TextScanner s(line.substr(first + 1), where);
+    for (int k = 0; k < 3; ++k) {
+      double value = 0.0;
+      try {
+        value = s.next_number("a vertex");
+      } catch (const Error&) {
+        throw Error(where, "line " + std::to_string(line_no) + ": vertex needs three numbers");
+      }
+      if (!std::isfinite(value))
+        throw Error(where,
+                    "line " + std::to_string(line_no) + ": vertex has a non-finite (NaN or inf) coordinate");
+    }
+  }
+}
+
+}  // namespace
 
 Mesh read_obj(std::string_view bytes, const std::string& where) {
+  check_vertex_lines(bytes, where);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;
   config.vertex_color = false;

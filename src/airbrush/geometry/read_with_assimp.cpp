@@ -39,6 +39,9 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 
 Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where) {
   Assimp::Importer importer;
+  if (!importer.IsExtensionSupported("." + extension))
+    throw Error(where,
+                "unsupported mesh format '." + extension + "' (use .obj, .ply, .off, .stl, .gltf or .glb)");
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
                                                      aiProcess_ValidateDataStructure, extension.c_str());

@@ -22,9 +22,10 @@ struct LineParams {
 
 /// Scratch buffers reused across calls, so repeated extraction allocates nothing once warm.
 struct LineScratch {
-  std::vector<std::uint8_t> front;
-  std::vector<std::uint8_t> kind;
+  std::vector<std::uint8_t> front;  ///< 1 where a face is front-facing
   std::vector<std::uint32_t> block_counts;
+  std::vector<std::uint32_t> selected;
+  std::vector<std::uint32_t> selected_count;
 };
 
 /// Classifies every edge of `topology` for `view`:
@@ -33,8 +34,8 @@ struct LineScratch {
 ///  - boundary (one face) and non-manifold (three or more): view-independent;
 ///  - crease: a manifold edge with both faces front and an angle >= crease_degrees; a ridge when convex,
 ///    otherwise a valley.
-/// Writes into `out` (reusing its capacity). Runs in parallel unless params.serial; the result does not
-/// depend on the thread count.
+/// Meshes of up to 2^29 edges. Writes into `out` (reusing its capacity). Runs in parallel unless
+/// params.serial; the result does not depend on the thread count.
 void extract_lines(const MeshTopology& topology, const View& view, const LineParams& params,
                    FeatureLines& out, LineScratch& scratch);
 

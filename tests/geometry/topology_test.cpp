@@ -1,0 +1,136 @@
+// MeshTopology on constructed meshes: welding, dropping, edge kinds, components and orientation.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/geometry/procedural.h"
+#include "airbrush/geometry/topology.h"
+
+namespace airbrush {
+namespace {
+
+long euler(const MeshTopology& t) {
+  return static_cast<long>(t.vertex_count()) - static_cast<long>(t.edge_count()) +
+         static_cast<long>(t.face_count());
+}
+
+TEST(Topology, CubeEdgesAnglesAndConvexity) {
+  const MeshTopology t = build_topology(make_cube());
+  EXPECT_EQ(t.vertex_count(), 8u);
+  EXPECT_EQ(t.edge_count(), 18u);
+  EXPECT_EQ(euler(t), 2);
+  int right_angles = 0, flat = 0;
+  for (std::size_t e = 0; e < t.edge_count(); ++e) {
+    if (std::abs(t.edge_cos_angle[e]) < 1e-6f) {
+      ++right_angles;
+      EXPECT_TRUE(t.edge_convex[e]) << "every cube edge is convex";
+    }
+    if (t.edge_cos_angle[e] > 0.999999f) ++flat;
+  }
+  EXPECT_EQ(right_angles, 12);
+  EXPECT_EQ(flat, 6);
+}
+
+TEST(Topology, WeldsUvSeamsByExactPosition) {
+  // Two triangles of a quad, each with its own copies of the shared corners (as an uv seam would have).
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}};
+  const MeshTopology t = build_topology(m);
+  EXPECT_EQ(t.vertex_count(), 4u);
+  EXPECT_EQ(t.edge_count(), 5u);
+  EXPECT_EQ(t.boundary_edges, 4u);
+}
+
+TEST(Topology, NegativeZeroWeldsWithZero) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.0f, 0, 0}, {0, -1, 0}};
+  m.triangles = {{0, 1, 2}, {3, 4, 1}};
+  EXPECT_EQ(build_topology(m).vertex_count(), 4u);
+}
+
+TEST(Topology, DropsRepeatedIndexAndZeroAreaFaces) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {0, 0, 0}};
+  m.triangles = {{0, 1, 2}, {0, 0, 1}, {0, 1, 3}, {4, 0, 1}};  // repeat, collinear, repeat after welding
+  const MeshTopology t = build_topology(m);
+  EXPECT_EQ(t.face_count(), 1u);
+  EXPECT_EQ(t.dropped_faces, 3u);
+}
+
+TEST(Topology, BoundaryAndNonManifoldCounts) {
+  // Three triangles fanned around the edge (0,1): one non-manifold edge, six boundary edges.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -1, 0}, {0.5f, 0, 1}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  const MeshTopology t = build_topology(m);
+  EXPECT_EQ(t.edge_count(), 7u);
+  EXPECT_EQ(t.nonmanifold_edges, 1u);
+  EXPECT_EQ(t.boundary_edges, 6u);
+  EXPECT_EQ(t.component_count, 1u);
+  EXPECT_EQ(t.closed_component_count, 0u);
+}
+
+TEST(Topology, ComponentsAreCounted) {
+  Mesh a = make_cube(), b = make_sphere(6);
+  const auto base = static_cast<std::uint32_t>(a.positions.size());
+  for (auto p : b.positions) a.positions.push_back(p + glm::vec3(5, 0, 0));
+  for (auto t : b.triangles) a.triangles.push_back(t + glm::uvec3(base));
+  const MeshTopology t = build_topology(a);
+  EXPECT_EQ(t.component_count, 2u);
+  EXPECT_EQ(t.closed_component_count, 2u);
+  EXPECT_EQ(euler(t), 4);
+}
+
+TEST(Topology, InconsistentOrientationIsDetectedAndRepaired) {
+  Mesh m = make_sphere(12);
+  for (std::size_t f = 0; f < m.triangles.size(); f += 3) std::swap(m.triangles[f].y, m.triangles[f].z);
+  const std::size_t broken = (m.triangles.size() + 2) / 3;
+
+  const MeshTopology kept = build_topology(m, {.keep_orientation = true});
+  EXPECT_GT(kept.inconsistent_edges, 0u);
+  EXPECT_EQ(kept.flipped_faces, 0u);
+
+  const MeshTopology fixed = build_topology(m);
+  EXPECT_EQ(fixed.flipped_faces, broken);
+  EXPECT_EQ(fixed.nonorientable_components, 0u);
+  for (std::size_t f = 0; f < fixed.face_count(); ++f) {
+    const glm::vec3 c = (fixed.positions[fixed.triangles[f].x] + fixed.positions[fixed.triangles[f].y] +
+                         fixed.positions[fixed.triangles[f].z]) /
+                        3.0f;
+    ASSERT_GT(glm::dot(fixed.face_normals[f], c), 0.0f) << "face " << f << " points inwards";
+  }
+}
+
+TEST(Topology, InsideOutClosedMeshIsTurnedOutwards) {
+  Mesh m = make_cube();
+  for (auto& t : m.triangles) std::swap(t.y, t.z);
+  const MeshTopology t = build_topology(m);
+  EXPECT_EQ(t.flipped_faces, 12u);
+  EXPECT_EQ(t.face_normals[0], glm::vec3(-1, 0, 0));
+}
+
+TEST(Topology, MobiusStripIsNonOrientable) {
+  Mesh m;
+  const int n = 12;
+  for (int i = 0; i < n; ++i) {
+    const float u = 2.0f * 3.14159265f * i / n;
+    for (int s : {-1, 1}) {
+      const float w = 0.3f * s;
+      m.positions.push_back({(1 + w * std::cos(u / 2)) * std::cos(u), (1 + w * std::cos(u / 2)) * std::sin(u),
+                             w * std::sin(u / 2)});
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    std::uint32_t a = 2 * i, b = 2 * i + 1, c = 2 * ((i + 1) % n), d = c + 1;
+    if (i == n - 1) std::swap(c, d);  // the half twist
+    m.triangles.push_back({a, c, d});
+    m.triangles.push_back({a, d, b});
+  }
+  const MeshTopology t = build_topology(m);
+  EXPECT_EQ(t.nonorientable_components, 1u);
+  EXPECT_EQ(t.component_count, 1u);
+}
+
+}  // namespace
+}  // namespace airbrush
