@@ -35,5 +35,6 @@ void print_json(const nlohmann::json& json);
 // Each subcommand registers itself on the app.
 void add_info_command(CLI::App& app);
 void add_lines_command(CLI::App& app);
+void add_envmap_command(CLI::App& app);
 
 }  // namespace airbrush::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "airbrush 0.1.0");
   airbrush::cli::add_info_command(app);
   airbrush::cli::add_lines_command(app);
+  airbrush::cli::add_envmap_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

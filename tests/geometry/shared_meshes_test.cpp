@@ -68,8 +68,9 @@ TEST(SharedMeshes, EveryMeshLoadsWithSoundTopologyAndLines) {
     const FeatureLines parallel = extract_lines(t, View::perspective(eye), p);
     p.serial = true;
     EXPECT_EQ(parallel, extract_lines(t, View::perspective(eye), p));
-    if (t.boundary_edges == 0 && t.nonmanifold_edges == 0 && t.nonorientable_components == 0)
+    if (t.boundary_edges == 0 && t.nonmanifold_edges == 0 && t.nonorientable_components == 0) {
       EXPECT_GT(parallel.count(LineKind::silhouette_warm) + parallel.count(LineKind::silhouette_cool), 0u);
+    }
   }
 }
 

@@ -1,0 +1,243 @@
+// airbrush envmap palette|sphere|regions|convert: make lit-sphere maps from the three sources, or convert
+// one.
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/palette.h"
+#include "airbrush/shading/post.h"
+#include "airbrush/shading/regions.h"
+#include "cli_common.h"
+
+namespace airbrush::cli {
+namespace {
+
+struct CommonOptions {
+  int size = 512;
+  std::string param = "orthographic";
+  std::string out;
+  std::string light;
+  std::string rim = "none", rim_warm, rim_cool;
+  float rim_width = -1, rim_softness = -1, rim_strength = -1;
+  float blur = 0, rotate = 0;
+  std::string recolor;
+};
+
+void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
+  if (with_size) {
+    cmd->add_option("--size", o.size, "Map size in pixels")
+        ->check(CLI::Range(8, 8192))
+        ->capture_default_str();
+    cmd->add_option("--param", o.param, "Parameterization: orthographic, equal-angle or equal-area")
+        ->capture_default_str();
+  }
+  cmd->add_option("-o,--output", o.out, "Output map (.png, sRGB 8-bit; or .exr, linear)")->required();
+  cmd->add_option("--light", o.light,
+                  "Direction towards the light in eye space X,Y,Z (default: upper left front)");
+  cmd->add_option("--rim", o.rim, "Bake in a warm/cool silhouette rim: none, soft or strong")
+      ->capture_default_str();
+  cmd->add_option("--rim-width", o.rim_width, "Rim band width in degrees from the silhouette");
+  cmd->add_option("--rim-softness", o.rim_softness, "Rim softness, 0 (hard) .. 1 (a ramp over the band)");
+  cmd->add_option("--rim-strength", o.rim_strength, "How far the silhouette moves to the rim color, 0..1");
+  cmd->add_option("--rim-warm", o.rim_warm, "Rim color on the side facing the light (#rrggbb)");
+  cmd->add_option("--rim-cool", o.rim_cool, "Rim color on the side away from the light (#rrggbb)");
+  cmd->add_option("--blur", o.blur, "Gaussian blur on the sphere, standard deviation in degrees")
+      ->check(CLI::Range(0.0f, 45.0f));
+  cmd->add_option("--rotate", o.rotate, "Rotate the shading about the view axis, degrees counter-clockwise");
+  cmd->add_option("--recolor", o.recolor, "Move the map's tone to a skin tone: #rrggbb or monk-1 .. monk-10");
+}
+
+glm::vec3 light_of(const CommonOptions& o) {
+  if (o.light.empty()) return PaletteParams{}.light;
+  const glm::vec3 l = parse_vec3(o.light, "--light");
+  if (glm::length(l) == 0.0f) throw Error("--light", "must not be zero");
+  return glm::normalize(l);
+}
+
+PostParams post_of(const CommonOptions& o) {
+  PostParams post;
+  if (!o.recolor.empty()) {
+    post.recolor = o.recolor.rfind("monk-", 0) == 0 ? preset_palette(o.recolor, "--recolor").stops[1].color
+                                                    : parse_hex_color(o.recolor, "--recolor");
+  }
+  post.rotate_degrees = o.rotate;
+  post.blur_degrees = o.blur;
+  const bool custom = o.rim_width >= 0 || o.rim_softness >= 0 || o.rim_strength >= 0 || !o.rim_warm.empty() ||
+                      !o.rim_cool.empty();
+  if (o.rim != "none" || custom) {
+    RimParams rim;
+    if (o.rim == "strong")
+      rim.strength = 0.8f, rim.width_degrees = 30.0f;
+    else if (o.rim != "soft" && o.rim != "none")
+      throw Error("--rim", "expected none, soft or strong, got '" + o.rim + "'");
+    if (o.rim_width >= 0) rim.width_degrees = o.rim_width;
+    if (o.rim_softness >= 0) rim.softness = o.rim_softness;
+    if (o.rim_strength >= 0) rim.strength = o.rim_strength;
+    if (!o.rim_warm.empty()) rim.warm = parse_hex_color(o.rim_warm, "--rim-warm");
+    if (!o.rim_cool.empty()) rim.cool = parse_hex_color(o.rim_cool, "--rim-cool");
+    rim.light = light_of(o);
+    post.rim = rim;
+  }
+  return post;
+}
+
+void finish(SphereMap map, const CommonOptions& o, std::chrono::steady_clock::time_point start) {
+  apply_post(map, post_of(o));
+  write_image(map.image, o.out);
+  std::cerr << "airbrush: wrote " << o.out << " (" << map.size() << "x" << map.size() << ", "
+            << parameterization_name(map.parameterization) << ", " << static_cast<int>(ms_since(start))
+            << " ms)\n";
+}
+
+std::vector<ColorStop> parse_stops(const std::string& text) {
+  std::vector<ColorStop> stops;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t at = item.find('@');
+    if (at == std::string::npos) throw Error("--stops", "expected HEX@T items, got '" + item + "'");
+    ColorStop s;
+    s.color = parse_hex_color(item.substr(0, at), "--stops");
+    try {
+      std::size_t used = 0;
+      s.t = std::stof(item.substr(at + 1), &used);
+      if (used != item.size() - at - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw Error("--stops", "bad position in '" + item + "'");
+    }
+    stops.push_back(s);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return stops;
+}
+
+}  // namespace
+
+void add_envmap_command(CLI::App& app) {
+  CLI::App* envmap = app.add_subcommand("envmap", "Make a lit-sphere (matcap) shading map");
+  envmap->require_subcommand(1);
+
+  struct PaletteOptions : CommonOptions {
+    std::string cool, mid, warm, stops, preset, highlight;
+    float shininess = -1;
+  };
+  auto pal = std::make_shared<PaletteOptions>();
+  CLI::App* palette =
+      envmap->add_subcommand("palette", "From cool-to-warm color stops (a multi-color Gooch model)");
+  palette->add_option("--cool", pal->cool, "Color facing away from the light (t = 0), #rrggbb");
+  palette->add_option("--mid", pal->mid, "Color at t = 0.5, #rrggbb");
+  palette->add_option("--warm", pal->warm, "Color facing the light (t = 1), #rrggbb");
+  palette->add_option("--stops", pal->stops, "Color stops HEX@T,HEX@T,... with t = (1 + l.n)/2 in [0, 1]");
+  palette->add_option("--preset", pal->preset, "A skin preset, monk-1 .. monk-10 (the Monk Skin Tone scale)");
+  palette->add_option("--highlight", pal->highlight, "Highlight color #rrggbb, or none");
+  palette->add_option("--shininess", pal->shininess, "Highlight shininess (Blinn exponent)")
+      ->check(CLI::Range(1.0f, 10000.0f));
+  add_common(palette, *pal);
+  palette->callback([pal] {
+    const auto start = std::chrono::steady_clock::now();
+    PaletteParams p;
+    if (!pal->preset.empty()) p = preset_palette(pal->preset, "--preset");
+    const bool three = !pal->cool.empty() || !pal->mid.empty() || !pal->warm.empty();
+    if (three && !pal->stops.empty())
+      throw Error("palette", "give either --cool/--mid/--warm or --stops, not both");
+    if (three) {
+      if (pal->cool.empty() || pal->mid.empty() || pal->warm.empty())
+        throw Error("palette", "--cool, --mid and --warm go together");
+      p.stops = {{parse_hex_color(pal->cool, "--cool"), 0.0f},
+                 {parse_hex_color(pal->mid, "--mid"), 0.5f},
+                 {parse_hex_color(pal->warm, "--warm"), 1.0f}};
+    } else if (!pal->stops.empty()) {
+      p.stops = parse_stops(pal->stops);
+    } else if (pal->preset.empty()) {
+      throw Error("palette", "give --cool/--mid/--warm, --stops or --preset");
+    }
+    if (pal->highlight == "none") {
+      p.highlight.reset();
+    } else if (!pal->highlight.empty()) {
+      Highlight h = p.highlight.value_or(Highlight{});
+      h.color = parse_hex_color(pal->highlight, "--highlight");
+      p.highlight = h;
+    }
+    if (pal->shininess > 0) {
+      if (!p.highlight) throw Error("--shininess", "needs a highlight (--highlight HEX)");
+      p.highlight->shininess = pal->shininess;
+    }
+    p.light = light_of(*pal);
+    finish(from_palette(p, pal->size, parse_parameterization(pal->param, "--param"), "palette"), *pal, start);
+  });
+
+  struct SphereOptions : CommonOptions {
+    std::string image, circle;
+  };
+  auto sph = std::make_shared<SphereOptions>();
+  CLI::App* sphere = envmap->add_subcommand("sphere", "From a scanned or painted lit sphere");
+  sphere->add_option("image", sph->image, "The painting (PNG, JPEG or EXR)")->required();
+  sphere->add_option("--circle", sph->circle,
+                     "The sphere's disk CX,CY,R in pixels (default: found automatically)");
+  add_common(sphere, *sph);
+  sphere->callback([sph] {
+    const auto start = std::chrono::steady_clock::now();
+    const Image painting = read_image(sph->image);
+    std::optional<Circle> circle;
+    if (!sph->circle.empty()) {
+      const glm::vec3 c = parse_vec3(sph->circle, "--circle");
+      circle = Circle{c.x, c.y, c.z};
+    } else {
+      circle = find_disk(painting, sph->image);
+      std::cerr << "airbrush: found the sphere at " << circle->cx << "," << circle->cy << " radius "
+                << circle->r << "\n";
+    }
+    finish(from_lit_sphere(painting, circle, sph->size, parse_parameterization(sph->param, "--param"),
+                           sph->image),
+           *sph, start);
+  });
+
+  struct RegionOptions : CommonOptions {
+    std::string spec;
+  };
+  auto reg = std::make_shared<RegionOptions>();
+  CLI::App* regions =
+      envmap->add_subcommand("regions", "From triangles of an artwork placed on the sphere (JSON spec)");
+  regions->add_option("spec", reg->spec, "The regions spec (JSON; see docs/SHADING.md)")->required();
+  add_common(regions, *reg);
+  regions->callback([reg, regions] {
+    const auto start = std::chrono::steady_clock::now();
+    const RegionsSpec spec = load_regions_spec(reg->spec);
+    const Image art = read_image(spec.art_path);
+    const int size = regions->count("--size") ? reg->size : spec.size;
+    const Parameterization p =
+        regions->count("--param") ? parse_parameterization(reg->param, "--param") : spec.parameterization;
+    finish(from_regions(art, spec.regions, size, p), *reg, start);
+  });
+
+  struct ConvertOptions : CommonOptions {
+    std::string in, from = "orthographic", to;
+  };
+  auto conv = std::make_shared<ConvertOptions>();
+  CLI::App* convert =
+      envmap->add_subcommand("convert", "Convert a map between parameterizations (keeps the size)");
+  convert->add_option("input", conv->in, "The map to convert (square PNG, JPEG or EXR)")->required();
+  convert->add_option("--from", conv->from, "Its parameterization")->capture_default_str();
+  convert->add_option("--to", conv->to, "The parameterization to convert to")->required();
+  add_common(convert, *conv, false);
+  convert->callback([conv] {
+    const auto start = std::chrono::steady_clock::now();
+    SphereMap map{read_image(conv->in), parse_parameterization(conv->from, "--from")};
+    if (map.image.width != map.image.height)
+      throw Error(conv->in, "a map must be square, this is " + std::to_string(map.image.width) + "x" +
+                                std::to_string(map.image.height));
+    finish_disk(map);
+    finish(resample(map, parse_parameterization(conv->to, "--to"), map.size()), *conv, start);
+  });
+}
+
+}  // namespace airbrush::cli

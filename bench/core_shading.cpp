@@ -1,0 +1,93 @@
+// Map building for the studio's live editing: regions (splat plus push-pull) from a one-megapixel painting,
+// and the blur on the sphere. Each figure is reported with a floor measured in the same run: the time to
+// touch every texel of the map once (a plain fill of the same size), and the ratio to it.
+#include <benchmark/benchmark.h>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/shading/blur_on_sphere.h"
+#include "airbrush/shading/palette.h"
+#include "airbrush/shading/regions.h"
+#include "bench_support.h"
+
+namespace airbrush {
+namespace {
+
+// A 1024x1024 painting with smooth color, and 8 regions of about 20k pixels each spread over the hemisphere.
+struct RegionsCase {
+  Image art{1024, 1024};
+  std::vector<Region> regions;
+  RegionsCase() {
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x)
+        art.at(x, y) = {x / 1024.0f, y / 1024.0f, 0.5f + 0.3f * std::sin(x * 0.01f), 1.0f};
+    for (int i = 0; i < 8; ++i) {
+      const float a = 6.2831853f * i / 8, b = a + 0.7f;
+      Region r;
+      const glm::vec2 o(120.0f + 100.0f * (i % 4) * 2, 200.0f + 400.0f * (i / 4));
+      r.source = {o, o + glm::vec2(200, 0), o + glm::vec2(0, 200)};
+      r.target = {glm::vec3(0, 0, 1), glm::normalize(glm::vec3(std::cos(a), std::sin(a), 0.3f)),
+                  glm::normalize(glm::vec3(std::cos(b), std::sin(b), 0.3f))};
+      regions.push_back(r);
+    }
+  }
+};
+
+double fill_floor_seconds(int size) {
+  std::vector<glm::vec4> buf(std::size_t(size) * size);
+  return bench::median_seconds(21, [&] {
+    std::fill(buf.begin(), buf.end(), glm::vec4(0.5f));
+    benchmark::DoNotOptimize(buf.data());
+  });
+}
+
+void BM_RegionsRebuild(benchmark::State& state) {
+  static const RegionsCase c;
+  const int size = static_cast<int>(state.range(0));
+  std::vector<double> times;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SphereMap m = from_regions(c.art, c.regions, size, Parameterization::orthographic);
+    benchmark::DoNotOptimize(m.image.pixels.data());
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  const double floor = fill_floor_seconds(size);
+  state.counters["rebuild_ms"] = times[times.size() / 2] * 1e3;
+  state.counters["fill_floor_ms"] = floor * 1e3;
+  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+}
+BENCHMARK(BM_RegionsRebuild)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+void BM_BlurOnSphere(benchmark::State& state) {
+  PaletteParams pal = preset_palette("monk-5", "bench");
+  const SphereMap base = from_palette(pal, 512, Parameterization::orthographic);
+  const float sigma = static_cast<float>(state.range(0));
+  std::vector<double> times;
+  for (auto _ : state) {
+    state.PauseTiming();
+    SphereMap m = base;
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    blur_on_sphere(m, sigma);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    benchmark::DoNotOptimize(m.image.pixels.data());
+  }
+  std::sort(times.begin(), times.end());
+  const double floor = fill_floor_seconds(512);
+  state.counters["blur_ms"] = times[times.size() / 2] * 1e3;
+  state.counters["fill_floor_ms"] = floor * 1e3;
+  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+}
+BENCHMARK(BM_BlurOnSphere)
+    ->Arg(3)
+    ->Arg(8)
+    ->Arg(20)
+    ->ArgName("sigma_deg")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+
+}  // namespace
+}  // namespace airbrush
+
+BENCHMARK_MAIN();

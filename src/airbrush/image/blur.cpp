@@ -1,0 +1,41 @@
+#include "airbrush/image/blur.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace airbrush {
+
+void gaussian_blur(Image& image, float sigma) {
+  if (sigma <= 0.0f || image.empty()) return;
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0f * sigma)));
+  std::vector<float> kernel(2 * radius + 1);
+  float sum = 0.0f;
+  for (int i = -radius; i <= radius; ++i)
+    sum += kernel[i + radius] = std::exp(-0.5f * i * i / (sigma * sigma));
+  for (float& k : kernel) k /= sum;
+
+  const int w = image.width, h = image.height;
+  for (auto& p : image.pixels) p = glm::vec4(glm::vec3(p) * p.w, p.w);
+  std::vector<glm::vec4> tmp(image.pixels.size());
+  tbb::parallel_for(0, h, [&](int y) {
+    const glm::vec4* row = &image.pixels[std::size_t(y) * w];
+    for (int x = 0; x < w; ++x) {
+      glm::vec4 acc(0.0f);
+      for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[std::clamp(x + i, 0, w - 1)];
+      tmp[std::size_t(y) * w + x] = acc;
+    }
+  });
+  tbb::parallel_for(0, w, [&](int x) {
+    for (int y = 0; y < h; ++y) {
+      glm::vec4 acc(0.0f);
+      for (int i = -radius; i <= radius; ++i)
+        acc += kernel[i + radius] * tmp[std::size_t(std::clamp(y + i, 0, h - 1)) * w + x];
+      image.pixels[std::size_t(y) * w + x] = acc;
+    }
+  });
+  for (auto& p : image.pixels) p = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
+}
+
+}  // namespace airbrush

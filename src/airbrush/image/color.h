@@ -1,0 +1,32 @@
+// Color conversions: sRGB transfer, hex colors, and OKLab/OKLCH (Björn Ottosson, 2020).
+#pragma once
+
+#include <string>
+
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vector_relational.hpp>
+
+namespace airbrush {
+
+/// sRGB-encoded [0,1] to linear light, per channel, and back.
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+glm::vec3 srgb_to_linear(glm::vec3 c);
+glm::vec3 linear_to_srgb(glm::vec3 c);
+
+/// "#rrggbb" or "rrggbb" (sRGB) to linear RGB; throws Error naming `where` otherwise.
+glm::vec3 parse_hex_color(const std::string& text, const std::string& where);
+/// Linear RGB to "#rrggbb" (sRGB, rounded).
+std::string to_hex_color(glm::vec3 linear);
+
+/// Linear RGB to OKLab (L, a, b) and back.
+glm::vec3 linear_to_oklab(glm::vec3 rgb);
+glm::vec3 oklab_to_linear(glm::vec3 lab);
+/// OKLab to OKLCH (L, C, hue in degrees) and back.
+glm::vec3 oklab_to_oklch(glm::vec3 lab);
+glm::vec3 oklch_to_oklab(glm::vec3 lch);
+/// Brings an OKLCH color into the sRGB gamut by lowering its chroma, keeping lightness and hue.
+glm::vec3 oklch_to_linear_in_gamut(glm::vec3 lch);
+
+}  // namespace airbrush

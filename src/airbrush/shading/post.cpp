@@ -1,0 +1,93 @@
+#include "airbrush/shading/post.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/image/color.h"
+#include "airbrush/shading/blur_on_sphere.h"
+
+namespace airbrush {
+namespace {
+
+float smoothstep(float e0, float e1, float x) {
+  if (e1 <= e0) return x < e0 ? 0.0f : 1.0f;
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// Applies fn(normal, color) -> color to every disk texel, then refreshes the outside padding.
+template <class Fn>
+void map_texels(SphereMap& map, Fn&& fn) {
+  const DiskLayout& d = disk_layout(map.size(), map.parameterization);
+  tbb::parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
+    glm::vec4& c = map.image.pixels[d.inside[i]];
+    c = glm::vec4(fn(d.normal[i], glm::vec3(c)), c.w);
+  });
+  finish_disk(map);
+}
+
+}  // namespace
+
+void add_rim(SphereMap& map, const RimParams& rim) {
+  const glm::vec2 lxy(rim.light.x, rim.light.y);
+  const float lxy_len = glm::length(lxy);
+  const float inner = rim.width_degrees * (1.0f - std::clamp(rim.softness, 0.0f, 1.0f));
+  map_texels(map, [&](const glm::vec3& n, const glm::vec3& c) {
+    const float from_silhouette = std::asin(std::clamp(n.z, 0.0f, 1.0f)) * 180.0f / std::numbers::pi_v<float>;
+    const float band = 1.0f - smoothstep(inner, rim.width_degrees, from_silhouette);
+    const float nxy = std::sqrt((n.x) * (n.x) + (n.y) * (n.y));
+    const float side =
+        (lxy_len > 1e-6f && nxy > 1e-6f) ? glm::dot(glm::vec2(n.x, n.y) / nxy, lxy / lxy_len) : 0.0f;
+    const glm::vec3 tint = glm::mix(rim.cool, rim.warm, smoothstep(-0.4f, 0.4f, side));
+    return glm::mix(c, tint, std::clamp(rim.strength, 0.0f, 1.0f) * band);
+  });
+}
+
+void rotate_about_view(SphereMap& map, float degrees) {
+  const SphereMap source = map;
+  const float a = -degrees * std::numbers::pi_v<float> / 180.0f;
+  const float ca = std::cos(a), sa = std::sin(a);
+  map_texels(map, [&](const glm::vec3& n, const glm::vec3&) {
+    return source.lookup({ca * n.x - sa * n.y, sa * n.x + ca * n.y, n.z});
+  });
+}
+
+glm::vec3 mean_color(const SphereMap& map) {
+  const DiskLayout& d = disk_layout(map.size(), map.parameterization);
+  glm::dvec3 sum(0.0);
+  double wsum = 0.0;
+  for (std::size_t i = 0; i < d.inside.size(); ++i) {
+    const glm::vec4 c = map.image.pixels[d.inside[i]];
+    const double w = d.solid_angle[i] * c.w;
+    sum += w * glm::dvec3(glm::vec3(c));
+    wsum += w;
+  }
+  return wsum > 0 ? glm::vec3(sum / wsum) : glm::vec3(0.0f);
+}
+
+void recolor(SphereMap& map, const glm::vec3& target) {
+  const glm::vec3 mean = linear_to_oklab(mean_color(map));
+  const glm::vec3 goal = linear_to_oklab(target);
+  const float scale = mean.x > 1e-4f ? goal.x / mean.x : 1.0f;
+  map_texels(map, [&](const glm::vec3&, const glm::vec3& c) {
+    glm::vec3 lab = linear_to_oklab(glm::max(c, glm::vec3(0.0f)));
+    lab.x = std::clamp(lab.x * scale, 0.0f, 1.0f);
+    lab.y += goal.y - mean.y;
+    lab.z += goal.z - mean.z;
+    return oklch_to_linear_in_gamut(oklab_to_oklch(lab));
+  });
+}
+
+void apply_post(SphereMap& map, const PostParams& post) {
+  if (post.recolor) recolor(map, *post.recolor);
+  if (post.rotate_degrees != 0.0f) rotate_about_view(map, post.rotate_degrees);
+  if (post.rim) add_rim(map, *post.rim);
+  if (post.blur_degrees > 0.0f) blur_on_sphere(map, post.blur_degrees);
+}
+
+}  // namespace airbrush

@@ -1,0 +1,49 @@
+// Post-processing of a map from any source: a baked warm/cool rim, rotation about the view axis, and
+// recoloring to another skin tone. (The blur on the sphere is in blur_on_sphere.h.)
+#pragma once
+
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+#include "airbrush/shading/sphere_map.h"
+
+namespace airbrush {
+
+struct RimParams {
+  float width_degrees = 22.0f;  ///< angular width of the band, measured in from the silhouette
+  float softness = 0.8f;  ///< 0: a hard edge at the band's inner side .. 1: a ramp across the whole band
+  float strength = 0.5f;  ///< how far the silhouette itself moves towards the rim color, 0..1
+  glm::vec3 warm{0.30f, 0.12f, 0.05f};    ///< linear; the rim on the side facing the light
+  glm::vec3 cool{0.10f, 0.06f, 0.16f};    ///< linear; the rim on the side away from it
+  glm::vec3 light{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space
+};
+
+/// Darkens the map towards its rim, blending from the cool color (away from the light) to the warm one
+/// (towards it), by mix(color, rim, strength * band(angle from the silhouette)).
+void add_rim(SphereMap& map, const RimParams& rim);
+
+/// Turns the shading about the view axis by `degrees` (counter-clockwise as seen), to follow a light that
+/// moved around the viewer.
+void rotate_about_view(SphereMap& map, float degrees);
+
+/// Moves the map's tone to `target` (linear RGB) and keeps its shading structure. In OKLab, with (Lm, am, bm)
+/// the map's mean over the sphere (by solid angle) and (Lt, at, bt) the target: L' = L * Lt / Lm,
+/// (a', b') = (a, b) - (am, bm) + (at, bt); results are brought into gamut.
+void recolor(SphereMap& map, const glm::vec3& target);
+
+/// Every post-process, in the order apply_post runs them.
+struct PostParams {
+  std::optional<glm::vec3> recolor;  ///< target tone, linear RGB
+  float rotate_degrees = 0.0f;
+  std::optional<RimParams> rim;
+  float blur_degrees = 0.0f;
+};
+
+/// recolor, then rotate, then rim, then blur on the sphere (so the blur softens the rim too).
+void apply_post(SphereMap& map, const PostParams& post);
+
+/// The map's mean color over the visible hemisphere, weighted by solid angle (linear RGB).
+glm::vec3 mean_color(const SphereMap& map);
+
+}  // namespace airbrush
