@@ -9,8 +9,20 @@ target_link_libraries(airbrush_core
   PRIVATE assimp::assimp tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR PkgConfig::STB)
 
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
+# Shaders are .glsl files here, embedded into generated headers at build time.
 file(GLOB AIRBRUSH_RENDER_SOURCES CONFIGURE_DEPENDS airbrush/render/*.cpp)
-if(AIRBRUSH_RENDER_SOURCES)
-  add_library(airbrush_render STATIC ${AIRBRUSH_RENDER_SOURCES})
-  target_link_libraries(airbrush_render PUBLIC airbrush_core PkgConfig::EPOXY PkgConfig::EGL)
-endif()
+file(GLOB AIRBRUSH_SHADERS CONFIGURE_DEPENDS airbrush/render/shaders/*.glsl)
+set(AIRBRUSH_SHADER_HEADERS)
+foreach(shader ${AIRBRUSH_SHADERS})
+  get_filename_component(stem ${shader} NAME_WE)
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/generated/airbrush/shaders/${stem}_glsl.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${shader} -DOUTPUT=${header} -DNAME=k_${stem}_glsl
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${shader} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding shader ${stem}.glsl")
+  list(APPEND AIRBRUSH_SHADER_HEADERS ${header})
+endforeach()
+add_library(airbrush_render STATIC ${AIRBRUSH_RENDER_SOURCES} ${AIRBRUSH_SHADER_HEADERS})
+target_include_directories(airbrush_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(airbrush_render PUBLIC airbrush_core PkgConfig::EPOXY)

@@ -36,5 +36,7 @@ void print_json(const nlohmann::json& json);
 void add_info_command(CLI::App& app);
 void add_lines_command(CLI::App& app);
 void add_envmap_command(CLI::App& app);
+void add_look_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace airbrush::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   airbrush::cli::add_info_command(app);
   airbrush::cli::add_lines_command(app);
   airbrush::cli::add_envmap_command(app);
+  airbrush::cli::add_look_command(app);
+  airbrush::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

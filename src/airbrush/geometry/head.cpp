@@ -86,6 +86,7 @@ Mesh make_head(int resolution) {
   const Bounds box{{-1.10f, -1.55f, -1.10f}, {1.10f, 1.30f, 1.20f}};
   const float cell = (box.max.y - box.min.y) / static_cast<float>(resolution);
   Mesh mesh = polygonize(head_field, box, cell);
+  relax_onto_surface(mesh, head_field, cell, 4);
   mesh.source = "builtin:head";
   return mesh;
 }

@@ -97,4 +97,44 @@ Mesh polygonize(const std::function<float(const glm::vec3&)>& field, const Bound
   return mesh;
 }
 
+void relax_onto_surface(Mesh& mesh, const std::function<float(const glm::vec3&)>& field, float cell,
+                        int passes) {
+  const std::size_t nv = mesh.positions.size();
+  // Vertex neighbours as a CSR list (each edge seen from both triangles; duplicates weigh in twice, evenly).
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) start[t[k] + 1] += 2;
+  for (std::size_t i = 0; i < nv; ++i) start[i + 1] += start[i];
+  std::vector<std::uint32_t> nbr(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        nbr[fill[t[k]]++] = t[(k + 1) % 3];
+        nbr[fill[t[k]]++] = t[(k + 2) % 3];
+      }
+  }
+  const float h = 0.25f * cell;
+  std::vector<glm::vec3> next(nv);
+  for (int pass = 0; pass < passes; ++pass) {
+    tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+      glm::vec3 sum(0.0f);
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) sum += mesh.positions[nbr[i]];
+      glm::vec3 p = start[v + 1] > start[v] ? sum / float(start[v + 1] - start[v]) : mesh.positions[v];
+      for (int step = 0; step < 2; ++step) {
+        const float f = field(p);
+        const glm::vec3 g((field(p + glm::vec3(h, 0, 0)) - field(p - glm::vec3(h, 0, 0))) / (2 * h),
+                          (field(p + glm::vec3(0, h, 0)) - field(p - glm::vec3(0, h, 0))) / (2 * h),
+                          (field(p + glm::vec3(0, 0, h)) - field(p - glm::vec3(0, 0, h))) / (2 * h));
+        const float g2 = glm::dot(g, g);
+        if (g2 > 1e-12f) p -= (f / g2) * g;
+      }
+      // Never move further than a cell: the mesh must keep its topology.
+      const glm::vec3 d = p - mesh.positions[v];
+      next[v] = glm::length(d) > cell ? mesh.positions[v] + d * (cell / glm::length(d)) : p;
+    });
+    mesh.positions.swap(next);
+  }
+}
+
 }  // namespace airbrush

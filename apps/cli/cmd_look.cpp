@@ -1,0 +1,36 @@
+// airbrush look (--default | --check LOOK.json) [-o OUT]
+#include <iostream>
+#include <memory>
+
+#include "airbrush/core/error.h"
+#include "airbrush/look/look.h"
+#include "cli_common.h"
+
+namespace airbrush::cli {
+
+void add_look_command(CLI::App& app) {
+  struct Options {
+    bool print_default = false;
+    std::string check, out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("look", "Print the default look, or check a look file (strict JSON validation)");
+  auto* def = cmd->add_flag("--default", opt->print_default, "Print the default look as JSON");
+  auto* check =
+      cmd->add_option("--check", opt->check, "Validate LOOK.json and print it with every key filled in");
+  def->excludes(check);
+  cmd->add_option("-o,--output", opt->out, "Write the JSON to this file (atomically) instead of stdout");
+  cmd->callback([opt] {
+    if (!opt->print_default && opt->check.empty()) throw Error("look", "give --default or --check LOOK.json");
+    const Look look = opt->print_default ? default_look() : load_look(opt->check);
+    if (!opt->out.empty()) {
+      save_look(look, opt->out);
+      std::cerr << "airbrush: wrote " << opt->out << "\n";
+      return;
+    }
+    print_json(to_json(look));
+  });
+}
+
+}  // namespace airbrush::cli

@@ -1,0 +1,306 @@
+#include "airbrush/look/look.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/atomic_file.h"
+#include "airbrush/core/error.h"
+#include "airbrush/core/json_object.h"
+#include "airbrush/image/color.h"
+
+namespace airbrush {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* source_name(ShadingSource s) {
+  switch (s) {
+    case ShadingSource::palette:
+      return "palette";
+    case ShadingSource::image:
+      return "image";
+    case ShadingSource::regions:
+      return "regions";
+  }
+  return "palette";
+}
+
+nlohmann::json vec3_json(const glm::vec3& v) {
+  return {v.x, v.y, v.z};
+}
+
+glm::vec3 read_vec3(JsonObject& o, const std::string& key, glm::vec3 fallback) {
+  const nlohmann::json* v = o.optional_raw(key);
+  if (!v) return fallback;
+  if (!v->is_array() || v->size() != 3) throw Error(o.where(), o.path_of(key) + ": expected [x, y, z]");
+  glm::vec3 out;
+  for (int k = 0; k < 3; ++k) {
+    if (!(*v)[k].is_number() || !std::isfinite((*v)[k].get<double>()))
+      throw Error(o.where(), o.path_of(key) + ": expected finite numbers");
+    out[k] = (*v)[k].get<float>();
+  }
+  return out;
+}
+
+glm::vec3 read_color(JsonObject& o, const std::string& key, glm::vec3 fallback) {
+  if (!o.has(key)) return fallback;
+  return parse_hex_color(o.required_string(key), o.where() + ": " + o.path_of(key));
+}
+
+float read_range(JsonObject& o, const std::string& key, float fallback, float lo, float hi) {
+  const float v = o.optional_float(key, fallback);
+  if (v < lo || v > hi)
+    throw Error(o.where(), o.path_of(key) + ": must be from " + std::to_string(lo).substr(0, 6) + " to " +
+                               std::to_string(hi).substr(0, 6));
+  return v;
+}
+
+std::string resolve(const std::string& path, const std::string& base_dir) {
+  if (path.empty() || base_dir.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+}  // namespace
+
+Look default_look() {
+  Look look;
+  look.source = ShadingSource::palette;
+  // A warm air-brushed skin: mauve in the shadow, a peach mid tone, a light warm lit side, a soft highlight.
+  look.palette.stops = {{parse_hex_color("#8c6672", "default"), 0.12f},
+                        {parse_hex_color("#d9a387", "default"), 0.55f},
+                        {parse_hex_color("#f6d5bd", "default"), 0.93f}};
+  look.palette.highlight = Highlight{parse_hex_color("#fff3e8", "default"), 28.0f, 0.4f};
+  RimParams rim;
+  rim.light = look.palette.light;
+  rim.width_degrees = 26.0f;
+  rim.softness = 0.9f;
+  rim.strength = 0.4f;
+  rim.warm = parse_hex_color("#93533a", "default");
+  rim.cool = parse_hex_color("#4f3f66", "default");
+  look.post.rim = rim;
+  look.crease_degrees = 50.0f;
+  const glm::vec3 warm = parse_hex_color("#6e3520", "default"), cool = parse_hex_color("#3a2c55", "default");
+  look.line(LineKind::silhouette_warm) = {true, warm, 3.4f, 0.8f, 0.65f};
+  look.line(LineKind::silhouette_cool) = {true, cool, 3.4f, 0.85f, 0.65f};
+  look.line(LineKind::boundary) = {true, parse_hex_color("#4a2c2c", "default"), 2.6f, 0.75f, 0.6f};
+  look.line(LineKind::nonmanifold) = {true, parse_hex_color("#4a2c2c", "default"), 2.0f, 0.6f, 0.6f};
+  look.line(LineKind::ridge) = {true, warm, 2.2f, 0.5f, 0.8f};
+  look.line(LineKind::valley) = {true, cool, 2.2f, 0.55f, 0.8f};
+  look.blur_pixels = 0.8f;
+  look.background = parse_hex_color("#f4eee6", "default");
+  return look;
+}
+
+Look parse_look(const nlohmann::json& j, const std::string& where, const std::string& base_dir) {
+  Look look = default_look();
+  JsonObject root(j, where, "");
+  const int version = root.optional_int("version", Look::kVersion);
+  if (version != Look::kVersion)
+    throw Error(where,
+                "version: unsupported version " + std::to_string(version) + " (this airbrush reads 1)");
+
+  if (auto s = root.optional_object("shading")) {
+    const std::string source = s->optional_string("source", source_name(look.source));
+    if (source == "palette")
+      look.source = ShadingSource::palette;
+    else if (source == "image")
+      look.source = ShadingSource::image;
+    else if (source == "regions")
+      look.source = ShadingSource::regions;
+    else
+      throw Error(where, "shading.source: must be \"palette\", \"image\" or \"regions\"");
+    look.map_size = s->optional_int("size", look.map_size);
+    if (look.map_size < 16 || look.map_size > 4096)
+      throw Error(where, "shading.size: must be from 16 to 4096");
+    look.parameterization = parse_parameterization(
+        s->optional_string("parameterization", parameterization_name(look.parameterization)),
+        where + ": shading.parameterization");
+
+    if (auto p = s->optional_object("palette")) {
+      if (p->has("preset")) {
+        const std::string preset = p->required_string("preset");
+        const glm::vec3 light = look.palette.light;
+        look.palette = preset_palette(preset, where + ": shading.palette.preset");
+        look.palette.light = light;
+      }
+      if (const nlohmann::json* stops = p->optional_raw("stops")) {
+        if (!stops->is_array()) throw Error(where, "shading.palette.stops: expected an array");
+        look.palette.stops.clear();
+        for (std::size_t i = 0; i < stops->size(); ++i) {
+          JsonObject stop((*stops)[i], where, "shading.palette.stops[" + std::to_string(i) + "]");
+          ColorStop cs;
+          cs.color = parse_hex_color(stop.required_string("color"), where + ": " + stop.path_of("color"));
+          cs.t = stop.required_float("t");
+          stop.finish();
+          look.palette.stops.push_back(cs);
+        }
+      }
+      look.palette.light = read_vec3(*p, "light", look.palette.light);
+      if (glm::length(look.palette.light) == 0.0f)
+        throw Error(where, "shading.palette.light: must not be zero");
+      if (const nlohmann::json* h = p->optional_raw("highlight")) {
+        if (h->is_null()) {
+          look.palette.highlight.reset();
+        } else {
+          JsonObject ho(*h, where, "shading.palette.highlight");
+          Highlight hl = look.palette.highlight.value_or(Highlight{});
+          hl.color = read_color(ho, "color", hl.color);
+          hl.shininess = read_range(ho, "shininess", hl.shininess, 1.0f, 10000.0f);
+          hl.strength = read_range(ho, "strength", hl.strength, 0.0f, 1.0f);
+          ho.finish();
+          look.palette.highlight = hl;
+        }
+      }
+      p->finish();
+    }
+    if (auto im = s->optional_object("image")) {
+      look.image_path = resolve(im->required_string("path"), base_dir);
+      if (im->has("circle")) {
+        const glm::vec3 c = read_vec3(*im, "circle", {});
+        if (c.z < 4.0f) throw Error(where, "shading.image.circle: the radius must be at least 4 pixels");
+        look.image_circle = Circle{c.x, c.y, c.z};
+      }
+      im->finish();
+    }
+    if (auto rg = s->optional_object("regions")) {
+      look.regions_path = resolve(rg->required_string("spec"), base_dir);
+      rg->finish();
+    }
+    if (look.source == ShadingSource::image && look.image_path.empty())
+      throw Error(where, "shading.image.path: missing (the source is \"image\")");
+    if (look.source == ShadingSource::regions && look.regions_path.empty())
+      throw Error(where, "shading.regions.spec: missing (the source is \"regions\")");
+
+    if (const nlohmann::json* rim = s->optional_raw("rim")) {
+      if (rim->is_null()) {
+        look.post.rim.reset();
+      } else {
+        JsonObject r(*rim, where, "shading.rim");
+        RimParams rp = look.post.rim.value_or(RimParams{});
+        rp.width_degrees = read_range(r, "width_degrees", rp.width_degrees, 0.0f, 90.0f);
+        rp.softness = read_range(r, "softness", rp.softness, 0.0f, 1.0f);
+        rp.strength = read_range(r, "strength", rp.strength, 0.0f, 1.0f);
+        rp.warm = read_color(r, "warm", rp.warm);
+        rp.cool = read_color(r, "cool", rp.cool);
+        r.finish();
+        look.post.rim = rp;
+      }
+    }
+    look.post.blur_degrees = read_range(*s, "blur_degrees", look.post.blur_degrees, 0.0f, 45.0f);
+    look.post.rotate_degrees = s->optional_float("rotate_degrees", look.post.rotate_degrees);
+    if (const nlohmann::json* rc = s->optional_raw("recolor")) {
+      if (rc->is_null())
+        look.post.recolor.reset();
+      else if (rc->is_string() && rc->get<std::string>().rfind("monk-", 0) == 0)
+        look.post.recolor =
+            preset_palette(rc->get<std::string>(), where + ": shading.recolor").stops[1].color;
+      else if (rc->is_string())
+        look.post.recolor = parse_hex_color(rc->get<std::string>(), where + ": shading.recolor");
+      else
+        throw Error(where, "shading.recolor: expected \"#rrggbb\", \"monk-N\" or null");
+    }
+    s->finish();
+  }
+  if (look.post.rim) look.post.rim->light = look.palette.light;
+
+  if (auto l = root.optional_object("lines")) {
+    look.crease_degrees = read_range(*l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);
+    for (std::size_t k = 0; k < kLineKindCount; ++k) {
+      const std::string name(line_kind_name(static_cast<LineKind>(k)));
+      auto o = l->optional_object(name);
+      if (!o) continue;
+      LineStyle& st = look.lines[k];
+      st.enabled = o->optional_bool("enabled", st.enabled);
+      st.color = read_color(*o, "color", st.color);
+      st.width = read_range(*o, "width", st.width, 0.0f, 64.0f);
+      st.opacity = read_range(*o, "opacity", st.opacity, 0.0f, 1.0f);
+      st.softness = read_range(*o, "softness", st.softness, 0.0f, 1.0f);
+      o->finish();
+    }
+    l->finish();
+  }
+  look.blur_pixels = read_range(root, "blur_pixels", look.blur_pixels, 0.0f, 64.0f);
+  if (const nlohmann::json* bg = root.optional_raw("background")) {
+    if (bg->is_string() && bg->get<std::string>() == "transparent")
+      look.background.reset();
+    else if (bg->is_string())
+      look.background = parse_hex_color(bg->get<std::string>(), where + ": background");
+    else
+      throw Error(where, "background: expected \"#rrggbb\" or \"transparent\"");
+  }
+  root.finish();
+  return look;
+}
+
+Look load_look(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path, "no such file");
+  if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a look");
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open for reading");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    std::string msg = e.what();
+    throw Error(path, "not valid JSON (" + msg.substr(msg.find(']') + 2) + ")");
+  }
+  return parse_look(j, path, fs::path(path).parent_path().string());
+}
+
+nlohmann::json to_json(const Look& look) {
+  nlohmann::json stops = nlohmann::json::array();
+  for (const ColorStop& s : look.palette.stops)
+    stops.push_back({{"color", to_hex_color(s.color)}, {"t", s.t}});
+  nlohmann::json palette = {{"stops", stops}, {"light", vec3_json(look.palette.light)}};
+  palette["highlight"] = look.palette.highlight
+                             ? nlohmann::json{{"color", to_hex_color(look.palette.highlight->color)},
+                                              {"shininess", look.palette.highlight->shininess},
+                                              {"strength", look.palette.highlight->strength}}
+                             : nlohmann::json(nullptr);
+  nlohmann::json shading = {{"source", source_name(look.source)},
+                            {"size", look.map_size},
+                            {"parameterization", parameterization_name(look.parameterization)},
+                            {"palette", palette}};
+  if (!look.image_path.empty()) {
+    shading["image"] = {{"path", look.image_path}};
+    if (look.image_circle)
+      shading["image"]["circle"] = {look.image_circle->cx, look.image_circle->cy, look.image_circle->r};
+  }
+  if (!look.regions_path.empty()) shading["regions"] = {{"spec", look.regions_path}};
+  shading["rim"] = look.post.rim ? nlohmann::json{{"width_degrees", look.post.rim->width_degrees},
+                                                  {"softness", look.post.rim->softness},
+                                                  {"strength", look.post.rim->strength},
+                                                  {"warm", to_hex_color(look.post.rim->warm)},
+                                                  {"cool", to_hex_color(look.post.rim->cool)}}
+                                 : nlohmann::json(nullptr);
+  shading["blur_degrees"] = look.post.blur_degrees;
+  shading["rotate_degrees"] = look.post.rotate_degrees;
+  shading["recolor"] =
+      look.post.recolor ? nlohmann::json(to_hex_color(*look.post.recolor)) : nlohmann::json(nullptr);
+
+  nlohmann::json lines = {{"crease_degrees", look.crease_degrees}};
+  for (std::size_t k = 0; k < kLineKindCount; ++k) {
+    const LineStyle& s = look.lines[k];
+    lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = {{"enabled", s.enabled},
+                                                                    {"color", to_hex_color(s.color)},
+                                                                    {"width", s.width},
+                                                                    {"opacity", s.opacity},
+                                                                    {"softness", s.softness}};
+  }
+  return {{"version", Look::kVersion},
+          {"shading", shading},
+          {"lines", lines},
+          {"blur_pixels", look.blur_pixels},
+          {"background",
+           look.background ? nlohmann::json(to_hex_color(*look.background)) : nlohmann::json("transparent")}};
+}
+
+void save_look(const Look& look, const std::string& path) {
+  write_file_atomically(path, to_json(look).dump(2) + "\n");
+}
+
+}  // namespace airbrush

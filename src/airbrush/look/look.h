@@ -1,0 +1,63 @@
+// Look: everything about a picture except the mesh and the camera: the shading source and its
+// post-processing, the line styles, the image blur and the background. Stored as versioned JSON.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "airbrush/lines/feature_lines.h"
+#include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/palette.h"
+#include "airbrush/shading/post.h"
+
+namespace airbrush {
+
+enum class ShadingSource { palette, image, regions };
+
+struct LineStyle {
+  bool enabled = true;
+  glm::vec3 color{0.1f};  ///< linear RGB
+  float width = 2.0f;     ///< pixels
+  float opacity = 0.8f;   ///< 0..1 at the centre of the line
+  float softness = 0.6f;  ///< 0: a hard edge (antialiased) .. 1: fades from the centre out
+};
+
+struct Look {
+  static constexpr int kVersion = 1;
+
+  ShadingSource source = ShadingSource::palette;
+  PaletteParams palette;               ///< source palette; its light is the look's key light (eye space)
+  std::string image_path;              ///< source image: a painted lit sphere or matcap
+  std::optional<Circle> image_circle;  ///< its disk; found automatically when absent
+  std::string regions_path;            ///< source regions: a spec file (see regions.h)
+  int map_size = 512;
+  Parameterization parameterization = Parameterization::orthographic;
+  PostParams post;
+
+  float crease_degrees = 50.0f;
+  std::array<LineStyle, kLineKindCount> lines;  ///< indexed by LineKind
+  float blur_pixels = 0.7f;                     ///< image-space Gaussian blur of the render
+  std::optional<glm::vec3> background;          ///< linear RGB; nullopt for transparent
+
+  LineStyle& line(LineKind k) { return lines[static_cast<std::size_t>(k)]; }
+  const LineStyle& line(LineKind k) const { return lines[static_cast<std::size_t>(k)]; }
+};
+
+/// The default look: a warm air-brushed skin palette with a soft warm/cool rim, and soft warm/cool lines.
+Look default_look();
+
+/// Parses a look; `where` names the file and `base_dir` resolves relative paths. Validation is strict: an
+/// unknown key, a wrong type or a bad value is an Error naming the JSON path. Absent keys keep the defaults.
+Look parse_look(const nlohmann::json& json, const std::string& where, const std::string& base_dir);
+/// Reads a look file.
+Look load_look(const std::string& path);
+/// The look as JSON (every key written), which parse_look reads back to the same look.
+nlohmann::json to_json(const Look& look);
+/// Writes the look atomically.
+void save_look(const Look& look, const std::string& path);
+
+}  // namespace airbrush

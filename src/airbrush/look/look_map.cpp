@@ -1,0 +1,40 @@
+#include "airbrush/look/look_map.h"
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/image/image_io.h"
+#include "airbrush/shading/regions.h"
+
+namespace airbrush {
+
+SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
+  SphereMap map;
+  PostParams post = look.post;
+  switch (look.source) {
+    case ShadingSource::palette: {
+      PaletteParams p = look.palette;
+      if (light) p.light = glm::normalize(*light);
+      if (post.rim) post.rim->light = p.light;
+      map = from_palette(p, look.map_size, look.parameterization, "look palette");
+      break;
+    }
+    case ShadingSource::image: {
+      const Image painting = read_image(look.image_path);
+      map =
+          from_lit_sphere(painting, look.image_circle, look.map_size, look.parameterization, look.image_path);
+      if (post.rim && light) post.rim->light = glm::normalize(*light);
+      break;
+    }
+    case ShadingSource::regions: {
+      const RegionsSpec spec = load_regions_spec(look.regions_path);
+      const Image art = read_image(spec.art_path);
+      map = from_regions(art, spec.regions, look.map_size, look.parameterization);
+      if (post.rim && light) post.rim->light = glm::normalize(*light);
+      break;
+    }
+  }
+  apply_post(map, post);
+  return map;
+}
+
+}  // namespace airbrush

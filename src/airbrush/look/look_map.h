@@ -1,0 +1,19 @@
+// build_map: the lit-sphere map a look describes, from its source and post-processing.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "airbrush/look/look.h"
+#include "airbrush/shading/sphere_map.h"
+
+namespace airbrush {
+
+/// Builds the look's map: the palette (lit by `light` when given, else by the palette's own light), the
+/// lit-sphere image, or the regions spec; then its post-processing. Reads image and spec files; throws
+/// Error naming them on bad input.
+SphereMap build_map(const Look& look, std::optional<glm::vec3> light = std::nullopt);
+
+}  // namespace airbrush

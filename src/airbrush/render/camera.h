@@ -1,0 +1,52 @@
+// Camera: perspective or orthographic, framed to a mesh's bounding sphere. No OpenGL here.
+#pragma once
+
+#include <optional>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/lines/view.h"
+
+namespace airbrush {
+
+struct CameraParams {
+  bool orthographic = false;
+  float fov_degrees = 30.0f;  ///< perspective: the field of view across the shorter image side
+  /// Where the viewer looks (default -z, so the +z side faces the viewer); ignored when `eye` is set.
+  glm::vec3 view_dir{0.0f, 0.0f, -1.0f};
+  std::optional<glm::vec3> eye;     ///< an explicit eye point, looking at `target`
+  std::optional<glm::vec3> target;  ///< default: the centre of the mesh's bounding box
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float margin = 0.15f;  ///< room around the bounding sphere, as a fraction of its radius
+};
+
+/// A bounding sphere: the centre of the bounding box, and the distance to the farthest vertex.
+struct BoundingSphere {
+  glm::vec3 center{0.0f};
+  float radius = 1.0f;
+};
+
+struct Camera {
+  glm::mat4 view{1.0f};        ///< mesh to eye space (right-handed, the viewer looks down -z)
+  glm::mat4 projection{1.0f};  ///< eye to clip space
+  glm::vec3 eye{0.0f};         ///< perspective eye point in mesh coordinates (ortho: a point far behind)
+  glm::vec3 forward{0.0f, 0.0f, -1.0f};  ///< the viewing direction in mesh coordinates
+  bool orthographic = false;
+  int width = 1, height = 1;
+  float near_plane = 0.1f, far_plane = 10.0f;  ///< eye-space distances of the clip planes
+  float radius = 1.0f;                         ///< the framed bounding sphere's radius, for tolerances
+
+  /// The view for line extraction, in mesh coordinates.
+  View line_view() const { return orthographic ? View::ortho(forward) : View::perspective(eye); }
+  /// An eye-space direction in mesh coordinates.
+  glm::vec3 eye_to_mesh(const glm::vec3& eye_dir) const;
+};
+
+/// Frames `sphere` in a width x height image. Perspective: the camera backs off along the view direction
+/// until the sphere grown by the margin fills the field of view across the shorter side (with `eye`, it stays
+/// where it is). Orthographic: the sphere grown by the margin exactly spans the shorter side, so a margin of
+/// 0 makes the sphere touch it. Throws Error for a zero view direction or an eye at the target.
+Camera frame_camera(const CameraParams& params, const BoundingSphere& sphere, int width, int height);
+
+}  // namespace airbrush

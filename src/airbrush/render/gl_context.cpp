@@ -1,0 +1,117 @@
+#include "airbrush/render/gl_context.h"
+
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "airbrush/core/error.h"
+
+namespace airbrush {
+namespace {
+
+bool has_extension(const char* list, const char* name) {
+  if (!list) return false;
+  const std::size_t n = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)); p += n)
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+  return false;
+}
+
+// Initialises `dpy` and makes a core context current on it; returns nullptr on failure.
+EGLContext try_context(EGLDisplay dpy) {
+  EGLint major = 0, minor = 0;
+  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) return nullptr;
+  if (!eglBindAPI(EGL_OPENGL_API)) return nullptr;
+  const char* ext = eglQueryString(dpy, EGL_EXTENSIONS);
+  EGLConfig config = nullptr;
+  if (!has_extension(ext, "EGL_KHR_no_config_context")) {
+    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                              EGL_NONE};
+    EGLint count = 0;
+    if (!eglChooseConfig(dpy, attribs, &config, 1, &count) || count == 0) return nullptr;
+  }
+  for (const EGLint version : {45, 33}) {
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              version / 10,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              version % 10,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                              EGL_NONE};
+    EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, attribs);
+    if (ctx == EGL_NO_CONTEXT) continue;
+    if (eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) return ctx;
+    eglDestroyContext(dpy, ctx);
+  }
+  eglTerminate(dpy);
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<HeadlessGl> HeadlessGl::create() {
+  std::unique_ptr<HeadlessGl> gl(new HeadlessGl);
+  const char* forced = std::getenv("AIRBRUSH_EGL");
+  const std::string want = forced ? forced : "";
+  const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+
+  if ((want.empty() || want == "device") && has_extension(client_ext, "EGL_EXT_platform_device")) {
+    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto query_device_string =
+        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    EGLint count = 0;
+    if (query_devices && query_devices(0, nullptr, &count) && count > 0) {
+      std::vector<EGLDeviceEXT> devices(count);
+      query_devices(count, devices.data(), &count);
+      // Hardware devices first; Mesa's software device last.
+      std::stable_partition(devices.begin(), devices.end(), [&](EGLDeviceEXT d) {
+        const char* ext = query_device_string ? query_device_string(d, EGL_EXTENSIONS) : nullptr;
+        return !has_extension(ext, "EGL_MESA_device_software");
+      });
+      for (EGLDeviceEXT d : devices) {
+        EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, d, nullptr);
+        if (EGLContext ctx = try_context(dpy)) {
+          gl->display_ = dpy, gl->context_ = ctx, gl->platform_ = "EGL device";
+          return gl;
+        }
+      }
+    }
+  }
+  if ((want.empty() || want == "surfaceless") && has_extension(client_ext, "EGL_MESA_platform_surfaceless")) {
+    EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (EGLContext ctx = try_context(dpy)) {
+      gl->display_ = dpy, gl->context_ = ctx, gl->platform_ = "EGL surfaceless";
+      return gl;
+    }
+  }
+  throw Error("OpenGL",
+              "no headless OpenGL 3.3+ core context could be created through EGL (device or surfaceless "
+              "platform); is Mesa (libegl-mesa0, libgl1-mesa-dri) installed?",
+              Error::Kind::internal);
+}
+
+HeadlessGl::~HeadlessGl() {
+  auto dpy = static_cast<EGLDisplay>(display_);
+  eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(dpy, static_cast<EGLContext>(context_));
+  eglTerminate(dpy);
+}
+
+void HeadlessGl::make_current() const {
+  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                 static_cast<EGLContext>(context_));
+}
+
+std::string HeadlessGl::description() const {
+  auto str = [](GLenum e) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(e));
+    return std::string(s ? s : "?");
+  };
+  return str(GL_RENDERER) + ", OpenGL " + str(GL_VERSION) + " (" + platform_ + ")";
+}
+
+}  // namespace airbrush

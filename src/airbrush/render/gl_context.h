@@ -1,0 +1,31 @@
+// HeadlessGl: an OpenGL 4.5 (or 3.3) core context with no window, through EGL.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace airbrush {
+
+class HeadlessGl {
+ public:
+  /// Creates a context and makes it current on this thread. Tries the EGL device platform (hardware devices
+  /// first: the one to use on NVIDIA), then Mesa's surfaceless platform. AIRBRUSH_EGL=device|surfaceless
+  /// forces one. Throws Error (internal) naming what failed when no context can be made.
+  static std::unique_ptr<HeadlessGl> create();
+  ~HeadlessGl();
+  HeadlessGl(const HeadlessGl&) = delete;
+  HeadlessGl& operator=(const HeadlessGl&) = delete;
+
+  /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6", for logs.
+  std::string description() const;
+  /// Makes the context current on the calling thread.
+  void make_current() const;
+
+ private:
+  HeadlessGl() = default;
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+  std::string platform_;
+};
+
+}  // namespace airbrush

@@ -1,0 +1,284 @@
+#include "airbrush/render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/image/blur.h"
+#include "airbrush/shaders/bare_fs_glsl.h"
+#include "airbrush/shaders/gpu_lines_gs_glsl.h"
+#include "airbrush/shaders/gpu_lines_vs_glsl.h"
+#include "airbrush/shaders/line_common_glsl.h"
+#include "airbrush/shaders/line_fs_glsl.h"
+#include "airbrush/shaders/line_vs_glsl.h"
+#include "airbrush/shaders/stencil_fs_glsl.h"
+#include "airbrush/shaders/stencil_vs_glsl.h"
+#include "airbrush/shaders/surface_fs_glsl.h"
+#include "airbrush/shaders/surface_vs_glsl.h"
+
+namespace airbrush {
+
+const char* line_method_name(LineMethod m) {
+  switch (m) {
+    case LineMethod::cpu:
+      return "cpu";
+    case LineMethod::stencil:
+      return "stencil";
+    case LineMethod::geometry:
+      return "geometry";
+  }
+  return "cpu";
+}
+
+LineMethod parse_line_method(const std::string& name, const std::string& where) {
+  if (name == "cpu") return LineMethod::cpu;
+  if (name == "stencil") return LineMethod::stencil;
+  if (name == "geometry") return LineMethod::geometry;
+  throw Error(where, "unknown line method '" + name + "' (use cpu, stencil or geometry)");
+}
+
+Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
+    : topology_(std::move(topology)), look_(default_look()) {
+  const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
+  const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
+  surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
+  bare_ = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
+  lines_ = GlProgram("lines", line_vs.c_str(), k_line_fs_glsl);
+  gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
+  stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
+
+  const MeshTopology& t = *topology_;
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+  glGenBuffers(1, &positions_);
+  glBindBuffer(GL_ARRAY_BUFFER, positions_);
+  glBufferData(GL_ARRAY_BUFFER, t.positions.size() * sizeof(glm::vec3), t.positions.data(), GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glGenBuffers(1, &normals_);
+  glBindBuffer(GL_ARRAY_BUFFER, normals_);
+  glBufferData(GL_ARRAY_BUFFER, t.vertex_normals.size() * sizeof(glm::vec3), t.vertex_normals.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(1);
+  glGenBuffers(1, &indices_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
+               GL_STATIC_DRAW);
+
+  // Line quads: four corners shared by every instance, and per-instance endpoints.
+  glGenVertexArrays(1, &line_vao_);
+  glBindVertexArray(line_vao_);
+  const float corners[8] = {0, -1, 0, 1, 1, -1, 1, 1};
+  glGenBuffers(1, &corners_);
+  glBindBuffer(GL_ARRAY_BUFFER, corners_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glGenBuffers(1, &line_instances_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(1);
+  glEnableVertexAttribArray(2);
+  glVertexAttribDivisor(1, 1);
+  glVertexAttribDivisor(2, 1);
+  glBindVertexArray(0);
+
+  glGenTextures(1, &map_texture_);
+  GLint max_samples = 4;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::clamp(max_samples, 1, 4);
+}
+
+Renderer::~Renderer() {
+  const GLuint buffers[] = {positions_, normals_, indices_, adjacency_indices_, corners_, line_instances_};
+  glDeleteBuffers(6, buffers);
+  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_};
+  glDeleteVertexArrays(3, arrays);
+  glDeleteTextures(1, &map_texture_);
+  glDeleteFramebuffers(1, &msaa_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(1, &msaa_color_);
+  glDeleteRenderbuffers(1, &msaa_depth_);
+  glDeleteRenderbuffers(1, &resolve_color_);
+  glDeleteFramebuffers(1, &depth_fbo_);
+  glDeleteTextures(1, &depth_texture_);
+}
+
+void Renderer::set_map(const SphereMap& map) {
+  parameterization_ = map.parameterization;
+  glBindTexture(GL_TEXTURE_2D, map_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, map.image.width, map.image.height, 0, GL_RGBA, GL_FLOAT,
+               map.image.pixels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void Renderer::set_look(const Look& look) {
+  look_ = look;
+}
+
+void Renderer::ensure_framebuffers(int width, int height) {
+  if (width == fb_width_ && height == fb_height_ && msaa_fbo_) return;
+  if (!msaa_fbo_) {
+    glGenFramebuffers(1, &msaa_fbo_);
+    glGenFramebuffers(1, &resolve_fbo_);
+    glGenRenderbuffers(1, &msaa_color_);
+    glGenRenderbuffers(1, &msaa_depth_);
+    glGenRenderbuffers(1, &resolve_color_);
+    glGenFramebuffers(1, &depth_fbo_);
+    glGenTextures(1, &depth_texture_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA16F, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the multisampled framebuffer is incomplete", Error::Kind::internal);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the resolve framebuffer is incomplete", Error::Kind::internal);
+  glBindTexture(GL_TEXTURE_2D, depth_texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL,
+               GL_UNSIGNED_INT_24_8, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, depth_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the depth framebuffer is incomplete", Error::Kind::internal);
+  fb_width_ = width;
+  fb_height_ = height;
+}
+
+void Renderer::draw_frame(const FrameSettings& frame) {
+  const Camera& cam = frame.camera;
+  if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
+    throw Error("--size", "the image must be from 1x1 to 16384x16384");
+  ensure_framebuffers(cam.width, cam.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glViewport(0, 0, cam.width, cam.height);
+  // The framebuffer holds premultiplied color, so a transparent background composites correctly.
+  const glm::vec3 bg = look_.background.value_or(glm::vec3(0.0f));
+  glClearColor(bg.x, bg.y, bg.z, look_.background ? 1.0f : 0.0f);
+  glClearStencil(0);
+  glDepthMask(GL_TRUE);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  stats_ = {};
+
+  const glm::mat4 mvp = cam.projection * cam.view;
+  draw_surface(frame, mvp);
+  if (frame.bare || !frame.lines) return;
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  switch (frame.method) {
+    case LineMethod::cpu:
+      draw_cpu_lines(frame, mvp);
+      break;
+    case LineMethod::stencil:
+      draw_stencil_lines(frame, mvp);
+      break;
+    case LineMethod::geometry:
+      draw_geometry_lines(frame, mvp);
+      break;
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+void Renderer::resolve_depth(int width, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+}
+
+void Renderer::draw_surface(const FrameSettings& frame, const glm::mat4& mvp) {
+  const Camera& cam = frame.camera;
+  const GlProgram& program = frame.bare ? bare_ : surface_;
+  program.use();
+  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(cam.view));
+  glUniformMatrix4fv(program.uniform("u_model_view"), 1, GL_FALSE, glm::value_ptr(cam.view));
+  glUniformMatrix4fv(program.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(cam.projection));
+  glUniformMatrix3fv(program.uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normal_matrix));
+  if (frame.bare) {
+    glUniform3f(program.uniform("u_color"), 0.7f, 0.6f, 0.55f);
+  } else {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, map_texture_);
+    glUniform1i(program.uniform("u_map"), 0);
+    glUniform1i(program.uniform("u_parameterization"), static_cast<int>(parameterization_));
+    glUniform1i(program.uniform("u_orthographic"), cam.orthographic);
+    // Push the surface back a little so the lines drawn on it pass the depth test.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 2.0f);
+  }
+  (void)mvp;
+  if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glBindVertexArray(vao_);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+Image Renderer::render(const FrameSettings& frame) {
+  draw_frame(frame);
+  const int w = frame.camera.width, h = frame.camera.height;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  Image raw(w, h);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
+  // GL's rows run bottom-up, and its color is premultiplied.
+  Image out(w, h);
+  for (int y = 0; y < h; ++y) {
+    const glm::vec4* src = &raw.pixels[std::size_t(h - 1 - y) * w];
+    glm::vec4* dst = &out.pixels[std::size_t(y) * w];
+    for (int x = 0; x < w; ++x) {
+      const glm::vec4 p = src[x];
+      dst[x] = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
+    }
+  }
+  if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f) gaussian_blur(out, look_.blur_pixels);
+  return out;
+}
+
+void Renderer::render_to(const FrameSettings& frame, GLuint target, int target_width, int target_height) {
+  draw_frame(frame);
+  const int w = frame.camera.width, h = frame.camera.height;
+  // Resolve the samples first: a multisampled blit cannot also scale.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, target_width, target_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
+}  // namespace airbrush

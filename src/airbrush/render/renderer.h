@@ -1,0 +1,101 @@
+// Renderer: draws a mesh as an air-brushed portrait into an offscreen framebuffer. Needs a current OpenGL
+// 3.3+ core context (HeadlessGl, or a window's).
+//
+// A frame is: the surface (lit-sphere lookup, polygon offset so lines sit on top, MSAA), then the lines
+// (valleys, ridges, silhouettes cool and warm, boundaries, non-manifold edges, in that order; depth-tested
+// against the surface, so hidden lines are removed), then the image-space blur.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "airbrush/geometry/topology.h"
+#include "airbrush/image/image.h"
+#include "airbrush/lines/extract_lines.h"
+#include "airbrush/look/look.h"
+#include "airbrush/render/camera.h"
+#include "airbrush/render/gl_program.h"
+#include "airbrush/shading/sphere_map.h"
+
+namespace airbrush {
+
+enum class LineMethod {
+  cpu,       ///< brute-force extraction on the CPU, drawn as soft screen-space quads
+  stencil,   ///< back faces drawn as wide lines over the offset surface, each pixel once (stencil)
+  geometry,  ///< silhouettes and creases found on the GPU by a geometry shader over triangles with adjacency
+};
+/// "cpu", "stencil", "geometry"; parse throws Error naming `where`.
+const char* line_method_name(LineMethod m);
+LineMethod parse_line_method(const std::string& name, const std::string& where);
+
+struct FrameSettings {
+  Camera camera;
+  glm::vec3 light_eye{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space (for warm and cool lines)
+  bool lines = true;
+  bool blur = true;
+  bool bare = false;    ///< the floor: the same geometry, depth test, one constant color, nothing else
+  bool surface = true;  ///< false draws the lines alone (over the depth of the surface), for tests
+  LineMethod method = LineMethod::cpu;
+};
+
+struct FrameStats {
+  std::size_t lines_drawn = 0;  ///< edges drawn by the CPU method (0 for the GPU methods)
+  std::array<std::size_t, kLineKindCount> per_kind{};
+};
+
+class Renderer {
+ public:
+  /// Uploads the mesh (welded positions, smooth normals, triangles) and compiles the shaders.
+  explicit Renderer(std::shared_ptr<const MeshTopology> topology);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uses `map` for the surface from the next frame on.
+  void set_map(const SphereMap& map);
+  /// Line styles, crease threshold, blur amount and background from `look` (not its shading source).
+  void set_look(const Look& look);
+
+  /// Renders a frame into the internal framebuffer (resized to the camera's size) and reads it back as
+  /// straight-alpha linear RGBA, top row first.
+  Image render(const FrameSettings& frame);
+  /// Renders into the internal framebuffer and blits the result into `target` (0: the window), with no
+  /// read back and no blur, for the studio.
+  void render_to(const FrameSettings& frame, GLuint target, int target_width, int target_height);
+
+  const FrameStats& stats() const { return stats_; }
+  const MeshTopology& topology() const { return *topology_; }
+
+ private:
+  void ensure_framebuffers(int width, int height);
+  void draw_frame(const FrameSettings& frame);
+  void draw_surface(const FrameSettings& frame, const glm::mat4& mvp);
+  void draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp);
+  void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
+  void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);
+  void set_line_uniforms(const GlProgram& program, const FrameSettings& frame, const glm::mat4& mvp);
+  void resolve_depth(int width, int height);
+
+  std::shared_ptr<const MeshTopology> topology_;
+  Look look_;
+  Parameterization parameterization_ = Parameterization::orthographic;
+  FrameStats stats_;
+
+  GlProgram surface_, bare_, lines_, gpu_lines_, stencil_;
+  GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
+  GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
+  GLuint line_vao_ = 0, corners_ = 0, line_instances_ = 0;
+  GLuint map_texture_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
+  GLuint depth_fbo_ = 0, depth_texture_ = 0;  ///< the surface's depth, resolved, for hidden-line removal
+  int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
+
+  FeatureLines lines_cache_;
+  LineScratch scratch_;
+  std::vector<glm::vec3> instance_data_;
+};
+
+}  // namespace airbrush

@@ -1,0 +1,191 @@
+// The three line methods of Renderer.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "airbrush/render/renderer.h"
+
+namespace airbrush {
+namespace {
+
+// Draw order: valleys first (cool), then ridges (warm), silhouettes (cool under warm), boundaries and
+// non-manifold edges.
+constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,    LineKind::silhouette_cool,
+                                   LineKind::silhouette_warm, LineKind::boundary, LineKind::nonmanifold};
+
+// For each face, its three vertices interleaved with the far vertex across each edge
+// (GL_TRIANGLES_ADJACENCY); a boundary or non-manifold edge repeats the face's own third vertex, which the
+// shader reads as a boundary.
+std::vector<std::uint32_t> adjacency_indices(const MeshTopology& t) {
+  std::vector<std::uint32_t> adj(6 * t.face_count());
+  for (std::size_t f = 0; f < t.face_count(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      adj[6 * f + 2 * k] = t.triangles[f][k];
+      adj[6 * f + 2 * k + 1] = t.triangles[f][(k + 2) % 3];
+    }
+  for (std::size_t e = 0; e < t.edge_count(); ++e) {
+    const glm::uvec2 faces = t.edge_faces[e];
+    if (faces.y >= kNonmanifoldEdge) continue;
+    const glm::uvec2 ev = t.edge_vertices[e];
+    for (int side = 0; side < 2; ++side) {
+      const std::uint32_t f = faces[side], g = faces[1 - side];
+      const glm::uvec3 tg = t.triangles[g];
+      const std::uint32_t far = (tg.x != ev.x && tg.x != ev.y)   ? tg.x
+                                : (tg.y != ev.x && tg.y != ev.y) ? tg.y
+                                                                 : tg.z;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t.triangles[f][k], b = t.triangles[f][(k + 1) % 3];
+        if ((a == ev.x && b == ev.y) || (a == ev.y && b == ev.x)) adj[6 * f + 2 * k + 1] = far;
+      }
+    }
+  }
+  return adj;
+}
+
+}  // namespace
+
+void Renderer::set_line_uniforms(const GlProgram& program, const FrameSettings& frame, const glm::mat4& mvp) {
+  program.use();
+  float color[3 * kLineKindCount], width[kLineKindCount], opacity[kLineKindCount], softness[kLineKindCount];
+  for (std::size_t k = 0; k < kLineKindCount; ++k) {
+    const LineStyle& s = look_.lines[k];
+    color[3 * k] = s.color.x, color[3 * k + 1] = s.color.y, color[3 * k + 2] = s.color.z;
+    width[k] = s.width;
+    opacity[k] = s.enabled ? s.opacity : 0.0f;
+    softness[k] = s.softness;
+  }
+  glUniformMatrix4fv(program.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniform2f(program.uniform("u_viewport"), float(frame.camera.width), float(frame.camera.height));
+  glUniform3fv(program.uniform("u_color"), kLineKindCount, color);
+  glUniform1fv(program.uniform("u_width"), kLineKindCount, width);
+  glUniform1fv(program.uniform("u_opacity"), kLineKindCount, opacity);
+  glUniform1fv(program.uniform("u_softness"), kLineKindCount, softness);
+  const Camera& cam = frame.camera;
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, depth_texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(program.uniform("u_depth"), 1);
+  glUniform2f(program.uniform("u_near_far"), cam.near_plane, cam.far_plane);
+  glUniform1i(program.uniform("u_orthographic"), cam.orthographic);
+  glUniform1f(program.uniform("u_depth_tolerance"), 0.015f * cam.radius);
+}
+
+void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) {
+  const MeshTopology& t = *topology_;
+  LineParams params;
+  params.light = frame.camera.eye_to_mesh(frame.light_eye);
+  params.crease_degrees = look_.crease_degrees;
+  extract_lines(t, frame.camera.line_view(), params, lines_cache_, scratch_);
+
+  // One buffer of endpoints, kinds one after another in draw order.
+  instance_data_.clear();
+  std::size_t first[kLineKindCount] = {}, count[kLineKindCount] = {};
+  for (LineKind kind : kDrawOrder) {
+    const auto k = static_cast<std::size_t>(kind);
+    first[k] = instance_data_.size() / 2;
+    if (!look_.lines[k].enabled || look_.lines[k].opacity <= 0.0f) continue;
+    for (const glm::uvec2& e : lines_cache_.edges[k]) {
+      instance_data_.push_back(t.positions[e.x]);
+      instance_data_.push_back(t.positions[e.y]);
+    }
+    count[k] = lines_cache_.edges[k].size();
+    stats_.per_kind[k] = count[k];
+    stats_.lines_drawn += count[k];
+  }
+  if (instance_data_.empty()) return;
+  resolve_depth(frame.camera.width, frame.camera.height);
+  glDisable(GL_DEPTH_TEST);  // visibility is tested in the shader, against the resolved depth
+  glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
+  glBufferData(GL_ARRAY_BUFFER, instance_data_.size() * sizeof(glm::vec3), instance_data_.data(),
+               GL_STREAM_DRAW);
+  set_line_uniforms(lines_, frame, mvp);
+  glBindVertexArray(line_vao_);
+  for (LineKind kind : kDrawOrder) {
+    const auto k = static_cast<std::size_t>(kind);
+    if (count[k] == 0) continue;
+    glUniform1i(lines_.uniform("u_kind"), static_cast<int>(k));
+    // Instance attributes start at this kind's first edge.
+    glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
+    const auto offset = static_cast<GLintptr>(first[k] * 2 * sizeof(glm::vec3));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(offset));
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(offset + 3 * sizeof(float)));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count[k]));
+  }
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp) {
+  const MeshTopology& t = *topology_;
+  if (!adjacency_vao_) {
+    const std::vector<std::uint32_t> adj = adjacency_indices(t);
+    glGenVertexArrays(1, &adjacency_vao_);
+    glBindVertexArray(adjacency_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, positions_);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(0);
+    glGenBuffers(1, &adjacency_indices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, adjacency_indices_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, adj.size() * sizeof(std::uint32_t), adj.data(), GL_STATIC_DRAW);
+  }
+  resolve_depth(frame.camera.width, frame.camera.height);
+  glDisable(GL_DEPTH_TEST);  // visibility is tested in the shader, against the resolved depth
+  set_line_uniforms(gpu_lines_, frame, mvp);
+  const Camera& cam = frame.camera;
+  glUniform3fv(gpu_lines_.uniform("u_eye"), 1, glm::value_ptr(cam.eye));
+  glUniform3fv(gpu_lines_.uniform("u_forward"), 1, glm::value_ptr(cam.forward));
+  const glm::vec3 light = cam.eye_to_mesh(frame.light_eye);
+  glUniform3fv(gpu_lines_.uniform("u_light"), 1, glm::value_ptr(light));
+  glUniform1f(gpu_lines_.uniform("u_crease_cos"), std::cos(look_.crease_degrees * 3.14159265f / 180.0f));
+  glBindVertexArray(adjacency_vao_);
+  // Three passes keep the draw order: valleys, then ridges, then silhouettes and boundaries.
+  auto bit = [](LineKind k) { return 1 << static_cast<int>(k); };
+  const int passes[] = {
+      bit(LineKind::valley), bit(LineKind::ridge),
+      bit(LineKind::silhouette_cool) | bit(LineKind::silhouette_warm) | bit(LineKind::boundary)};
+  for (int kinds : passes) {
+    int enabled = 0;
+    for (std::size_t k = 0; k < kLineKindCount; ++k)
+      if ((kinds >> k) & 1 && look_.lines[k].enabled && look_.lines[k].opacity > 0.0f) enabled |= 1 << k;
+    if (!enabled) continue;
+    glUniform1i(gpu_lines_.uniform("u_kinds"), enabled);
+    glDrawElements(GL_TRIANGLES_ADJACENCY, static_cast<GLsizei>(6 * t.face_count()), GL_UNSIGNED_INT,
+                   nullptr);
+  }
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp) {
+  // Gooch et al. 1999 / Raskar and Cohen 1999: over the surface (already pushed back by polygon offset), the
+  // back faces are drawn as wide lines; only where they peek out at the silhouette do they pass the depth
+  // test. The stencil lets each pixel take the line color once, however many back-face edges cover it.
+  const LineStyle& warm = look_.line(LineKind::silhouette_warm);
+  const LineStyle& cool = look_.line(LineKind::silhouette_cool);
+  if ((!warm.enabled || warm.opacity <= 0) && (!cool.enabled || cool.opacity <= 0)) return;
+  set_line_uniforms(stencil_, frame, mvp);
+  const glm::vec3 light = frame.camera.eye_to_mesh(frame.light_eye);
+  glUniform3fv(stencil_.uniform("u_light"), 1, glm::value_ptr(light));
+  GLfloat range[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+  glLineWidth(std::clamp(0.5f * (warm.width + cool.width), 1.0f, range[1]));
+  glGetError();  // a forward-compatible context refuses wide lines; they are then one pixel wide
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_FRONT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glBindVertexArray(vao_);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  glLineWidth(1.0f);
+}
+
+}  // namespace airbrush
