@@ -15,6 +15,8 @@ namespace {
 constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,    LineKind::silhouette_cool,
                                    LineKind::silhouette_warm, LineKind::boundary, LineKind::nonmanifold};
 
+constexpr float kStencilOffsetFactor = 2.0f, kStencilOffsetUnits = 8.0f;
+
 // For each face, its three vertices interleaved with the far vertex across each edge
 // (GL_TRIANGLES_ADJACENCY); a boundary or non-manifold edge repeats the face's own third vertex, which the
 // shader reads as a boundary.
@@ -176,6 +178,10 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT);
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  // Pull the back-face lines towards the viewer by their depth slope (steep at the silhouette), so the half
+  // of each wide line that lies over the front surface shows too.
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-kStencilOffsetFactor, -kStencilOffsetUnits);
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_EQUAL, 0, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
@@ -183,6 +189,7 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_POLYGON_OFFSET_LINE);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
   glLineWidth(1.0f);

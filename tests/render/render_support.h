@@ -1,0 +1,48 @@
+// Shared by the renderer's tests: one headless context for the test binary, and rendering helpers.
+#pragma once
+
+#include <memory>
+
+#include "airbrush/geometry/load_mesh.h"
+#include "airbrush/render/gl_context.h"
+#include "airbrush/render/renderer.h"
+
+namespace airbrush::test {
+
+/// The test binary's context, created on first use and current on the calling thread.
+inline HeadlessGl& gl() {
+  static std::unique_ptr<HeadlessGl> context = HeadlessGl::create();
+  context->make_current();
+  return *context;
+}
+
+inline std::shared_ptr<const MeshTopology> topology_of(const std::string& mesh) {
+  return std::make_shared<const MeshTopology>(build_topology(load_mesh(mesh)));
+}
+
+inline BoundingSphere bounding_sphere(const MeshTopology& t) {
+  BoundingSphere s;
+  s.center = compute_bounds(t.positions).center();
+  s.radius = 0.0f;
+  for (const auto& p : t.positions) s.radius = std::max(s.radius, glm::length(p - s.center));
+  return s;
+}
+
+/// Pixels where two renders differ by more than `threshold` in any channel: the lines, when `b` is `a`
+/// rendered without them.
+inline std::vector<std::uint8_t> difference_mask(const Image& a, const Image& b, float threshold = 0.02f) {
+  std::vector<std::uint8_t> mask(a.pixels.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const glm::vec4 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    mask[i] = std::max({d.x, d.y, d.z, d.w}) > threshold;
+  }
+  return mask;
+}
+
+inline double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  std::size_t inter = 0, uni = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) inter += a[i] && b[i], uni += a[i] || b[i];
+  return uni ? static_cast<double>(inter) / static_cast<double>(uni) : 1.0;
+}
+
+}  // namespace airbrush::test

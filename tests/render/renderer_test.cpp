@@ -1,0 +1,260 @@
+// The renderer against analytic expectations, headless.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include <glm/geometric.hpp>
+
+#include "../test_support.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/look/look_map.h"
+#include "airbrush/geometry/procedural.h"
+#include "airbrush/shading/palette.h"
+#include "render_support.h"
+
+namespace airbrush {
+namespace {
+
+using test::bounding_sphere;
+using test::topology_of;
+
+Look plain_look() {
+  Look look = default_look();
+  look.post.rim.reset();
+  look.blur_pixels = 0.0f;
+  look.background = glm::vec3(0.0f, 0.0f, 0.0f);
+  return look;
+}
+
+// A map whose colors vary everywhere, so a wrong lookup shows.
+SphereMap test_map(int size) {
+  return make_sphere_map(size, Parameterization::orthographic, [](const glm::vec3& n) {
+    return glm::vec3(0.5f + 0.5f * n.x, 0.5f + 0.5f * n.y, 0.25f + 0.75f * n.z * n.z);
+  });
+}
+
+TEST(Renderer, SphereRoundTripGivesTheMapBack) {
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:160");
+  for (const bool from_file : {false, true}) {
+    SphereMap map = test_map(512);
+    if (from_file && !test::shared_data().empty()) {
+      map = SphereMap{read_image((test::shared_data() / "matcaps/blender/jade.png").string()), Parameterization::orthographic};
+      finish_disk(map);
+    }
+    Renderer r(sphere);
+    r.set_map(map);
+    r.set_look(plain_look());
+    FrameSettings f;
+    f.lines = false;
+    f.blur = false;
+    CameraParams cp;
+    cp.orthographic = true;
+    cp.margin = 0.0f;
+    f.camera = frame_camera(cp, bounding_sphere(*sphere), 512, 512);
+    const Image img = r.render(f);
+    double err = 0;
+    int n = 0;
+    for_each_disk_texel(512, Parameterization::orthographic, [&](int x, int y, const glm::vec3& normal) {
+      if (normal.z < 0.12f) return;  // the outermost texels blend with the background
+      const glm::vec3 want = linear_to_srgb(glm::vec3(map.image.at(x, y)));
+      const glm::vec3 got = linear_to_srgb(glm::vec3(img.at(x, y)));
+      err += (std::abs(want.x - got.x) + std::abs(want.y - got.y) + std::abs(want.z - got.z)) / 3.0;
+      ++n;
+    });
+    EXPECT_LE(err / n, 2.0 / 255.0) << (from_file ? "jade.png" : "generated map");
+  }
+}
+
+TEST(Renderer, OffCentreSphereAtWideAngleSamplesTheRimAllAround) {
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:128");
+  // The map's red channel is the disk radius: 1 on the rim.
+  const SphereMap map = make_sphere_map(512, Parameterization::orthographic,
+                                        [](const glm::vec3& n) { return glm::vec3(std::sqrt(n.x * n.x + n.y * n.y), 0, 0); });
+  Renderer r(sphere);
+  r.set_map(map);
+  r.set_look(plain_look());
+  FrameSettings f;
+  f.lines = false;
+  f.blur = false;
+  CameraParams cp;
+  cp.fov_degrees = 90.0f;
+  cp.eye = glm::vec3(-1.6f, -1.1f, 2.2f);
+  cp.target = glm::vec3(-2.2f, -1.8f, 0.0f);  // the sphere sits towards a corner of the view
+  f.camera = frame_camera(cp, bounding_sphere(*sphere), 400, 400);
+  const Image img = r.render(f);
+  int rim = 0, low = 0;
+  for (int y = 1; y < 399; ++y)
+    for (int x = 1; x < 399; ++x) {
+      if (img.at(x, y).x + img.at(x, y).y + img.at(x, y).z <= 0.0f) continue;  // background
+      const bool edge = img.at(x - 1, y).x == 0 || img.at(x + 1, y).x == 0 || img.at(x, y - 1).x == 0 ||
+                        img.at(x, y + 1).x == 0;
+      if (!edge) continue;
+      ++rim;
+      // One pixel inside the silhouette the normal is within a few degrees of the rim.
+      const float inward = std::max({img.at(x - 1, y).x, img.at(x + 1, y).x, img.at(x, y - 1).x, img.at(x, y + 1).x});
+      if (inward < 0.9f) ++low;
+    }
+  ASSERT_GT(rim, 100);
+  EXPECT_LT(low, rim / 50) << low << " of " << rim << " silhouette pixels did not sample the rim";
+}
+
+Image render_sphere_lines(Renderer& r, const MeshTopology& t, LineMethod method, bool lines, int size = 256) {
+  FrameSettings f;
+  f.lines = lines;
+  f.blur = false;
+  f.method = method;
+  CameraParams cp;
+  cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
+  f.camera = frame_camera(cp, bounding_sphere(t), size, size);
+  return r.render(f);
+}
+
+TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:48");
+  Renderer r(sphere);
+  r.set_map(test_map(256));
+  r.set_look(plain_look());
+  const Image with = render_sphere_lines(r, *sphere, LineMethod::cpu, true);
+  const Image without = render_sphere_lines(r, *sphere, LineMethod::cpu, false);
+  const auto mask = test::difference_mask(with, without);
+  // Project the CPU silhouette edges' midpoints.
+  FrameSettings f;
+  CameraParams cp;
+  cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
+  const Camera cam = frame_camera(cp, bounding_sphere(*sphere), 256, 256);
+  LineParams p;
+  const FeatureLines lines = extract_lines(*sphere, cam.line_view(), p);
+  int hit = 0, total = 0;
+  for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+    for (const auto& e : lines[k]) {
+      const glm::vec3 mid = 0.5f * (sphere->positions[e.x] + sphere->positions[e.y]);
+      const glm::vec4 c = cam.projection * cam.view * glm::vec4(mid, 1.0f);
+      const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 256), y = static_cast<int>((0.5f - 0.5f * c.y / c.w) * 256);
+      ++total;
+      if (x >= 0 && y >= 0 && x < 256 && y < 256 && mask[std::size_t(y) * 256 + x]) ++hit;
+    }
+  ASSERT_GT(total, 50);
+  EXPECT_GE(hit, total * 95 / 100);
+  // Far from the silhouette (the middle of the disk) there are no lines.
+  EXPECT_FALSE(mask[128 * 256 + 128]);
+}
+
+TEST(Renderer, HiddenLinesAreRemoved) {
+  test::gl();
+  // A small sphere right behind a big one: its silhouette is hidden wherever the big one covers it.
+  Mesh a = make_sphere(48), b = make_sphere(32);
+  const auto base = static_cast<std::uint32_t>(a.positions.size());
+  for (auto p : b.positions) a.positions.push_back(p * 0.5f + glm::vec3(0.3f, 0.2f, -2.0f));
+  for (auto t : b.triangles) a.triangles.push_back(t + glm::uvec3(base));
+  auto t = std::make_shared<const MeshTopology>(build_topology(a));
+  Renderer r(t);
+  r.set_map(test_map(256));
+  r.set_look(plain_look());
+  FrameSettings f;
+  f.blur = false;
+  CameraParams cp;
+  cp.orthographic = true;
+  const Camera cam = frame_camera(cp, bounding_sphere(*t), 256, 256);
+  f.camera = cam;
+  const Image with = r.render(f);
+  f.lines = false;
+  const auto mask = test::difference_mask(with, r.render(f));
+  // The small sphere's silhouette projects to a circle of radius 0.5 around (0.3, 0.2) in view units: all of
+  // it lies inside the big sphere's disk, so none of it may show.
+  int shown = 0;
+  for (int i = 0; i < 64; ++i) {
+    const float a2 = 6.2831853f * i / 64;
+    const glm::vec4 c = cam.projection * cam.view * glm::vec4(0.3f + 0.5f * std::cos(a2), 0.2f + 0.5f * std::sin(a2), -2.0f, 1.0f);
+    const int x = static_cast<int>((c.x * 0.5f + 0.5f) * 256), y = static_cast<int>((0.5f - 0.5f * c.y) * 256);
+    shown += mask[std::size_t(y) * 256 + x];
+  }
+  EXPECT_EQ(shown, 0);
+}
+
+TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
+  test::gl();
+  for (const char* mesh : {"builtin:sphere:64", "builtin:torus:24"}) {
+    auto t = topology_of(mesh);
+    Renderer r(t);
+    r.set_map(test_map(256));
+    Look look = plain_look();
+    look.crease_degrees = 25.0f;
+    r.set_look(look);
+    const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
+    const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none);
+    const auto geometry = test::difference_mask(render_sphere_lines(r, *t, LineMethod::geometry, true, 384), none);
+    const double overlap = test::iou(cpu, geometry);
+    std::cout << mesh << ": IoU(cpu, geometry) = " << overlap << "\n";
+    EXPECT_GE(overlap, 0.9) << mesh << " geometry";
+  }
+  // The stencil method draws silhouettes only: compare with the CPU silhouettes.
+  auto t = topology_of("builtin:sphere:64");
+  Renderer r(t);
+  r.set_map(test_map(256));
+  Look look = plain_look();
+  for (LineKind k : {LineKind::ridge, LineKind::valley, LineKind::boundary, LineKind::nonmanifold}) look.line(k).enabled = false;
+  // Wide, hard lines: a sub-pixel difference in where two methods centre a line then costs little overlap.
+  for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+    look.line(k).softness = 0.0f, look.line(k).opacity = 1.0f, look.line(k).width = 8.0f;
+  r.set_look(look);
+  const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
+  // Hardware wide lines are aliased: compare the lines' cores, not their faint antialiased fringes.
+  const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none, 0.2f);
+  const auto stencil = test::difference_mask(render_sphere_lines(r, *t, LineMethod::stencil, true, 384), none, 0.2f);
+  const double overlap = test::iou(cpu, stencil);
+  std::cout << "builtin:sphere:64: IoU(cpu, stencil) = " << overlap << "\n";
+  EXPECT_GE(overlap, 0.9) << "stencil";
+}
+
+TEST(Renderer, TransparentBackgroundAndBareFloor) {
+  test::gl();
+  auto t = topology_of("builtin:cube");
+  Renderer r(t);
+  r.set_map(test_map(128));
+  Look look = plain_look();
+  look.background.reset();
+  r.set_look(look);
+  FrameSettings f;
+  f.camera = frame_camera(CameraParams{}, bounding_sphere(*t), 64, 64);
+  const Image img = r.render(f);
+  EXPECT_EQ(img.at(0, 0).w, 0.0f);
+  EXPECT_NEAR(img.at(32, 32).w, 1.0f, 1e-3f);
+  f.bare = true;
+  const Image bare = r.render(f);
+  EXPECT_NEAR(bare.at(32, 32).x, 0.7f, 0.01f);
+}
+
+TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
+  AIRBRUSH_REQUIRE_SHARED_DATA();
+  test::gl();
+  const auto data = test::shared_data() / "meshes";
+  for (const char* name : {"human/leeperrysmith_head.glb", "human/cgal_head.off", "human/makehuman_base_hm08.obj",
+                           "classic/spot.obj", "awkward/cgal_elephant-with-holes.off", "awkward/cgal_boeing.off",
+                           "awkward/stanford_dragon_vrip_res4.ply.gz", "awkward/assimp_spider/spider.obj",
+                           "awkward/cgal_degtri_sliding.off"}) {
+    auto t = topology_of((data / name).string());
+    Renderer r(t);
+    r.set_map(build_map(default_look()));
+    r.set_look(default_look());
+    for (LineMethod m : {LineMethod::cpu, LineMethod::geometry}) {
+      FrameSettings f;
+      f.method = m;
+      f.camera = frame_camera(CameraParams{}, bounding_sphere(*t), 160, 160);
+      const Image img = r.render(f);
+      int covered = 0;
+      for (const glm::vec4& p : img.pixels) {
+        ASSERT_TRUE(std::isfinite(p.x + p.y + p.z + p.w)) << name;
+        covered += glm::length(glm::vec3(p) - *default_look().background) > 0.05f;
+      }
+      EXPECT_GT(covered, 100) << name << " " << line_method_name(m);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace airbrush
