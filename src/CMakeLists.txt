@@ -6,7 +6,7 @@ add_library(airbrush_core STATIC ${AIRBRUSH_CORE_SOURCES})
 target_include_directories(airbrush_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airbrush_core
   PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR PkgConfig::STB)
+  PRIVATE assimp::assimp tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG PkgConfig::STB)
 
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
 # Shaders are .glsl files here, embedded into generated headers at build time.

@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -38,20 +37,33 @@ Mesh polygonize(const std::function<float(const glm::vec3&)>& field, const Bound
   });
 
   Mesh mesh;
-  std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
+  // Every tetrahedron edge joins a corner to one of its 7 neighbours towards +x, +y, +z, so a vertex on an
+  // edge is found at (lower corner, direction) in a flat table: no hashing.
+  const std::size_t step[8] = {0,
+                               1,
+                               std::size_t(nx),
+                               std::size_t(nx) + 1,
+                               std::size_t(nx) * ny,
+                               std::size_t(nx) * ny + 1,
+                               std::size_t(nx) * ny + nx,
+                               std::size_t(nx) * ny + nx + 1};
+  constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> edge_vertex(values.size() * 7, kNoVertex);
   auto vertex_at = [&](std::size_t a, std::size_t b, glm::vec3 pa, glm::vec3 pb) -> std::uint32_t {
     if (a > b) {
       std::swap(a, b);
       std::swap(pa, pb);
     }
-    const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-    auto [it, inserted] = edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
-    if (inserted) {
+    int dir = 1;
+    while (step[dir] != b - a) ++dir;
+    std::uint32_t& slot = edge_vertex[a * 7 + (dir - 1)];
+    if (slot == kNoVertex) {
+      slot = static_cast<std::uint32_t>(mesh.positions.size());
       const float va = values[a], vb = values[b];
       const float t = va / (va - vb);
       mesh.positions.push_back(pa + t * (pb - pa));
     }
-    return it->second;
+    return slot;
   };
 
   for (int z = 0; z + 1 < nz; ++z)
@@ -121,14 +133,14 @@ void relax_onto_surface(Mesh& mesh, const std::function<float(const glm::vec3&)>
       glm::vec3 sum(0.0f);
       for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) sum += mesh.positions[nbr[i]];
       glm::vec3 p = start[v + 1] > start[v] ? sum / float(start[v + 1] - start[v]) : mesh.positions[v];
-      for (int step = 0; step < 2; ++step) {
-        const float f = field(p);
-        const glm::vec3 g((field(p + glm::vec3(h, 0, 0)) - field(p - glm::vec3(h, 0, 0))) / (2 * h),
-                          (field(p + glm::vec3(0, h, 0)) - field(p - glm::vec3(0, h, 0))) / (2 * h),
-                          (field(p + glm::vec3(0, 0, h)) - field(p - glm::vec3(0, 0, h))) / (2 * h));
-        const float g2 = glm::dot(g, g);
-        if (g2 > 1e-12f) p -= (f / g2) * g;
-      }
+      // One Newton step along a gradient from the tetrahedral 4-point stencil.
+      const glm::vec3 k0(1, -1, -1), k1(-1, -1, 1), k2(-1, 1, -1), k3(1, 1, 1);
+      const float f0 = field(p + h * k0), f1 = field(p + h * k1), f2 = field(p + h * k2),
+                  f3 = field(p + h * k3);
+      const float f = 0.25f * (f0 + f1 + f2 + f3);
+      const glm::vec3 g = (f0 * k0 + f1 * k1 + f2 * k2 + f3 * k3) / (4.0f * h);
+      const float g2 = glm::dot(g, g);
+      if (g2 > 1e-12f) p -= (f / g2) * g;
       // Never move further than a cell: the mesh must keep its topology.
       const glm::vec3 d = p - mesh.positions[v];
       next[v] = glm::length(d) > cell ? mesh.positions[v] + d * (cell / glm::length(d)) : p;

@@ -14,7 +14,7 @@ namespace airbrush {
 Mesh polygonize(const std::function<float(const glm::vec3&)>& field, const Bounds& box, float cell);
 
 /// Evens out the triangles of a polygonised surface: each pass moves every vertex to the average of its
-/// neighbours, then back onto the zero set of `field` by two Newton steps along its gradient. Marching
+/// neighbours, then back onto the zero set of `field` by a Newton step along its gradient. Marching
 /// tetrahedra leave slivers and noisy normals; a few passes give shading and silhouettes a clean mesh.
 void relax_onto_surface(Mesh& mesh, const std::function<float(const glm::vec3&)>& field, float cell,
                         int passes);

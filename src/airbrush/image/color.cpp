@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "airbrush/core/error.h"
 
@@ -21,6 +22,20 @@ glm::vec3 srgb_to_linear(glm::vec3 c) {
 }
 glm::vec3 linear_to_srgb(glm::vec3 c) {
   return {linear_to_srgb(c.x), linear_to_srgb(c.y), linear_to_srgb(c.z)};
+}
+
+std::uint8_t linear_to_srgb8(float c) {
+  // A 65537-entry table over linear light: finer than the steepest part of the curve (12.92 per unit near 0).
+  static const std::vector<std::uint8_t> table = [] {
+    std::vector<std::uint8_t> t(65537);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      t[i] =
+          static_cast<std::uint8_t>(std::lround(linear_to_srgb(static_cast<float>(i) / 65536.0f) * 255.0f));
+    return t;
+  }();
+  if (!(c > 0.0f)) return 0;
+  if (c >= 1.0f) return 255;
+  return table[static_cast<std::size_t>(c * 65536.0f + 0.5f)];
 }
 
 glm::vec3 parse_hex_color(const std::string& text, const std::string& where) {

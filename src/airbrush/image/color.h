@@ -1,6 +1,7 @@
 // Color conversions: sRGB transfer, hex colors, and OKLab/OKLCH (Björn Ottosson, 2020).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <glm/common.hpp>
@@ -14,6 +15,10 @@ float srgb_to_linear(float c);
 float linear_to_srgb(float c);
 glm::vec3 srgb_to_linear(glm::vec3 c);
 glm::vec3 linear_to_srgb(glm::vec3 c);
+
+/// Linear [0,1] (clamped) to an 8-bit sRGB code, through a table: the same result as rounding linear_to_srgb,
+/// but fast enough for every pixel of a render.
+std::uint8_t linear_to_srgb8(float c);
 
 /// "#rrggbb" or "rrggbb" (sRGB) to linear RGB; throws Error naming `where` otherwise.
 glm::vec3 parse_hex_color(const std::string& text, const std::string& where);

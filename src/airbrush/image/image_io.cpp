@@ -3,8 +3,9 @@
 #include <ImfArray.h>
 #include <ImfHeader.h>
 #include <ImfRgbaFile.h>
+#include <png.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
+#include <csetjmp>
 
 #include <algorithm>
 #include <cmath>
@@ -62,6 +63,40 @@ Image read_exr(const std::string& path) {
     std::string msg = e.what();
     throw Error(path, "not a readable EXR file (" + msg.substr(0, msg.find('\n')) + ")");
   }
+}
+
+// PNG encoding through libpng rather than stb_image_write: stb filters every row five ways and uses its own
+// deflate, which takes 0.2 s for a 1024x1280 portrait; libpng with the Sub filter and zlib level 3 takes a
+// fraction of that, for a file of about the same size.
+std::string encode_png(const std::vector<png_byte>& rgba, int width, int height, const std::string& path) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw Error(path, "PNG encoder could not start", Error::Kind::internal);
+  }
+  std::string out;
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) rows[y] = const_cast<png_bytep>(rgba.data()) + std::size_t(y) * width * 4;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw Error(path, "PNG encoding failed", Error::Kind::internal);
+  }
+  png_set_write_fn(
+      png, &out,
+      [](png_structp p, png_bytep data, png_size_t n) {
+        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), n);
+      },
+      nullptr);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_set_filter(png, 0, PNG_FILTER_SUB);
+  png_set_compression_level(png, 3);
+  png_set_rows(png, info, rows.data());
+  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
 }
 
 }  // namespace
@@ -139,20 +174,13 @@ void write_image(const Image& image, const std::string& path) {
     return;
   }
   if (ext != ".png") throw Error(path, "unsupported output format '" + ext + "' (use .png or .exr)");
-  std::vector<unsigned char> px(image.pixels.size() * 4);
+  std::vector<png_byte> px(image.pixels.size() * 4);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     const glm::vec4& c = image.pixels[i];
-    for (int k = 0; k < 3; ++k)
-      px[4 * i + k] =
-          static_cast<unsigned char>(std::lround(std::clamp(linear_to_srgb(c[k]), 0.0f, 1.0f) * 255.0f));
-    px[4 * i + 3] = static_cast<unsigned char>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
+    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(c[k]);
+    px[4 * i + 3] = static_cast<png_byte>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
   }
-  std::string encoded;
-  auto sink = [](void* ctx, void* data, int size) {
-    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(sink, &encoded, image.width, image.height, 4, px.data(), image.width * 4))
-    throw Error(path, "PNG encoding failed", Error::Kind::internal);
+  const std::string encoded = encode_png(px, image.width, image.height, path);
   write_file_atomically(path, encoded);
 }
 
