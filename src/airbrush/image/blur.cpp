@@ -19,20 +19,27 @@ void gaussian_blur(Image& image, float sigma) {
   const int w = image.width, h = image.height;
   for (auto& p : image.pixels) p = glm::vec4(glm::vec3(p) * p.w, p.w);
   std::vector<glm::vec4> tmp(image.pixels.size());
+  // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.
   tbb::parallel_for(0, h, [&](int y) {
     const glm::vec4* row = &image.pixels[std::size_t(y) * w];
+    glm::vec4* out = &tmp[std::size_t(y) * w];
     for (int x = 0; x < w; ++x) {
       glm::vec4 acc(0.0f);
-      for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[std::clamp(x + i, 0, w - 1)];
-      tmp[std::size_t(y) * w + x] = acc;
+      if (x >= radius && x + radius < w) {
+        for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[x + i];
+      } else {
+        for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[std::clamp(x + i, 0, w - 1)];
+      }
+      out[x] = acc;
     }
   });
-  tbb::parallel_for(0, w, [&](int x) {
-    for (int y = 0; y < h; ++y) {
-      glm::vec4 acc(0.0f);
-      for (int i = -radius; i <= radius; ++i)
-        acc += kernel[i + radius] * tmp[std::size_t(std::clamp(y + i, 0, h - 1)) * w + x];
-      image.pixels[std::size_t(y) * w + x] = acc;
+  tbb::parallel_for(0, h, [&](int y) {
+    glm::vec4* out = &image.pixels[std::size_t(y) * w];
+    std::fill(out, out + w, glm::vec4(0.0f));
+    for (int i = -radius; i <= radius; ++i) {
+      const glm::vec4* src = &tmp[std::size_t(std::clamp(y + i, 0, h - 1)) * w];
+      const float k = kernel[i + radius];
+      for (int x = 0; x < w; ++x) out[x] += k * src[x];
     }
   });
   for (auto& p : image.pixels) p = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);

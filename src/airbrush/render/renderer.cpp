@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -92,7 +93,8 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   glGenTextures(1, &map_texture_);
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples_ = std::clamp(max_samples, 1, 4);
+  samples_ =
+      std::clamp(max_samples, 1, std::getenv("AIRBRUSH_MSAA") ? std::atoi(std::getenv("AIRBRUSH_MSAA")) : 4);
 }
 
 Renderer::~Renderer() {

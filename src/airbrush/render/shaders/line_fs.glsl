@@ -3,7 +3,7 @@
 // the falloff from a one-pixel antialiased edge (0) to the whole half width (1).
 //
 // Hidden-line removal tests the line's centre, not this fragment: the centre's depth against the farthest
-// surface depth around the centre's pixel, with a tolerance. A quad's inner half lies over surface that is
+// surface depth at the centre's pixel and its four neighbours, with a tolerance. A quad's inner half lies over surface that is
 // nearer than the edge (the surface curves towards the viewer inside a silhouette), so a per-fragment depth
 // test would cut every silhouette line in half.
 in float v_across;
@@ -29,10 +29,12 @@ void main() {
   vec3 ndc = v_center.xyz / v_center.w;
   ivec2 size = textureSize(u_depth, 0);
   ivec2 pixel = ivec2((ndc.xy * 0.5 + 0.5) * vec2(size));
-  float surface = 0.0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      surface = max(surface, texelFetch(u_depth, clamp(pixel + ivec2(dx, dy), ivec2(0), size - 1), 0).r);
+  ivec2 hi = size - 1;
+  float surface = texelFetch(u_depth, clamp(pixel, ivec2(0), hi), 0).r;
+  surface = max(surface, texelFetch(u_depth, clamp(pixel + ivec2(1, 0), ivec2(0), hi), 0).r);
+  surface = max(surface, texelFetch(u_depth, clamp(pixel - ivec2(1, 0), ivec2(0), hi), 0).r);
+  surface = max(surface, texelFetch(u_depth, clamp(pixel + ivec2(0, 1), ivec2(0), hi), 0).r);
+  surface = max(surface, texelFetch(u_depth, clamp(pixel - ivec2(0, 1), ivec2(0), hi), 0).r);
   if (eye_depth(ndc.z * 0.5 + 0.5) > eye_depth(surface) + u_depth_tolerance) discard;
 
   float half_width = 0.5 * u_width[v_kind];
