@@ -54,7 +54,9 @@ std::string binary_stl() {
 
 class LoadMesh : public ::testing::Test {
  protected:
-  fs::path dir = test::output_dir("load_mesh");
+  // One folder a test: ctest runs tests in parallel processes.
+  fs::path dir = test::output_dir(std::string("load_mesh_") +
+                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::string file(const std::string& name, const std::string& text) {
     write_file(dir / name, text);
     return (dir / name).string();

@@ -15,6 +15,8 @@
 #include "airbrush/shaders/line_common_glsl.h"
 #include "airbrush/shaders/line_fs_glsl.h"
 #include "airbrush/shaders/line_vs_glsl.h"
+#include "airbrush/shaders/present_fs_glsl.h"
+#include "airbrush/shaders/present_vs_glsl.h"
 #include "airbrush/shaders/stencil_fs_glsl.h"
 #include "airbrush/shaders/stencil_vs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
@@ -50,6 +52,8 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   lines_ = GlProgram("lines", line_vs.c_str(), k_line_fs_glsl);
   gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
   stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
+  present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
+  glGenVertexArrays(1, &present_vao_);
 
   const MeshTopology& t = *topology_;
   glGenVertexArrays(1, &vao_);
@@ -100,14 +104,14 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
 Renderer::~Renderer() {
   const GLuint buffers[] = {positions_, normals_, indices_, adjacency_indices_, corners_, line_instances_};
   glDeleteBuffers(6, buffers);
-  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_};
-  glDeleteVertexArrays(3, arrays);
+  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_, present_vao_};
+  glDeleteVertexArrays(4, arrays);
   glDeleteTextures(1, &map_texture_);
   glDeleteFramebuffers(1, &msaa_fbo_);
   glDeleteFramebuffers(1, &resolve_fbo_);
   glDeleteRenderbuffers(1, &msaa_color_);
   glDeleteRenderbuffers(1, &msaa_depth_);
-  glDeleteRenderbuffers(1, &resolve_color_);
+  glDeleteTextures(1, &resolve_color_);
   glDeleteFramebuffers(1, &depth_fbo_);
   glDeleteTextures(1, &depth_texture_);
 }
@@ -135,7 +139,7 @@ void Renderer::ensure_framebuffers(int width, int height) {
     glGenFramebuffers(1, &resolve_fbo_);
     glGenRenderbuffers(1, &msaa_color_);
     glGenRenderbuffers(1, &msaa_depth_);
-    glGenRenderbuffers(1, &resolve_color_);
+    glGenTextures(1, &resolve_color_);
     glGenFramebuffers(1, &depth_fbo_);
     glGenTextures(1, &depth_texture_);
   }
@@ -148,10 +152,12 @@ void Renderer::ensure_framebuffers(int width, int height) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("OpenGL", "the multisampled framebuffer is incomplete", Error::Kind::internal);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
+  glBindTexture(GL_TEXTURE_2D, resolve_color_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("OpenGL", "the resolve framebuffer is incomplete", Error::Kind::internal);
   glBindTexture(GL_TEXTURE_2D, depth_texture_);
@@ -270,17 +276,25 @@ Image Renderer::render(const FrameSettings& frame) {
   return out;
 }
 
-void Renderer::render_to(const FrameSettings& frame, GLuint target, int target_width, int target_height) {
+void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y,
+                         const glm::vec3& background) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  // Resolve the samples first: a multisampled blit cannot also scale.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, target_width, target_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(x, y, w, h);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  present_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, resolve_color_);
+  glUniform1i(present_.uniform("u_frame"), 0);
+  glUniform3f(present_.uniform("u_background"), background.x, background.y, background.z);
+  glBindVertexArray(present_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
 }
 
 }  // namespace airbrush

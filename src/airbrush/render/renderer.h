@@ -62,9 +62,10 @@ class Renderer {
   /// Renders a frame into the internal framebuffer (resized to the camera's size) and reads it back as
   /// straight-alpha linear RGBA, top row first.
   Image render(const FrameSettings& frame);
-  /// Renders into the internal framebuffer and blits the result into `target` (0: the window), with no
-  /// read back and no blur, for the studio.
-  void render_to(const FrameSettings& frame, GLuint target, int target_width, int target_height);
+  /// Renders into the internal framebuffer and draws the result, sRGB-encoded over `background`, into the
+  /// rectangle (x, y, width, height) of framebuffer `target` (0: the window), for the studio. No read back,
+  /// no blur.
+  void render_to(const FrameSettings& frame, GLuint target, int x, int y, const glm::vec3& background);
 
   const FrameStats& stats() const { return stats_; }
   const MeshTopology& topology() const { return *topology_; }
@@ -84,7 +85,8 @@ class Renderer {
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  GlProgram surface_, bare_, lines_, gpu_lines_, stencil_;
+  GlProgram surface_, bare_, lines_, gpu_lines_, stencil_, present_;
+  GLuint present_vao_ = 0;
   GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
   GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
   GLuint line_vao_ = 0, corners_ = 0, line_instances_ = 0;

@@ -1,0 +1,9 @@
+# airbrush-studio: GLFW + Dear ImGui over the same renderer. The document and undo history are GL-free
+# (airbrush_studio_doc) so the tests can use them without a window.
+find_package(glfw3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(airbrush_studio_doc STATIC document.cpp)
+target_include_directories(airbrush_studio_doc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airbrush_studio_doc PUBLIC airbrush_core)
+add_executable(airbrush-studio main.cpp studio_app.cpp panels.cpp capture_editor.cpp script.cpp)
+target_link_libraries(airbrush-studio PRIVATE airbrush_studio_doc airbrush_render PkgConfig::IMGUI glfw CLI11::CLI11 ${CMAKE_DL_LIBS})

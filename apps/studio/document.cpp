@@ -1,0 +1,103 @@
+#include "document.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "airbrush/core/atomic_file.h"
+#include "airbrush/core/error.h"
+
+namespace airbrush::studio {
+
+namespace fs = std::filesystem;
+
+nlohmann::json StudioDocument::to_json() const {
+  RegionsSpec spec;
+  spec.art = art_path;
+  spec.regions = regions;
+  nlohmann::json j = {{"mesh", mesh}, {"look", airbrush::to_json(look)}};
+  j["capture"] = airbrush::to_json(spec);
+  return j;
+}
+
+StudioDocument StudioDocument::from_json(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object() || !j.contains("look") || !j.contains("mesh"))
+    throw Error(where, "not a studio session");
+  StudioDocument doc;
+  doc.mesh = j.at("mesh").get<std::string>();
+  doc.look = parse_look(j.at("look"), where, "");
+  if (j.contains("capture")) {
+    const auto& c = j.at("capture");
+    doc.art_path = c.value("art", "");
+    if (c.contains("regions") && !c.at("regions").empty()) {
+      nlohmann::json spec = c;
+      if (spec["art"].get<std::string>().empty()) spec["art"] = "unset";
+      doc.regions = parse_regions_spec(spec, where, "").regions;
+    }
+  }
+  return doc;
+}
+
+bool UndoHistory::commit(const StudioDocument& doc) {
+  if (doc == states_[index_]) return false;
+  states_.resize(index_ + 1);
+  states_.push_back(doc);
+  if (states_.size() > kLimit) states_.erase(states_.begin());
+  index_ = states_.size() - 1;
+  return true;
+}
+
+const StudioDocument& UndoHistory::undo() {
+  if (can_undo()) --index_;
+  return states_[index_];
+}
+
+const StudioDocument& UndoHistory::redo() {
+  if (can_redo()) ++index_;
+  return states_[index_];
+}
+
+void UndoHistory::reset(StudioDocument doc) {
+  states_.assign(1, std::move(doc));
+  index_ = 0;
+}
+
+void save_document_look(const StudioDocument& doc, const std::string& look_path) {
+  Look look = doc.look;
+  if (look.source == ShadingSource::regions) {
+    if (doc.regions.empty()) throw Error(look_path, "the capture has no triangles to save");
+    RegionsSpec spec;
+    spec.art = fs::absolute(doc.art_path).string();
+    spec.size = look.map_size;
+    spec.parameterization = look.parameterization;
+    spec.regions = doc.regions;
+    const std::string spec_path = look_path + ".regions.json";
+    write_file_atomically(spec_path, airbrush::to_json(spec).dump(2) + "\n");
+    look.regions_path = fs::absolute(spec_path).string();
+  }
+  save_look(look, look_path);
+}
+
+void write_recovery(const StudioDocument& doc, const std::string& path) {
+  fs::create_directories(fs::path(path).parent_path());
+  write_file_atomically(path, doc.to_json().dump(1) + "\n");
+}
+
+std::optional<StudioDocument> read_recovery(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  try {
+    return StudioDocument::from_json(nlohmann::json::parse(in), path);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string default_recovery_path() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return std::string(xdg) + "/airbrush/recovery.json";
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : "/tmp") + "/.cache/airbrush/recovery.json";
+}
+
+}  // namespace airbrush::studio

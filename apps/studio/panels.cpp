@@ -1,0 +1,350 @@
+// The studio's menus, panels, status bar and modal dialogs: one function a panel.
+#include <epoxy/gl.h>
+// epoxy provides the GL declarations; GLFW must not include its own.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/image/color.h"
+#include "airbrush/shading/palette.h"
+#include "studio_app.h"
+
+namespace airbrush::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A color edit over a linear color, shown and picked in sRGB as painters expect.
+bool edit_color(const char* label, glm::vec3& linear) {
+  glm::vec3 s = linear_to_srgb(glm::clamp(linear, 0.0f, 1.0f));
+  if (!ImGui::ColorEdit3(label, &s.x, ImGuiColorEditFlags_NoInputs)) return false;
+  linear = srgb_to_linear(s);
+  return true;
+}
+
+const char* kParams[] = {"orthographic", "equal-angle", "equal-area"};
+const char* kSources[] = {"palette", "image", "regions"};
+const char* kMethods[] = {"cpu", "stencil", "geometry"};
+
+}  // namespace
+
+void StudioApp::draw_menu() {
+  auto ask = [&](const char* title, std::function<void(const std::string&)> action,
+                 const std::string& start) {
+    dialog_title_ = title;
+    dialog_path_ = start.empty() ? fs::current_path().string() + "/" : start;
+    dialog_action_ = std::move(action);
+  };
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open mesh..."))
+      ask(
+          "Open mesh", [this](const std::string& p) { open_mesh(p); }, "");
+    if (ImGui::MenuItem("Open painting..."))
+      ask(
+          "Open painting", [this](const std::string& p) { open_painting(p); }, "");
+    if (ImGui::MenuItem("Open look..."))
+      ask(
+          "Open look", [this](const std::string& p) { open_look(p); }, "");
+    if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
+      for (const std::string& p : std::vector<std::string>(recent_.begin(), recent_.end()))
+        if (ImGui::MenuItem(p.c_str())) {
+          if (p.size() > 5 && p.compare(p.size() - 5, 5, ".json") == 0)
+            open_look(p);
+          else if (fs::path(p).extension() == ".png" || fs::path(p).extension() == ".jpg")
+            open_painting(p);
+          else
+            open_mesh(p);
+        }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save look", "Ctrl+S", false, !look_path_.empty())) save_look_to(look_path_);
+    if (ImGui::MenuItem("Save look as..."))
+      ask(
+          "Save look as", [this](const std::string& p) { save_look_to(p); }, look_path_);
+    if (ImGui::MenuItem("Save map..."))
+      ask(
+          "Save map (.png or .exr)", [this](const std::string& p) { save_map_to(p); }, "");
+    if (ImGui::MenuItem("Export render..."))
+      ask(
+          "Export render (.png or .exr)",
+          [this](const std::string& p) { export_render(p, export_size_[0], export_size_[1]); }, "");
+    ImGui::InputInt2("export size", export_size_);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) request_quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, history_.can_undo())) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, history_.can_redo())) redo();
+    ImGui::EndMenu();
+  }
+  ImGui::TextDisabled("%s%s", look_path_.empty() ? "untitled look" : look_path_.c_str(),
+                      doc_ == saved_ ? "" : " *");
+  ImGui::EndMainMenuBar();
+}
+
+void StudioApp::draw_shading_panel() {
+  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(330, 520), ImGuiCond_Always);
+  ImGui::Begin("Shading", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  Look& look = doc_.look;
+  int source = static_cast<int>(look.source);
+  if (ImGui::Combo("source", &source, kSources, 3)) look.source = static_cast<ShadingSource>(source);
+  int param = static_cast<int>(look.parameterization);
+  if (ImGui::Combo("parameterization", &param, kParams, 3))
+    look.parameterization = static_cast<Parameterization>(param);
+  if (look.source == ShadingSource::palette) {
+    static int preset = 5;
+    ImGui::SetNextItemWidth(150);
+    ImGui::SliderInt("Monk preset", &preset, 1, 10);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("apply")) {
+      const glm::vec3 light = look.palette.light;
+      look.palette = preset_palette("monk-" + std::to_string(preset), "preset");
+      look.palette.light = light;
+    }
+    auto& stops = look.palette.stops;
+    for (std::size_t i = 0; i < stops.size(); ++i) {
+      ImGui::PushID(static_cast<int>(i));
+      edit_color("##c", stops[i].color);
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(150);
+      const float lo = i > 0 ? stops[i - 1].t : 0.0f, hi = i + 1 < stops.size() ? stops[i + 1].t : 1.0f;
+      ImGui::SliderFloat("t", &stops[i].t, lo, hi);
+      ImGui::SameLine();
+      if (stops.size() > 2 && ImGui::SmallButton("x")) {
+        stops.erase(stops.begin() + static_cast<long>(i));
+        ImGui::PopID();
+        break;
+      }
+      ImGui::PopID();
+    }
+    if (ImGui::Button("add stop")) {
+      const ColorStop last = stops.back();
+      stops.back().t = std::max(stops[stops.size() - 2].t, last.t - 0.1f);
+      stops.push_back(last);
+    }
+    bool highlight = look.palette.highlight.has_value();
+    if (ImGui::Checkbox("highlight", &highlight))
+      look.palette.highlight = highlight ? std::optional<Highlight>(Highlight{}) : std::nullopt;
+    if (look.palette.highlight) {
+      edit_color("highlight color", look.palette.highlight->color);
+      ImGui::SliderFloat("shininess", &look.palette.highlight->shininess, 1.0f, 200.0f);
+      ImGui::SliderFloat("strength", &look.palette.highlight->strength, 0.0f, 1.0f);
+    }
+  } else if (look.source == ShadingSource::image) {
+    ImGui::TextWrapped("lit sphere: %s",
+                       look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
+    bool manual = look.image_circle.has_value();
+    if (ImGui::Checkbox("set the circle by hand", &manual))
+      look.image_circle = manual ? std::optional<Circle>(Circle{art_.width * 0.5f, art_.height * 0.5f,
+                                                                std::min(art_.width, art_.height) * 0.45f})
+                                 : std::nullopt;
+    if (look.image_circle) ImGui::DragFloat3("cx, cy, r", &look.image_circle->cx, 0.5f, 0.0f, 16384.0f);
+  } else {
+    ImGui::TextWrapped("capture: %zu triangles on %s", doc_.regions.size(),
+                       doc_.art_path.empty() ? "(no painting)" : doc_.art_path.c_str());
+  }
+  ImGui::Separator();
+  bool rim = look.post.rim.has_value();
+  if (ImGui::Checkbox("rim", &rim))
+    look.post.rim = rim ? std::optional<RimParams>(RimParams{}) : std::nullopt;
+  if (look.post.rim) {
+    ImGui::SliderFloat("rim width", &look.post.rim->width_degrees, 0.0f, 90.0f, "%.0f deg");
+    ImGui::SliderFloat("rim softness", &look.post.rim->softness, 0.0f, 1.0f);
+    ImGui::SliderFloat("rim strength", &look.post.rim->strength, 0.0f, 1.0f);
+    edit_color("rim warm", look.post.rim->warm);
+    ImGui::SameLine();
+    edit_color("rim cool", look.post.rim->cool);
+  }
+  ImGui::SliderFloat("blur on sphere", &look.post.blur_degrees, 0.0f, 20.0f, "%.1f deg");
+  ImGui::SliderFloat("rotate", &look.post.rotate_degrees, -180.0f, 180.0f, "%.0f deg");
+  bool recolor = look.post.recolor.has_value();
+  if (ImGui::Checkbox("recolor", &recolor))
+    look.post.recolor =
+        recolor ? std::optional<glm::vec3>(parse_hex_color(monk_swatches()[5], "")) : std::nullopt;
+  if (look.post.recolor) {
+    ImGui::SameLine();
+    edit_color("tone", *look.post.recolor);
+  }
+  if (map_preview_)
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(map_preview_)), ImVec2(150, 150));
+  ImGui::End();
+}
+
+void StudioApp::draw_lines_panel() {
+  ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(330, 300), ImGuiCond_Always);
+  ImGui::Begin("Lines", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  int method = static_cast<int>(line_method_);
+  if (ImGui::Combo("method", &method, kMethods, 3)) line_method_ = static_cast<LineMethod>(method);
+  ImGui::SliderFloat("crease", &doc_.look.crease_degrees, 0.0f, 180.0f, "%.0f deg");
+  for (std::size_t k = 0; k < kLineKindCount; ++k) {
+    LineStyle& s = doc_.look.lines[k];
+    ImGui::PushID(static_cast<int>(k));
+    ImGui::Checkbox("##on", &s.enabled);
+    ImGui::SameLine();
+    edit_color("##color", s.color);
+    ImGui::SameLine();
+    if (ImGui::TreeNode(std::string(line_kind_name(static_cast<LineKind>(k))).c_str())) {
+      ImGui::SliderFloat("width", &s.width, 0.0f, 16.0f, "%.1f px");
+      ImGui::SliderFloat("opacity", &s.opacity, 0.0f, 1.0f);
+      ImGui::SliderFloat("softness", &s.softness, 0.0f, 1.0f);
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  ImGui::SliderFloat("image blur", &doc_.look.blur_pixels, 0.0f, 8.0f, "%.1f px");
+  ImGui::End();
+}
+
+void StudioApp::draw_view_panel() {
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(w) - 238, 28), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(230, 300), ImGuiCond_Always);
+  ImGui::Begin("View", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Checkbox("orthographic", &orthographic_);
+  if (ImGui::Button("frame all (F)")) rotation_ = glm::quat(1, 0, 0, 0), zoom_ = 1.0f, pan_ = glm::vec2(0.0f);
+  bool transparent = !doc_.look.background.has_value();
+  if (ImGui::Checkbox("transparent background", &transparent))
+    doc_.look.background = transparent ? std::nullopt : std::optional<glm::vec3>(viewport_background_);
+  if (doc_.look.background) edit_color("background", *doc_.look.background);
+  // The light gizmo: drag on the disk; its centre points at the viewer.
+  ImGui::Text("light (drag)");
+  const float radius = 70.0f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 centre(origin.x + radius, origin.y + radius);
+  ImGui::InvisibleButton("light", ImVec2(2 * radius, 2 * radius));
+  if (ImGui::IsItemActive()) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    glm::vec2 d((m.x - centre.x) / radius, -(m.y - centre.y) / radius);
+    if (glm::length(d) > 0.98f) d *= 0.98f / glm::length(d);
+    light_eye_ = glm::vec3(d, std::sqrt(1.0f - glm::dot(d, d)));
+    doc_.look.palette.light = light_eye_;
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddCircleFilled(centre, radius, IM_COL32(235, 220, 205, 255), 48);
+  dl->AddCircle(centre, radius, IM_COL32(120, 90, 80, 255), 48);
+  const glm::vec3 l = glm::normalize(light_eye_);
+  dl->AddCircleFilled(ImVec2(centre.x + l.x * radius, centre.y - l.y * radius), 6.0f,
+                      IM_COL32(255, 190, 60, 255));
+  ImGui::End();
+}
+
+void StudioApp::draw_status_bar(double frame_ms) {
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(h) - 26), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), 26), ImGuiCond_Always);
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  const FrameStats& s = renderer_->stats();
+  ImGui::Text(
+      "%.1f ms | %zu triangles | lines: %zu (silhouette %zu/%zu, ridge %zu, valley %zu, boundary %zu) | %s",
+      frame_ms, mesh_->face_count(), s.lines_drawn, s.per_kind[0], s.per_kind[1], s.per_kind[4],
+      s.per_kind[5], s.per_kind[2], doc_.mesh.c_str());
+  ImGui::End();
+}
+
+void StudioApp::draw_modals() {
+  if (show_error_) {
+    ImGui::OpenPopup("Error");
+    show_error_ = false;
+  }
+  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(error_.c_str());
+    if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (offer_recovery_) {
+    ImGui::OpenPopup("Recover");
+    offer_recovery_ = false;
+  }
+  if (ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The studio did not close cleanly last time. Restore that session?");
+    if (ImGui::Button("Restore")) {
+      const StudioDocument r = *recovered_;
+      if (r.mesh != doc_.mesh) open_mesh(r.mesh);
+      doc_ = r;
+      if (!doc_.art_path.empty()) open_painting(doc_.art_path);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (confirm_quit_) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The look has unsaved changes.");
+    if (ImGui::Button("Save and quit")) {
+      if (look_path_.empty()) {
+        dialog_title_ = "Save look as";
+        dialog_path_ = fs::current_path().string() + "/look.json";
+        dialog_action_ = [this](const std::string& p) {
+          save_look_to(p);
+          if (doc_ == saved_) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        };
+      } else {
+        save_look_to(look_path_);
+        if (doc_ == saved_) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      }
+      confirm_quit_ = quit_requested_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      confirm_quit_ = quit_requested_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  // The file dialog: a path to type or complete from the folder's listing.
+  if (!dialog_title_.empty()) ImGui::OpenPopup(dialog_title_.c_str());
+  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
+  if (!dialog_title_.empty() && ImGui::BeginPopupModal(dialog_title_.c_str())) {
+    ImGui::SetNextItemWidth(-1);
+    const bool enter = ImGui::InputText("##path", &dialog_path_, ImGuiInputTextFlags_EnterReturnsTrue);
+    std::error_code ec;
+    const fs::path folder =
+        fs::is_directory(dialog_path_, ec) ? fs::path(dialog_path_) : fs::path(dialog_path_).parent_path();
+    ImGui::BeginChild("listing", ImVec2(0, -30), true);
+    if (ImGui::Selectable("..")) dialog_path_ = folder.parent_path().string() + "/";
+    std::vector<fs::directory_entry> entries;
+    for (const auto& e : fs::directory_iterator(folder, ec)) entries.push_back(e);
+    std::sort(entries.begin(), entries.end());
+    for (const auto& e : entries) {
+      const std::string name = e.path().filename().string() + (e.is_directory(ec) ? "/" : "");
+      if (name[0] != '.' && ImGui::Selectable(name.c_str()))
+        dialog_path_ = e.path().string() + (e.is_directory(ec) ? "/" : "");
+    }
+    ImGui::EndChild();
+    if (ImGui::Button("OK") || enter) {
+      const auto action = dialog_action_;
+      const std::string path = dialog_path_;
+      dialog_title_.clear();
+      ImGui::CloseCurrentPopup();
+      if (action) action(path);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      dialog_title_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace airbrush::studio

@@ -1,0 +1,422 @@
+#include "studio_app.h"
+
+#include <epoxy/gl.h>
+// epoxy provides the GL declarations; GLFW must not include its own.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/atomic_file.h"
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/load_mesh.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/look/look_map.h"
+#include "airbrush/shading/regions.h"
+
+namespace airbrush::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string recent_path() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  return (xdg && *xdg ? std::string(xdg) : std::string(home && *home ? home : "/tmp") + "/.config") +
+         "/airbrush/recent.json";
+}
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* e : exts)
+    if (lower.size() >= std::strlen(e) &&
+        lower.compare(lower.size() - std::strlen(e), std::string::npos, e) == 0)
+      return true;
+  return false;
+}
+
+constexpr int kLeftPanel = 346, kRightPanel = 246;
+
+StudioApp* app_of(GLFWwindow* w) {
+  return static_cast<StudioApp*>(glfwGetWindowUserPointer(w));
+}
+
+}  // namespace
+
+StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_(StudioDocument{}) {
+  glfwSetErrorCallback([](int, const char* what) { std::cerr << "airbrush-studio: GLFW: " << what << "\n"; });
+  if (!glfwInit())
+    throw Error("airbrush-studio", "cannot open a window (is DISPLAY set? try xvfb-run)",
+                Error::Kind::internal);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  window_ = glfwCreateWindow(options.width, options.height, "airbrush studio", nullptr, nullptr);
+  if (!window_) throw Error("airbrush-studio", "cannot create an OpenGL 3.3 window", Error::Kind::internal);
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options.screenshot.empty() && options.script.empty() ? 1 : 0);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) {
+      const std::string p = paths[i];
+      if (has_extension(p, {".json"}))
+        app_of(w)->open_look(p);
+      else if (has_extension(p, {".png", ".jpg", ".jpeg", ".exr"}))
+        app_of(w)->open_painting(p);
+      else
+        app_of(w)->open_mesh(p);
+    }
+  });
+  glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) {
+    glfwSetWindowShouldClose(w, GLFW_FALSE);
+    app_of(w)->request_quit();
+  });
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // a fixed layout: scripts and screenshots see the same UI every time
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  if (std::ifstream in(recent_path()); in) {
+    try {
+      for (const auto& p : nlohmann::json::parse(in)) recent_.push_back(p.get<std::string>());
+    } catch (const std::exception&) {
+    }
+  }
+  if (!options.look.empty()) open_look(options.look);
+  open_mesh(options.mesh);
+  saved_ = doc_;
+  history_.reset(doc_);
+  autosaved_json_ = doc_.to_json().dump();
+  if (options.script.empty() && options.screenshot.empty()) {
+    recovered_ = read_recovery(options.recovery);
+    offer_recovery_ = recovered_.has_value() && !(*recovered_ == doc_);
+  }
+  if (!options.script.empty()) {
+    std::ifstream in(options.script);
+    if (!in) throw Error(options.script, "cannot read the script");
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') script_.push_back(line);
+  }
+}
+
+StudioApp::~StudioApp() {
+  renderer_.reset();
+  glDeleteTextures(1, &map_preview_);
+  glDeleteTextures(1, &art_preview_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void StudioApp::set_error(const std::string& message) {
+  error_ = message;
+  show_error_ = true;
+  std::cerr << "airbrush-studio: " << message << "\n";
+}
+
+void StudioApp::remember_recent(const std::string& path) {
+  std::error_code ec;
+  const std::string full = path.rfind("builtin:", 0) == 0 ? path : fs::absolute(path, ec).string();
+  std::erase(recent_, full);
+  recent_.push_front(full);
+  while (recent_.size() > 10) recent_.pop_back();
+  try {
+    fs::create_directories(fs::path(recent_path()).parent_path());
+    write_file_atomically(recent_path(),
+                          nlohmann::json(std::vector<std::string>(recent_.begin(), recent_.end())).dump(1));
+  } catch (const std::exception&) {
+    // Recent files are a convenience; failing to store them is not worth a message.
+  }
+}
+
+void StudioApp::open_mesh(const std::string& path) {
+  try {
+    auto topology = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
+    if (topology->face_count() == 0) throw Error(path, "every face is degenerate");
+    mesh_ = topology;
+    renderer_ = std::make_unique<Renderer>(mesh_);
+    map_key_.clear();
+    doc_.mesh = path;
+    rotation_ = glm::quat(1, 0, 0, 0);
+    zoom_ = 1.0f;
+    pan_ = glm::vec2(0.0f);
+    if (path.rfind("builtin:", 0) != 0) remember_recent(path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::open_look(const std::string& path) {
+  try {
+    doc_.look = load_look(path);
+    if (doc_.look.source == ShadingSource::regions) {
+      const RegionsSpec spec = load_regions_spec(doc_.look.regions_path);
+      doc_.regions = spec.regions;
+      open_painting(spec.art_path);
+    }
+    look_path_ = path;
+    history_.reset(doc_);
+    saved_ = doc_;
+    remember_recent(path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::open_painting(const std::string& path) {
+  try {
+    art_ = read_image(path);
+    art_loaded_ = path;
+    doc_.art_path = path;
+    upload_preview(art_preview_, art_);
+    if (doc_.look.source == ShadingSource::image) doc_.look.image_path = path;
+    remember_recent(path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::save_look_to(const std::string& path) {
+  try {
+    save_document_look(doc_, path);
+    look_path_ = path;
+    saved_ = doc_;
+    remember_recent(path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::save_map_to(const std::string& path) {
+  try {
+    rebuild_map_if_needed();
+    write_image(map_.image, path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::export_render(const std::string& path, int width, int height) {
+  try {
+    if (width < 1 || height < 1 || width > 16384 || height > 16384)
+      throw Error(path, "the size must be 1..16384 a side");
+    Image img = renderer_->render(frame_settings(width, height));
+    write_image(img, path);
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
+void StudioApp::undo() {
+  doc_ = history_.undo();
+  if (doc_.art_path != art_loaded_ && !doc_.art_path.empty()) open_painting(doc_.art_path);
+}
+
+void StudioApp::redo() {
+  doc_ = history_.redo();
+  if (doc_.art_path != art_loaded_ && !doc_.art_path.empty()) open_painting(doc_.art_path);
+}
+
+void StudioApp::upload_preview(GLuint& texture, const Image& image) {
+  std::vector<std::uint8_t> px(image.pixels.size() * 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(image.pixels[i][k]);
+    px[4 * i + 3] = static_cast<std::uint8_t>(std::clamp(image.pixels[i].w, 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  if (!texture) glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               px.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+
+void StudioApp::rebuild_map_if_needed() {
+  nlohmann::json key = doc_.to_json();
+  key.erase("mesh");
+  key["look"].erase("lines");
+  key["light"] = {light_eye_.x, light_eye_.y, light_eye_.z};
+  const std::string k = key.dump();
+  if (k == map_key_) return;
+  map_key_ = k;
+  try {
+    if (doc_.look.source == ShadingSource::regions) {
+      if (art_.empty() || doc_.regions.empty()) {
+        map_ =
+            make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
+      } else {
+        map_ = from_regions(art_, doc_.regions, doc_.look.map_size, doc_.look.parameterization);
+        PostParams post = doc_.look.post;
+        if (post.rim) post.rim->light = glm::normalize(light_eye_);
+        apply_post(map_, post);
+      }
+    } else {
+      map_ = build_map(doc_.look, light_eye_);
+    }
+  } catch (const Error& e) {
+    set_error(e.what());
+    map_ =
+        make_sphere_map(64, Parameterization::orthographic, [](const glm::vec3&) { return glm::vec3(0.5f); });
+  }
+  renderer_->set_map(map_);
+  upload_preview(map_preview_, map_.image);
+}
+
+FrameSettings StudioApp::frame_settings(int width, int height) const {
+  BoundingSphere sphere{compute_bounds(mesh_->positions).center(), 0.0f};
+  for (const auto& p : mesh_->positions)
+    sphere.radius = std::max(sphere.radius, glm::length(p - sphere.center));
+  CameraParams cp;
+  cp.orthographic = orthographic_;
+  cp.view_dir = rotation_ * glm::vec3(0, 0, -1);
+  cp.up = rotation_ * glm::vec3(0, 1, 0);
+  cp.margin = 0.15f / zoom_ + (1.0f / zoom_ - 1.0f);
+  const glm::vec3 right = rotation_ * glm::vec3(1, 0, 0);
+  cp.target = sphere.center + sphere.radius * (pan_.x * right + pan_.y * cp.up);
+  FrameSettings f;
+  f.camera = frame_camera(cp, sphere, std::max(width, 1), std::max(height, 1));
+  f.light_eye = glm::normalize(light_eye_);
+  f.method = line_method_;
+  return f;
+}
+
+void StudioApp::commit_if_idle() {
+  if (ImGui::IsAnyMouseDown() || drag_region_ >= 0) return;
+  history_.commit(doc_);
+}
+
+void StudioApp::autosave_if_due() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_autosave_ < std::chrono::seconds(5)) return;
+  last_autosave_ = now;
+  const std::string json = doc_.to_json().dump();
+  if (json == autosaved_json_) return;
+  try {
+    write_recovery(doc_, options_.recovery);
+    autosaved_json_ = json;
+  } catch (const std::exception&) {
+    // A failed autosave must not interrupt the user; the next one tries again.
+  }
+}
+
+void StudioApp::handle_shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) io.KeyShift ? redo() : undo();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false) && !look_path_.empty()) save_look_to(look_path_);
+  if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F, false))
+    rotation_ = glm::quat(1, 0, 0, 0), zoom_ = 1, pan_ = {};
+}
+
+void StudioApp::handle_viewport_input() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse) return;
+  const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && glm::length(delta) > 0.0f) {
+    // Trackball: turn about the screen axis perpendicular to the drag.
+    const float angle = glm::length(delta) / static_cast<float>(std::min(w, h)) * 3.14159f;
+    const glm::vec3 axis = glm::normalize(glm::vec3(-delta.y, -delta.x, 0.0f));
+    rotation_ = glm::normalize(rotation_ * glm::angleAxis(angle, axis));
+  }
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Right))
+    pan_ += glm::vec2(-delta.x, delta.y) * (2.0f / std::min(w, h)) / zoom_;
+  if (io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.1f, 20.0f);
+}
+
+void StudioApp::take_screenshot(const std::string& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  std::vector<std::uint8_t> px(std::size_t(w) * h * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = &px[(std::size_t(h - 1 - y) * w + x) * 4];
+      img.at(x, y) = {srgb_to_linear(p[0] / 255.0f), srgb_to_linear(p[1] / 255.0f),
+                      srgb_to_linear(p[2] / 255.0f), 1.0f};
+    }
+  write_image(img, path);
+}
+
+void StudioApp::frame() {
+  const auto t0 = std::chrono::steady_clock::now();
+  glfwPollEvents();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+
+  rebuild_map_if_needed();
+  renderer_->set_look(doc_.look);
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.
+  glClearColor(0.93f, 0.91f, 0.88f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const int vx = kLeftPanel, vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - 20 - 26, 16);
+  renderer_->render_to(frame_settings(vw, vh), 0, vx, 26,
+                       doc_.look.background.value_or(viewport_background_));
+
+  draw_menu();
+  draw_shading_panel();
+  draw_lines_panel();
+  draw_view_panel();
+  draw_capture_editor();
+  draw_status_bar(last_frame_ms_);
+  draw_modals();
+  handle_shortcuts();
+  handle_viewport_input();
+
+  ImGui::Render();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  commit_if_idle();
+  autosave_if_due();
+  last_frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int StudioApp::run() {
+  while (true) {
+    frame();
+    ++frames_;
+    if (!options_.screenshot.empty() && frames_ == 4) {
+      take_screenshot(options_.screenshot);
+      break;
+    }
+    if (!script_.empty() && !run_script_step()) break;
+    glfwSwapBuffers(window_);
+    if (quit_requested_ && !confirm_quit_) {
+      if (doc_ == saved_) break;
+      confirm_quit_ = true;  // the modal asks; its buttons end the loop
+    }
+    if (glfwWindowShouldClose(window_)) break;
+  }
+  // A clean exit leaves no recovery file; a crash leaves the last autosave.
+  std::error_code ec;
+  if (options_.script.empty() || exit_code_ == 0) fs::remove(options_.recovery, ec);
+  return exit_code_;
+}
+
+}  // namespace airbrush::studio

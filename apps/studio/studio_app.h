@@ -1,0 +1,126 @@
+// StudioApp: the interactive studio. One window (GLFW), Dear ImGui panels over the live portrait.
+//
+// Every edit changes `doc_`; at the end of each frame with no mouse button held, the document is committed to
+// the undo history, so every edit can be undone whatever widget made it. The map is rebuilt whenever the
+// shading part of the document changes.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <array>
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "airbrush/image/image.h"
+#include "airbrush/render/renderer.h"
+#include "document.h"
+
+struct GLFWwindow;
+
+namespace airbrush::studio {
+
+struct StudioOptions {
+  std::string mesh = "builtin:head";
+  std::string look;
+  std::string screenshot;  ///< render a few frames, save the window here, exit
+  std::string script;      ///< run these actions, one a frame (see script.cpp), then exit
+  std::string recovery = default_recovery_path();
+  int width = 1400, height = 900;
+};
+
+class StudioApp {
+ public:
+  explicit StudioApp(const StudioOptions& options);
+  ~StudioApp();
+  /// Runs until the window closes; returns the exit code.
+  int run();
+
+  // Actions, shared by the menus, drag-and-drop and scripts. Each reports bad input in the UI, never throws.
+  void open_mesh(const std::string& path);
+  void open_look(const std::string& path);
+  void open_painting(const std::string& path);
+  void save_look_to(const std::string& path);
+  void save_map_to(const std::string& path);
+  void export_render(const std::string& path, int width, int height);
+  void undo();
+  void redo();
+  /// Adds a capture triangle with these corners on the painting, placed at a fresh spot on the disk.
+  void add_region(const std::array<glm::vec2, 3>& source);
+  StudioDocument& document() { return doc_; }
+  const std::string& error() const { return error_; }
+  void set_error(const std::string& message);
+  void request_quit() { quit_requested_ = true; }
+
+ private:
+  void frame();
+  void draw_menu();
+  void draw_shading_panel();
+  void draw_lines_panel();
+  void draw_view_panel();
+  void draw_capture_editor();
+  void draw_status_bar(double frame_ms);
+  void draw_modals();
+  void handle_viewport_input();
+  void handle_shortcuts();
+  void rebuild_map_if_needed();
+  void upload_preview(GLuint& texture, const Image& image);
+  FrameSettings frame_settings(int width, int height) const;
+  void commit_if_idle();
+  void autosave_if_due();
+  void remember_recent(const std::string& path);
+  bool run_script_step();
+  void take_screenshot(const std::string& path);
+
+  StudioOptions options_;
+  GLFWwindow* window_ = nullptr;
+  StudioDocument doc_;
+  UndoHistory history_;
+  StudioDocument saved_;  ///< as last saved or opened, for the unsaved-changes prompt
+  std::string look_path_;
+  std::shared_ptr<const MeshTopology> mesh_;
+  std::unique_ptr<Renderer> renderer_;
+  SphereMap map_;
+  std::string map_key_;
+  Image art_;
+  std::string art_loaded_, capture_opened_for_ = "-";
+  GLuint map_preview_ = 0, art_preview_ = 0;
+
+  glm::quat rotation_{1, 0, 0, 0};
+  float zoom_ = 1.0f;
+  glm::vec2 pan_{0.0f};
+  bool orthographic_ = false;
+  glm::vec3 light_eye_{-0.45f, 0.55f, 0.70f};
+  LineMethod line_method_ = LineMethod::cpu;
+  glm::vec3 viewport_background_{0.956f, 0.933f, 0.902f};
+
+  // The capture editor's interaction state.
+  int selected_region_ = -1;
+  int pending_points_ = 0;  ///< >0 while clicking the three corners of a new triangle
+  glm::vec2 pending_[3]{};
+  int drag_region_ = -1, drag_vertex_ = -1;
+  bool drag_on_disk_ = false, drag_whole_ = false;
+  glm::vec2 drag_last_{0.0f};
+
+  std::string error_;
+  bool show_error_ = false, quit_requested_ = false, confirm_quit_ = false, offer_recovery_ = false;
+  std::optional<StudioDocument> recovered_;
+  std::deque<std::string> recent_;
+  std::string dialog_title_, dialog_path_;
+  std::function<void(const std::string&)> dialog_action_;
+  int export_size_[2] = {1600, 2000};
+  std::chrono::steady_clock::time_point last_autosave_ = std::chrono::steady_clock::now();
+  std::string autosaved_json_;
+  std::vector<std::string> script_;
+  std::size_t script_pos_ = 0;
+  int frames_ = 0;
+  double last_frame_ms_ = 0.0;
+  int exit_code_ = 0;
+};
+
+}  // namespace airbrush::studio
