@@ -21,3 +21,16 @@ target_compile_definitions(airbrush_render_tests PRIVATE
 add_dependencies(airbrush_render_tests airbrush)
 gtest_discover_tests(airbrush_render_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+
+# The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
+if(AIRBRUSH_BUILD_STUDIO)
+  add_executable(airbrush_studio_tests studio/document_test.cpp studio/session_test.cpp test_support.cpp)
+  target_link_libraries(airbrush_studio_tests PRIVATE airbrush_studio_doc airbrush_core GTest::gtest_main)
+  target_compile_definitions(airbrush_studio_tests PRIVATE
+    AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+    AIRBRUSH_CLI="$<TARGET_FILE:airbrush>"
+    AIRBRUSH_STUDIO="$<TARGET_FILE:airbrush-studio>")
+  add_dependencies(airbrush_studio_tests airbrush airbrush-studio)
+  gtest_discover_tests(airbrush_studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

@@ -11,11 +11,20 @@ namespace airbrush::studio {
 
 namespace fs = std::filesystem;
 
+namespace {
+// A regions look in the studio keeps its capture in the document, not in a spec file yet; the session JSON
+// marks that, so the look inside it still validates.
+constexpr const char* kInDocument = "(the capture in this session)";
+}  // namespace
+
 nlohmann::json StudioDocument::to_json() const {
   RegionsSpec spec;
   spec.art = art_path;
   spec.regions = regions;
-  nlohmann::json j = {{"mesh", mesh}, {"look", airbrush::to_json(look)}};
+  Look stored = look;
+  if (stored.source == ShadingSource::regions && stored.regions_path.empty())
+    stored.regions_path = kInDocument;
+  nlohmann::json j = {{"mesh", mesh}, {"look", airbrush::to_json(stored)}};
   j["capture"] = airbrush::to_json(spec);
   return j;
 }
@@ -26,6 +35,7 @@ StudioDocument StudioDocument::from_json(const nlohmann::json& j, const std::str
   StudioDocument doc;
   doc.mesh = j.at("mesh").get<std::string>();
   doc.look = parse_look(j.at("look"), where, "");
+  if (doc.look.regions_path == kInDocument) doc.look.regions_path.clear();
   if (j.contains("capture")) {
     const auto& c = j.at("capture");
     doc.art_path = c.value("art", "");

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "../test_support.h"
+#include "airbrush/core/error.h"
+#include "document.h"
+
+namespace airbrush::studio {
+namespace {
+
+StudioDocument with_triangle() {
+  StudioDocument d;
+  d.art_path = "/tmp/art.png";
+  Region r;
+  r.source = {glm::vec2(0, 0), glm::vec2(50, 0), glm::vec2(0, 50)};
+  r.target = {glm::vec3(0, 0, 1), glm::vec3(0.6f, 0, 0.8f), glm::vec3(0, 0.6f, 0.8f)};
+  d.regions.push_back(r);
+  d.look.source = ShadingSource::regions;
+  return d;
+}
+
+TEST(UndoHistory, EveryCommittedEditUndoesAndRedoes) {
+  StudioDocument a;
+  UndoHistory h(a);
+  EXPECT_FALSE(h.commit(a)) << "no change, nothing recorded";
+  StudioDocument b = a;
+  b.look.crease_degrees = 20.0f;
+  EXPECT_TRUE(h.commit(b));
+  StudioDocument c = b;
+  c.look.line(LineKind::ridge).width = 7.0f;
+  h.commit(c);
+  EXPECT_EQ(h.undo(), b);
+  EXPECT_EQ(h.undo(), a);
+  EXPECT_FALSE(h.can_undo());
+  EXPECT_EQ(h.redo(), b);
+  // A new edit after undoing drops the redo states.
+  StudioDocument d = b;
+  d.look.blur_pixels = 3.0f;
+  h.commit(d);
+  EXPECT_FALSE(h.can_redo());
+  EXPECT_EQ(h.undo(), b);
+}
+
+TEST(StudioDocument, RoundTripsThroughJsonWithItsCapture) {
+  const StudioDocument d = with_triangle();
+  const StudioDocument back = StudioDocument::from_json(d.to_json(), "test");
+  EXPECT_EQ(back, d);
+  EXPECT_EQ(back.regions.size(), 1u);
+  EXPECT_THROW(StudioDocument::from_json(nlohmann::json::parse("[1]"), "x"), Error);
+}
+
+TEST(StudioDocument, RecoveryFileAndLookSaving) {
+  const auto dir = test::output_dir("studio_document");
+  const StudioDocument d = with_triangle();
+  write_recovery(d, (dir / "cache/recovery.json").string());
+  const auto back = read_recovery((dir / "cache/recovery.json").string());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(*back, d);
+  EXPECT_FALSE(read_recovery((dir / "missing.json").string()).has_value());
+  test::write_file(dir / "garbage.json", "{{{");
+  EXPECT_FALSE(read_recovery((dir / "garbage.json").string()).has_value());
+  // A regions look saves its capture beside it, and the saved look loads back to the same capture.
+  save_document_look(d, (dir / "look.json").string());
+  const Look look = load_look((dir / "look.json").string());
+  EXPECT_EQ(look.source, ShadingSource::regions);
+  EXPECT_EQ(load_regions_spec(look.regions_path).regions.size(), 1u);
+  StudioDocument empty;
+  empty.look.source = ShadingSource::regions;
+  EXPECT_THROW(save_document_look(empty, (dir / "empty.json").string()), Error);
+}
+
+}  // namespace
+}  // namespace airbrush::studio

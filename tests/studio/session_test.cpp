@@ -1,0 +1,126 @@
+// Whole studio sessions in a real window under Xvfb, driven by a script of user actions and by xdotool;
+// each is checked through the files the studio saves.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../test_support.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/look/look.h"
+#include "airbrush/shading/regions.h"
+
+namespace airbrush {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have_xvfb() {
+  return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
+}
+
+int run_studio(const std::string& args, const fs::path& dir) {
+  const std::string cmd = "cd '" + dir.string() + "' && HOME='" + dir.string() +
+                          "' timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' '" + AIRBRUSH_STUDIO + "' " +
+                          args + " --recovery '" + (dir / "recovery.json").string() + "' >'" +
+                          (dir / "studio.log").string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+double mean_difference(const Image& a, const Image& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    d += glm::length(glm::vec3(a.pixels[i]) - glm::vec3(b.pixels[i]));
+  return d / static_cast<double>(a.pixels.size());
+}
+
+TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
+  AIRBRUSH_REQUIRE_SHARED_DATA();
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_session");
+  const std::string art = (test::shared_data() / "art/vermeer_girl_with_a_pearl_earring.jpg").string();
+  const std::string mesh = (test::shared_data() / "meshes/human/leeperrysmith_head.glb").string();
+  std::ofstream(dir / "session.txt") << "open_mesh " << mesh << "\n"
+                                     << "open_painting " << art << "\n"
+                                     << "add_triangle 430,520 520,520 470,640\n"
+                                     << "save_map a.png\n"
+                                     << "move_target 0 1 0.8,-0.3\n"
+                                     << "save_map b.png\n"
+                                     << "undo\n"
+                                     << "save_map c.png\n"
+                                     << "redo\n"
+                                     << "save_map d.png\n"
+                                     << "save_look look.json\n"
+                                     << "open_look look.json\n"
+                                     << "save_look again.json\n"
+                                     << "export render.png 320x400\n"
+                                     << "screenshot window.png\n"
+                                     << "quit\n";
+  ASSERT_EQ(run_studio("--script session.txt", dir), 0) << std::ifstream(dir / "studio.log").rdbuf();
+  const Image a = read_image((dir / "a.png").string()), b = read_image((dir / "b.png").string()),
+              c = read_image((dir / "c.png").string()), d = read_image((dir / "d.png").string());
+  EXPECT_GT(mean_difference(a, b), 0.01) << "dragging a corner changed the map";
+  EXPECT_LT(mean_difference(a, c), 1e-6) << "undo restored it";
+  EXPECT_LT(mean_difference(b, d), 1e-6) << "redo brought the edit back";
+  const Look look = load_look((dir / "look.json").string());
+  ASSERT_EQ(look.source, ShadingSource::regions);
+  const RegionsSpec spec = load_regions_spec(look.regions_path);
+  ASSERT_EQ(spec.regions.size(), 1u);
+  EXPECT_EQ(spec.regions[0].source[1], glm::vec2(520, 520));
+  EXPECT_NEAR(spec.regions[0].target[1].x, 0.8f, 1e-3f);
+  // Reloaded and saved again, the look is the same.
+  std::ifstream l1(dir / "look.json"), l2(dir / "again.json");
+  nlohmann::json j1 = nlohmann::json::parse(l1), j2 = nlohmann::json::parse(l2);
+  j1["shading"].erase("regions"), j2["shading"].erase("regions");
+  EXPECT_EQ(j1, j2);
+  EXPECT_EQ(read_image((dir / "render.png").string()).width, 320);
+  EXPECT_EQ(read_image((dir / "window.png").string()).width, 1400);
+  EXPECT_FALSE(fs::exists(dir / "recovery.json")) << "a clean exit leaves no recovery file";
+}
+
+TEST(StudioSession, ScreenshotShowsThePortraitAndBadFilesAreNotACrash) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_screenshot");
+  ASSERT_EQ(run_studio("builtin:head --screenshot shot.png", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  const Image shot = read_image((dir / "shot.png").string());
+  // The middle of the viewport shows skin, not the background.
+  const glm::vec3 mid(shot.at(760, 420));
+  EXPECT_GT(mid.x, mid.z + 0.05f) << "a warm skin tone at the centre";
+  // A missing mesh is reported in the UI (and on stderr); the studio goes on with the built-in head.
+  test::write_file(dir / "bad.txt", "open_mesh /nonexistent/mesh.obj\nquit\n");
+  EXPECT_EQ(run_studio("--script bad.txt", dir), 2);
+  std::stringstream log;
+  log << std::ifstream(dir / "studio.log").rdbuf();
+  EXPECT_NE(log.str().find("/nonexistent/mesh.obj: no such file"), std::string::npos) << log.str();
+}
+
+TEST(StudioSession, XdotoolDragTurnsTheView) {
+  if (!have_xvfb() || std::system("command -v xdotool >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run or xdotool missing";
+  const auto dir = test::output_dir("studio_xdotool");
+  // One X server for the studio and xdotool: screenshots before and after a drag across the viewport.
+  const std::string studio = AIRBRUSH_STUDIO;
+  std::ofstream(dir / "drive.sh") << "#!/bin/sh\n"
+                                  << "HOME='" << dir.string() << "' '" << studio
+                                  << "' builtin:head --recovery '" << (dir / "r.json").string() << "' &\n"
+                                  << "pid=$!\nsleep 4\n"
+                                  << "import -window root '" << (dir / "before.png").string() << "'\n"
+                                  << "xdotool mousemove 700 400 mousedown 1 mousemove 760 400 mousemove 820 "
+                                     "410 mousemove 880 420 mouseup 1\n"
+                                  << "sleep 2\nimport -window root '" << (dir / "after.png").string() << "'\n"
+                                  << "kill $pid\nwait $pid 2>/dev/null\nexit 0\n";
+  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' sh '" +
+                          (dir / "drive.sh").string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(dir / "log.txt").rdbuf();
+  const Image before = read_image((dir / "before.png").string()),
+              after = read_image((dir / "after.png").string());
+  EXPECT_GT(mean_difference(before, after), 0.002) << "the drag turned the head";
+}
+
+}  // namespace
+}  // namespace airbrush
