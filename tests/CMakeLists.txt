@@ -1,36 +1,35 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# airbrush_add_test_suite(NAME SOURCES... LIBS ... TIMEOUT s [ENV ...]): a GoogleTest binary that knows where the
+# shared data, its output folder and the CLI are, registered with CTest test by test.
+function(airbrush_add_test_suite name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;ENV;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} test_support.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+    AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
+  add_dependencies(${name} airbrush ${ARG_DEPENDS})
+  set(props TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_ENV)
+    list(APPEND props ENVIRONMENT "${ARG_ENV}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+endfunction()
+
 file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
-add_executable(airbrush_core_tests ${AIRBRUSH_CORE_TESTS} test_support.cpp)
-target_link_libraries(airbrush_core_tests PRIVATE airbrush_core GTest::gtest_main)
-target_compile_definitions(airbrush_core_tests PRIVATE
-  AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
-  AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-  AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
-add_dependencies(airbrush_core_tests airbrush)
-gtest_discover_tests(airbrush_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
 # The renderer's tests: headless (EGL), no DISPLAY anywhere.
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
-add_executable(airbrush_render_tests ${AIRBRUSH_RENDER_TESTS} test_support.cpp)
-target_link_libraries(airbrush_render_tests PRIVATE airbrush_render GTest::gtest_main)
-target_compile_definitions(airbrush_render_tests PRIVATE
-  AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
-  AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-  AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
-add_dependencies(airbrush_render_tests airbrush)
-gtest_discover_tests(airbrush_render_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render TIMEOUT 600
+  ENV "DISPLAY=;WAYLAND_DISPLAY=")
 
 # The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
 if(AIRBRUSH_BUILD_STUDIO)
-  add_executable(airbrush_studio_tests studio/document_test.cpp studio/session_test.cpp test_support.cpp)
-  target_link_libraries(airbrush_studio_tests PRIVATE airbrush_studio_doc airbrush_core GTest::gtest_main)
-  target_compile_definitions(airbrush_studio_tests PRIVATE
-    AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
-    AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-    AIRBRUSH_CLI="$<TARGET_FILE:airbrush>"
-    AIRBRUSH_STUDIO="$<TARGET_FILE:airbrush-studio>")
-  add_dependencies(airbrush_studio_tests airbrush airbrush-studio)
-  gtest_discover_tests(airbrush_studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  airbrush_add_test_suite(airbrush_studio_tests SOURCES studio/document_test.cpp studio/session_test.cpp
+    LIBS airbrush_studio_doc airbrush_core TIMEOUT 600 DEPENDS airbrush-studio)
+  target_compile_definitions(airbrush_studio_tests PRIVATE AIRBRUSH_STUDIO="$<TARGET_FILE:airbrush-studio>")
 endif()

@@ -7,14 +7,20 @@
 
 namespace airbrush {
 
-void gaussian_blur(Image& image, float sigma) {
-  if (sigma <= 0.0f || image.empty()) return;
+std::vector<float> gaussian_kernel(float sigma) {
   const int radius = std::max(1, static_cast<int>(std::ceil(3.0f * sigma)));
   std::vector<float> kernel(2 * radius + 1);
   float sum = 0.0f;
   for (int i = -radius; i <= radius; ++i)
     sum += kernel[i + radius] = std::exp(-0.5f * i * i / (sigma * sigma));
   for (float& k : kernel) k /= sum;
+  return kernel;
+}
+
+void gaussian_blur(Image& image, float sigma) {
+  if (sigma <= 0.0f || image.empty()) return;
+  const std::vector<float> kernel = gaussian_kernel(sigma);
+  const int radius = static_cast<int>(kernel.size() / 2);
 
   const int w = image.width, h = image.height;
   for (auto& p : image.pixels) p = glm::vec4(glm::vec3(p) * p.w, p.w);

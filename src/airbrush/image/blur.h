@@ -1,9 +1,15 @@
 // gaussian_blur: separable image-space Gaussian blur, alpha-aware.
 #pragma once
 
+#include <vector>
+
 #include "airbrush/image/image.h"
 
 namespace airbrush {
+
+/// Normalised weights of a sampled Gaussian of standard deviation `sigma` (in samples), 2r+1 of them with
+/// r = ceil(3 sigma) (at least 1); the centre is at index r.
+std::vector<float> gaussian_kernel(float sigma);
 
 /// Blurs `image` in place with a Gaussian of standard deviation `sigma` pixels (no-op for sigma <= 0).
 /// Colors are weighted by alpha (premultiplied while blurring), so transparent pixels never bleed their

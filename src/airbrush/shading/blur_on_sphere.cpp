@@ -1,5 +1,7 @@
 #include "airbrush/shading/blur_on_sphere.h"
 
+#include "airbrush/image/blur.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -96,12 +98,7 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
   // Two trilinear steps add a variance of h^2/6 each; the grid kernel makes up the rest of sigma^2.
   const float grid_sigma = std::sqrt(std::max(sigma * sigma - h * h / 3.0f, 0.0f)) / h;
   if (grid_sigma > 0.05f) {
-    const int radius = std::max(1, static_cast<int>(std::ceil(3.0f * grid_sigma)));
-    std::vector<float> kernel(2 * radius + 1);
-    float sum = 0.0f;
-    for (int i = -radius; i <= radius; ++i)
-      sum += kernel[i + radius] = std::exp(-0.5f * i * i / (grid_sigma * grid_sigma));
-    for (float& k : kernel) k /= sum;
+    const std::vector<float> kernel = gaussian_kernel(grid_sigma);
     for (int axis = 0; axis < 3; ++axis) blur_axis(g, axis, kernel);
   }
 
