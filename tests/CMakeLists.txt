@@ -22,10 +22,12 @@ endfunction()
 file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
-# The renderer's tests: headless (EGL), no DISPLAY anywhere.
+# The renderer's tests: headless (EGL), no DISPLAY anywhere. Under ASan, leak checking is off for them:
+# Mesa's llvmpipe leaves allocations from its JIT-compiled code at exit, which LSan cannot attribute to a
+# library to suppress. Address and undefined-behaviour checks stay on.
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
 airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render TIMEOUT 600
-  ENV "DISPLAY=;WAYLAND_DISPLAY=")
+  ENV "DISPLAY=;WAYLAND_DISPLAY=;ASAN_OPTIONS=detect_leaks=0")
 
 # The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
 if(AIRBRUSH_BUILD_STUDIO)

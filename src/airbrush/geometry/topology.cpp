@@ -7,10 +7,14 @@
 #include <cmath>
 #include <numeric>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace airbrush {
 namespace {
+
+// Meshes with at least this many faces are put in spatial order (see order_spatially).
+constexpr std::size_t kSpatialOrderFaces = 65536;
 
 // Exact-position welding. Sorting (not hashing) keeps it deterministic; -0 and +0 weld together.
 std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& in, std::vector<glm::vec3>& out) {
@@ -205,6 +209,55 @@ std::vector<std::uint8_t> orient(MeshTopology& t, const std::vector<std::uint8_t
   return flip;
 }
 
+// Interleaves the low 10 bits of x, y and z.
+std::uint32_t morton3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  auto spread = [](std::uint32_t v) {
+    v &= 0x3FF;
+    v = (v | (v << 16)) & 0x030000FF;
+    v = (v | (v << 8)) & 0x0300F00F;
+    v = (v | (v << 4)) & 0x030C30C3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+// Sorts the faces along a Morton curve through their centroids and numbers the vertices in order of first
+// use by them, so faces that share an edge sit close together in memory: the per-view pass reads the
+// front-facing flags of both faces of every edge, and scattered reads cost more than the arithmetic.
+void order_spatially(MeshTopology& t) {
+  const Bounds b = compute_bounds(t.positions);
+  const glm::vec3 extent = glm::max(b.max - b.min, glm::vec3(1e-30f));
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keys(t.triangles.size());
+  tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t f) {
+    const glm::uvec3 tri = t.triangles[f];
+    const glm::vec3 c =
+        ((t.positions[tri.x] + t.positions[tri.y] + t.positions[tri.z]) / 3.0f - b.min) / extent;
+    const glm::uvec3 q = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 1023.0f);
+    keys[f] = {morton3(q.x, q.y, q.z), static_cast<std::uint32_t>(f)};
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());
+  std::vector<glm::uvec3> faces(t.triangles.size());
+  std::vector<std::uint32_t> renumber(t.positions.size(), 0xFFFFFFFFu);
+  std::vector<glm::vec3> positions;
+  positions.reserve(t.positions.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    glm::uvec3 tri = t.triangles[keys[i].second];
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t& r = renumber[tri[k]];
+      if (r == 0xFFFFFFFFu)
+        r = static_cast<std::uint32_t>(positions.size()), positions.push_back(t.positions[tri[k]]);
+      tri[k] = r;
+    }
+    faces[i] = tri;
+  }
+  for (std::size_t v = 0; v < renumber.size(); ++v)
+    if (renumber[v] == 0xFFFFFFFFu)
+      positions.push_back(t.positions[v]);  // unused vertices keep a place at the end
+  t.triangles.swap(faces);
+  t.positions.swap(positions);
+}
+
 }  // namespace
 
 std::size_t MeshTopology::memory_bytes() const {
@@ -227,6 +280,7 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
     }
     t.triangles.push_back(w);
   }
+  if (t.triangles.size() >= kSpatialOrderFaces) order_spatially(t);
 
   std::vector<std::uint8_t> forward;
   build_edges(t, forward);

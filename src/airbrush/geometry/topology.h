@@ -24,9 +24,11 @@ struct TopologyOptions {
 };
 
 struct MeshTopology {
-  /// #V welded positions: one per distinct exact position, in order of first use in the source.
+  /// #V welded positions: one per distinct exact position, in order of first use in the source (for meshes of
+  /// 65536 faces or more, in order of first use by the spatially sorted faces).
   std::vector<glm::vec3> positions;
-  /// #F triangles over `positions`, with repeated-index and zero-area faces dropped, consistently oriented.
+  /// #F triangles over `positions`, with repeated-index and zero-area faces dropped, consistently oriented;
+  /// in source order, or along a Morton curve for meshes of 65536 faces or more (for cache locality).
   std::vector<glm::uvec3> triangles;
   /// #F unit face normals (counter-clockwise), and #F plane offsets dot(normal, any point of the face).
   std::vector<glm::vec3> face_normals;
