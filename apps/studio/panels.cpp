@@ -6,11 +6,14 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <glm/geometric.hpp>
 
 #include "airbrush/image/color.h"
+#include "airbrush/core/error.h"
+#include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "studio_app.h"
 
@@ -141,14 +144,8 @@ void StudioApp::draw_shading_panel() {
       ImGui::SliderFloat("strength", &look.palette.highlight->strength, 0.0f, 1.0f);
     }
   } else if (look.source == ShadingSource::image) {
-    ImGui::TextWrapped("lit sphere: %s",
-                       look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
-    bool manual = look.image_circle.has_value();
-    if (ImGui::Checkbox("set the circle by hand", &manual))
-      look.image_circle = manual ? std::optional<Circle>(Circle{art_.width * 0.5f, art_.height * 0.5f,
-                                                                std::min(art_.width, art_.height) * 0.45f})
-                                 : std::nullopt;
-    if (look.image_circle) ImGui::DragFloat3("cx, cy, r", &look.image_circle->cx, 0.5f, 0.0f, 16384.0f);
+    ImGui::TextWrapped("lit sphere: %s", look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
+    if (!art_.empty() && art_loaded_ == look.image_path) draw_circle_editor();
   } else {
     ImGui::TextWrapped("capture: %zu triangles on %s", doc_.regions.size(),
                        doc_.art_path.empty() ? "(no painting)" : doc_.art_path.c_str());
@@ -178,6 +175,41 @@ void StudioApp::draw_shading_panel() {
   if (map_preview_)
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(map_preview_)), ImVec2(150, 150));
   ImGui::End();
+}
+
+void StudioApp::draw_circle_editor() {
+  // The painting with the sphere's disk over it: drag inside to move the disk, drag with Shift to size it.
+  Look& look = doc_.look;
+  if (!look.image_circle && found_circle_for_ != art_loaded_) {
+    try {
+      found_circle_ = find_disk(art_, art_loaded_);
+    } catch (const Error&) {
+      found_circle_ = Circle{art_.width * 0.5f, art_.height * 0.5f, std::min(art_.width, art_.height) * 0.45f};
+    }
+    found_circle_for_ = art_loaded_;
+  }
+  const Circle c = look.image_circle.value_or(found_circle_);
+  const float scale = 300.0f / static_cast<float>(std::max(art_.width, art_.height));
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(art_preview_)), ImVec2(art_.width * scale, art_.height * scale));
+  ImGui::GetWindowDrawList()->AddCircle(ImVec2(o.x + c.cx * scale, o.y + c.cy * scale), c.r * scale,
+                                        IM_COL32(255, 60, 30, 255), 64, 2.0f);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+    const ImGuiIO& io = ImGui::GetIO();
+    Circle moved = c;
+    if (io.KeyShift) {
+      moved.r = std::max(4.0f, std::hypot((io.MousePos.x - o.x) / scale - c.cx, (io.MousePos.y - o.y) / scale - c.cy));
+    } else {
+      moved.cx += io.MouseDelta.x / scale;
+      moved.cy += io.MouseDelta.y / scale;
+    }
+    look.image_circle = moved;
+  }
+  ImGui::TextDisabled(look.image_circle ? "circle set by hand" : "circle found automatically");
+  if (look.image_circle) {
+    ImGui::DragFloat3("cx, cy, r", &look.image_circle->cx, 0.5f, 0.0f, 16384.0f);
+    if (ImGui::SmallButton("find it again")) look.image_circle.reset();
+  }
 }
 
 void StudioApp::draw_lines_panel() {

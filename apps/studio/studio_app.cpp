@@ -255,8 +255,13 @@ void StudioApp::rebuild_map_if_needed() {
   const std::string k = key.dump();
   if (k == map_key_) return;
   map_key_ = k;
+  // Switching to the image source uses the painting already open; with none yet, a neutral map waits for one.
+  if (doc_.look.source == ShadingSource::image && doc_.look.image_path.empty() && !art_loaded_.empty())
+    doc_.look.image_path = art_loaded_;
   try {
-    if (doc_.look.source == ShadingSource::regions) {
+    if (doc_.look.source == ShadingSource::image && doc_.look.image_path.empty()) {
+      map_ = make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
+    } else if (doc_.look.source == ShadingSource::regions) {
       if (art_.empty() || doc_.regions.empty()) {
         map_ =
             make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });

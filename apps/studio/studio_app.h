@@ -19,6 +19,7 @@
 
 #include "airbrush/image/image.h"
 #include "airbrush/render/renderer.h"
+#include "airbrush/shading/lit_sphere.h"
 #include "document.h"
 
 struct GLFWwindow;
@@ -61,6 +62,7 @@ class StudioApp {
   void frame();
   void draw_menu();
   void draw_shading_panel();
+  void draw_circle_editor();
   void draw_lines_panel();
   void draw_view_panel();
   void draw_capture_editor();
@@ -90,6 +92,8 @@ class StudioApp {
   Image art_;
   std::string art_loaded_, capture_opened_for_ = "-";
   GLuint map_preview_ = 0, art_preview_ = 0;
+  Circle found_circle_;
+  std::string found_circle_for_;
 
   glm::quat rotation_{1, 0, 0, 0};
   float zoom_ = 1.0f;
