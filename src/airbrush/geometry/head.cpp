@@ -53,9 +53,9 @@ float head_field(vec3 p) {
   d = smooth_union(d, tapered_capsule(m, {0.05f, 0.26f, 0.70f}, {0.40f, 0.27f, 0.58f}, 0.10f, 0.08f),
                    0.12f);  // brow ridge
 
-  // Eye sockets, then the eyeballs under their lids.
-  d = smooth_subtract(d, ellipsoid(m, {0.29f, 0.08f, 0.80f}, {0.17f, 0.13f, 0.14f}), 0.10f);
-  d = smooth_union(d, ellipsoid(m, {0.29f, 0.07f, 0.62f}, {0.15f, 0.14f, 0.15f}), 0.04f);
+  // Shallow eye sockets, then closed lids: almond-shaped, as on a sculpted bust.
+  d = smooth_subtract(d, ellipsoid(m, {0.29f, 0.10f, 0.82f}, {0.19f, 0.12f, 0.12f}), 0.12f);
+  d = smooth_union(d, ellipsoid(m, {0.29f, 0.075f, 0.655f}, {0.15f, 0.075f, 0.13f}), 0.05f);
 
   // Nose: bridge to tip, wings either side.
   d = smooth_union(d, tapered_capsule(p, {0.0f, 0.16f, 0.76f}, {0.0f, -0.20f, 0.99f}, 0.055f, 0.085f), 0.10f);
