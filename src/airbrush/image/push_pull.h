@@ -43,5 +43,7 @@ struct SampleGrid {
 /// then each level is filled from the coarser one where its own weight is below 1 (pull). Returns the
 /// normalised colors. Deterministic; constant fields come back exactly. A grid with no sample returns zeros.
 std::vector<glm::vec3> push_pull(const SampleGrid& grid);
+/// The same, writing (color, 1) into `out` (width*height entries), with no result vector to allocate.
+void push_pull(const SampleGrid& grid, glm::vec4* out);
 
 }  // namespace airbrush

@@ -163,9 +163,8 @@ SphereMap from_regions(const Image& art, const std::vector<Region>& regions, int
   tbb::parallel_for(std::size_t{0}, grid.sum.size(), [&](std::size_t i) {
     for (std::size_t g = 1; g < groups; ++g) grid.sum[i] += grids[g].sum[i];
   });
-  const std::vector<glm::vec3> filled = push_pull(grid);
   SphereMap map{Image(size, size), p};
-  for (std::size_t i = 0; i < filled.size(); ++i) map.image.pixels[i] = glm::vec4(filled[i], 1.0f);
+  push_pull(grid, map.image.pixels.data());
   finish_disk(map);
   return map;
 }
