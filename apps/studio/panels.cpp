@@ -11,8 +11,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "airbrush/image/color.h"
 #include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "studio_app.h"
@@ -144,7 +144,8 @@ void StudioApp::draw_shading_panel() {
       ImGui::SliderFloat("strength", &look.palette.highlight->strength, 0.0f, 1.0f);
     }
   } else if (look.source == ShadingSource::image) {
-    ImGui::TextWrapped("lit sphere: %s", look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
+    ImGui::TextWrapped("lit sphere: %s",
+                       look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
     if (!art_.empty() && art_loaded_ == look.image_path) draw_circle_editor();
   } else {
     ImGui::TextWrapped("capture: %zu triangles on %s", doc_.regions.size(),
@@ -184,21 +185,24 @@ void StudioApp::draw_circle_editor() {
     try {
       found_circle_ = find_disk(art_, art_loaded_);
     } catch (const Error&) {
-      found_circle_ = Circle{art_.width * 0.5f, art_.height * 0.5f, std::min(art_.width, art_.height) * 0.45f};
+      found_circle_ =
+          Circle{art_.width * 0.5f, art_.height * 0.5f, std::min(art_.width, art_.height) * 0.45f};
     }
     found_circle_for_ = art_loaded_;
   }
   const Circle c = look.image_circle.value_or(found_circle_);
   const float scale = 300.0f / static_cast<float>(std::max(art_.width, art_.height));
   const ImVec2 o = ImGui::GetCursorScreenPos();
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(art_preview_)), ImVec2(art_.width * scale, art_.height * scale));
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(art_preview_)),
+               ImVec2(art_.width * scale, art_.height * scale));
   ImGui::GetWindowDrawList()->AddCircle(ImVec2(o.x + c.cx * scale, o.y + c.cy * scale), c.r * scale,
                                         IM_COL32(255, 60, 30, 255), 64, 2.0f);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
     const ImGuiIO& io = ImGui::GetIO();
     Circle moved = c;
     if (io.KeyShift) {
-      moved.r = std::max(4.0f, std::hypot((io.MousePos.x - o.x) / scale - c.cx, (io.MousePos.y - o.y) / scale - c.cy));
+      moved.r = std::max(
+          4.0f, std::hypot((io.MousePos.x - o.x) / scale - c.cx, (io.MousePos.y - o.y) / scale - c.cy));
     } else {
       moved.cx += io.MouseDelta.x / scale;
       moved.cy += io.MouseDelta.y / scale;

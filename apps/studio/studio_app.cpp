@@ -260,7 +260,8 @@ void StudioApp::rebuild_map_if_needed() {
     doc_.look.image_path = art_loaded_;
   try {
     if (doc_.look.source == ShadingSource::image && doc_.look.image_path.empty()) {
-      map_ = make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
+      map_ =
+          make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
     } else if (doc_.look.source == ShadingSource::regions) {
       if (art_.empty() || doc_.regions.empty()) {
         map_ =

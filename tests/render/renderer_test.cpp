@@ -7,10 +7,10 @@
 #include <glm/geometric.hpp>
 
 #include "../test_support.h"
+#include "airbrush/geometry/procedural.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
-#include "airbrush/geometry/procedural.h"
 #include "airbrush/shading/palette.h"
 #include "render_support.h"
 
@@ -35,26 +35,33 @@ SphereMap test_map(int size) {
   });
 }
 
+// The surface alone (no lines, no blur) of `mesh` with `map`, seen as `cp` says.
+Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const SphereMap& map, const CameraParams& cp,
+                     int size) {
+  Renderer r(mesh);
+  r.set_map(map);
+  r.set_look(plain_look());
+  FrameSettings f;
+  f.lines = false;
+  f.blur = false;
+  f.camera = frame_camera(cp, bounding_sphere(*mesh), size, size);
+  return r.render(f);
+}
+
 TEST(Renderer, SphereRoundTripGivesTheMapBack) {
   test::gl();
   auto sphere = topology_of("builtin:sphere:160");
   for (const bool from_file : {false, true}) {
     SphereMap map = test_map(512);
     if (from_file && !test::shared_data().empty()) {
-      map = SphereMap{read_image((test::shared_data() / "matcaps/blender/jade.png").string()), Parameterization::orthographic};
+      map = SphereMap{read_image((test::shared_data() / "matcaps/blender/jade.png").string()),
+                      Parameterization::orthographic};
       finish_disk(map);
     }
-    Renderer r(sphere);
-    r.set_map(map);
-    r.set_look(plain_look());
-    FrameSettings f;
-    f.lines = false;
-    f.blur = false;
     CameraParams cp;
     cp.orthographic = true;
     cp.margin = 0.0f;
-    f.camera = frame_camera(cp, bounding_sphere(*sphere), 512, 512);
-    const Image img = r.render(f);
+    const Image img = render_surface(sphere, map, cp, 512);
     double err = 0;
     int n = 0;
     for_each_disk_texel(512, Parameterization::orthographic, [&](int x, int y, const glm::vec3& normal) {
@@ -72,20 +79,14 @@ TEST(Renderer, OffCentreSphereAtWideAngleSamplesTheRimAllAround) {
   test::gl();
   auto sphere = topology_of("builtin:sphere:128");
   // The map's red channel is the disk radius: 1 on the rim.
-  const SphereMap map = make_sphere_map(512, Parameterization::orthographic,
-                                        [](const glm::vec3& n) { return glm::vec3(std::sqrt(n.x * n.x + n.y * n.y), 0, 0); });
-  Renderer r(sphere);
-  r.set_map(map);
-  r.set_look(plain_look());
-  FrameSettings f;
-  f.lines = false;
-  f.blur = false;
+  const SphereMap map = make_sphere_map(512, Parameterization::orthographic, [](const glm::vec3& n) {
+    return glm::vec3(std::sqrt(n.x * n.x + n.y * n.y), 0, 0);
+  });
   CameraParams cp;
   cp.fov_degrees = 90.0f;
   cp.eye = glm::vec3(-1.6f, -1.1f, 2.2f);
   cp.target = glm::vec3(-2.2f, -1.8f, 0.0f);  // the sphere sits towards a corner of the view
-  f.camera = frame_camera(cp, bounding_sphere(*sphere), 400, 400);
-  const Image img = r.render(f);
+  const Image img = render_surface(sphere, map, cp, 400);
   int rim = 0, low = 0;
   for (int y = 1; y < 399; ++y)
     for (int x = 1; x < 399; ++x) {
@@ -95,7 +96,8 @@ TEST(Renderer, OffCentreSphereAtWideAngleSamplesTheRimAllAround) {
       if (!edge) continue;
       ++rim;
       // One pixel inside the silhouette the normal is within a few degrees of the rim.
-      const float inward = std::max({img.at(x - 1, y).x, img.at(x + 1, y).x, img.at(x, y - 1).x, img.at(x, y + 1).x});
+      const float inward =
+          std::max({img.at(x - 1, y).x, img.at(x + 1, y).x, img.at(x, y - 1).x, img.at(x, y + 1).x});
       if (inward < 0.9f) ++low;
     }
   ASSERT_GT(rim, 100);
@@ -134,7 +136,8 @@ TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
     for (const auto& e : lines[k]) {
       const glm::vec3 mid = 0.5f * (sphere->positions[e.x] + sphere->positions[e.y]);
       const glm::vec4 c = cam.projection * cam.view * glm::vec4(mid, 1.0f);
-      const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 256), y = static_cast<int>((0.5f - 0.5f * c.y / c.w) * 256);
+      const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 256),
+                y = static_cast<int>((0.5f - 0.5f * c.y / c.w) * 256);
       ++total;
       if (x >= 0 && y >= 0 && x < 256 && y < 256 && mask[std::size_t(y) * 256 + x]) ++hit;
     }
@@ -169,8 +172,10 @@ TEST(Renderer, HiddenLinesAreRemoved) {
   int shown = 0;
   for (int i = 0; i < 64; ++i) {
     const float a2 = 6.2831853f * i / 64;
-    const glm::vec4 c = cam.projection * cam.view * glm::vec4(0.3f + 0.5f * std::cos(a2), 0.2f + 0.5f * std::sin(a2), -2.0f, 1.0f);
-    const int x = static_cast<int>((c.x * 0.5f + 0.5f) * 256), y = static_cast<int>((0.5f - 0.5f * c.y) * 256);
+    const glm::vec4 c = cam.projection * cam.view *
+                        glm::vec4(0.3f + 0.5f * std::cos(a2), 0.2f + 0.5f * std::sin(a2), -2.0f, 1.0f);
+    const int x = static_cast<int>((c.x * 0.5f + 0.5f) * 256),
+              y = static_cast<int>((0.5f - 0.5f * c.y) * 256);
     shown += mask[std::size_t(y) * 256 + x];
   }
   EXPECT_EQ(shown, 0);
@@ -187,7 +192,8 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
     r.set_look(look);
     const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
     const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none);
-    const auto geometry = test::difference_mask(render_sphere_lines(r, *t, LineMethod::geometry, true, 384), none);
+    const auto geometry =
+        test::difference_mask(render_sphere_lines(r, *t, LineMethod::geometry, true, 384), none);
     const double overlap = test::iou(cpu, geometry);
     std::cout << mesh << ": IoU(cpu, geometry) = " << overlap << "\n";
     EXPECT_GE(overlap, 0.9) << mesh << " geometry";
@@ -197,7 +203,8 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   Renderer r(t);
   r.set_map(test_map(256));
   Look look = plain_look();
-  for (LineKind k : {LineKind::ridge, LineKind::valley, LineKind::boundary, LineKind::nonmanifold}) look.line(k).enabled = false;
+  for (LineKind k : {LineKind::ridge, LineKind::valley, LineKind::boundary, LineKind::nonmanifold})
+    look.line(k).enabled = false;
   // Wide, hard lines: a sub-pixel difference in where two methods centre a line then costs little overlap.
   for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
     look.line(k).softness = 0.0f, look.line(k).opacity = 1.0f, look.line(k).width = 8.0f;
@@ -205,7 +212,8 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
   // Hardware wide lines are aliased: compare the lines' cores, not their faint antialiased fringes.
   const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none, 0.2f);
-  const auto stencil = test::difference_mask(render_sphere_lines(r, *t, LineMethod::stencil, true, 384), none, 0.2f);
+  const auto stencil =
+      test::difference_mask(render_sphere_lines(r, *t, LineMethod::stencil, true, 384), none, 0.2f);
   const double overlap = test::iou(cpu, stencil);
   std::cout << "builtin:sphere:64: IoU(cpu, stencil) = " << overlap << "\n";
   EXPECT_GE(overlap, 0.9) << "stencil";
@@ -233,10 +241,11 @@ TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
   test::gl();
   const auto data = test::shared_data() / "meshes";
-  for (const char* name : {"human/leeperrysmith_head.glb", "human/cgal_head.off", "human/makehuman_base_hm08.obj",
-                           "classic/spot.obj", "awkward/cgal_elephant-with-holes.off", "awkward/cgal_boeing.off",
-                           "awkward/stanford_dragon_vrip_res4.ply.gz", "awkward/assimp_spider/spider.obj",
-                           "awkward/cgal_degtri_sliding.off"}) {
+  for (const char* name :
+       {"human/leeperrysmith_head.glb", "human/cgal_head.off", "human/makehuman_base_hm08.obj",
+        "classic/spot.obj", "awkward/cgal_elephant-with-holes.off", "awkward/cgal_boeing.off",
+        "awkward/stanford_dragon_vrip_res4.ply.gz", "awkward/assimp_spider/spider.obj",
+        "awkward/cgal_degtri_sliding.off"}) {
     auto t = topology_of((data / name).string());
     Renderer r(t);
     r.set_map(build_map(default_look()));
