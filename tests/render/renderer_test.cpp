@@ -84,8 +84,9 @@ TEST(Renderer, OffCentreSphereAtWideAngleSamplesTheRimAllAround) {
   });
   CameraParams cp;
   cp.fov_degrees = 90.0f;
-  cp.eye = glm::vec3(-1.6f, -1.1f, 2.2f);
-  cp.target = glm::vec3(-2.2f, -1.8f, 0.0f);  // the sphere sits towards a corner of the view
+  // The view axis points 30 degrees away from the sphere, which fills 10 to 50 degrees off the axis.
+  cp.eye = glm::vec3(0.0f, 0.0f, 3.0f);
+  cp.target = glm::vec3(-1.4f, -1.0f, 0.0f);
   const Image img = render_surface(sphere, map, cp, 400);
   int rim = 0, low = 0;
   for (int y = 1; y < 399; ++y)
