@@ -1,10 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# airbrush_add_test_suite(NAME SOURCES... LIBS ... TIMEOUT s [ENV ...]): a GoogleTest binary that knows where the
+# airbrush_add_test_suite(NAME SOURCES... LIBS ... TIMEOUT s [LABEL l]): a GoogleTest binary that knows where the
 # shared data, its output folder and the CLI are, registered with CTest test by test.
 function(airbrush_add_test_suite name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;ENV;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;LABEL" "SOURCES;LIBS;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} test_support.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -12,26 +12,26 @@ function(airbrush_add_test_suite name)
     AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
     AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
   add_dependencies(${name} airbrush ${ARG_DEPENDS})
-  set(props TIMEOUT ${ARG_TIMEOUT})
-  if(ARG_ENV)
-    list(APPEND props ENVIRONMENT "${ARG_ENV}")
+  set(label ${ARG_LABEL})
+  if(NOT label)
+    set(label core)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${label})
 endfunction()
 
 file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
-# The renderer's tests: headless (EGL), no DISPLAY anywhere. Under ASan, leak checking is off for them:
-# Mesa's llvmpipe leaves allocations from its JIT-compiled code at exit, which LSan cannot attribute to a
-# library to suppress. Address and undefined-behaviour checks stay on.
+# The renderer's tests: headless (EGL), labelled gl. scripts/test runs every test with DISPLAY unset, and
+# under ASan runs the gl ones with leak checking off: Mesa's llvmpipe leaves allocations from its JIT-compiled
+# code at exit, which LSan cannot attribute to a library to suppress. Address and UB checks stay on.
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
 airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render TIMEOUT 600
-  ENV "DISPLAY=;WAYLAND_DISPLAY=;ASAN_OPTIONS=detect_leaks=0")
+  LABEL gl)
 
 # The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
 if(AIRBRUSH_BUILD_STUDIO)
   airbrush_add_test_suite(airbrush_studio_tests SOURCES studio/document_test.cpp studio/session_test.cpp
-    LIBS airbrush_studio_doc airbrush_core TIMEOUT 600 DEPENDS airbrush-studio)
+    LIBS airbrush_studio_doc airbrush_core TIMEOUT 600 DEPENDS airbrush-studio LABEL gl)
   target_compile_definitions(airbrush_studio_tests PRIVATE AIRBRUSH_STUDIO="$<TARGET_FILE:airbrush-studio>")
 endif()
