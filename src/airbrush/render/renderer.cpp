@@ -197,7 +197,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   stats_ = {};
 
   const glm::mat4 mvp = cam.projection * cam.view;
-  draw_surface(frame, mvp);
+  draw_surface(frame);
   if (frame.bare || !frame.lines) return;
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -224,7 +224,7 @@ void Renderer::resolve_depth(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
 }
 
-void Renderer::draw_surface(const FrameSettings& frame, const glm::mat4& mvp) {
+void Renderer::draw_surface(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
   const GlProgram& program = frame.bare ? bare_ : surface_;
   program.use();
@@ -244,7 +244,6 @@ void Renderer::draw_surface(const FrameSettings& frame, const glm::mat4& mvp) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
   }
-  (void)mvp;
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glBindVertexArray(vao_);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);

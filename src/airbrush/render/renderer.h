@@ -73,7 +73,7 @@ class Renderer {
  private:
   void ensure_framebuffers(int width, int height);
   void draw_frame(const FrameSettings& frame);
-  void draw_surface(const FrameSettings& frame, const glm::mat4& mvp);
+  void draw_surface(const FrameSettings& frame);
   void draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);
