@@ -36,8 +36,8 @@ SphereMap test_map(int size) {
 }
 
 // The surface alone (no lines, no blur) of `mesh` with `map`, seen as `cp` says.
-Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const SphereMap& map, const CameraParams& cp,
-                     int size) {
+Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const SphereMap& map,
+                     const CameraParams& cp, int size) {
   Renderer r(mesh);
   r.set_map(map);
   r.set_look(plain_look());
