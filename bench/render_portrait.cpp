@@ -36,10 +36,7 @@ Scene* dragon_scene() {
     const Look look = default_look();
     s->renderer->set_map(build_map(look));
     s->renderer->set_look(look);
-    BoundingSphere sphere{compute_bounds(s->mesh->positions).center(), 0.0f};
-    for (const auto& p : s->mesh->positions)
-      sphere.radius = std::max(sphere.radius, glm::length(p - sphere.center));
-    s->frame.camera = frame_camera(CameraParams{}, sphere, 1920, 1080);
+    s->frame.camera = frame_camera(CameraParams{}, bounding_sphere(s->mesh->positions), 1920, 1080);
     return s;
   }();
   return scene;

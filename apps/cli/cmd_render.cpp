@@ -75,12 +75,7 @@ void run_render(const RenderOptions& o) {
   // With --matcap the image is a standard orthographic matcap; the map keeps its own texels where it can.
   const SphereMap map = build_map(look, light);
 
-  BoundingSphere sphere;
-  const Bounds b = compute_bounds(topology->positions);
-  sphere.center = b.center();
-  sphere.radius = 0.0f;
-  for (const glm::vec3& p : topology->positions)
-    sphere.radius = std::max(sphere.radius, glm::length(p - sphere.center));
+  const BoundingSphere sphere = bounding_sphere(topology->positions);
   CameraParams cp;
   cp.orthographic = o.ortho;
   cp.fov_degrees = o.fov;

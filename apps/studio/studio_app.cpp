@@ -149,6 +149,7 @@ void StudioApp::open_mesh(const std::string& path) {
     auto topology = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
     if (topology->face_count() == 0) throw Error(path, "every face is degenerate");
     mesh_ = topology;
+    mesh_sphere_ = bounding_sphere(mesh_->positions);
     renderer_ = std::make_unique<Renderer>(mesh_);
     map_key_.clear();
     doc_.mesh = path;
@@ -285,9 +286,7 @@ void StudioApp::rebuild_map_if_needed() {
 }
 
 FrameSettings StudioApp::frame_settings(int width, int height) const {
-  BoundingSphere sphere{compute_bounds(mesh_->positions).center(), 0.0f};
-  for (const auto& p : mesh_->positions)
-    sphere.radius = std::max(sphere.radius, glm::length(p - sphere.center));
+  const BoundingSphere& sphere = mesh_sphere_;
   CameraParams cp;
   cp.orthographic = orthographic_;
   cp.view_dir = rotation_ * glm::vec3(0, 0, -1);

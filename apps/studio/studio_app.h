@@ -86,6 +86,7 @@ class StudioApp {
   StudioDocument saved_;  ///< as last saved or opened, for the unsaved-changes prompt
   std::string look_path_;
   std::shared_ptr<const MeshTopology> mesh_;
+  BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
   std::unique_ptr<Renderer> renderer_;
   SphereMap map_;
   std::string map_key_;

@@ -21,11 +21,7 @@ inline std::shared_ptr<const MeshTopology> topology_of(const std::string& mesh) 
 }
 
 inline BoundingSphere bounding_sphere(const MeshTopology& t) {
-  BoundingSphere s;
-  s.center = compute_bounds(t.positions).center();
-  s.radius = 0.0f;
-  for (const auto& p : t.positions) s.radius = std::max(s.radius, glm::length(p - s.center));
-  return s;
+  return airbrush::bounding_sphere(t.positions);
 }
 
 /// Pixels where two renders differ by more than `threshold` in any channel: the lines, when `b` is `a`

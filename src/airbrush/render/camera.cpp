@@ -7,8 +7,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/geometry/mesh.h"
 
 namespace airbrush {
+
+BoundingSphere bounding_sphere(const std::vector<glm::vec3>& positions) {
+  BoundingSphere s;
+  s.center = compute_bounds(positions).center();
+  s.radius = 0.0f;
+  for (const glm::vec3& p : positions) s.radius = std::max(s.radius, glm::length(p - s.center));
+  return s;
+}
 
 glm::vec3 Camera::eye_to_mesh(const glm::vec3& eye_dir) const {
   return glm::normalize(glm::transpose(glm::mat3(view)) * eye_dir);

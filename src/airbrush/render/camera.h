@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -26,6 +27,9 @@ struct BoundingSphere {
   glm::vec3 center{0.0f};
   float radius = 1.0f;
 };
+
+/// The bounding sphere of `positions` as framing uses it (all zero for none).
+BoundingSphere bounding_sphere(const std::vector<glm::vec3>& positions);
 
 struct Camera {
   glm::mat4 view{1.0f};        ///< mesh to eye space (right-handed, the viewer looks down -z)
