@@ -20,6 +20,8 @@ if(AIRBRUSH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# Math functions never set errno here, which lets the compiler vectorise sqrt and friends.
+add_compile_options(-fno-math-errno)
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)

@@ -7,7 +7,7 @@
 
 #include "airbrush/shading/blur_on_sphere.h"
 #include "airbrush/shading/palette.h"
-#include "airbrush/shading/regions.h"
+#include "airbrush/shading/regions_builder.h"
 #include "bench_support.h"
 
 namespace airbrush {
@@ -44,10 +44,13 @@ double fill_floor_seconds(int size) {
 void BM_RegionsRebuild(benchmark::State& state) {
   static const RegionsCase c;
   const int size = static_cast<int>(state.range(0));
+  // As the studio does while the user drags: one builder and one map, rebuilt again and again.
+  RegionsBuilder builder;
+  SphereMap m;
   std::vector<double> times;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    SphereMap m = from_regions(c.art, c.regions, size, Parameterization::orthographic);
+    builder.build(c.art, c.regions, size, Parameterization::orthographic, m);
     benchmark::DoNotOptimize(m.image.pixels.data());
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }

@@ -12,7 +12,7 @@
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/post.h"
-#include "airbrush/shading/regions.h"
+#include "airbrush/shading/regions_builder.h"
 #include "cli_common.h"
 
 namespace airbrush::cli {

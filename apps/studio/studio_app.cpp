@@ -21,7 +21,7 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
-#include "airbrush/shading/regions.h"
+#include "airbrush/shading/regions_builder.h"
 
 namespace airbrush::studio {
 namespace {
@@ -268,7 +268,7 @@ void StudioApp::rebuild_map_if_needed() {
         map_ =
             make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
       } else {
-        map_ = from_regions(art_, doc_.regions, doc_.look.map_size, doc_.look.parameterization);
+        regions_builder_.build(art_, doc_.regions, doc_.look.map_size, doc_.look.parameterization, map_);
         PostParams post = doc_.look.post;
         if (post.rim) post.rim->light = glm::normalize(light_eye_);
         apply_post(map_, post);

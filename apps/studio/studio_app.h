@@ -20,6 +20,7 @@
 #include "airbrush/image/image.h"
 #include "airbrush/render/renderer.h"
 #include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/regions_builder.h"
 #include "document.h"
 
 struct GLFWwindow;
@@ -89,6 +90,7 @@ class StudioApp {
   BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
   std::unique_ptr<Renderer> renderer_;
   SphereMap map_;
+  RegionsBuilder regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
   std::string map_key_;
   Image art_;
   std::string art_loaded_, capture_opened_for_ = "-";

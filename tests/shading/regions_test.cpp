@@ -7,7 +7,11 @@
 #include "../test_support.h"
 #include "airbrush/core/error.h"
 #include "airbrush/image/image_io.h"
-#include "airbrush/shading/regions.h"
+#include "airbrush/shading/regions_builder.h"
+
+#include <tbb/task_arena.h>
+
+#include <cstring>
 
 namespace airbrush {
 namespace {
@@ -96,6 +100,101 @@ TEST(Regions, SpecErrorsNameTheJsonPath) {
   const RegionsSpec again = parse_regions_spec(to_json(spec), "again", "/tmp/x");
   EXPECT_EQ(again.regions.size(), 1u);
   EXPECT_EQ(again.regions[0].source[1], spec.regions[0].source[1]);
+}
+
+// A painting with a color gradient and eight overlapping regions spread over the hemisphere, some crossing
+// the map's middle rows, with every mapping and correspondence.
+struct Capture {
+  Image art{300, 200};
+  std::vector<Region> regions;
+  Capture() {
+    for (int y = 0; y < art.height; ++y)
+      for (int x = 0; x < art.width; ++x)
+        art.at(x, y) = {x / 300.0f, y / 200.0f, 0.5f + 0.4f * std::sin(0.05f * (x + y)), 1.0f};
+    for (int i = 0; i < 8; ++i) {
+      const float a = 6.2831853f * i / 8, b = a + 1.1f;
+      Region r;
+      const glm::vec2 o(10.0f + 35.0f * i, 10.0f + 12.0f * i);
+      r.source = {o, o + glm::vec2(90, 5), o + glm::vec2(-5, 100)};
+      r.target = {glm::normalize(glm::vec3(0.1f, 0.05f, 1)),
+                  glm::normalize(glm::vec3(std::cos(a), std::sin(a), 0.2f)),
+                  glm::normalize(glm::vec3(std::cos(b), std::sin(b), 0.4f))};
+      r.mapping = i % 3 == 0 ? RegionMapping::planar : RegionMapping::spherical;
+      r.rotate = i % 3;
+      r.flip = i % 2 == 1;
+      regions.push_back(r);
+    }
+  }
+};
+
+bool same_pixels(const SphereMap& a, const SphereMap& b) {
+  return a.image.width == b.image.width && a.image.pixels.size() == b.image.pixels.size() &&
+         std::memcmp(a.image.pixels.data(), b.image.pixels.data(),
+                     a.image.pixels.size() * sizeof(glm::vec4)) == 0;
+}
+
+TEST(Regions, BuildIsTheSameOnAnyNumberOfThreadsAndWithAReusedBuilder) {
+  const Capture c;
+  for (Parameterization p : {Parameterization::orthographic, Parameterization::equal_area}) {
+    const SphereMap reference = from_regions(c.art, c.regions, 200, p);
+    for (int threads : {1, 2, 3, 7}) {
+      SphereMap m;
+      tbb::task_arena(threads).execute([&] { m = from_regions(c.art, c.regions, 200, p); });
+      EXPECT_TRUE(same_pixels(m, reference)) << threads << " threads";
+    }
+    // One builder and one map, rebuilt at other sizes and with other regions in between, as in the studio.
+    RegionsBuilder builder;
+    SphereMap m;
+    builder.build(c.art, c.regions, 333, p, m);
+    builder.build(c.art, {c.regions[2]}, 200, p, m);
+    builder.build(c.art, c.regions, 200, p, m);
+    EXPECT_TRUE(same_pixels(m, reference));
+  }
+}
+
+TEST(Regions, SplatMatchesAPlainSerialSplatOfEveryPixel) {
+  // The reference: every art pixel whose centre is inside a source triangle or on its edge, splatted one by
+  // one. The triangles' integer corners put many pixel centres exactly on edges.
+  const Capture c;
+  const int size = 160;
+  SampleGrid grid(size, size);
+  for (const Region& r : c.regions) {
+    const glm::vec2 a = r.source[0], b = r.source[1], d = r.source[2];
+    const float area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+    for (int y = 0; y < c.art.height; ++y)
+      for (int x = 0; x < c.art.width; ++x) {
+        const glm::vec2 q(x + 0.5f, y + 0.5f);
+        const float w0 = ((b.x - q.x) * (d.y - q.y) - (b.y - q.y) * (d.x - q.x)) / area;
+        const float w1 = ((d.x - q.x) * (a.y - q.y) - (d.y - q.y) * (a.x - q.x)) / area;
+        const float w2 = 1.0f - w0 - w1;
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        const glm::vec3 t0 = r.target[r.target_of(0)], t1 = r.target[r.target_of(1)],
+                        t2 = r.target[r.target_of(2)];
+        glm::vec3 n;
+        if (r.mapping == RegionMapping::spherical) {
+          n = glm::normalize(w0 * t0 + w1 * t1 + w2 * t2);
+        } else {
+          const glm::vec2 e = w0 * glm::vec2(t0) + w1 * glm::vec2(t1) + w2 * glm::vec2(t2);
+          n = glm::vec3(e, std::sqrt(std::max(0.0f, 1.0f - glm::dot(e, e))));
+        }
+        const glm::vec2 uv = to_uv(Parameterization::orthographic, n);
+        grid.splat(uv.x * size, uv.y * size, glm::vec3(c.art.at(x, y)));
+      }
+  }
+  std::vector<glm::vec3> expected = push_pull(grid);
+  const SphereMap m = from_regions(c.art, c.regions, size, Parameterization::orthographic);
+  double error = 0.0;
+  float worst = 0.0f;
+  int count = 0;
+  for_each_disk_texel(size, Parameterization::orthographic, [&](int x, int y, const glm::vec3&) {
+    const float e = glm::length(glm::vec3(m.image.at(x, y)) - expected[std::size_t(y) * size + x]);
+    error += e;
+    worst = std::max(worst, e);
+    ++count;
+  });
+  // The same samples (those on an edge included), added up in another order.
+  EXPECT_LT(error / count, 1e-5);
+  EXPECT_LT(worst, 1e-4f);
 }
 
 TEST(Regions, CaptureFromARealPainting) {

@@ -13,7 +13,11 @@ namespace airbrush {
 struct SampleGrid {
   int width = 0, height = 0;
   std::vector<glm::vec4> sum;
+  SampleGrid() = default;
   SampleGrid(int w, int h) : width(w), height(h), sum(std::size_t(w) * h, glm::vec4(0.0f)) {}
+
+  /// Makes the grid w x h with every sum zero, keeping its storage when it is large enough. Parallel.
+  void reset(int w, int h);
 
   /// Adds a sample of `color` with weight `w` at pixel coordinates (x, y) (pixel centres at +0.5),
   /// bilinearly over the four nearest pixels; what falls outside the grid is dropped.
@@ -39,11 +43,34 @@ struct SampleGrid {
   }
 };
 
-/// Fills every pixel: a pyramid is built by averaging 2x2 blocks by weight (push, weights clamped to 1),
-/// then each level is filled from the coarser one where its own weight is below 1 (pull). Returns the
-/// normalised colors. Deterministic; constant fields come back exactly. A grid with no sample returns zeros.
+/// Push-pull with its pyramid kept between calls, so that repeated fills of one size (the studio rebuilding
+/// a map while the user drags) allocate nothing.
+class PushPull {
+ public:
+  /// Fills every pixel: a pyramid is built by averaging 2x2 blocks by weight (push, weights clamped to 1),
+  /// then each level is filled from the coarser one where its own weight is below 1 (pull). Writes the
+  /// normalised colors with alpha 1 into `out` (width*height entries). Deterministic; constant fields come
+  /// back exactly. A grid with no sample gives zeros.
+  void fill(const SampleGrid& grid, glm::vec4* out);
+
+ private:
+  struct Level {
+    int w = 0, h = 0;
+    std::vector<glm::vec4> p;  ///< (color * a, a), the weight a clamped to [0, 1]
+  };
+  /// Where a fine column reads the coarse level: the two neighbours and the weight of the second.
+  struct Tap {
+    int i0, i1;
+    float t;
+  };
+  static Tap coarse_tap(int i, int coarse_n);
+  std::vector<Level> levels_;
+  std::vector<Tap> taps_;
+};
+
+/// One-shot push-pull (see PushPull::fill), returning the colors.
 std::vector<glm::vec3> push_pull(const SampleGrid& grid);
-/// The same, writing (color, 1) into `out` (width*height entries), with no result vector to allocate.
+/// One-shot push-pull into `out` (width*height entries).
 void push_pull(const SampleGrid& grid, glm::vec4* out);
 
 }  // namespace airbrush

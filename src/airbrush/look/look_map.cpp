@@ -3,7 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/image/image_io.h"
-#include "airbrush/shading/regions.h"
+#include "airbrush/shading/regions_builder.h"
 
 namespace airbrush {
 

@@ -1,7 +1,5 @@
 #include "airbrush/shading/regions.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,7 +9,6 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/json_object.h"
-#include "airbrush/image/push_pull.h"
 
 namespace airbrush {
 
@@ -106,67 +103,6 @@ nlohmann::json to_json(const RegionsSpec& spec) {
           {"size", spec.size},
           {"parameterization", parameterization_name(spec.parameterization)},
           {"regions", regions}};
-}
-
-namespace {
-
-// Splats one region's art pixels into `grid`.
-void splat_region(const Image& art, const Region& r, int size, Parameterization p, SampleGrid& grid) {
-  glm::vec3 t[3];
-  for (int i = 0; i < 3; ++i) t[i] = r.target[r.target_of(i)];
-  const glm::vec2 a = r.source[0], b = r.source[1], c = r.source[2];
-  const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  if (std::abs(area) < 1e-6f) return;
-  const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
-  const int x1 = std::min(art.width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
-  const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
-  const int y1 = std::min(art.height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
-  // Barycentric coordinates are affine in the pixel position, so each row steps them by a constant.
-  const float inv = 1.0f / area;
-  const glm::vec3 dwdx = glm::vec3(b.y - c.y, c.y - a.y, a.y - b.y) * inv;
-  const glm::vec2 t2[3] = {glm::vec2(t[0]), glm::vec2(t[1]), glm::vec2(t[2])};
-  const bool spherical = r.mapping == RegionMapping::spherical;
-  for (int y = y0; y <= y1; ++y) {
-    const glm::vec2 q(x0 + 0.5f, y + 0.5f);
-    glm::vec3 wts(((b.x - q.x) * (c.y - q.y) - (b.y - q.y) * (c.x - q.x)) * inv,
-                  ((c.x - q.x) * (a.y - q.y) - (c.y - q.y) * (a.x - q.x)) * inv, 0.0f);
-    wts.z = 1.0f - wts.x - wts.y;
-    const glm::vec4* row = &art.pixels[std::size_t(y) * art.width];
-    for (int x = x0; x <= x1; ++x, wts += dwdx) {
-      if (wts.x < 0 || wts.y < 0 || wts.z < 0) continue;
-      glm::vec3 n;
-      if (spherical) {
-        n = glm::normalize(wts.x * t[0] + wts.y * t[1] + wts.z * t[2]);
-      } else {
-        const glm::vec2 d = wts.x * t2[0] + wts.y * t2[1] + wts.z * t2[2];
-        n = glm::vec3(d, std::sqrt(std::max(0.0f, 1.0f - glm::dot(d, d))));
-      }
-      const glm::vec2 uv = to_uv(p, n);
-      grid.splat(uv.x * size, uv.y * size, glm::vec3(row[x]));
-    }
-  }
-}
-
-}  // namespace
-
-SphereMap from_regions(const Image& art, const std::vector<Region>& regions, int size, Parameterization p) {
-  // Regions are splatted in parallel, a fixed group of them into each grid, and the grids are added in order:
-  // the result is the same on any number of threads.
-  constexpr std::size_t kGroup = 4;
-  const std::size_t groups = std::max<std::size_t>(1, (regions.size() + kGroup - 1) / kGroup);
-  std::vector<SampleGrid> grids(groups, SampleGrid(size, size));
-  tbb::parallel_for(std::size_t{0}, groups, [&](std::size_t g) {
-    for (std::size_t i = g * kGroup; i < std::min(regions.size(), (g + 1) * kGroup); ++i)
-      splat_region(art, regions[i], size, p, grids[g]);
-  });
-  SampleGrid& grid = grids[0];
-  tbb::parallel_for(std::size_t{0}, grid.sum.size(), [&](std::size_t i) {
-    for (std::size_t g = 1; g < groups; ++g) grid.sum[i] += grids[g].sum[i];
-  });
-  SphereMap map{Image(size, size), p};
-  push_pull(grid, map.image.pixels.data());
-  finish_disk(map);
-  return map;
 }
 
 }  // namespace airbrush

@@ -1,5 +1,5 @@
 // Regions source (the paper's capture interface): triangles picked in a reference artwork, each placed as a
-// spherical triangle on the visible hemisphere; samples are splatted there and the gaps filled by push-pull.
+// spherical triangle on the visible hemisphere; regions_builder.h builds the map from them.
 //
 // The spec is versioned JSON:
 //   {"version": 1, "art": "painting.jpg", "size": 512, "parameterization": "orthographic",
@@ -58,9 +58,5 @@ RegionsSpec load_regions_spec(const std::string& path);
 nlohmann::json to_json(const RegionsSpec& spec);
 /// Validates one region; throws Error("where: path", reason).
 void validate_region(const Region& region, const std::string& where, const std::string& json_path);
-
-/// Splats every art pixel inside each source triangle onto its spherical triangle (overlaps blend by
-/// weight), fills the rest of the disk by push-pull, and returns the map. Deterministic.
-SphereMap from_regions(const Image& art, const std::vector<Region>& regions, int size, Parameterization p);
 
 }  // namespace airbrush

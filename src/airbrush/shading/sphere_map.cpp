@@ -1,5 +1,6 @@
 #include "airbrush/shading/sphere_map.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -71,9 +72,18 @@ SphereMap make_sphere_map(int size, Parameterization p,
 void finish_disk(SphereMap& map) {
   const DiskLayout& d = disk_layout(map.size(), map.parameterization);
   glm::vec4* px = map.image.pixels.data();
-  for (std::uint32_t i : d.inside) px[i].w = d.coverage[i];
-  for (std::size_t k = 0; k < d.outside.size(); ++k)
-    px[d.outside[k]] = glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
+  // The outside reads only inside texels' colors, which the first loop leaves as they are.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.inside.size(), 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k)
+                        px[d.inside[k]].w = d.coverage[d.inside[k]];
+                    });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.outside.size(), 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k)
+                        px[d.outside[k]] =
+                            glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
+                    });
 }
 
 SphereMap resample(const SphereMap& map, Parameterization to, int size) {
