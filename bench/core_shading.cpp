@@ -62,17 +62,39 @@ void BM_RegionsRebuild(benchmark::State& state) {
 }
 BENCHMARK(BM_RegionsRebuild)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
+// The same with a fresh builder and map every time, as `airbrush envmap regions` builds once.
+void BM_RegionsOneShot(benchmark::State& state) {
+  static const RegionsCase c;
+  const int size = static_cast<int>(state.range(0));
+  std::vector<double> times;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SphereMap m = from_regions(c.art, c.regions, size, Parameterization::orthographic);
+    benchmark::DoNotOptimize(m.image.pixels.data());
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  const double floor = fill_floor_seconds(size);
+  state.counters["rebuild_ms"] = times[times.size() / 2] * 1e3;
+  state.counters["fill_floor_ms"] = floor * 1e3;
+  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+}
+BENCHMARK(BM_RegionsOneShot)->Arg(512)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
 void BM_BlurOnSphere(benchmark::State& state) {
   PaletteParams pal = preset_palette("monk-5", "bench");
   const SphereMap base = from_palette(pal, 512, Parameterization::orthographic);
+  // range(1) = 1: a sigma the blur has not planned for every time (as when the user drags the slider).
   const float sigma = static_cast<float>(state.range(0));
+  const bool cold = state.range(1) != 0;
   std::vector<double> times;
+  int iteration = 0;
   for (auto _ : state) {
     state.PauseTiming();
     SphereMap m = base;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
-    blur_on_sphere(m, sigma);
+    blur_on_sphere(m, cold ? sigma + 1e-3f * (++iteration % 2) : sigma);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     benchmark::DoNotOptimize(m.image.pixels.data());
   }
@@ -83,10 +105,13 @@ void BM_BlurOnSphere(benchmark::State& state) {
   state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
 }
 BENCHMARK(BM_BlurOnSphere)
-    ->Arg(3)
-    ->Arg(8)
-    ->Arg(20)
-    ->ArgName("sigma_deg")
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({3, 0})
+    ->Args({8, 0})
+    ->Args({20, 0})
+    ->Args({3, 1})
+    ->ArgNames({"sigma_deg", "new_sigma"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 

@@ -47,7 +47,8 @@ void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
   cmd->add_option("--rim-strength", o.rim_strength, "How far the silhouette moves to the rim color, 0..1");
   cmd->add_option("--rim-warm", o.rim_warm, "Rim color on the side facing the light (#rrggbb)");
   cmd->add_option("--rim-cool", o.rim_cool, "Rim color on the side away from the light (#rrggbb)");
-  cmd->add_option("--blur", o.blur, "Gaussian blur on the sphere, standard deviation in degrees")
+  cmd->add_option("--blur", o.blur,
+                  "Gaussian blur on the sphere, standard deviation in degrees (0.66 at the least)")
       ->check(CLI::Range(0.0f, 45.0f));
   cmd->add_option("--rotate", o.rotate, "Rotate the shading about the view axis, degrees counter-clockwise");
   cmd->add_option("--recolor", o.recolor, "Move the map's tone to a skin tone: #rrggbb or monk-1 .. monk-10");

@@ -1,6 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include <tbb/task_arena.h>
+
+#include <glm/ext/vector_double3.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include "airbrush/image/color.h"
 #include "airbrush/shading/blur_on_sphere.h"
@@ -58,6 +66,55 @@ TEST(BlurOnSphere, SameResultInEveryParameterization) {
     }
   EXPECT_LT(err_area / n, 0.01);
   EXPECT_LT(err_angle / n, 0.01);
+}
+
+TEST(BlurOnSphere, MatchesADirectGaussianOverTheSphere) {
+  // The reference: at probe texels, the Gaussian-weighted mean over every disk texel, weighted by the solid
+  // angle each covers, with the distance between normals (the chord, which is the angle to within 0.1% at
+  // these sigmas).
+  for (Parameterization p : {Parameterization::orthographic, Parameterization::equal_area}) {
+    const int size = 160;
+    const SphereMap original = gradient_map(size, p);
+    const DiskLayout& disk = disk_layout(size, p);
+    for (float sigma_degrees : {1.0f, 2.0f, 3.0f, 8.0f, 20.0f}) {
+      SphereMap blurred = original;
+      blur_on_sphere(blurred, sigma_degrees);
+      const float sigma = sigma_degrees * 3.14159265f / 180.0f;
+      double error = 0.0, worst = 0.0;
+      int probes = 0;
+      for (std::size_t i = 0; i < disk.inside.size(); i += 211, ++probes) {
+        glm::dvec3 sum(0.0);
+        double weight = 0.0;
+        for (std::size_t j = 0; j < disk.inside.size(); ++j) {
+          const glm::vec3 d = disk.normal[j] - disk.normal[i];
+          const double w = disk.solid_angle[j] * std::exp(-0.5 * glm::dot(d, d) / (sigma * sigma));
+          sum += w * glm::dvec3(glm::vec3(original.image.pixels[disk.inside[j]]));
+          weight += w;
+        }
+        const double e =
+            glm::length(glm::dvec3(glm::vec3(blurred.image.pixels[disk.inside[i]])) - sum / weight);
+        error += e;
+        worst = std::max(worst, e);
+      }
+      EXPECT_LT(error / probes, 0.003) << parameterization_name(p) << " sigma " << sigma_degrees;
+      EXPECT_LT(worst, 0.015) << parameterization_name(p) << " sigma " << sigma_degrees;
+    }
+  }
+}
+
+TEST(BlurOnSphere, IsTheSameOnAnyNumberOfThreads) {
+  for (float sigma_degrees : {1.5f, 6.0f}) {
+    SphereMap reference = gradient_map(200, Parameterization::equal_angle);
+    blur_on_sphere(reference, sigma_degrees);
+    for (int threads : {1, 3}) {
+      SphereMap m = gradient_map(200, Parameterization::equal_angle);
+      tbb::task_arena(threads).execute([&] { blur_on_sphere(m, sigma_degrees); });
+      EXPECT_EQ(std::memcmp(m.image.pixels.data(), reference.image.pixels.data(),
+                            m.image.pixels.size() * sizeof(glm::vec4)),
+                0)
+          << threads << " threads, sigma " << sigma_degrees;
+    }
+  }
 }
 
 TEST(BlurOnSphere, SmoothsAStep) {

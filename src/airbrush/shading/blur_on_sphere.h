@@ -12,8 +12,15 @@ namespace airbrush {
 ///
 /// How: texels are splatted (color times solid angle, and the weight) into a 3-D grid around the unit
 /// sphere, the grid is blurred separably along x, y and z, and each texel reads its value back at its normal.
-/// For angles of up to a few tens of degrees a Gaussian in chord distance is a Gaussian in angle; the grid
-/// spacing is half the sigma (the kernel is narrowed to make up for the two trilinear steps).
+/// For angles of up to a few tens of degrees a Gaussian in chord distance is a Gaussian in angle. The grid
+/// spacing is half the sigma plus 0.01 (in units of the sphere's radius), and at least 0.02; the kernel is
+/// narrowed to make up for the two trilinear steps, which on their own blur by 0.66 degrees: smaller sigmas
+/// blur as much as that. Only the voxels near the sphere are cleared, blurred and read. Deterministic: the
+/// same on any number of threads. Each thread keeps its grid, and the splat's plan for the last size,
+/// parameterization and sigma, for the next blur.
 void blur_on_sphere(SphereMap& map, float sigma_degrees);
+
+/// The smallest blur blur_on_sphere gives, in degrees: a smaller sigma blurs as much as this.
+inline constexpr float kMinimumSphereBlurDegrees = 0.66f;
 
 }  // namespace airbrush
