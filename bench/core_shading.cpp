@@ -41,24 +41,32 @@ double fill_floor_seconds(int size) {
   });
 }
 
+// Times `run` once per iteration and reports the median as `name`, with the fill floor of a size x size map.
+template <class Run>
+void time_against_fill(benchmark::State& state, int size, const char* name, Run&& run) {
+  std::vector<double> times;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run(state);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  const double floor = fill_floor_seconds(size);
+  state.counters[name] = times[times.size() / 2] * 1e3;
+  state.counters["fill_floor_ms"] = floor * 1e3;
+  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+}
+
 void BM_RegionsRebuild(benchmark::State& state) {
   static const RegionsCase c;
   const int size = static_cast<int>(state.range(0));
   // As the studio does while the user drags: one builder and one map, rebuilt again and again.
   RegionsBuilder builder;
   SphereMap m;
-  std::vector<double> times;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+  time_against_fill(state, size, "rebuild_ms", [&](benchmark::State&) {
     builder.build(c.art, c.regions, size, Parameterization::orthographic, m);
     benchmark::DoNotOptimize(m.image.pixels.data());
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(times.begin(), times.end());
-  const double floor = fill_floor_seconds(size);
-  state.counters["rebuild_ms"] = times[times.size() / 2] * 1e3;
-  state.counters["fill_floor_ms"] = floor * 1e3;
-  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+  });
 }
 BENCHMARK(BM_RegionsRebuild)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
@@ -66,18 +74,10 @@ BENCHMARK(BM_RegionsRebuild)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)
 void BM_RegionsOneShot(benchmark::State& state) {
   static const RegionsCase c;
   const int size = static_cast<int>(state.range(0));
-  std::vector<double> times;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+  time_against_fill(state, size, "rebuild_ms", [&](benchmark::State&) {
     SphereMap m = from_regions(c.art, c.regions, size, Parameterization::orthographic);
     benchmark::DoNotOptimize(m.image.pixels.data());
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(times.begin(), times.end());
-  const double floor = fill_floor_seconds(size);
-  state.counters["rebuild_ms"] = times[times.size() / 2] * 1e3;
-  state.counters["fill_floor_ms"] = floor * 1e3;
-  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+  });
 }
 BENCHMARK(BM_RegionsOneShot)->Arg(512)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
@@ -87,22 +87,15 @@ void BM_BlurOnSphere(benchmark::State& state) {
   // range(1) = 1: a sigma the blur has not planned for every time (as when the user drags the slider).
   const float sigma = static_cast<float>(state.range(0));
   const bool cold = state.range(1) != 0;
-  std::vector<double> times;
   int iteration = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    SphereMap m = base;
-    state.ResumeTiming();
-    const auto t0 = std::chrono::steady_clock::now();
+  SphereMap m = base;
+  time_against_fill(state, 512, "blur_ms", [&](benchmark::State& s) {
+    s.PauseTiming();
+    m = base;
+    s.ResumeTiming();
     blur_on_sphere(m, cold ? sigma + 1e-3f * (++iteration % 2) : sigma);
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     benchmark::DoNotOptimize(m.image.pixels.data());
-  }
-  std::sort(times.begin(), times.end());
-  const double floor = fill_floor_seconds(512);
-  state.counters["blur_ms"] = times[times.size() / 2] * 1e3;
-  state.counters["fill_floor_ms"] = floor * 1e3;
-  state.counters["ratio_to_fill"] = times[times.size() / 2] / floor;
+  });
 }
 BENCHMARK(BM_BlurOnSphere)
     ->Args({1, 0})
