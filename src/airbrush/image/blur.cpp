@@ -1,9 +1,12 @@
 #include "airbrush/image/blur.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "airbrush/core/float4.h"
 
 namespace airbrush {
 
@@ -17,38 +20,70 @@ std::vector<float> gaussian_kernel(float sigma) {
   return kernel;
 }
 
-void gaussian_blur(Image& image, float sigma) {
+void gaussian_blur_premultiplied(Image& image, float sigma) {
   if (sigma <= 0.0f || image.empty()) return;
   const std::vector<float> kernel = gaussian_kernel(sigma);
-  const int radius = static_cast<int>(kernel.size() / 2);
-
+  const int radius = static_cast<int>(kernel.size() / 2), taps = 2 * radius + 1;
   const int w = image.width, h = image.height;
-  for (auto& p : image.pixels) p = glm::vec4(glm::vec3(p) * p.w, p.w);
-  std::vector<glm::vec4> tmp(image.pixels.size());
+  // Kept between calls (a renderer blurs every frame at one size); grown, never shrunk.
+  thread_local std::vector<glm::vec4> tmp_storage;
+  tmp_storage.resize(std::max(tmp_storage.size(), image.pixels.size()));
+  glm::vec4* tmp = tmp_storage.data();
   // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.
-  tbb::parallel_for(0, h, [&](int y) {
-    const glm::vec4* row = &image.pixels[std::size_t(y) * w];
-    glm::vec4* out = &tmp[std::size_t(y) * w];
-    for (int x = 0; x < w; ++x) {
-      glm::vec4 acc(0.0f);
-      if (x >= radius && x + radius < w) {
-        for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[x + i];
-      } else {
-        for (int i = -radius; i <= radius; ++i) acc += kernel[i + radius] * row[std::clamp(x + i, 0, w - 1)];
+  tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+    // The row with `radius` copies of its end pixels on either side; four outputs at a time, so four
+    // independent sums share each input.
+    std::vector<float4> line(std::size_t(w) + 2 * radius + 4);
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      const glm::vec4* row = &image.pixels[std::size_t(y) * w];
+      for (int i = 0; i < radius; ++i) line[i] = load4(row[0]);
+      for (int x = 0; x < w; ++x) line[radius + x] = load4(row[x]);
+      for (int i = 0; i < radius + 4; ++i) line[radius + w + i] = load4(row[w - 1]);
+      glm::vec4* out = tmp + std::size_t(y) * w;
+      for (int x = 0; x < w; x += 4) {
+        const float4* in = &line[x];
+        float4 a0{}, a1{}, a2{}, a3{};
+        for (int m = 0; m < taps; ++m) {
+          const float k = kernel[m];
+          a0 += k * in[m], a1 += k * in[m + 1], a2 += k * in[m + 2], a3 += k * in[m + 3];
+        }
+        const float4 sums[4] = {a0, a1, a2, a3};
+        for (int j = 0; j < 4 && x + j < w; ++j) store4(out[x + j], sums[j]);
       }
-      out[x] = acc;
     }
   });
-  tbb::parallel_for(0, h, [&](int y) {
-    glm::vec4* out = &image.pixels[std::size_t(y) * w];
-    std::fill(out, out + w, glm::vec4(0.0f));
-    for (int i = -radius; i <= radius; ++i) {
-      const glm::vec4* src = &tmp[std::size_t(std::clamp(y + i, 0, h - 1)) * w];
-      const float k = kernel[i + radius];
-      for (int x = 0; x < w; ++x) out[x] += k * src[x];
+  tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      glm::vec4* out = &image.pixels[std::size_t(y) * w];
+      const glm::vec4* src[64];
+      const int n = std::min(taps, 64);
+      for (int i = 0; i < n; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
+      for (int x = 0; x < w; ++x) {
+        float4 acc{};
+        for (int i = 0; i < n; ++i) acc += kernel[i] * load4(src[i][x]);
+        for (int i = n; i < taps; ++i)
+          acc += kernel[i] * load4(tmp[std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w + x]);
+        store4(out[x], acc);
+      }
     }
   });
-  for (auto& p : image.pixels) p = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
+}
+
+void gaussian_blur(Image& image, float sigma) {
+  if (sigma <= 0.0f || image.empty()) return;
+  const std::size_t n = image.pixels.size();
+  glm::vec4* px = image.pixels.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        px[i] = glm::vec4(glm::vec3(px[i]) * px[i].w, px[i].w);
+                    });
+  gaussian_blur_premultiplied(image, sigma);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          px[i] = px[i].w > 0.0f ? glm::vec4(glm::vec3(px[i]) / px[i].w, px[i].w) : glm::vec4(0.0f);
+      });
 }
 
 }  // namespace airbrush

@@ -15,5 +15,8 @@ std::vector<float> gaussian_kernel(float sigma);
 /// Colors are weighted by alpha (premultiplied while blurring), so transparent pixels never bleed their
 /// color in; edges are clamped. Parallel over rows and columns.
 void gaussian_blur(Image& image, float sigma);
+/// The same for an image whose color is already premultiplied by alpha (as a framebuffer's is): no
+/// conversion before or after.
+void gaussian_blur_premultiplied(Image& image, float sigma);
 
 }  // namespace airbrush

@@ -1,5 +1,7 @@
 #include "airbrush/render/renderer.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +19,7 @@
 #include "airbrush/shaders/line_vs_glsl.h"
 #include "airbrush/shaders/present_fs_glsl.h"
 #include "airbrush/shaders/present_vs_glsl.h"
+#include "airbrush/shaders/shade_fs_glsl.h"
 #include "airbrush/shaders/stencil_fs_glsl.h"
 #include "airbrush/shaders/stencil_vs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
@@ -53,6 +56,7 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
   stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
   present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
+  shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
   glGenVertexArrays(1, &present_vao_);
 
   const MeshTopology& t = *topology_;
@@ -74,24 +78,11 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
                GL_STATIC_DRAW);
 
-  // Line quads: four corners shared by every instance, and per-instance endpoints.
+  // CPU lines: no vertex attributes (a core context still needs a vertex array bound); the endpoints go to
+  // a buffer texture.
   glGenVertexArrays(1, &line_vao_);
-  glBindVertexArray(line_vao_);
-  const float corners[8] = {0, -1, 0, 1, 1, -1, 1, 1};
-  glGenBuffers(1, &corners_);
-  glBindBuffer(GL_ARRAY_BUFFER, corners_);
-  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(0);
-  glGenBuffers(1, &line_instances_);
-  glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<void*>(3 * sizeof(float)));
-  glEnableVertexAttribArray(1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribDivisor(1, 1);
-  glVertexAttribDivisor(2, 1);
+  glGenBuffers(1, &line_endpoints_);
+  glGenTextures(1, &line_endpoints_texture_);
   glBindVertexArray(0);
 
   glGenTextures(1, &map_texture_);
@@ -102,8 +93,9 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
 }
 
 Renderer::~Renderer() {
-  const GLuint buffers[] = {positions_, normals_, indices_, adjacency_indices_, corners_, line_instances_};
-  glDeleteBuffers(6, buffers);
+  const GLuint buffers[] = {positions_, normals_, indices_, adjacency_indices_, line_endpoints_};
+  glDeleteBuffers(5, buffers);
+  glDeleteTextures(1, &line_endpoints_texture_);
   const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_, present_vao_};
   glDeleteVertexArrays(4, arrays);
   glDeleteTextures(1, &map_texture_);
@@ -114,6 +106,9 @@ Renderer::~Renderer() {
   glDeleteTextures(1, &resolve_color_);
   glDeleteFramebuffers(1, &depth_fbo_);
   glDeleteTextures(1, &depth_texture_);
+  glDeleteFramebuffers(1, &normals_fbo_);
+  glDeleteTextures(1, &normals_texture_);
+  glDeleteFramebuffers(1, &stencil_fbo_);
 }
 
 void Renderer::set_map(const SphereMap& map) {
@@ -142,6 +137,9 @@ void Renderer::ensure_framebuffers(int width, int height) {
     glGenTextures(1, &resolve_color_);
     glGenFramebuffers(1, &depth_fbo_);
     glGenTextures(1, &depth_texture_);
+    glGenFramebuffers(1, &normals_fbo_);
+    glGenTextures(1, &normals_texture_);
+    glGenFramebuffers(1, &stencil_fbo_);
   }
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA16F, width, height);
@@ -171,6 +169,20 @@ void Renderer::ensure_framebuffers(int width, int height) {
   glReadBuffer(GL_NONE);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("OpenGL", "the depth framebuffer is incomplete", Error::Kind::internal);
+  glBindTexture(GL_TEXTURE_2D, normals_texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, normals_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normals_texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the normals framebuffer is incomplete", Error::Kind::internal);
+  // The stencil line method draws over the shaded frame with the resolved depth (and its stencil).
+  glBindFramebuffer(GL_FRAMEBUFFER, stencil_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the stencil line framebuffer is incomplete", Error::Kind::internal);
   fb_width_ = width;
   fb_height_ = height;
 }
@@ -179,12 +191,18 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
   if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
     throw Error("--size", "the image must be from 1x1 to 16384x16384");
-  ensure_framebuffers(cam.width, cam.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  glViewport(0, 0, cam.width, cam.height);
-  // The framebuffer holds premultiplied color, so a transparent background composites correctly.
+  const int w = cam.width, h = cam.height;
+  ensure_framebuffers(w, h);
+  // The framebuffers hold premultiplied color, so a transparent background composites correctly.
   const glm::vec3 bg = look_.background.value_or(glm::vec3(0.0f));
-  glClearColor(bg.x, bg.y, bg.z, look_.background ? 1.0f : 0.0f);
+  const glm::vec4 background(bg, look_.background ? 1.0f : 0.0f);
+  stats_ = {};
+
+  // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glViewport(0, 0, w, h);
+  const glm::vec4 clear = frame.bare ? background : glm::vec4(0.0f);
+  glClearColor(clear.x, clear.y, clear.z, clear.w);
   glClearStencil(0);
   glDepthMask(GL_TRUE);
   glStencilMask(0xFF);
@@ -194,34 +212,62 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
-  stats_ = {};
-
-  const glm::mat4 mvp = cam.projection * cam.view;
   draw_surface(frame);
-  if (frame.bare || !frame.lines) return;
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  switch (frame.method) {
-    case LineMethod::cpu:
-      draw_cpu_lines(frame, mvp);
-      break;
-    case LineMethod::stencil:
-      draw_stencil_lines(frame, mvp);
-      break;
-    case LineMethod::geometry:
-      draw_geometry_lines(frame, mvp);
-      break;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  if (frame.bare) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    return;
   }
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
+  // Resolve the normals (averaged over each pixel's samples) and the depth (for hidden lines).
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, normals_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
+  shade_surface(frame, background);
+
+  if (frame.lines) {
+    const glm::mat4 mvp = cam.projection * cam.view;
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    switch (frame.method) {
+      case LineMethod::cpu:
+        draw_cpu_lines(frame, mvp);
+        break;
+      case LineMethod::stencil:
+        draw_stencil_lines(frame, mvp);
+        break;
+      case LineMethod::geometry:
+        draw_geometry_lines(frame, mvp);
+        break;
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+  glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::resolve_depth(int width, int height) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
+  const Camera& cam = frame.camera;
+  shade_.use();
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, normals_texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, map_texture_);
+  glUniform1i(shade_.uniform("u_normals"), 1);
+  glUniform1i(shade_.uniform("u_map"), 0);
+  glUniform1i(shade_.uniform("u_parameterization"), static_cast<int>(parameterization_));
+  glUniform1i(shade_.uniform("u_orthographic"), cam.orthographic);
+  const glm::mat4 inverse_projection = glm::inverse(cam.projection);
+  glUniformMatrix4fv(shade_.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
+  glUniform2f(shade_.uniform("u_viewport"), float(cam.width), float(cam.height));
+  glUniform4f(shade_.uniform("u_background"), background.x, background.y, background.z, background.w);
+  glBindVertexArray(present_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {
@@ -235,11 +281,6 @@ void Renderer::draw_surface(const FrameSettings& frame) {
   if (frame.bare) {
     glUniform3f(program.uniform("u_color"), 0.7f, 0.6f, 0.55f);
   } else {
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, map_texture_);
-    glUniform1i(program.uniform("u_map"), 0);
-    glUniform1i(program.uniform("u_parameterization"), static_cast<int>(parameterization_));
-    glUniform1i(program.uniform("u_orthographic"), cam.orthographic);
     // Push the surface back a little so the lines drawn on it pass the depth test.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
@@ -254,24 +295,22 @@ void Renderer::draw_surface(const FrameSettings& frame) {
 Image Renderer::render(const FrameSettings& frame) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   Image raw(w, h);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
-  // GL's rows run bottom-up, and its color is premultiplied.
+  // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
+  if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f)
+    gaussian_blur_premultiplied(raw, look_.blur_pixels);
   Image out(w, h);
-  for (int y = 0; y < h; ++y) {
+  tbb::parallel_for(0, h, [&](int y) {
     const glm::vec4* src = &raw.pixels[std::size_t(h - 1 - y) * w];
     glm::vec4* dst = &out.pixels[std::size_t(y) * w];
     for (int x = 0; x < w; ++x) {
       const glm::vec4 p = src[x];
       dst[x] = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
     }
-  }
-  if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f) gaussian_blur(out, look_.blur_pixels);
+  });
   return out;
 }
 
@@ -279,9 +318,6 @@ void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y
                          const glm::vec3& background) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, target);
   glViewport(x, y, w, h);
   glDisable(GL_DEPTH_TEST);

@@ -1,9 +1,10 @@
 // Renderer: draws a mesh as an air-brushed portrait into an offscreen framebuffer. Needs a current OpenGL
 // 3.3+ core context (HeadlessGl, or a window's).
 //
-// A frame is: the surface (lit-sphere lookup, polygon offset so lines sit on top, MSAA), then the lines
-// (valleys, ridges, silhouettes cool and warm, boundaries, non-manifold edges, in that order; depth-tested
-// against the surface, so hidden lines are removed), then the image-space blur.
+// A frame is: the surface (its normals, multisampled, with polygon offset so lines sit on top), resolved;
+// the lit-sphere lookup once per pixel from the resolved normals; then the lines (valleys, ridges,
+// silhouettes cool and warm, boundaries, non-manifold edges, in that order; depth-tested against the
+// surface, so hidden lines are removed), then the image-space blur.
 #pragma once
 
 #include <epoxy/gl.h>
@@ -78,26 +79,31 @@ class Renderer {
   void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void set_line_uniforms(const GlProgram& program, const FrameSettings& frame, const glm::mat4& mvp);
-  void resolve_depth(int width, int height);
+  /// Looks up the map once per pixel from the resolved normals, into the resolved color.
+  void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
   std::shared_ptr<const MeshTopology> topology_;
   Look look_;
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  GlProgram surface_, bare_, lines_, gpu_lines_, stencil_, present_;
+  GlProgram surface_, bare_, shade_, lines_, gpu_lines_, stencil_, present_;
   GLuint present_vao_ = 0;
   GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
   GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
-  GLuint line_vao_ = 0, corners_ = 0, line_instances_ = 0;
+  GLuint line_vao_ = 0, line_endpoints_ = 0, line_endpoints_texture_ = 0;
   GLuint map_texture_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
   GLuint depth_fbo_ = 0, depth_texture_ = 0;  ///< the surface's depth, resolved, for hidden-line removal
+  GLuint normals_fbo_ = 0,
+         normals_texture_ = 0;  ///< the surface's normals, averaged over each pixel's samples
+  GLuint stencil_fbo_ =
+      0;  ///< the resolved color with the resolved depth and stencil, for the stencil method
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
 
   FeatureLines lines_cache_;
   LineScratch scratch_;
-  std::vector<glm::vec3> instance_data_;
+  std::vector<glm::vec4> instance_data_;  ///< CPU lines: two endpoints per edge, kinds in draw order
 };
 
 }  // namespace airbrush

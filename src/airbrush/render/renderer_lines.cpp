@@ -89,35 +89,32 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
     first[k] = instance_data_.size() / 2;
     if (!look_.lines[k].enabled || look_.lines[k].opacity <= 0.0f) continue;
     for (const glm::uvec2& e : lines_cache_.edges[k]) {
-      instance_data_.push_back(t.positions[e.x]);
-      instance_data_.push_back(t.positions[e.y]);
+      instance_data_.push_back(glm::vec4(t.positions[e.x], 1.0f));
+      instance_data_.push_back(glm::vec4(t.positions[e.y], 1.0f));
     }
     count[k] = lines_cache_.edges[k].size();
     stats_.per_kind[k] = count[k];
     stats_.lines_drawn += count[k];
   }
   if (instance_data_.empty()) return;
-  resolve_depth(frame.camera.width, frame.camera.height);
-  glDisable(GL_DEPTH_TEST);  // visibility is tested in the shader, against the resolved depth
-  glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
-  glBufferData(GL_ARRAY_BUFFER, instance_data_.size() * sizeof(glm::vec3), instance_data_.data(),
+  glBindBuffer(GL_TEXTURE_BUFFER, line_endpoints_);
+  glBufferData(GL_TEXTURE_BUFFER, instance_data_.size() * sizeof(glm::vec4), instance_data_.data(),
                GL_STREAM_DRAW);
   set_line_uniforms(lines_, frame, mvp);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_BUFFER, line_endpoints_texture_);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, line_endpoints_);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(lines_.uniform("u_endpoints"), 2);
   glBindVertexArray(line_vao_);
   for (LineKind kind : kDrawOrder) {
     const auto k = static_cast<std::size_t>(kind);
     if (count[k] == 0) continue;
     glUniform1i(lines_.uniform("u_kind"), static_cast<int>(k));
-    // Instance attributes start at this kind's first edge.
-    glBindBuffer(GL_ARRAY_BUFFER, line_instances_);
-    const auto offset = static_cast<GLintptr>(first[k] * 2 * sizeof(glm::vec3));
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(offset));
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(offset + 3 * sizeof(float)));
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count[k]));
+    glUniform1i(lines_.uniform("u_first"), static_cast<int>(first[k]));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * count[k]));
   }
   glBindVertexArray(0);
-  glEnable(GL_DEPTH_TEST);
 }
 
 void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp) {
@@ -133,8 +130,6 @@ void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& 
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, adjacency_indices_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, adj.size() * sizeof(std::uint32_t), adj.data(), GL_STATIC_DRAW);
   }
-  resolve_depth(frame.camera.width, frame.camera.height);
-  glDisable(GL_DEPTH_TEST);  // visibility is tested in the shader, against the resolved depth
   set_line_uniforms(gpu_lines_, frame, mvp);
   const Camera& cam = frame.camera;
   glUniform3fv(gpu_lines_.uniform("u_eye"), 1, glm::value_ptr(cam.eye));
@@ -158,7 +153,6 @@ void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& 
                    nullptr);
   }
   glBindVertexArray(0);
-  glEnable(GL_DEPTH_TEST);
 }
 
 void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp) {
@@ -168,7 +162,16 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   const LineStyle& warm = look_.line(LineKind::silhouette_warm);
   const LineStyle& cool = look_.line(LineKind::silhouette_cool);
   if ((!warm.enabled || warm.opacity <= 0) && (!cool.enabled || cool.opacity <= 0)) return;
+  // Over the shaded frame, with the surface's resolved depth and a cleared stencil.
+  glBindFramebuffer(GL_FRAMEBUFFER, stencil_fbo_);
+  glStencilMask(0xFF);
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
   set_line_uniforms(stencil_, frame, mvp);
+  glActiveTexture(GL_TEXTURE1);  // the depth texture is attached here: it must not be bound for sampling too
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   const glm::vec3 light = frame.camera.eye_to_mesh(frame.light_eye);
   glUniform3fv(stencil_.uniform("u_light"), 1, glm::value_ptr(light));
   GLfloat range[2] = {1.0f, 1.0f};
@@ -192,7 +195,9 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glDisable(GL_POLYGON_OFFSET_LINE);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
   glLineWidth(1.0f);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
 }
 
 }  // namespace airbrush
