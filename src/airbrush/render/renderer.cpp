@@ -127,6 +127,31 @@ void Renderer::set_look(const Look& look) {
   look_ = look;
 }
 
+namespace {
+
+// Throws if the bound framebuffer is incomplete.
+void check_framebuffer(const char* name) {
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", std::string("the ") + name + " framebuffer is incomplete", Error::Kind::internal);
+}
+
+// (Re)allocates `texture` as a width x height image of `format` and makes it `attachment` of `fbo`, alone.
+void attach_new_texture(GLuint fbo, GLenum attachment, GLuint texture, GLenum format, int width, int height,
+                        GLint filter, const char* name) {
+  const bool depth = attachment == GL_DEPTH_STENCIL_ATTACHMENT;
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, depth ? GL_DEPTH_STENCIL : GL_RGBA,
+               depth ? GL_UNSIGNED_INT_24_8 : GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, 0);
+  if (depth) glDrawBuffer(GL_NONE), glReadBuffer(GL_NONE);
+  check_framebuffer(name);
+}
+
+}  // namespace
+
 void Renderer::ensure_framebuffers(int width, int height) {
   if (width == fb_width_ && height == fb_height_ && msaa_fbo_) return;
   if (!msaa_fbo_) {
@@ -148,41 +173,18 @@ void Renderer::ensure_framebuffers(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL", "the multisampled framebuffer is incomplete", Error::Kind::internal);
-  glBindTexture(GL_TEXTURE_2D, resolve_color_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL", "the resolve framebuffer is incomplete", Error::Kind::internal);
-  glBindTexture(GL_TEXTURE_2D, depth_texture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL,
-               GL_UNSIGNED_INT_24_8, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, depth_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL", "the depth framebuffer is incomplete", Error::Kind::internal);
-  glBindTexture(GL_TEXTURE_2D, normals_texture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, normals_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normals_texture_, 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL", "the normals framebuffer is incomplete", Error::Kind::internal);
+  check_framebuffer("multisampled");
+  attach_new_texture(resolve_fbo_, GL_COLOR_ATTACHMENT0, resolve_color_, GL_RGBA16F, width, height, GL_LINEAR,
+                     "resolve");
+  attach_new_texture(depth_fbo_, GL_DEPTH_STENCIL_ATTACHMENT, depth_texture_, GL_DEPTH24_STENCIL8, width,
+                     height, GL_NEAREST, "depth");
+  attach_new_texture(normals_fbo_, GL_COLOR_ATTACHMENT0, normals_texture_, GL_RGBA16F, width, height,
+                     GL_NEAREST, "normals");
   // The stencil line method draws over the shaded frame with the resolved depth (and its stencil).
   glBindFramebuffer(GL_FRAMEBUFFER, stencil_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL", "the stencil line framebuffer is incomplete", Error::Kind::internal);
+  check_framebuffer("stencil line");
   fb_width_ = width;
   fb_height_ = height;
 }
