@@ -114,6 +114,7 @@ void run_render(const RenderOptions& o) {
                         {"height", height},
                         {"triangles", topology->face_count()},
                         {"lines", renderer.stats().lines_drawn},
+                        {"line_segments", renderer.stats().segments_drawn},
                         {"line_method", line_method_name(method)},
                         {"bare", o.bare},
                         {"gl", gl->description()}};

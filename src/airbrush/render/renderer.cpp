@@ -12,6 +12,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/image/blur.h"
 #include "airbrush/shaders/bare_fs_glsl.h"
+#include "airbrush/shaders/composite_fs_glsl.h"
 #include "airbrush/shaders/gpu_lines_gs_glsl.h"
 #include "airbrush/shaders/gpu_lines_vs_glsl.h"
 #include "airbrush/shaders/line_common_glsl.h"
@@ -57,6 +58,7 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
   present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
   shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
+  composite_ = GlProgram("composite", k_present_vs_glsl, k_composite_fs_glsl);
   glGenVertexArrays(1, &present_vao_);
 
   const MeshTopology& t = *topology_;
@@ -108,7 +110,6 @@ Renderer::~Renderer() {
   glDeleteTextures(1, &depth_texture_);
   glDeleteFramebuffers(1, &normals_fbo_);
   glDeleteTextures(1, &normals_texture_);
-  glDeleteFramebuffers(1, &stencil_fbo_);
 }
 
 void Renderer::set_map(const SphereMap& map) {
@@ -164,7 +165,6 @@ void Renderer::ensure_framebuffers(int width, int height) {
     glGenTextures(1, &depth_texture_);
     glGenFramebuffers(1, &normals_fbo_);
     glGenTextures(1, &normals_texture_);
-    glGenFramebuffers(1, &stencil_fbo_);
   }
   glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA16F, width, height);
@@ -180,11 +180,6 @@ void Renderer::ensure_framebuffers(int width, int height) {
                      height, GL_NEAREST, "depth");
   attach_new_texture(normals_fbo_, GL_COLOR_ATTACHMENT0, normals_texture_, GL_RGBA16F, width, height,
                      GL_NEAREST, "normals");
-  // The stencil line method draws over the shaded frame with the resolved depth (and its stencil).
-  glBindFramebuffer(GL_FRAMEBUFFER, stencil_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
-  check_framebuffer("stencil line");
   fb_width_ = width;
   fb_height_ = height;
 }

@@ -16,6 +16,7 @@
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/line_strokes.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
 #include "airbrush/render/gl_program.h"
@@ -43,7 +44,8 @@ struct FrameSettings {
 };
 
 struct FrameStats {
-  std::size_t lines_drawn = 0;  ///< edges drawn by the CPU method (0 for the GPU methods)
+  std::size_t lines_drawn = 0;     ///< edges drawn by the CPU method (0 for the GPU methods)
+  std::size_t segments_drawn = 0;  ///< the segments they were drawn as (straight runs joined)
   std::array<std::size_t, kLineKindCount> per_kind{};
 };
 
@@ -87,7 +89,7 @@ class Renderer {
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  GlProgram surface_, bare_, shade_, lines_, gpu_lines_, stencil_, present_;
+  GlProgram surface_, bare_, shade_, composite_, lines_, gpu_lines_, stencil_, present_;
   GLuint present_vao_ = 0;
   GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
   GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
@@ -95,14 +97,14 @@ class Renderer {
   GLuint map_texture_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
   GLuint depth_fbo_ = 0, depth_texture_ = 0;  ///< the surface's depth, resolved, for hidden-line removal
-  GLuint normals_fbo_ = 0,
-         normals_texture_ = 0;  ///< the surface's normals, averaged over each pixel's samples
-  GLuint stencil_fbo_ =
-      0;  ///< the resolved color with the resolved depth and stencil, for the stencil method
+  /// The surface's normals, averaged over each pixel's samples (later, the stencil method's resolved lines).
+  GLuint normals_fbo_ = 0, normals_texture_ = 0;
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
 
   FeatureLines lines_cache_;
   LineScratch scratch_;
+  Strokes strokes_;
+  StrokeScratch stroke_scratch_;
   std::vector<glm::vec4> instance_data_;  ///< CPU lines: two endpoints per edge, kinds in draw order
 };
 

@@ -16,6 +16,8 @@ constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,  
                                    LineKind::silhouette_warm, LineKind::boundary, LineKind::nonmanifold};
 
 constexpr float kStencilOffsetFactor = 2.0f, kStencilOffsetUnits = 8.0f;
+// How far (as a fraction of the bounding radius) a line's centre may lie behind the surface and still show.
+constexpr float kLineDepthTolerance = 0.015f;
 
 // For each face, its three vertices interleaved with the far vertex across each edge
 // (GL_TRIANGLES_ADJACENCY); a boundary or non-manifold edge repeats the face's own third vertex, which the
@@ -71,7 +73,7 @@ void Renderer::set_line_uniforms(const GlProgram& program, const FrameSettings& 
   glUniform1i(program.uniform("u_depth"), 1);
   glUniform2f(program.uniform("u_near_far"), cam.near_plane, cam.far_plane);
   glUniform1i(program.uniform("u_orthographic"), cam.orthographic);
-  glUniform1f(program.uniform("u_depth_tolerance"), 0.015f * cam.radius);
+  glUniform1f(program.uniform("u_depth_tolerance"), kLineDepthTolerance * cam.radius);
 }
 
 void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) {
@@ -81,20 +83,29 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
   params.crease_degrees = look_.crease_degrees;
   extract_lines(t, frame.camera.line_view(), params, lines_cache_, scratch_);
 
-  // One buffer of endpoints, kinds one after another in draw order.
+  // Chains of edges, straight runs as one segment (within a third of a pixel, and a fraction of the depth
+  // test's tolerance).
+  const Camera& cam = frame.camera;
+  StrokeParams stroke;
+  stroke.view = cam.view;
+  stroke.projection = cam.projection;
+  stroke.viewport = glm::vec2(cam.width, cam.height);
+  stroke.depth_tolerance = 0.25f * kLineDepthTolerance * cam.radius;
+  for (std::size_t k = 0; k < kLineKindCount; ++k)
+    if (!look_.lines[k].enabled || look_.lines[k].opacity <= 0.0f) lines_cache_.edges[k].clear();
+  build_strokes(lines_cache_, t.positions, stroke, strokes_, stroke_scratch_);
+
+  // One buffer of clip-space endpoints, kinds one after another in draw order.
   instance_data_.clear();
   std::size_t first[kLineKindCount] = {}, count[kLineKindCount] = {};
   for (LineKind kind : kDrawOrder) {
     const auto k = static_cast<std::size_t>(kind);
     first[k] = instance_data_.size() / 2;
-    if (!look_.lines[k].enabled || look_.lines[k].opacity <= 0.0f) continue;
-    for (const glm::uvec2& e : lines_cache_.edges[k]) {
-      instance_data_.push_back(glm::vec4(t.positions[e.x], 1.0f));
-      instance_data_.push_back(glm::vec4(t.positions[e.y], 1.0f));
-    }
-    count[k] = lines_cache_.edges[k].size();
-    stats_.per_kind[k] = count[k];
-    stats_.lines_drawn += count[k];
+    instance_data_.insert(instance_data_.end(), strokes_.segments[k].begin(), strokes_.segments[k].end());
+    count[k] = strokes_.segments[k].size() / 2;
+    stats_.per_kind[k] = lines_cache_.edges[k].size();
+    stats_.lines_drawn += lines_cache_.edges[k].size();
+    stats_.segments_drawn += count[k];
   }
   if (instance_data_.empty()) return;
   glBindBuffer(GL_TEXTURE_BUFFER, line_endpoints_);
@@ -162,16 +173,15 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   const LineStyle& warm = look_.line(LineKind::silhouette_warm);
   const LineStyle& cool = look_.line(LineKind::silhouette_cool);
   if ((!warm.enabled || warm.opacity <= 0) && (!cool.enabled || cool.opacity <= 0)) return;
-  // Over the shaded frame, with the surface's resolved depth and a cleared stencil.
-  glBindFramebuffer(GL_FRAMEBUFFER, stencil_fbo_);
+  // Multisampled, against the surface's own depth: the lines go into the multisampled color (its normals are
+  // resolved and used by now), cleared to transparent, and are then resolved and laid over the frame.
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glStencilMask(0xFF);
   glClearStencil(0);
-  glClear(GL_STENCIL_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   set_line_uniforms(stencil_, frame, mvp);
-  glActiveTexture(GL_TEXTURE1);  // the depth texture is attached here: it must not be bound for sampling too
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glActiveTexture(GL_TEXTURE0);
   const glm::vec3 light = frame.camera.eye_to_mesh(frame.light_eye);
   glUniform3fv(stencil_.uniform("u_light"), 1, glm::value_ptr(light));
   GLfloat range[2] = {1.0f, 1.0f};
@@ -197,7 +207,20 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
   glLineWidth(1.0f);
+  const int w = frame.camera.width, h = frame.camera.height;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, normals_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  composite_.use();
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, normals_texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(composite_.uniform("u_overlay"), 1);
+  glBindVertexArray(present_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
 }
 
 }  // namespace airbrush
