@@ -238,6 +238,43 @@ TEST(Renderer, TransparentBackgroundAndBareFloor) {
   EXPECT_NEAR(bare.at(32, 32).x, 0.7f, 0.01f);
 }
 
+TEST(Renderer, OneLookupPerPixelMatchesTheSurfaceWhereverTheCameraIs) {
+  // The lookup runs only inside the screen rectangle of the mesh's bounding box (the rest is background):
+  // a sphere framed off-centre, close up with the eye inside that box, and far off to one side.
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:96");
+  const SphereMap map = test_map(256);
+  Renderer r(sphere);
+  r.set_map(map);
+  Look look = plain_look();
+  look.background = glm::vec3(0.2f, 0.3f, 0.4f);
+  r.set_look(look);
+  for (const glm::vec3 eye :
+       {glm::vec3(0.6f, 0.3f, 3.0f), glm::vec3(0.2f, 0.1f, 1.2f), glm::vec3(5.0f, 0.0f, 1.0f)}) {
+    CameraParams cp;
+    cp.eye = eye;
+    cp.target = glm::vec3(0.0f);
+    FrameSettings f;
+    f.lines = false;
+    f.blur = false;
+    f.camera = frame_camera(cp, bounding_sphere(*sphere), 96, 64);
+    const Image img = r.render(f);
+    f.bare = true;
+    const Image bare = r.render(f);  // the same coverage, with no lookup at all
+    int surface = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const bool covered = glm::length(glm::vec3(bare.at(x, y)) - look.background.value()) > 0.02f;
+        const glm::vec4 p = img.at(x, y);
+        if (!covered) continue;
+        ++surface;
+        EXPECT_GT(p.z, 0.2f) << x << "," << y;  // the test map's blue is at least 0.25 on the sphere
+        EXPECT_GT(glm::length(glm::vec3(p) - look.background.value()), 0.02f) << x << "," << y;
+      }
+    EXPECT_GT(surface, 200) << eye.x << "," << eye.y << "," << eye.z;
+  }
+}
+
 TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
   test::gl();

@@ -48,7 +48,7 @@ LineMethod parse_line_method(const std::string& name, const std::string& where) 
 }
 
 Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
-    : topology_(std::move(topology)), look_(default_look()) {
+    : topology_(std::move(topology)), bounds_(bounding_sphere(topology_->positions)), look_(default_look()) {
   const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
   const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
   surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
@@ -249,6 +249,28 @@ void Renderer::draw_frame(const FrameSettings& frame) {
 
 void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
   const Camera& cam = frame.camera;
+  // Outside the screen rectangle of the mesh's bounding box there is only background: clear, and shade the
+  // rectangle alone.
+  glClearColor(background.x, background.y, background.z, background.w);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glm::vec2 lo(1.0f), hi(-1.0f);
+  bool behind = false;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner =
+        bounds_.center + bounds_.radius * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+    const glm::vec4 clip = cam.projection * cam.view * glm::vec4(corner, 1.0f);
+    if (clip.w <= 0.0f) behind = true;
+    lo = glm::min(lo, glm::vec2(clip) / clip.w), hi = glm::max(hi, glm::vec2(clip) / clip.w);
+  }
+  if (behind) lo = glm::vec2(-1.0f), hi = glm::vec2(1.0f);
+  const glm::vec2 size(cam.width, cam.height);
+  const glm::ivec2 p0 =
+      glm::clamp(glm::ivec2(glm::floor((lo * 0.5f + 0.5f) * size)) - 1, glm::ivec2(0), glm::ivec2(size));
+  const glm::ivec2 p1 =
+      glm::clamp(glm::ivec2(glm::ceil((hi * 0.5f + 0.5f) * size)) + 1, glm::ivec2(0), glm::ivec2(size));
+  if (p1.x <= p0.x || p1.y <= p0.y) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
   shade_.use();
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, normals_texture_);
@@ -265,6 +287,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glBindVertexArray(present_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {

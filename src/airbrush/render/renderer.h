@@ -85,6 +85,7 @@ class Renderer {
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
   std::shared_ptr<const MeshTopology> topology_;
+  BoundingSphere bounds_;  ///< of the mesh: the surface's pixels lie in its box's screen rectangle
   Look look_;
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
