@@ -19,7 +19,7 @@ function(airbrush_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${label})
 endfunction()
 
-file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
+file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS core/*.cpp geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
 # The renderer's tests: headless (EGL), labelled gl. scripts/test runs every test with DISPLAY unset, and

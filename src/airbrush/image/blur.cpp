@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "airbrush/core/float4.h"
+#include "airbrush/core/thread_scratch.h"
 
 namespace airbrush {
 
@@ -26,7 +27,8 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
   const int radius = static_cast<int>(kernel.size() / 2), taps = 2 * radius + 1;
   const int w = image.width, h = image.height;
   // Kept between calls (a renderer blurs every frame at one size); grown, never shrunk.
-  thread_local std::vector<glm::vec4> tmp_storage;
+  ThreadScratch<std::vector<glm::vec4>, struct GaussianBlurTag> scratch;
+  std::vector<glm::vec4>& tmp_storage = scratch.get();
   tmp_storage.resize(std::max(tmp_storage.size(), image.pixels.size()));
   glm::vec4* tmp = tmp_storage.data();
   // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.

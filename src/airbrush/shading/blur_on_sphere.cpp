@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "airbrush/core/float4.h"
+#include "airbrush/core/thread_scratch.h"
 #include "airbrush/image/blur.h"
 
 namespace airbrush {
@@ -135,13 +136,6 @@ struct Workspace {
   std::vector<float4> weight;              // per entry of order: the trilinear weights towards the next ones
 };
 
-// This thread's workspace. (Tasks on other threads must be handed this reference: naming a thread_local
-// there would give them their own.)
-Workspace& this_threads_workspace() {
-  thread_local Workspace ws;
-  return ws;
-}
-
 // Orders the disk texels by the grid layer of their voxel, and notes each one's voxel and weights.
 void plan_splat(const Grid& g, const DiskLayout& disk, Workspace& ws) {
   const std::size_t count = disk.inside.size();
@@ -187,7 +181,8 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
   g.n[0] = g.n[1] = static_cast<int>(std::ceil((2.0f + 2.0f * margin) / h)) + 2;
   g.n[2] = static_cast<int>(std::ceil((1.0f + 2.0f * margin) / h)) + 2;
   g.stride[0] = 1, g.stride[1] = std::size_t(g.n[0]), g.stride[2] = std::size_t(g.n[0]) * g.n[1];
-  Workspace& ws = this_threads_workspace();
+  ThreadScratch<Workspace> scratch;
+  Workspace& ws = scratch.get();
   ws.voxels.resize(g.stride[2] * g.n[2]);
   g.v = ws.voxels.data();
 

@@ -151,7 +151,8 @@ void RegionsBuilder::build(const Image& art, const std::vector<Region>& regions,
     while (span_end < spans_.size() && spans_[span_end].first - first < kChunkSamples) ++span_end;
     const Span& tail = spans_[span_end - 1];
     const std::size_t count = tail.first + std::size_t(tail.x1 - tail.x0 + 1) - first;
-    samples_.resize(std::max(samples_.size(), count + 4));  // + 4: the last lanes of a span may spill
+    samples_.resize(
+        std::max(samples_.size(), count + 4));  // + 4: the lanes past the last span end point here
     tbb::parallel_for(tbb::blocked_range<std::size_t>(span_begin, span_end, 16),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t si = range.begin(); si != range.end(); ++si)

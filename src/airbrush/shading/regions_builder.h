@@ -71,7 +71,7 @@ class RegionsBuilder {
     glm::vec3 color;
   };
   void compute_spans(const Image& art);
-  /// Writes a span's samples to out[0 .. x1 - x0] (and may write up to three entries beyond).
+  /// Writes a span's samples to out[0 .. x1 - x0].
   void compute_samples(const Image& art, const Span& span, int size, Parameterization p, Sample* out) const;
   /// Splits the map rows into `bands` bands holding about equal numbers of the first `count` samples.
   void balance_bands(std::size_t count, int size, int bands);
