@@ -62,6 +62,7 @@ void BM_DragonFullLookVsBare(benchmark::State& state) {
   state.counters["bare_ms"] = b * 1e3;
   state.counters["ratio_to_bare"] = f / b;
   state.counters["lines"] = static_cast<double>(s->renderer->stats().lines_drawn);
+  state.counters["line_segments"] = static_cast<double>(s->renderer->stats().segments_drawn);
 }
 BENCHMARK(BM_DragonFullLookVsBare)->Iterations(5)->Unit(benchmark::kMillisecond);
 
