@@ -90,7 +90,8 @@ class StudioApp {
   BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
   std::unique_ptr<Renderer> renderer_;
   SphereMap map_;
-  RegionsBuilder regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
+  RegionsBuilder
+      regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
   std::string map_key_;
   Image art_;
   std::string art_loaded_, capture_opened_for_ = "-";
