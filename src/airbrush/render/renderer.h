@@ -106,7 +106,8 @@ class Renderer {
   LineScratch scratch_;
   Strokes strokes_;
   StrokeScratch stroke_scratch_;
-  std::vector<glm::vec4> instance_data_;  ///< CPU lines: two endpoints per edge, kinds in draw order
+  std::vector<glm::vec4>
+      segment_endpoints_;  ///< CPU lines: two clip-space endpoints per segment, kinds in draw order
 };
 
 }  // namespace airbrush

@@ -96,20 +96,21 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
   build_strokes(lines_cache_, t.positions, stroke, strokes_, stroke_scratch_);
 
   // One buffer of clip-space endpoints, kinds one after another in draw order.
-  instance_data_.clear();
+  segment_endpoints_.clear();
   std::size_t first[kLineKindCount] = {}, count[kLineKindCount] = {};
   for (LineKind kind : kDrawOrder) {
     const auto k = static_cast<std::size_t>(kind);
-    first[k] = instance_data_.size() / 2;
-    instance_data_.insert(instance_data_.end(), strokes_.segments[k].begin(), strokes_.segments[k].end());
+    first[k] = segment_endpoints_.size() / 2;
+    segment_endpoints_.insert(segment_endpoints_.end(), strokes_.segments[k].begin(),
+                              strokes_.segments[k].end());
     count[k] = strokes_.segments[k].size() / 2;
     stats_.per_kind[k] = lines_cache_.edges[k].size();
     stats_.lines_drawn += lines_cache_.edges[k].size();
     stats_.segments_drawn += count[k];
   }
-  if (instance_data_.empty()) return;
+  if (segment_endpoints_.empty()) return;
   glBindBuffer(GL_TEXTURE_BUFFER, line_endpoints_);
-  glBufferData(GL_TEXTURE_BUFFER, instance_data_.size() * sizeof(glm::vec4), instance_data_.data(),
+  glBufferData(GL_TEXTURE_BUFFER, segment_endpoints_.size() * sizeof(glm::vec4), segment_endpoints_.data(),
                GL_STREAM_DRAW);
   set_line_uniforms(lines_, frame, mvp);
   glActiveTexture(GL_TEXTURE2);

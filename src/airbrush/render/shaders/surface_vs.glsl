@@ -5,11 +5,9 @@ layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform mat3 u_normal_matrix;
-out vec3 v_eye_position;
 out vec3 v_eye_normal;
 void main() {
   vec4 p = u_model_view * vec4(a_position, 1.0);
-  v_eye_position = p.xyz;
   v_eye_normal = u_normal_matrix * a_normal;
   gl_Position = u_projection * p;
 }
