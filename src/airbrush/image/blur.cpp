@@ -55,16 +55,13 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
     }
   });
   tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<const glm::vec4*> src(taps);  // the rows under each tap, clamped at the edges
     for (int y = rows.begin(); y != rows.end(); ++y) {
       glm::vec4* out = &image.pixels[std::size_t(y) * w];
-      const glm::vec4* src[64];
-      const int n = std::min(taps, 64);
-      for (int i = 0; i < n; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
+      for (int i = 0; i < taps; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
       for (int x = 0; x < w; ++x) {
         float4 acc{};
-        for (int i = 0; i < n; ++i) acc += kernel[i] * load4(src[i][x]);
-        for (int i = n; i < taps; ++i)
-          acc += kernel[i] * load4(tmp[std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w + x]);
+        for (int i = 0; i < taps; ++i) acc += kernel[i] * load4(src[i][x]);
         store4(out[x], acc);
       }
     }

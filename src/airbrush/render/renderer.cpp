@@ -64,17 +64,15 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   const MeshTopology& t = *topology_;
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
-  glGenBuffers(1, &positions_);
-  glBindBuffer(GL_ARRAY_BUFFER, positions_);
-  glBufferData(GL_ARRAY_BUFFER, t.positions.size() * sizeof(glm::vec3), t.positions.data(), GL_STATIC_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(0);
-  glGenBuffers(1, &normals_);
-  glBindBuffer(GL_ARRAY_BUFFER, normals_);
-  glBufferData(GL_ARRAY_BUFFER, t.vertex_normals.size() * sizeof(glm::vec3), t.vertex_normals.data(),
-               GL_STATIC_DRAW);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(1);
+  const auto upload_attribute = [](GLuint location, GLuint& buffer, const std::vector<glm::vec3>& data) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(glm::vec3), data.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(location);
+  };
+  upload_attribute(0, positions_, t.positions);
+  upload_attribute(1, normals_, t.vertex_normals);
   glGenBuffers(1, &indices_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
@@ -284,10 +282,14 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glUniformMatrix4fv(shade_.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
   glUniform2f(shade_.uniform("u_viewport"), float(cam.width), float(cam.height));
   glUniform4f(shade_.uniform("u_background"), background.x, background.y, background.z, background.w);
+  draw_full_screen();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_full_screen() const {
   glBindVertexArray(present_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
-  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {
@@ -347,9 +349,7 @@ void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y
   glBindTexture(GL_TEXTURE_2D, resolve_color_);
   glUniform1i(present_.uniform("u_frame"), 0);
   glUniform3f(present_.uniform("u_background"), background.x, background.y, background.z);
-  glBindVertexArray(present_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
+  draw_full_screen();
 }
 
 }  // namespace airbrush

@@ -77,6 +77,8 @@ class Renderer {
   void ensure_framebuffers(int width, int height);
   void draw_frame(const FrameSettings& frame);
   void draw_surface(const FrameSettings& frame);
+  /// One triangle covering the viewport, for the full-screen passes (their vertex shader is present_vs).
+  void draw_full_screen() const;
   void draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);

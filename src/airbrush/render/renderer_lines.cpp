@@ -219,9 +219,7 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glBindTexture(GL_TEXTURE_2D, normals_texture_);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_overlay"), 1);
-  glBindVertexArray(present_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
+  draw_full_screen();
 }
 
 }  // namespace airbrush
