@@ -35,3 +35,10 @@ if(AIRBRUSH_BUILD_STUDIO)
     LIBS airbrush_studio_doc airbrush_core TIMEOUT 600 DEPENDS airbrush-studio LABEL gl)
   target_compile_definitions(airbrush_studio_tests PRIVATE AIRBRUSH_STUDIO="$<TARGET_FILE:airbrush-studio>")
 endif()
+
+# The render-farm recipe on a real single-node Slurm cluster that the test starts and stops itself (label
+# farm; it uses the Release CLI, so the sanitizer pass leaves it out).
+add_test(NAME farm.slurm_array
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:airbrush> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test-output/slurm)
+set_tests_properties(farm.slurm_array PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 400)

@@ -32,11 +32,18 @@ double median(std::vector<double> values);
 /// Prints `json` to stdout, the only thing a --json command writes there.
 void print_json(const nlohmann::json& json);
 
+/// Thrown by a command that has reported its failures itself, line by line: main exits with `code` and prints
+/// nothing more.
+struct ReportedFailure {
+  int code = 2;
+};
+
 // Each subcommand registers itself on the app.
 void add_info_command(CLI::App& app);
 void add_lines_command(CLI::App& app);
 void add_envmap_command(CLI::App& app);
 void add_look_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 
 }  // namespace airbrush::cli

@@ -14,11 +14,14 @@ int main(int argc, char** argv) {
   airbrush::cli::add_envmap_command(app);
   airbrush::cli::add_look_command(app);
   airbrush::cli::add_render_command(app);
+  airbrush::cli::add_batch_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const airbrush::cli::ReportedFailure& f) {
+    return f.code;
   } catch (const airbrush::Error& e) {
     std::cerr << "airbrush: " << e.what() << std::endl;
     return e.exit_code();

@@ -1,0 +1,249 @@
+#include "render_job.h"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/look/look_map.h"
+#include "cli_common.h"
+
+namespace airbrush::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const std::size_t x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t a = 0, b = 0;
+    const int w = std::stoi(text.substr(0, x), &a), h = std::stoi(text.substr(x + 1), &b);
+    if (a != x || b != text.size() - x - 1 || w < 1 || h < 1 || w > 16384 || h > 16384)
+      throw std::invalid_argument("range");
+    return {w, h};
+  } catch (const std::exception&) {
+    throw Error("--size", "expected WxH from 1x1 to 16384x16384, got '" + text + "'");
+  }
+}
+
+/// A whole non-negative decimal number, or nullopt.
+std::optional<int> parse_index(const std::string& text) {
+  int value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < 0) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+void add_render_options(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("mesh", o.mesh, "Mesh file or builtin:NAME")->capture_default_str();
+  cmd.add_option("--look", o.look, "The look (JSON; see 'airbrush look --default')");
+  cmd.add_option("--matcap", o.matcap,
+                 "Shade with this image as an orthographic lit sphere (overrides the look)");
+  cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  cmd.add_flag("--ortho", o.ortho, "Orthographic projection");
+  cmd.add_option("--fov", o.fov, "Perspective field of view across the shorter side, degrees")
+      ->check(CLI::Range(1.0f, 170.0f))
+      ->capture_default_str();
+  auto* vd =
+      cmd.add_option("--view-dir", o.view_dir, "The direction the camera looks, X,Y,Z (default 0,0,-1)");
+  auto* eye = cmd.add_option("--eye", o.eye, "The eye point X,Y,Z (looking at --target)");
+  vd->excludes(eye);
+  cmd.add_option("--target", o.target, "The point looked at (default: the centre of the bounding box)");
+  cmd.add_option("--up", o.up, "The up direction (default 0,1,0)");
+  cmd.add_option("--margin", o.margin,
+                 "Room around the bounding sphere, a fraction of its radius (default 0.15)")
+      ->check(CLI::Range(0.0f, 10.0f));
+  cmd.add_option("--light", o.light,
+                 "Direction towards the light in eye space X,Y,Z (default: upper left front)");
+  cmd.add_flag("--no-lines", o.no_lines, "Draw no lines");
+  cmd.add_flag("--no-blur", o.no_blur, "Skip the image-space blur");
+  cmd.add_option("--line-method", o.line_method, "Line method: cpu, stencil or geometry")
+      ->capture_default_str();
+  cmd.add_option("--background", o.background, "Background #rrggbb or transparent (default: the look's)");
+  cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")
+      ->check(CLI::Range(1, 100000));
+  cmd.add_option(
+      "--frames", o.frames,
+      "With --turntable N: only frames A:B (inclusive, 0-based), named and drawn as in the full run");
+  cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
+      ->check(CLI::Range(1, 100000));
+  cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
+  cmd.add_flag("--bare", o.bare,
+               "The floor: the same geometry, one constant color, depth test, nothing else");
+  cmd.add_flag("--keep-orientation", o.keep_orientation, "Do not re-orient faces consistently");
+  cmd.add_option("-o,--output", o.out, "Output image (.png sRGB, or .exr linear)")->capture_default_str();
+}
+
+FrameRange parse_frames(const std::string& text, int turntable) {
+  const int n = std::max(turntable, 1);
+  if (text.empty()) return {0, n - 1};
+  if (turntable < 1) throw Error("--frames", "needs --turntable N");
+  const std::size_t colon = text.find(':');
+  const auto first = parse_index(text.substr(0, colon));
+  const auto last = colon == std::string::npos ? first : parse_index(text.substr(colon + 1));
+  if (!first || !last) throw Error("--frames", "expected A:B or A, frame numbers from 0, got '" + text + "'");
+  if (*first > *last)
+    throw Error("--frames", "the first frame " + std::to_string(*first) + " is after the last");
+  if (*last >= n)
+    throw Error("--frames", "frame " + std::to_string(*last) + " is past the turntable's last frame " +
+                                std::to_string(n - 1));
+  return {*first, *last};
+}
+
+std::string frame_path(const std::string& out, int i) {
+  const fs::path p(out);
+  char index[16];
+  std::snprintf(index, sizeof index, "_%04d", i);
+  return (p.parent_path() / (p.stem().string() + index + p.extension().string())).string();
+}
+
+std::vector<std::string> RenderJob::outputs() const {
+  std::vector<std::string> files;
+  if (options.out.empty() || options.out == "-") return files;
+  if (options.turntable == 0) return {options.out};
+  for (int i = frames.first; i <= frames.last; ++i) files.push_back(frame_path(options.out, i));
+  return files;
+}
+
+RenderJob check_render_job(const RenderOptions& o) {
+  RenderJob job;
+  job.options = o;
+  if (!o.light.empty()) {
+    const glm::vec3 light = parse_vec3(o.light, "--light");
+    if (glm::length(light) == 0.0f) throw Error("--light", "must not be zero");
+    job.light = glm::normalize(light);
+  }
+  if (!o.background.empty())
+    job.background = o.background == "transparent"
+                         ? std::nullopt
+                         : std::optional<glm::vec3>(parse_hex_color(o.background, "--background"));
+  std::tie(job.width, job.height) = parse_size(o.size);
+  job.method = parse_line_method(o.line_method, "--line-method");
+  job.frames = parse_frames(o.frames, o.turntable);
+
+  CameraParams& cp = job.camera;
+  cp.orthographic = o.ortho;
+  cp.fov_degrees = o.fov;
+  if (o.margin >= 0.0f) cp.margin = o.margin;
+  if (!o.view_dir.empty()) cp.view_dir = parse_vec3(o.view_dir, "--view-dir");
+  if (!o.eye.empty()) cp.eye = parse_vec3(o.eye, "--eye");
+  if (!o.target.empty()) cp.target = parse_vec3(o.target, "--target");
+  if (!o.up.empty()) cp.up = parse_vec3(o.up, "--up");
+
+  if (o.out.empty()) throw Error("--output", "must not be empty");
+  if (o.out == "-") {
+    if (!o.stats && o.repeat == 0) throw Error("--output", "'-' writes nothing; it is only for --stats");
+  } else {
+    std::string ext = fs::path(o.out).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png" && ext != ".exr")
+      throw Error(o.out, "unsupported output format '" + ext + "' (use .png or .exr)");
+  }
+  return job;
+}
+
+RenderSession::RenderSession() = default;
+RenderSession::~RenderSession() {
+  renderer_.reset();  // before the context it lives in
+}
+
+void RenderSession::use_mesh(const RenderJob& job) {
+  const std::string key = job.options.mesh + (job.options.keep_orientation ? "\n1" : "\n0");
+  if (renderer_ && key == mesh_key_) return;
+  renderer_.reset();
+  topology_.reset();
+  mesh_key_.clear();
+  LoadedMesh loaded = load_topology(job.options.mesh, {job.options.keep_orientation});
+  topology_ = std::make_shared<const MeshTopology>(std::move(loaded.topology));
+  sphere_ = bounding_sphere(topology_->positions);
+  if (!gl_) gl_ = HeadlessGl::create();
+  renderer_ = std::make_unique<Renderer>(topology_);
+  renderer_look_key_.clear();
+  renderer_map_key_.clear();
+  mesh_key_ = key;
+}
+
+void RenderSession::load_look(const RenderJob& job) {
+  if (look_loaded_ && job.options.look == look_path_) return;
+  look_loaded_ = false;
+  look_ = job.options.look.empty() ? default_look() : airbrush::load_look(job.options.look);
+  look_path_ = job.options.look;
+  look_loaded_ = true;
+  map_.reset();
+}
+
+void RenderSession::apply_look(const RenderJob& job) {
+  const RenderOptions& o = job.options;
+  Look look = look_;
+  if (!o.matcap.empty()) {
+    look.source = ShadingSource::image;
+    look.image_path = o.matcap;
+    look.image_circle.reset();
+  }
+  if (job.background) look.background = *job.background;
+  // With --matcap the image is a standard orthographic matcap; the map keeps its own texels where it can.
+  const std::string map_key = look_path_ + "\n" + o.matcap + "\n" + o.light;
+  if (!map_ || map_key != map_key_) {
+    map_.reset();
+    map_ = build_map(look, job.light);
+    map_key_ = map_key;
+    renderer_map_key_.clear();
+  }
+  if (renderer_map_key_ != map_key_) {
+    renderer_->set_map(*map_);
+    renderer_map_key_ = map_key_;
+  }
+  const std::string look_key = map_key_ + "\n" + o.background;
+  if (renderer_look_key_ != look_key) {
+    renderer_->set_look(look);
+    renderer_look_key_ = look_key;
+  }
+}
+
+Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings& frame) {
+  load_look(job);  // first: a bad look is reported before a large mesh is loaded
+  use_mesh(job);
+  apply_look(job);
+  const RenderOptions& o = job.options;
+  frame.light_eye = job.light.value_or(glm::normalize(look_.palette.light));
+  frame.lines = !o.no_lines;
+  frame.blur = !o.no_blur;
+  frame.bare = o.bare;
+  frame.method = job.method;
+  CameraParams cp = job.camera;
+  if (o.turntable > 0) {
+    const float angle = 360.0f * static_cast<float>(index) / static_cast<float>(o.turntable);
+    const glm::mat4 rot = glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(cp.up));
+    cp.view_dir = glm::vec3(rot * glm::vec4(job.camera.view_dir, 0.0f));
+    if (cp.eye) cp.eye = sphere_.center + glm::vec3(rot * glm::vec4(*job.camera.eye - sphere_.center, 0.0f));
+  }
+  frame.camera = frame_camera(cp, sphere_, job.width, job.height);
+  return *renderer_;
+}
+
+RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
+  Result result;
+  const std::vector<std::string> files = job.outputs();
+  for (int i = job.frames.first; i <= job.frames.last; ++i) {
+    FrameSettings frame;
+    Renderer& renderer = prepare(job, i, frame);
+    const Image image = renderer.render(frame);
+    if (!files.empty()) write_image(image, files[static_cast<std::size_t>(i - job.frames.first)]);
+    ++result.frames;
+    result.lines = renderer.stats().lines_drawn;
+    result.segments = renderer.stats().segments_drawn;
+    if (on_frame) on_frame();
+  }
+  result.triangles = topology_ ? topology_->face_count() : 0;
+  return result;
+}
+
+}  // namespace airbrush::cli

@@ -1,0 +1,103 @@
+// What `airbrush render` takes, checked before anything is loaded, and a RenderSession that renders such
+// jobs one after another, keeping what consecutive jobs share: the GL context, the mesh with its topology
+// and renderer, the look, and its map. `render` runs one job; `batch` runs many in one process.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/look/look.h"
+#include "airbrush/render/camera.h"
+#include "airbrush/render/gl_context.h"
+#include "airbrush/render/renderer.h"
+
+namespace airbrush::cli {
+
+/// render's options as given, before any checking.
+struct RenderOptions {
+  std::string mesh = "builtin:head", look, matcap, size = "1024x1280", view_dir, eye, target, up, light;
+  std::string line_method = "cpu", background, frames, out = "portrait.png";
+  bool ortho = false, no_lines = false, no_blur = false, stats = false, bare = false,
+       keep_orientation = false;
+  float fov = 30.0f, margin = -1.0f;
+  int turntable = 0, repeat = 0;
+};
+
+/// Registers render's positional mesh and its options on `cmd`, bound to `o`. `render` and each job of
+/// `batch` parse through it, so both take exactly the same options.
+void add_render_options(CLI::App& cmd, RenderOptions& o);
+
+/// Frames first..last (inclusive) of a job: of its turntable, or the single frame 0 without one.
+struct FrameRange {
+  int first = 0, last = 0;
+  int count() const { return last - first + 1; }
+};
+
+/// Parses `--frames A:B` (or `A`, one frame) for an N-frame turntable: 0 <= A <= B < N. An empty text is
+/// every frame. Throws Error naming --frames.
+FrameRange parse_frames(const std::string& text, int turntable);
+
+/// The file of turntable frame `i`: OUT_0007.png beside OUT.png, as a full turntable names it.
+std::string frame_path(const std::string& out, int i);
+
+/// A render job with every option that needs no file parsed and checked.
+struct RenderJob {
+  RenderOptions options;
+  int width = 0, height = 0;
+  LineMethod method = LineMethod::cpu;
+  std::optional<glm::vec3> light;                      ///< --light, normalized
+  std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
+  CameraParams camera;
+  FrameRange frames;
+
+  /// The files the job writes, frame by frame (none for `-o -`).
+  std::vector<std::string> outputs() const;
+};
+
+/// Checks `o`: sizes, vectors, colors, the line method, the frame range and the output's format. Throws
+/// Error naming the option.
+RenderJob check_render_job(const RenderOptions& o);
+
+/// Renders jobs in one GL context, reusing the mesh, look and map of the previous job when they are the same.
+class RenderSession {
+ public:
+  RenderSession();
+  ~RenderSession();
+
+  struct Result {
+    int frames = 0;  ///< frames written
+    std::size_t triangles = 0, lines = 0, segments = 0;
+  };
+  /// Renders the job's frames and writes each atomically; `on_frame` is called after each. Throws Error.
+  Result run(const RenderJob& job, const std::function<void()>& on_frame = {});
+
+  /// Prepares the job's renderer and its frame settings for frame `index` without rendering, for timing.
+  Renderer& prepare(const RenderJob& job, int index, FrameSettings& frame);
+
+  const MeshTopology& topology() const { return *topology_; }
+  const HeadlessGl& gl() const { return *gl_; }
+
+ private:
+  void load_look(const RenderJob& job);
+  void use_mesh(const RenderJob& job);
+  /// The job's map and line styles on the renderer, the map built again only when its source changed.
+  void apply_look(const RenderJob& job);
+
+  std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
+  std::string mesh_key_;
+  std::shared_ptr<const MeshTopology> topology_;
+  BoundingSphere sphere_;
+  std::unique_ptr<Renderer> renderer_;
+  bool look_loaded_ = false;
+  std::string look_path_, map_key_, renderer_map_key_, renderer_look_key_;
+  Look look_;
+  std::optional<SphereMap> map_;
+};
+
+}  // namespace airbrush::cli
