@@ -116,7 +116,10 @@ int run_batch(const BatchOptions& o) {
                 {"frames", frames},
                 {"seconds", seconds},
                 {"shard", {shard.index, shard.count}},
-                {"jobs_in_file", lines.size()}});
+                {"jobs_in_file", lines.size()},
+                {"meshes_loaded", session.meshes_loaded()},
+                {"looks_loaded", session.looks_loaded()},
+                {"maps_built", session.maps_built()}});
   return exit_code == 3 ? 1 : exit_code;  // an internal failure outranks bad input
 }
 

@@ -169,6 +169,7 @@ void RenderSession::use_mesh(const RenderJob& job) {
   renderer_look_key_.clear();
   renderer_map_key_.clear();
   mesh_key_ = key;
+  ++meshes_loaded_;
 }
 
 void RenderSession::load_look(const RenderJob& job) {
@@ -177,6 +178,7 @@ void RenderSession::load_look(const RenderJob& job) {
   look_ = job.options.look.empty() ? default_look() : airbrush::load_look(job.options.look);
   look_path_ = job.options.look;
   look_loaded_ = true;
+  ++looks_loaded_;
   map_.reset();
 }
 
@@ -196,6 +198,7 @@ void RenderSession::apply_look(const RenderJob& job) {
     map_ = build_map(look, job.light);
     map_key_ = map_key;
     renderer_map_key_.clear();
+    ++maps_built_;
   }
   if (renderer_map_key_ != map_key_) {
     renderer_->set_map(*map_);

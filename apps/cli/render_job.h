@@ -81,6 +81,10 @@ class RenderSession {
   Renderer& prepare(const RenderJob& job, int index, FrameSettings& frame);
 
   const MeshTopology& topology() const { return *topology_; }
+  /// How often a mesh, a look and a map were loaded or built (not reused from the previous job).
+  int meshes_loaded() const { return meshes_loaded_; }
+  int looks_loaded() const { return looks_loaded_; }
+  int maps_built() const { return maps_built_; }
   const HeadlessGl& gl() const { return *gl_; }
 
  private:
@@ -98,6 +102,7 @@ class RenderSession {
   std::string look_path_, map_key_, renderer_map_key_, renderer_look_key_;
   Look look_;
   std::optional<SphereMap> map_;
+  int meshes_loaded_ = 0, looks_loaded_ = 0, maps_built_ = 0;
 };
 
 }  // namespace airbrush::cli

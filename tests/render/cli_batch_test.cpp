@@ -131,10 +131,15 @@ TEST(CliBatch, SkipExistingRerunsOnlyWhatIsMissing) {
   EXPECT_EQ(j["skipped"].get<int>(), 2);
   EXPECT_EQ(j["done"].get<int>(), 1) << "the job whose frame 3 was gone";
   EXPECT_EQ(j["frames"].get<int>(), 2);
+  EXPECT_EQ(j["meshes_loaded"].get<int>(), 1);
   EXPECT_EQ(fs::last_write_time(dir / "out" / frame(0)), before) << "a skipped job's frames are left alone";
   EXPECT_EQ(bytes_of(dir / "out" / frame(3)), bytes_of(reference_turntable() / frame(3)));
-  // Without the flag every job runs again.
-  EXPECT_EQ(nlohmann::json::parse(run_cli("batch " + q(jobs) + " --stats").out)["done"].get<int>(), 3);
+  // Without the flag every job runs again, the mesh, look and map loaded once for all three.
+  const auto all = nlohmann::json::parse(run_cli("batch " + q(jobs) + " --stats").out);
+  EXPECT_EQ(all["done"].get<int>(), 3);
+  EXPECT_EQ(all["meshes_loaded"].get<int>(), 1);
+  EXPECT_EQ(all["looks_loaded"].get<int>(), 1);
+  EXPECT_EQ(all["maps_built"].get<int>(), 1);
 }
 
 TEST(CliBatch, BadLinesAreReportedAndTheOthersGoOn) {
@@ -228,7 +233,10 @@ TEST(CliBatch, MakeJobsCoversEveryMeshAndFrame) {
 
   const auto run = run_cli("batch " + q(dir / "farm" / "jobs.jsonl") + " --stats");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(nlohmann::json::parse(run.out)["frames"].get<int>(), 10);
+  const auto stats = nlohmann::json::parse(run.out);
+  EXPECT_EQ(stats["frames"].get<int>(), 10);
+  EXPECT_EQ(stats["meshes_loaded"].get<int>(), 2) << "each mesh once, for its three consecutive jobs";
+  EXPECT_EQ(stats["looks_loaded"].get<int>(), 1);
   for (const char* name : {"a_tetra", "b_tetra"})
     for (int i = 0; i < 5; ++i) {
       char file[64];
