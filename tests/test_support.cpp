@@ -1,6 +1,7 @@
 #include "test_support.h"
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +12,21 @@ namespace airbrush::test {
 std::filesystem::path shared_data() {
   const std::filesystem::path p(AIRBRUSH_SHARED_DATA);
   return std::filesystem::is_directory(p / "meshes") ? p : std::filesystem::path();
+}
+
+std::vector<std::filesystem::path> shared_meshes() {
+  std::vector<std::filesystem::path> out;
+  const std::filesystem::path root = shared_data();
+  if (root.empty()) return out;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root / "meshes")) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = entry.path().filename().string();
+    for (const std::string ext : {".obj", ".ply", ".ply.gz", ".off", ".stl", ".glb", ".gltf"})
+      if (name.size() > ext.size() && name.compare(name.size() - ext.size(), std::string::npos, ext) == 0)
+        out.push_back(entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::filesystem::path output_dir(const std::string& name) {

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,8 @@ namespace airbrush::test {
 
 /// ../shared/data beside the project root, or an empty path when it is absent.
 std::filesystem::path shared_data();
+/// Every mesh file under ../shared/data/meshes, sorted (none when it is absent).
+std::vector<std::filesystem::path> shared_meshes();
 /// A fresh folder under the build tree for this test's outputs.
 std::filesystem::path output_dir(const std::string& name);
 

@@ -1,5 +1,5 @@
 // airbrush lines MESH (--eye X,Y,Z | --view-dir X,Y,Z) [--light X,Y,Z] [--crease DEG] [--json] [--edges]
-//                [--repeat N]
+//                [--search hierarchy|brute] [--repeat N]
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -8,13 +8,14 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/line_hierarchy.h"
 #include "cli_common.h"
 
 namespace airbrush::cli {
 
 void add_lines_command(CLI::App& app) {
   struct Options {
-    std::string mesh, eye, view_dir, light;
+    std::string mesh, eye, view_dir, light, search = "hierarchy";
     float crease = 60.0f;
     bool json = false, edges = false, keep_orientation = false, serial = false;
     int repeat = 0;
@@ -38,6 +39,11 @@ void add_lines_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--keep-orientation", opt->keep_orientation, "Do not re-orient faces consistently");
   cmd->add_flag("--serial", opt->serial, "Extract on one thread (the result is the same)");
+  cmd->add_option("--search", opt->search,
+                  "How to find the lines: hierarchy (skips clusters of faces that all face one way) or brute "
+                  "(tests every edge); the results are identical")
+      ->check(CLI::IsMember({"hierarchy", "brute"}))
+      ->capture_default_str();
   cmd->callback([opt] {
     if (opt->eye.empty() == opt->view_dir.empty())
       throw Error("lines", "give exactly one of --eye or --view-dir");
@@ -60,14 +66,38 @@ void add_lines_command(CLI::App& app) {
     if (!opt->light.empty()) params.light = parse_vec3(opt->light, "--light");
     if (glm::length(params.light) > 0.0f) params.light = glm::normalize(params.light);
 
+    const bool brute = opt->search == "brute";
+    auto t0 = std::chrono::steady_clock::now();
+    const LineHierarchy hierarchy = brute ? LineHierarchy() : LineHierarchy(t);
+    const double build_ms = ms_since(t0);
     FeatureLines lines;
     LineScratch scratch;
-    extract_lines(t, view, params, lines, scratch);
-    std::vector<double> times;
+    HierarchyScratch hierarchy_scratch;
+    std::vector<ContourSegment> contour;
+    ContourScratch contour_scratch;
+    SearchStats stats{1.0, 1.0};
+    auto extract = [&] {
+      if (brute)
+        extract_lines(t, view, params, lines, scratch);
+      else
+        hierarchy.extract(t, view, params, lines, hierarchy_scratch, &stats);
+    };
+    auto extract_contour = [&] {
+      if (brute)
+        extract_contours(t, view, contour, contour_scratch, opt->serial);
+      else
+        hierarchy.extract_contours(t, view, contour, hierarchy_scratch, opt->serial, &stats);
+    };
+    extract();
+    extract_contour();
+    std::vector<double> times, contour_times;
     for (int i = 0; i < opt->repeat; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      extract_lines(t, view, params, lines, scratch);
+      t0 = std::chrono::steady_clock::now();
+      extract();
       times.push_back(ms_since(t0));
+      t0 = std::chrono::steady_clock::now();
+      extract_contour();
+      contour_times.push_back(ms_since(t0));
     }
 
     nlohmann::json j;
@@ -75,7 +105,22 @@ void add_lines_command(CLI::App& app) {
     j["edges"] = t.edge_count();
     for (std::size_t k = 0; k < kLineKindCount; ++k)
       j[std::string(line_kind_name(static_cast<LineKind>(k)))] = lines.edges[k].size();
-    if (opt->repeat > 0) j["extract_ms_median"] = median(times);
+    j["contour_segments"] = contour.size();
+    j["search"] = opt->search;
+    j["faces_visited"] = stats.faces_visited;
+    j["contour_faces_visited"] = stats.contour_faces_visited;
+    if (!brute) {
+      // The hierarchy hands a mesh it can skip little of (a noisy scan) to brute force: the same lines.
+      j["search_used"] = stats.brute_force ? "brute" : "hierarchy";
+      j["contour_search_used"] = stats.contour_brute_force ? "brute" : "hierarchy";
+      j["hierarchy_build_ms"] = build_ms;
+      j["hierarchy_bytes"] = hierarchy.memory_bytes();
+      j["hierarchy_probe_faces_visited"] = hierarchy.probe_faces_visited();
+    }
+    if (opt->repeat > 0) {
+      j["extract_ms_median"] = median(times);
+      j["contour_ms_median"] = median(contour_times);
+    }
     if (opt->edges) {
       nlohmann::json lists;
       for (std::size_t k = 0; k < kLineKindCount; ++k) {
@@ -94,7 +139,12 @@ void add_lines_command(CLI::App& app) {
       const std::string name(line_kind_name(static_cast<LineKind>(k)));
       std::cout << "  " << name << ": " << lines.edges[k].size() << "\n";
     }
-    if (opt->repeat > 0) std::cout << "  extract_ms_median: " << median(times) << "\n";
+    std::cout << "  contour_segments: " << contour.size() << "\n";
+    std::cout << "  search: " << opt->search << " (faces visited " << stats.faces_visited
+              << ", for the contour " << stats.contour_faces_visited << ")\n";
+    if (opt->repeat > 0)
+      std::cout << "  extract_ms_median: " << median(times)
+                << ", contour_ms_median: " << median(contour_times) << "\n";
     if (opt->edges)
       for (std::size_t k = 0; k < kLineKindCount; ++k)
         for (const auto& e : lines.edges[k])

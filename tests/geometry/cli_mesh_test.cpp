@@ -35,6 +35,28 @@ TEST(CliLines, CubeFromACornerAsJsonWithEdges) {
   EXPECT_EQ(j["edge_lists"]["ridge"].size(), 3u);
 }
 
+TEST(CliLines, SearchesAgreeAndReportWhatTheyVisited) {
+  const std::string base = "lines builtin:head --eye 0.4,0.3,3 --crease 20 --json --edges";
+  const auto brute = nlohmann::json::parse(run_cli(base + " --search brute").out);
+  const auto fast = run_cli(base + " --repeat 2");  // hierarchy is the default
+  ASSERT_EQ(fast.exit_code, 0) << fast.err;
+  const auto j = nlohmann::json::parse(fast.out);
+  EXPECT_EQ(j["search"], "hierarchy");
+  EXPECT_EQ(brute["search"], "brute");
+  EXPECT_EQ(j["edge_lists"], brute["edge_lists"]) << "the same edges, in the same order";
+  EXPECT_EQ(j["contour_segments"], brute["contour_segments"]);
+  EXPECT_GT(j["contour_segments"].get<int>(), 0);
+  EXPECT_EQ(brute["faces_visited"].get<double>(), 1.0);
+  EXPECT_EQ(j["search_used"], "hierarchy") << "the smooth head is worth it";
+  EXPECT_GT(j["faces_visited"].get<double>(), 0.0);
+  EXPECT_LT(j["faces_visited"].get<double>(), 0.5);
+  EXPECT_LT(j["contour_faces_visited"].get<double>(), 0.5);
+  for (const char* key : {"hierarchy_build_ms", "hierarchy_bytes", "extract_ms_median", "contour_ms_median"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const auto bad = run_cli("lines builtin:cube --eye 1,1,1 --search magic");
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
 TEST(CliLines, LightDefaultsTowardsTheEyeAndCanFlip) {
   const auto toward = nlohmann::json::parse(run_cli("lines builtin:sphere --view-dir 0,0,-1 --json").out);
   EXPECT_GT(toward["silhouette_cool"].get<int>() + toward["silhouette_warm"].get<int>(), 0);

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -16,25 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> shared_meshes() {
-  std::vector<fs::path> out;
-  const fs::path root = test::shared_data();
-  if (root.empty()) return out;
-  for (const auto& entry : fs::recursive_directory_iterator(root / "meshes")) {
-    if (!entry.is_regular_file()) continue;
-    const std::string name = entry.path().filename().string();
-    for (const char* ext : {".obj", ".ply", ".ply.gz", ".off", ".stl", ".glb", ".gltf"})
-      if (name.size() > std::strlen(ext) &&
-          name.compare(name.size() - std::strlen(ext), std::string::npos, ext) == 0)
-        out.push_back(entry.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(SharedMeshes, EveryMeshLoadsWithSoundTopologyAndLines) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
-  const auto meshes = shared_meshes();
+  const auto meshes = test::shared_meshes();
   ASSERT_GE(meshes.size(), 15u);
   for (const fs::path& path : meshes) {
     SCOPED_TRACE(path.string());

@@ -267,47 +267,7 @@ std::size_t MeshTopology::memory_bytes() const {
          bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces);
 }
 
-MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
-  MeshTopology t;
-  t.source_triangles = mesh.triangles.size();
-  const std::vector<std::uint32_t> remap = weld_by_position(mesh.positions, t.positions);
-  t.triangles.reserve(mesh.triangles.size());
-  for (const auto& tri : mesh.triangles) {
-    const glm::uvec3 w(remap[tri.x], remap[tri.y], remap[tri.z]);
-    if (is_degenerate(w, t.positions)) {
-      ++t.dropped_faces;
-      continue;
-    }
-    t.triangles.push_back(w);
-  }
-  if (t.triangles.size() >= kSpatialOrderFaces) order_spatially(t);
-
-  std::vector<std::uint8_t> forward;
-  build_edges(t, forward);
-  std::vector<std::uint8_t> flip = orient(t, forward, options.keep_orientation);
-
-  // Closed components (no boundary or non-manifold edge) are turned so that they enclose positive volume.
-  std::vector<std::uint8_t> open(t.component_count, 0);
-  for (std::size_t e = 0; e < t.edge_count(); ++e)
-    if (t.edge_faces[e].y >= kNonmanifoldEdge) open[t.face_component[t.edge_faces[e].x]] = 1;
-  t.closed_component_count = std::count(open.begin(), open.end(), 0);
-  if (!options.keep_orientation) {
-    std::vector<double> volume(t.component_count, 0.0);
-    for (std::size_t f = 0; f < t.face_count(); ++f) {
-      const glm::dvec3 a(t.positions[t.triangles[f].x]), b(t.positions[t.triangles[f].y]),
-          c(t.positions[t.triangles[f].z]);
-      const double v = glm::dot(a, glm::cross(b, c));
-      volume[t.face_component[f]] += flip[f] ? -v : v;
-    }
-    for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (!open[t.face_component[f]] && volume[t.face_component[f]] < 0) flip[f] ^= 1;
-    for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (flip[f]) {
-        std::swap(t.triangles[f].y, t.triangles[f].z);
-        ++t.flipped_faces;
-      }
-  }
-
+void update_geometry(MeshTopology& t) {
   const std::size_t nf = t.face_count(), nv = t.vertex_count(), ne = t.edge_count();
   t.face_normals.resize(nf);
   t.face_offsets.resize(nf);
@@ -350,6 +310,50 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
     const glm::vec3 p = t.positions[ev.x];
     t.edge_convex[e] = glm::dot(t.face_normals[f.x], t.positions[far] - p) < 0.0f;
   });
+}
+
+MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
+  MeshTopology t;
+  t.source_triangles = mesh.triangles.size();
+  const std::vector<std::uint32_t> remap = weld_by_position(mesh.positions, t.positions);
+  t.triangles.reserve(mesh.triangles.size());
+  for (const auto& tri : mesh.triangles) {
+    const glm::uvec3 w(remap[tri.x], remap[tri.y], remap[tri.z]);
+    if (is_degenerate(w, t.positions)) {
+      ++t.dropped_faces;
+      continue;
+    }
+    t.triangles.push_back(w);
+  }
+  if (t.triangles.size() >= kSpatialOrderFaces) order_spatially(t);
+
+  std::vector<std::uint8_t> forward;
+  build_edges(t, forward);
+  std::vector<std::uint8_t> flip = orient(t, forward, options.keep_orientation);
+
+  // Closed components (no boundary or non-manifold edge) are turned so that they enclose positive volume.
+  std::vector<std::uint8_t> open(t.component_count, 0);
+  for (std::size_t e = 0; e < t.edge_count(); ++e)
+    if (t.edge_faces[e].y >= kNonmanifoldEdge) open[t.face_component[t.edge_faces[e].x]] = 1;
+  t.closed_component_count = std::count(open.begin(), open.end(), 0);
+  if (!options.keep_orientation) {
+    std::vector<double> volume(t.component_count, 0.0);
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const glm::dvec3 a(t.positions[t.triangles[f].x]), b(t.positions[t.triangles[f].y]),
+          c(t.positions[t.triangles[f].z]);
+      const double v = glm::dot(a, glm::cross(b, c));
+      volume[t.face_component[f]] += flip[f] ? -v : v;
+    }
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      if (!open[t.face_component[f]] && volume[t.face_component[f]] < 0) flip[f] ^= 1;
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      if (flip[f]) {
+        std::swap(t.triangles[f].y, t.triangles[f].z);
+        ++t.flipped_faces;
+      }
+  }
+
+  update_geometry(t);
   return t;
 }
 

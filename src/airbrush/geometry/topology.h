@@ -72,4 +72,8 @@ struct MeshTopology {
 /// closed; otherwise the way most of its faces already face) unless options.keep_orientation.
 MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options = {});
 
+/// Recomputes everything that follows from `t.positions` (face normals and offsets, vertex normals, dihedral
+/// cosines, convexity) and keeps the connectivity: for a mesh whose vertices moved (deformed or animated).
+void update_geometry(MeshTopology& t);
+
 }  // namespace airbrush

@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/geometry/topology.h"
+#include "airbrush/lines/edge_selection.h"
 #include "airbrush/lines/feature_lines.h"
 #include "airbrush/lines/view.h"
 
@@ -20,12 +21,14 @@ struct LineParams {
   bool serial = false;
 };
 
+/// The cosine that creases' dihedral cosines are compared with (<=): cos(crease_degrees).
+float crease_cosine(float crease_degrees);
+
 /// Scratch buffers reused across calls, so repeated extraction allocates nothing once warm.
 struct LineScratch {
   std::vector<std::uint8_t> front;  ///< 1 where a face is front-facing
-  std::vector<std::uint32_t> block_counts;
-  std::vector<std::uint32_t> selected;
-  std::vector<std::uint32_t> selected_count;
+  std::vector<std::size_t> capacity;
+  EdgeSelection selection;
 };
 
 /// Classifies every edge of `topology` for `view`:

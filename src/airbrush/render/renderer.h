@@ -16,6 +16,7 @@
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/line_strokes.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
@@ -105,7 +106,9 @@ class Renderer {
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
 
   FeatureLines lines_cache_;
-  LineScratch scratch_;
+  std::optional<LineHierarchy>
+      hierarchy_;  ///< output-sensitive extraction, built on the first CPU-lines frame
+  HierarchyScratch hierarchy_scratch_;
   Strokes strokes_;
   StrokeScratch stroke_scratch_;
   std::vector<glm::vec4>

@@ -81,7 +81,9 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
   LineParams params;
   params.light = frame.camera.eye_to_mesh(frame.light_eye);
   params.crease_degrees = look_.crease_degrees;
-  extract_lines(t, frame.camera.line_view(), params, lines_cache_, scratch_);
+  // The hierarchy is built on the first frame that needs it (the GPU methods never do).
+  if (!hierarchy_) hierarchy_.emplace(t);
+  hierarchy_->extract(t, frame.camera.line_view(), params, lines_cache_, hierarchy_scratch_);
 
   // Chains of edges, straight runs as one segment (within a third of a pixel, and a fraction of the depth
   // test's tolerance).

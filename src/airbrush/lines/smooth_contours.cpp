@@ -1,0 +1,88 @@
+#include "airbrush/lines/smooth_contours.h"
+#include "airbrush/core/parallel_tasks.h"
+
+#include <tbb/parallel_for.h>
+
+#include <glm/common.hpp>
+
+#include "airbrush/lines/facing.h"
+
+namespace airbrush {
+namespace {
+
+constexpr std::size_t kFaceBlock = 1 << 14;  // faces a task; fixed, so the split never depends on threads
+
+ContourPoint crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
+  // Always from the low vertex to the high one, so both faces of the edge compute the same point.
+  if (a > b) {
+    std::swap(a, b);
+    std::swap(ga, gb);
+  }
+  return {{a, b}, ga / (ga - gb)};
+}
+
+}  // namespace
+
+bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3], ContourSegment& out) {
+  const bool pos[3] = {g[0] > 0.0f, g[1] > 0.0f, g[2] > 0.0f};
+  if (pos[0] == pos[1] && pos[1] == pos[2]) return false;
+  out.face = face;
+  // Around the face (counter-clockwise about its normal): the contour leaves the positive region at the
+  // edge where + turns to -, and comes back where - turns to +. From the first to the second keeps the
+  // positive side on the left.
+  for (int k = 0; k < 3; ++k) {
+    const int l = (k + 1) % 3;
+    if (pos[k] == pos[l]) continue;
+    const ContourPoint p = crossing(tri[k], tri[l], g[k], g[l]);
+    if (pos[k])
+      out.to = p;
+    else
+      out.from = p;
+  }
+  return true;
+}
+
+glm::vec3 contour_position(const MeshTopology& t, const ContourPoint& p) {
+  return glm::mix(t.positions[p.edge.x], t.positions[p.edge.y], p.t);
+}
+
+void extract_contours(const MeshTopology& t, const View& view, std::vector<ContourSegment>& out,
+                      ContourScratch& scratch, bool serial) {
+  const std::size_t nv = t.vertex_count(), nf = t.face_count();
+  const glm::vec3 w = view_point(view);
+  const bool ortho = view.orthographic;
+  scratch.g.resize(nv);
+  float* g = scratch.g.data();
+  const glm::vec3* n = t.vertex_normals.data();
+  const glm::vec3* p = t.positions.data();
+  auto values = [=](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) g[v] = contour_value(n[v], p[v], w, ortho);
+  };
+  if (serial)
+    values({0, nv});
+  else
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 15), values);
+
+  const std::size_t blocks = (nf + kFaceBlock - 1) / kFaceBlock;
+  scratch.picked.resize(nf);
+  scratch.count.resize(blocks);
+  ContourSegment* picked = scratch.picked.data();
+  std::uint32_t* count = scratch.count.data();
+  const glm::uvec3* tris = t.triangles.data();
+  auto block = [=](std::size_t b) {
+    const std::size_t first = b * kFaceBlock, last = std::min(nf, first + kFaceBlock);
+    ContourSegment* o = picked + first;
+    for (std::size_t f = first; f < last; ++f) {
+      const glm::uvec3 tri = tris[f];
+      const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
+      o += contour_segment(static_cast<std::uint32_t>(f), tri, gf, *o);
+    }
+    count[b] = static_cast<std::uint32_t>(o - (picked + first));
+  };
+  for_each_task(blocks, serial, block);
+  out.clear();
+  for (std::size_t b = 0; b < blocks; ++b)
+    out.insert(out.end(), picked + b * kFaceBlock, picked + b * kFaceBlock + count[b]);
+}
+
+}  // namespace airbrush

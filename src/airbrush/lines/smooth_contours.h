@@ -1,0 +1,52 @@
+// Smooth contours (Hertzmann and Zorin 2000): the zero set of g = dot(n_v, eye - p_v) over the angle-weighted
+// vertex normals (orthographic: dot(n_v, -view_dir)), linear inside each face. One segment per face where g
+// changes sign, its ends on the face's edges, so segments of neighbouring faces meet exactly.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/geometry/topology.h"
+#include "airbrush/lines/view.h"
+
+namespace airbrush {
+
+/// A point on the edge (low, high) of welded vertex indices: mix(p[low], p[high], t), t in [0, 1].
+struct ContourPoint {
+  glm::uvec2 edge{0, 0};
+  float t = 0.0f;
+  bool operator==(const ContourPoint&) const = default;
+};
+
+/// The contour's piece inside one face: from `from` to `to`, oriented so that, seen along the face's normal,
+/// the side where g > 0 lies on the left; so the segments of a loop run head to tail.
+struct ContourSegment {
+  std::uint32_t face = 0;
+  ContourPoint from, to;
+  bool operator==(const ContourSegment&) const = default;
+};
+
+/// Scratch buffers reused across calls.
+struct ContourScratch {
+  std::vector<float> g;  ///< per vertex
+  std::vector<std::size_t> capacity;
+  std::vector<ContourSegment> picked;
+  std::vector<std::uint32_t> count;
+};
+
+/// The smooth contour of `view`, by brute force over every face, in face order. A vertex with g > 0 counts as
+/// positive, any other as negative. Parallel unless `serial`; the result does not depend on the thread count.
+void extract_contours(const MeshTopology& topology, const View& view, std::vector<ContourSegment>& out,
+                      ContourScratch& scratch, bool serial = false);
+
+/// The point `p` stands for.
+glm::vec3 contour_position(const MeshTopology& topology, const ContourPoint& p);
+
+/// The segment of a face whose vertices `tri` have contour values g[0..2], if g changes sign across it.
+/// Shared by every search, so all of them place each point with the same float operations.
+bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3], ContourSegment& out);
+
+}  // namespace airbrush
