@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/geometry/load_mesh.h"
 
 namespace airbrush::cli {
@@ -26,6 +27,22 @@ glm::vec3 parse_vec3(const std::string& text, const std::string& option) {
     start = comma + 1;
   }
   return v;
+}
+
+void require_finite_numbers(CLI::App& app) {
+  static const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        double d = 0;
+        const char* first = text.data() + (!text.empty() && text[0] == '+');
+        const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), d);
+        if (ec == std::errc() && ptr == text.data() + text.size() && !fits_float(d))
+          return "expected a finite number, got '" + text + "'";
+        return "";  // anything else is left to the option's own conversion and range
+      },
+      "");
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite_numbers(*sub);
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {

@@ -32,6 +32,11 @@ double median(std::vector<double> values);
 /// Prints `json` to stdout, the only thing a --json command writes there.
 void print_json(const nlohmann::json& json);
 
+/// Adds to every floating-point option of `app` and its subcommands a check that the value is a finite
+/// number that fits in a float (CLI11's ranges let NaN through): --fov nan, --crease inf and --rotate 1e39
+/// are one-line errors naming the option.
+void require_finite_numbers(CLI::App& app);
+
 /// Thrown by a command that has reported its failures itself, line by line: main exits with `code` and prints
 /// nothing more.
 struct ReportedFailure {

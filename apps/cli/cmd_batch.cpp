@@ -93,7 +93,7 @@ int run_batch(const BatchOptions& o) {
     } catch (const Error& e) {
       ++failed;
       exit_code = std::max(exit_code, e.exit_code() == 1 ? 3 : 2);
-      std::cerr << "airbrush: " << where << ": " << e.what() << "\n";
+      std::cerr << "airbrush: " << printable_line(where + ": " + e.what(), 300) << "\n";
     } catch (const std::bad_alloc&) {
       ++failed;
       exit_code = 3;
@@ -101,7 +101,7 @@ int run_batch(const BatchOptions& o) {
     } catch (const std::exception& e) {
       ++failed;
       exit_code = 3;
-      std::cerr << "airbrush: " << where << ": internal error: " << e.what() << "\n";
+      std::cerr << "airbrush: " << printable_line(where + ": internal error: " + e.what(), 300) << "\n";
     }
   }
   const double seconds = ms_since(start) / 1000.0;

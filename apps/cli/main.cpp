@@ -15,21 +15,29 @@ int main(int argc, char** argv) {
   airbrush::cli::add_look_command(app);
   airbrush::cli::add_render_command(app);
   airbrush::cli::add_batch_command(app);
+  airbrush::cli::require_finite_numbers(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // One line, like every other error: CLI11's message names the option.
+    std::cerr << "airbrush: " << airbrush::printable_line(e.what()) << " (see --help)" << std::endl;
+    return 2;
   } catch (const airbrush::cli::ReportedFailure& f) {
     return f.code;
   } catch (const airbrush::Error& e) {
-    std::cerr << "airbrush: " << e.what() << std::endl;
+    std::cerr << "airbrush: " << airbrush::printable_line(e.what()) << std::endl;
     return e.exit_code();
   } catch (const std::bad_alloc&) {
     std::cerr << "airbrush: out of memory" << std::endl;
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "airbrush: internal error: " << e.what() << std::endl;
+    std::cerr << "airbrush: internal error: " << airbrush::printable_line(e.what()) << std::endl;
     return 1;
   }
   return 0;

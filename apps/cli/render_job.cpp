@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
@@ -24,11 +25,18 @@ std::pair<int, int> parse_size(const std::string& text) {
     if (x == std::string::npos) throw std::invalid_argument("no x");
     std::size_t a = 0, b = 0;
     const int w = std::stoi(text.substr(0, x), &a), h = std::stoi(text.substr(x + 1), &b);
-    if (a != x || b != text.size() - x - 1 || w < 1 || h < 1 || w > 16384 || h > 16384)
+    if (a != x || b != text.size() - x - 1 || w < 1 || h < 1 || w > kMaxRenderSide || h > kMaxRenderSide)
       throw std::invalid_argument("range");
+    if (static_cast<long long>(w) * h > kMaxRenderPixels)
+      throw Error("--size", text + " is " + std::to_string(static_cast<long long>(w) * h / 1000000) +
+                                " megapixels, over the limit of " +
+                                std::to_string(kMaxRenderPixels / 1000000) + " (7680x4320 fits)");
     return {w, h};
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception&) {
-    throw Error("--size", "expected WxH from 1x1 to 16384x16384, got '" + text + "'");
+    throw Error("--size", "expected WxH from 1x1 to " + std::to_string(kMaxRenderSide) + "x" +
+                              std::to_string(kMaxRenderSide) + " pixels, got '" + text + "'");
   }
 }
 

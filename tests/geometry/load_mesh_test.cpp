@@ -180,12 +180,31 @@ TEST_F(LoadMesh, BadInputsGiveOneLineErrorsNamingTheFile) {
             std::string::npos);
   EXPECT_NE(error_of(file("inf.off", "OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n")).find("non-finite"),
             std::string::npos);
-  EXPECT_NE(error_of(file("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n")).find("truncated"),
+  EXPECT_NE(error_of(file("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n")).find("impossible"),
+            std::string::npos);
+  EXPECT_NE(error_of(file("truncated.off", "OFF\n2000000 2000000 0\n0 0 0\n")).find("truncated"),
+            std::string::npos);
+  // NaN counts and indices are refused, not cast.
+  EXPECT_NE(error_of(file("nan.off", "OFF\nnan nan 0\n")).find("impossible"), std::string::npos);
+  EXPECT_NE(
+      error_of(file("nan_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 nan 2\n")).find("out-of-range"),
+      std::string::npos);
+  EXPECT_NE(error_of(file("nan.ply",
+                          "ply\nformat ascii 1.0\nelement vertex nan\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header\n"))
+                .find("impossible"),
+            std::string::npos);
+  EXPECT_NE(error_of(file("listcount.ply",
+                          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n0 1 0\n1e300 0 1 2\n"))
+                .find("bad vertex count"),
             std::string::npos);
   EXPECT_NE(error_of(file("huge.ply",
                           "ply\nformat binary_little_endian 1.0\nelement vertex 3000000000\n"
                           "property float x\nproperty float y\nproperty float z\nend_header\n"))
-                .find("truncated"),
+                .find("impossible"),
             std::string::npos);
   std::string garbage(4096, '\0');
   for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<char>((i * 2654435761u) >> 13);

@@ -7,7 +7,10 @@
 
 namespace airbrush {
 
-/// Writes `bytes` to `path` through a temporary file in the same folder, flushed, then renamed over `path`.
+/// Writes `bytes` to `path` through a temporary file in the same folder (".NAME.airbrush-tmp"), flushed, then
+/// renamed over `path`. The temporary file is removed should the process get SIGINT or SIGTERM meanwhile
+/// (unless the app handles those itself), and a save killed outright leaves only that one name behind,
+/// which the next save replaces.
 /// Throws Error(path, reason) when the folder is missing or not writable; the old file is then untouched.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 

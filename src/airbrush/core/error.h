@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace airbrush {
 
@@ -29,5 +30,10 @@ class Error : public std::runtime_error {
   std::string where_;
   Kind kind_;
 };
+
+/// `text` made fit for one line of a terminal: bytes that are not printable ASCII written as \xNN (so binary
+/// garbage from a file cannot garble the terminal, and a newline cannot split the line), and anything past
+/// `max_chars` cut, with "..." in its place.
+std::string printable_line(std::string_view text, std::size_t max_chars = 200);
 
 }  // namespace airbrush

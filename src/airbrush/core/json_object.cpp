@@ -1,10 +1,51 @@
 #include "airbrush/core/json_object.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
+
+#include <algorithm>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
+#include "airbrush/core/read_file.h"
 
 namespace airbrush {
+
+nlohmann::json read_json_file(const std::string& path, const char* what) {
+  const std::string text = read_file_bytes(path, what);
+  // Depth first, so that a hostile file cannot recurse the parser off the stack. (Brackets inside strings
+  // are skipped.)
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw Error(path, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // Line and column of the byte where parsing failed.
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
+    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const std::size_t column = line_start == std::string::npos || at == 0 ? at + 1 : at - line_start;
+    throw Error(path, "not valid JSON: syntax error at line " + std::to_string(line) + ", column " +
+                          std::to_string(column));
+  }
+}
 
 JsonObject::JsonObject(const nlohmann::json& j, std::string where, std::string path)
     : json_(j), where_(std::move(where)), path_(std::move(path)) {
@@ -36,14 +77,19 @@ int JsonObject::optional_int(const std::string& key, int fallback) {
   if (!has(key)) return fallback;
   const auto& v = get(key);
   if (!v.is_number_integer()) fail(key, "expected a whole number");
-  return v.get<int>();
+  // Read wide, so that 2^32 + 8 is out of range rather than 8.
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT_MAX)
+                             : v.get<std::int64_t>() < INT_MIN || v.get<std::int64_t>() > INT_MAX)
+    fail(key, "out of range");
+  return static_cast<int>(v.get<std::int64_t>());
 }
 
 float JsonObject::required_float(const std::string& key) {
   const auto& v = get(key);
   if (!v.is_number()) fail(key, "expected a number");
   const double d = v.get<double>();
-  if (!std::isfinite(d)) fail(key, "expected a finite number");
+  // Checked as the float it is stored in: 1e39 is finite as a double but not as a float.
+  if (!fits_float(d)) fail(key, "expected a finite number (at most 3.4e38)");
   return static_cast<float>(d);
 }
 
@@ -75,7 +121,7 @@ std::vector<std::array<float, 3>> JsonObject::required_points(const std::string&
       fail(at, "expected " + std::to_string(dim) + " numbers");
     std::array<float, 3> p{0, 0, 0};
     for (int k = 0; k < dim; ++k) {
-      if (!v[i][k].is_number() || !std::isfinite(v[i][k].get<double>())) fail(at, "expected finite numbers");
+      if (!v[i][k].is_number() || !fits_float(v[i][k].get<double>())) fail(at, "expected finite numbers");
       p[k] = v[i][k].get<float>();
     }
     out.push_back(p);

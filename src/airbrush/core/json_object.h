@@ -14,6 +14,11 @@
 
 namespace airbrush {
 
+/// Reads and parses the JSON file at `path` (read_file_bytes' checks; `what` names what it should be).
+/// Nesting deeper than kMaxJsonDepth is refused before parsing. Errors name the path, and the line and column
+/// of a syntax error.
+nlohmann::json read_json_file(const std::string& path, const char* what);
+
 class JsonObject {
  public:
   /// `where` is the file, `path` the JSON path of this object ("" for the root). Throws unless j is an

@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
+#include "airbrush/core/read_file.h"
 #include "airbrush/geometry/mesh_readers.h"
 #include "airbrush/geometry/procedural.h"
 
@@ -15,22 +17,6 @@ namespace airbrush {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Decompressed files larger than this are refused rather than exhausting memory.
-constexpr std::size_t kMaxInflatedBytes = std::size_t{8} << 30;
-
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw Error(path, "no such file");
-  if (fs::is_directory(status)) throw Error(path, "is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open for reading");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(path, "read failed");
-  if (bytes.empty()) throw Error(path, "file is empty");
-  return bytes;
-}
 
 bool is_gzip(const std::string& bytes) {
   return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
@@ -42,7 +28,7 @@ std::string gunzip(const std::string& bytes, const std::string& where) {
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK)
     throw Error(where, "zlib initialisation failed", Error::Kind::internal);
   std::string out;
-  out.resize(std::max<std::size_t>(bytes.size() * 4, 1 << 16));
+  out.resize(std::min(kMaxInflatedBytes, std::max<std::size_t>(bytes.size() * 4, 1 << 16)));
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
   zs.avail_in = static_cast<uInt>(bytes.size());
   int rc = Z_OK;
@@ -51,9 +37,10 @@ std::string gunzip(const std::string& bytes, const std::string& where) {
     if (produced == out.size()) {
       if (out.size() >= kMaxInflatedBytes) {
         inflateEnd(&zs);
-        throw Error(where, "decompresses to more than 8 GiB");
+        throw Error(where, "decompresses to more than the limit of " +
+                               std::to_string(kMaxInflatedBytes >> 20) + " MiB (a gzip bomb?)");
       }
-      out.resize(out.size() * 2);
+      out.resize(std::min(out.size() * 2, kMaxInflatedBytes));
     }
     zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
     zs.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
@@ -108,7 +95,7 @@ void validate(const Mesh& mesh, const std::string& where) {
 
 Mesh load_mesh(const std::string& path) {
   if (path.rfind("builtin:", 0) == 0) return make_builtin(path);
-  std::string bytes = read_file(path);
+  std::string bytes = read_file_bytes(path, "a mesh file");
   if (is_gzip(bytes)) bytes = gunzip(bytes, path);
   std::string ext = format_extension(path);
   // Sniff the two formats with a magic word, so a misnamed file still reads.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/geometry/mesh_readers.h"
 #include "text_scanner.h"
 
@@ -60,7 +61,10 @@ Mesh read_off(std::string_view bytes, const std::string& where) {
   TextScanner counts(counts_line, where);
   const double nv = counts.next_number("the vertex count");
   const double nf = counts.next_number("the face count");
-  if (nv < 0 || nf < 0 || nv > 4.0e9 || nf > 4.0e9) throw Error(where, "impossible vertex or face count");
+  constexpr double kMax = static_cast<double>(kMaxMeshElements);
+  if (!is_whole_in(nv, kMax) || !is_whole_in(nf, kMax))
+    throw Error(where, "impossible vertex or face count (a whole number up to " +
+                           std::to_string(kMaxMeshElements) + " each)");
   // Every vertex line takes at least 6 bytes ("0 0 0\n") and every face line 8: refuse counts that cannot
   // fit.
   if (nv * 6 + nf * 8 > static_cast<double>(bytes.size()))
@@ -82,13 +86,12 @@ Mesh read_off(std::string_view bytes, const std::string& where) {
     if (!lines.next(line)) throw Error(where, "file is truncated in the face list");
     TextScanner s(line, where);
     const double n = s.next_number("a face");
-    if (n < 0 || n > 1.0e6) throw Error(where, "face " + std::to_string(f) + " has a bad vertex count");
+    if (!is_whole_in(n, 1.0e6)) throw Error(where, "face " + std::to_string(f) + " has a bad vertex count");
     poly.clear();
     for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
       const double idx = s.next_number("a face");
-      if (idx < 0 || idx >= nv || idx != static_cast<double>(static_cast<long long>(idx)))
-        throw Error(where, "face " + std::to_string(f) + " has out-of-range vertex index " +
-                               std::to_string(static_cast<long long>(idx)));
+      if (!is_whole_in(idx, nv - 1))
+        throw Error(where, "face " + std::to_string(f) + " has an out-of-range vertex index");
       poly.push_back(static_cast<std::uint32_t>(idx));
     }
     if (poly.size() < 3) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/geometry/mesh_readers.h"
 #include "text_scanner.h"
 
@@ -147,7 +148,9 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
       Element e;
       e.name = std::string(header.next_word().value_or(""));
       const double count = header.next_number("element count");
-      if (count < 0 || count > 4.0e9) throw Error(where, "element '" + e.name + "' has an impossible count");
+      if (!is_whole_in(count, static_cast<double>(kMaxMeshElements)))
+        throw Error(where, "element '" + e.name + "' has an impossible count (a whole number up to " +
+                               std::to_string(kMaxMeshElements) + ")");
       e.count = static_cast<std::size_t>(count);
       elements.push_back(std::move(e));
     } else if (*word == "property") {
@@ -207,7 +210,10 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
         for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
           const Property& p = e.properties[i];
           if (p.is_list) {
-            const auto n = static_cast<std::size_t>(body.read(p.count_type, "a vertex list"));
+            const double count = body.read(p.count_type, "a vertex list");
+            if (!is_whole_in(count, 1.0e6))
+              throw Error(where, "vertex " + std::to_string(v) + " has a bad list count");
+            const auto n = static_cast<std::size_t>(count);
             for (std::size_t k = 0; k < n; ++k) body.read(p.type, "a vertex list");
             continue;
           }
@@ -231,7 +237,7 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
             continue;
           }
           const double count = body.read(p.count_type, "a face");
-          if (count < 0 || count > 1.0e6)
+          if (!is_whole_in(count, 1.0e6))
             throw Error(where, "face " + std::to_string(f) + " has a bad vertex count");
           const auto n = static_cast<std::size_t>(count);
           const bool is_index = p.name == "vertex_indices" || p.name == "vertex_index";
@@ -239,9 +245,8 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
           for (std::size_t k = 0; k < n; ++k) {
             const double idx = body.read(p.type, "a face");
             if (!is_index) continue;
-            if (idx < 0 || idx >= static_cast<double>(nv))
-              throw Error(where, "face " + std::to_string(f) + " has out-of-range vertex index " +
-                                     std::to_string(static_cast<long long>(idx)));
+            if (!is_whole_in(idx, static_cast<double>(nv) - 1))
+              throw Error(where, "face " + std::to_string(f) + " has an out-of-range vertex index");
             poly.push_back(static_cast<std::uint32_t>(idx));
           }
           if (!is_index) continue;
@@ -256,7 +261,9 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
     } else {
       for (std::size_t r = 0; r < e.count; ++r)
         for (const Property& p : e.properties) {
-          const auto n = p.is_list ? static_cast<std::size_t>(body.read(p.count_type, e.name.c_str())) : 1;
+          const double count = p.is_list ? body.read(p.count_type, e.name.c_str()) : 1.0;
+          if (!is_whole_in(count, 1.0e6)) throw Error(where, "element '" + e.name + "' has a bad list count");
+          const auto n = static_cast<std::size_t>(count);
           for (std::size_t k = 0; k < n; ++k) body.read(p.type, e.name.c_str());
         }
     }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +10,12 @@
 #include "airbrush/core/error.h"
 
 namespace airbrush::detail {
+
+/// Whether `v` is a whole number from 0 to `max`: false for NaN, so a count or index read as "nan" is refused
+/// before it is cast (a NaN cast to an integer is undefined behaviour).
+inline bool is_whole_in(double v, double max) {
+  return v >= 0.0 && v <= max && v == std::floor(v);
+}
 
 class TextScanner {
  public:

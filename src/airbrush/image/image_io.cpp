@@ -14,6 +14,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/read_file.h"
 #include "airbrush/image/color.h"
 
 namespace airbrush {
@@ -102,13 +103,7 @@ std::string encode_png(const std::vector<png_byte>& rgba, int width, int height,
 }  // namespace
 
 Image read_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path, "no such file");
-  if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not an image");
-  if (fs::file_size(path, ec) == 0) throw Error(path, "file is empty");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open for reading");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = read_file_bytes(path, "an image");
   if (bytes.size() >= 4 && static_cast<unsigned char>(bytes[0]) == 0x76 &&
       static_cast<unsigned char>(bytes[1]) == 0x2f && static_cast<unsigned char>(bytes[2]) == 0x31 &&
       static_cast<unsigned char>(bytes[3]) == 0x01)

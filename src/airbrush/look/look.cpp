@@ -9,6 +9,7 @@
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
 #include "airbrush/core/json_object.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/image/color.h"
 
 namespace airbrush {
@@ -38,7 +39,7 @@ glm::vec3 read_vec3(JsonObject& o, const std::string& key, glm::vec3 fallback) {
   if (!v->is_array() || v->size() != 3) throw Error(o.where(), o.path_of(key) + ": expected [x, y, z]");
   glm::vec3 out;
   for (int k = 0; k < 3; ++k) {
-    if (!(*v)[k].is_number() || !std::isfinite((*v)[k].get<double>()))
+    if (!(*v)[k].is_number() || !fits_float((*v)[k].get<double>()))
       throw Error(o.where(), o.path_of(key) + ": expected finite numbers");
     out[k] = (*v)[k].get<float>();
   }
@@ -236,18 +237,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
 }
 
 Look load_look(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path, "no such file");
-  if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a look");
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open for reading");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    std::string msg = e.what();
-    throw Error(path, "not valid JSON (" + msg.substr(msg.find(']') + 2) + ")");
-  }
+  const nlohmann::json j = read_json_file(path, "a look");
   return parse_look(j, path, fs::path(path).parent_path().string());
 }
 

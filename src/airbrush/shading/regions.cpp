@@ -73,14 +73,7 @@ RegionsSpec parse_regions_spec(const nlohmann::json& j, const std::string& where
 }
 
 RegionsSpec load_regions_spec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, std::filesystem::exists(path) ? "cannot open for reading" : "no such file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(path, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const nlohmann::json j = read_json_file(path, "a regions spec");
   return parse_regions_spec(j, path, std::filesystem::path(path).parent_path().string());
 }
 

@@ -1,0 +1,27 @@
+#include "airbrush/core/error.h"
+
+#include <cstdio>
+
+namespace airbrush {
+
+std::string printable_line(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    }
+    if (out.size() > max_chars) {
+      out.resize(max_chars - 3);
+      out += "...";
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace airbrush
