@@ -9,6 +9,7 @@ function(airbrush_add_test_suite name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    AIRBRUSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AIRBRUSH_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
     AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
   add_dependencies(${name} airbrush ${ARG_DEPENDS})

@@ -21,8 +21,9 @@ struct CliResult {
   std::string out;
   std::string err;
 };
-/// Runs the airbrush CLI with `args` (shell-quoted by the caller), capturing stdout and stderr.
-CliResult run_cli(const std::string& args);
+/// Runs the airbrush CLI with `args` (shell-quoted by the caller), capturing stdout and stderr; killed after
+/// `timeout_s` seconds when that is positive (exit code 124: a hang).
+CliResult run_cli(const std::string& args, int timeout_s = 0);
 
 /// Writes `text` to `path` (binary), creating folders.
 void write_file(const std::filesystem::path& path, const std::string& text);

@@ -4,6 +4,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look.h"
+#include "airbrush/look/look_map.h"
 #include "cli_common.h"
 
 namespace airbrush::cli {
@@ -24,6 +25,9 @@ void add_look_command(CLI::App& app) {
   cmd->callback([opt] {
     if (!opt->print_default && opt->check.empty()) throw Error("look", "give --default or --check LOOK.json");
     const Look look = opt->print_default ? default_look() : load_look(opt->check);
+    // Build its map too, so that --check accepts exactly the looks render accepts (a missing painting, a bad
+    // regions spec, a palette the map cannot be made from).
+    if (!opt->print_default) build_map(look);
     if (!opt->out.empty()) {
       save_look(look, opt->out);
       std::cerr << "airbrush: wrote " << opt->out << "\n";

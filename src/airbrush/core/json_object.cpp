@@ -13,7 +13,10 @@
 namespace airbrush {
 
 nlohmann::json read_json_file(const std::string& path, const char* what) {
-  const std::string text = read_file_bytes(path, what);
+  return parse_json_text(read_file_bytes(path, what), path);
+}
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& path) {
   // Depth first, so that a hostile file cannot recurse the parser off the stack. (Brackets inside strings
   // are skipped.)
   int depth = 0;

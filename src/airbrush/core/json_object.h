@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,8 @@ namespace airbrush {
 /// Nesting deeper than kMaxJsonDepth is refused before parsing. Errors name the path, and the line and column
 /// of a syntax error.
 nlohmann::json read_json_file(const std::string& path, const char* what);
+/// Parses JSON text with the same depth limit and messages; `where` names its file.
+nlohmann::json parse_json_text(std::string_view text, const std::string& where);
 
 class JsonObject {
  public:

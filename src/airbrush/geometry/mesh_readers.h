@@ -13,6 +13,9 @@ namespace airbrush::detail {
 Mesh read_ply(std::string_view bytes, const std::string& where);
 Mesh read_off(std::string_view bytes, const std::string& where);
 Mesh read_obj(std::string_view bytes, const std::string& where);
+/// Checks what assimp would trust in a glTF (`binary`: GLB) file: container lengths, JSON depth, the node
+/// graph and accessor counts. Throws Error(where, reason).
+void check_gltf(std::string_view bytes, bool binary, const std::string& where);
 /// STL, glTF, GLB and anything else assimp knows; `extension` is the format hint, such as "stl".
 Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where);
 

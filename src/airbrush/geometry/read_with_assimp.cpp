@@ -42,12 +42,16 @@ Mesh read_with_assimp(std::string_view bytes, const std::string& extension, cons
   if (!importer.IsExtensionSupported("." + extension))
     throw Error(where,
                 "unsupported mesh format '." + extension + "' (use .obj, .ply, .off, .stl, .gltf or .glb)");
+  if (extension == "gltf" || extension == "glb") check_gltf(bytes, extension == "glb", where);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
                                                      aiProcess_ValidateDataStructure, extension.c_str());
   if (!scene) {
     std::string message = importer.GetErrorString();
     if (message.empty()) message = "not a readable " + extension + " file";
+    // assimp names a file read from memory by a placeholder of its own.
+    for (std::size_t at; (at = message.find("$$$___magic___$$$." + extension)) != std::string::npos;)
+      message.replace(at, 18 + extension.size(), "the file");
     throw Error(where, message.substr(0, message.find('\n')));
   }
   if (!scene->mRootNode) throw Error(where, "file holds no scene");

@@ -135,9 +135,14 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
           ColorStop cs;
           cs.color = parse_hex_color(stop.required_string("color"), where + ": " + stop.path_of("color"));
           cs.t = stop.required_float("t");
+          if (cs.t < 0.0f || cs.t > 1.0f) throw Error(where, stop.path_of("t") + ": must be from 0 to 1");
+          if (!look.palette.stops.empty() && cs.t < look.palette.stops.back().t)
+            throw Error(where, stop.path_of("t") + ": stop positions must increase");
           stop.finish();
           look.palette.stops.push_back(cs);
         }
+        if (look.palette.stops.size() < 2)
+          throw Error(where, "shading.palette.stops: needs at least two color stops");
       }
       look.palette.light = read_vec3(*p, "light", look.palette.light);
       if (glm::length(look.palette.light) == 0.0f)
