@@ -140,6 +140,8 @@ case("look_missing_image.json", json.dumps({"version": 1, "shading": {"source": 
 case("look_not_json.json", "{\"version\": 1,,}", CHECK, "not valid JSON: syntax error at line 1")
 case("look_deep.json", "[" * 100000 + "]" * 100000, CHECK, "nested deeper than")
 case("look_binary.json", b"\x00\xff\xfe\x01\x1b[2J", CHECK, "")
+case("look_number_overflow.json", '{"version": 1, "shading": {"rotate_degrees": 1e77777777777777777777777}}', CHECK,
+     "a number too large")  # found by fuzz_json_formats: nlohmann's out_of_range escaped as an internal error
 case("look_bad_color.json", json.dumps({"version": 1, "background": "#zzzzzz"}), CHECK, "background")
 # --- region specs
 REGIONS = "envmap regions {} -o {out}/m.png"
@@ -153,6 +155,8 @@ BATCH = "batch {}"
 case("jobs_not_json.jsonl", "{not json\n", BATCH, ":1: not JSON")
 case("jobs_unknown_key.jsonl", json.dumps({"mesh": "builtin:cube", "sise": "8x8", "out": "x.png"}) + "\n", BATCH,
      ":1: sise: unknown key")
+case("jobs_number_overflow.jsonl", '{"mesh": "builtin:cube", "fov": 1e99999, "out": "x.png"}\n', BATCH,
+     ":1: not JSON: a number too large")
 case("jobs_missing_mesh.jsonl", json.dumps({"out": "x.png"}) + "\n", BATCH, ":1: mesh: missing")
 
 with open(os.path.join(ROOT, "MANIFEST.tsv"), "w") as f:

@@ -8,6 +8,10 @@ target_link_libraries(airbrush_core
   PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG PkgConfig::STB)
 
+if(AIRBRUSH_FUZZ)
+  return()
+endif()
+
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
 # Shaders are .glsl files here, embedded into generated headers at build time.
 file(GLOB AIRBRUSH_RENDER_SOURCES CONFIGURE_DEPENDS airbrush/render/*.cpp)

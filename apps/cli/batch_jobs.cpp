@@ -88,6 +88,8 @@ RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw Error("", "not JSON: syntax error at column " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {
+    throw Error("", "not JSON: a number too large to read (such as 1e999)");
   }
   if (!j.is_object())
     throw Error("", "expected a JSON object of render's options, got " + std::string(j.type_name()));

@@ -11,24 +11,6 @@
 
 namespace airbrush::cli {
 
-glm::vec3 parse_vec3(const std::string& text, const std::string& option) {
-  glm::vec3 v(0.0f);
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = text.find(',', start);
-    if ((k < 2) == (comma == std::string::npos)) throw Error(option, "expected X,Y,Z, got '" + text + "'");
-    const std::string part =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const char* first = part.data();
-    if (!part.empty() && part[0] == '+') ++first;
-    auto [ptr, ec] = std::from_chars(first, part.data() + part.size(), v[k]);
-    if (ec != std::errc() || ptr != part.data() + part.size() || !std::isfinite(v[k]))
-      throw Error(option, "expected X,Y,Z, got '" + text + "'");
-    start = comma + 1;
-  }
-  return v;
-}
-
 void require_finite_numbers(CLI::App& app) {
   static const CLI::Validator finite(
       [](std::string& text) -> std::string {

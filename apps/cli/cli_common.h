@@ -10,11 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "airbrush/geometry/topology.h"
+#include "cli_parse.h"
 
 namespace airbrush::cli {
-
-/// Parses "X,Y,Z" into a vector; throws Error naming `option` otherwise.
-glm::vec3 parse_vec3(const std::string& text, const std::string& option);
 
 /// Loads a mesh (path or builtin:NAME) and builds its topology, logging the times to stderr when verbose.
 struct LoadedMesh {

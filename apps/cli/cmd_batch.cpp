@@ -25,24 +25,6 @@ struct BatchOptions {
   bool make_jobs = false;
 };
 
-struct Shard {
-  int index = 0, count = 1;
-};
-
-Shard parse_shard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  Shard s;
-  const auto number = [](std::string_view t, int& out) {
-    const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-    return !t.empty() && ec == std::errc() && p == t.data() + t.size();
-  };
-  const std::string_view all(text);
-  if (slash == std::string::npos || !number(all.substr(0, slash), s.index) ||
-      !number(all.substr(slash + 1), s.count) || s.count < 1 || s.index < 0 || s.index >= s.count)
-    throw Error("--shard", "expected I/N with 0 <= I < N, got '" + text + "'");
-  return s;
-}
-
 /// Makes the folders the job writes into; throws Error naming the output when one cannot be made.
 void make_output_folders(const RenderJob& job) {
   const fs::path dir = fs::path(job.options.out).parent_path();

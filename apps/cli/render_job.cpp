@@ -15,40 +15,8 @@
 #include "cli_common.h"
 
 namespace airbrush::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::pair<int, int> parse_size(const std::string& text) {
-  const std::size_t x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    std::size_t a = 0, b = 0;
-    const int w = std::stoi(text.substr(0, x), &a), h = std::stoi(text.substr(x + 1), &b);
-    if (a != x || b != text.size() - x - 1 || w < 1 || h < 1 || w > kMaxRenderSide || h > kMaxRenderSide)
-      throw std::invalid_argument("range");
-    if (static_cast<long long>(w) * h > kMaxRenderPixels)
-      throw Error("--size", text + " is " + std::to_string(static_cast<long long>(w) * h / 1000000) +
-                                " megapixels, over the limit of " +
-                                std::to_string(kMaxRenderPixels / 1000000) + " (7680x4320 fits)");
-    return {w, h};
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception&) {
-    throw Error("--size", "expected WxH from 1x1 to " + std::to_string(kMaxRenderSide) + "x" +
-                              std::to_string(kMaxRenderSide) + " pixels, got '" + text + "'");
-  }
-}
-
-/// A whole non-negative decimal number, or nullopt.
-std::optional<int> parse_index(const std::string& text) {
-  int value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < 0) return std::nullopt;
-  return value;
-}
-
-}  // namespace
 
 void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("mesh", o.mesh, "Mesh file or builtin:NAME")->capture_default_str();
@@ -88,22 +56,6 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                "The floor: the same geometry, one constant color, depth test, nothing else");
   cmd.add_flag("--keep-orientation", o.keep_orientation, "Do not re-orient faces consistently");
   cmd.add_option("-o,--output", o.out, "Output image (.png sRGB, or .exr linear)")->capture_default_str();
-}
-
-FrameRange parse_frames(const std::string& text, int turntable) {
-  const int n = std::max(turntable, 1);
-  if (text.empty()) return {0, n - 1};
-  if (turntable < 1) throw Error("--frames", "needs --turntable N");
-  const std::size_t colon = text.find(':');
-  const auto first = parse_index(text.substr(0, colon));
-  const auto last = colon == std::string::npos ? first : parse_index(text.substr(colon + 1));
-  if (!first || !last) throw Error("--frames", "expected A:B or A, frame numbers from 0, got '" + text + "'");
-  if (*first > *last)
-    throw Error("--frames", "the first frame " + std::to_string(*first) + " is after the last");
-  if (*last >= n)
-    throw Error("--frames", "frame " + std::to_string(*last) + " is past the turntable's last frame " +
-                                std::to_string(n - 1));
-  return {*first, *last};
 }
 
 std::string frame_path(const std::string& out, int i) {

@@ -16,6 +16,7 @@
 #include "airbrush/render/camera.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/renderer.h"
+#include "cli_parse.h"
 
 namespace airbrush::cli {
 
@@ -32,16 +33,6 @@ struct RenderOptions {
 /// Registers render's positional mesh and its options on `cmd`, bound to `o`. `render` and each job of
 /// `batch` parse through it, so both take exactly the same options.
 void add_render_options(CLI::App& cmd, RenderOptions& o);
-
-/// Frames first..last (inclusive) of a job: of its turntable, or the single frame 0 without one.
-struct FrameRange {
-  int first = 0, last = 0;
-  int count() const { return last - first + 1; }
-};
-
-/// Parses `--frames A:B` (or `A`, one frame) for an N-frame turntable: 0 <= A <= B < N. An empty text is
-/// every frame. Throws Error naming --frames.
-FrameRange parse_frames(const std::string& text, int turntable);
 
 /// The file of turntable frame `i`: OUT_0007.png beside OUT.png, as a full turntable names it.
 std::string frame_path(const std::string& out, int i);

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <zlib.h>
 
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -91,6 +92,27 @@ TEST(BadInputCorpus, AGzipBombIsStoppedWhileInflating) {
   }
   EXPECT_LT(fs::file_size(bomb), 16u << 20);
   expect_one_line_error(run_cli("info " + bomb.string(), 60), 2, "gzip bomb", "bomb.ply.gz", "bomb");
+}
+
+TEST(BadInputCorpus, AnExrWhoseDataWindowOutgrowsItsFile) {
+  const fs::path out = test::output_dir("bad_input_exr");
+  ASSERT_EQ(run_cli("envmap palette --preset monk-3 --size 16 -o " + (out / "small.exr").string()).exit_code, 0);
+  std::string bytes;
+  {
+    std::ifstream in(out / "small.exr", std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    bytes = ss.str();
+  }
+  // The header's dataWindow attribute (name, type, size, then four ints): claim 2048x2048 pixels.
+  const std::string attribute("dataWindow\0box2i\0", 17);
+  const std::size_t at = bytes.find(attribute);
+  ASSERT_NE(at, std::string::npos);
+  const std::int32_t window[4] = {0, 0, 2047, 2047};
+  std::memcpy(bytes.data() + at + attribute.size() + 4, window, sizeof window);
+  test::write_file(out / "window.exr", bytes);
+  expect_one_line_error(run_cli("envmap sphere " + (out / "window.exr").string() + " -o " + (out / "m.png").string(), 60),
+                        2, "incomplete", "window.exr", "data window");
 }
 
 TEST(BadInputCorpus, HostileCommandLinesAreOneLineErrors) {

@@ -39,6 +39,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& path) {
   }
   try {
     return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::out_of_range&) {
+    throw Error(path, "not valid JSON: a number too large to read (such as 1e999)");
   } catch (const nlohmann::json::parse_error& e) {
     // Line and column of the byte where parsing failed.
     const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());

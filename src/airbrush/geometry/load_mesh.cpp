@@ -95,7 +95,11 @@ void validate(const Mesh& mesh, const std::string& where) {
 
 Mesh load_mesh(const std::string& path) {
   if (path.rfind("builtin:", 0) == 0) return make_builtin(path);
-  std::string bytes = read_file_bytes(path, "a mesh file");
+  return load_mesh_from_memory(read_file_bytes(path, "a mesh file"), path);
+}
+
+Mesh load_mesh_from_memory(std::string bytes, const std::string& path) {
+  if (bytes.empty()) throw Error(path, "file is empty");
   if (is_gzip(bytes)) bytes = gunzip(bytes, path);
   std::string ext = format_extension(path);
   // Sniff the two formats with a magic word, so a misnamed file still reads.

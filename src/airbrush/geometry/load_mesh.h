@@ -13,4 +13,8 @@ namespace airbrush {
 /// out-of-range indices and non-finite coordinates.
 Mesh load_mesh(const std::string& path);
 
+/// The same for a file's bytes already in memory; `name` gives the format (by its extension) and names the
+/// mesh in errors.
+Mesh load_mesh_from_memory(std::string bytes, const std::string& name);
+
 }  // namespace airbrush

@@ -1,0 +1,13 @@
+# libFuzzer targets (configure with -DAIRBRUSH_FUZZ=ON and clang; fuzz/run.sh does it all).
+add_executable(fuzz_mesh fuzz_mesh.cpp)
+target_link_libraries(fuzz_mesh PRIVATE airbrush_core)
+add_executable(fuzz_image fuzz_image.cpp)
+target_link_libraries(fuzz_image PRIVATE airbrush_core)
+add_executable(fuzz_json_formats fuzz_json_formats.cpp)
+target_link_libraries(fuzz_json_formats PRIVATE airbrush_core)
+add_executable(fuzz_cli_parsers fuzz_cli_parsers.cpp ${PROJECT_SOURCE_DIR}/apps/cli/cli_parse.cpp)
+target_include_directories(fuzz_cli_parsers PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli)
+target_link_libraries(fuzz_cli_parsers PRIVATE airbrush_core)
+foreach(t fuzz_mesh fuzz_image fuzz_json_formats fuzz_cli_parsers)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
