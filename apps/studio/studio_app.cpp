@@ -17,6 +17,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
@@ -214,8 +215,10 @@ void StudioApp::save_map_to(const std::string& path) {
 
 void StudioApp::export_render(const std::string& path, int width, int height) {
   try {
-    if (width < 1 || height < 1 || width > 16384 || height > 16384)
-      throw Error(path, "the size must be 1..16384 a side");
+    if (width < 1 || height < 1 || width > kMaxRenderSide || height > kMaxRenderSide ||
+        static_cast<long long>(width) * height > kMaxRenderPixels)
+      throw Error(path, "the size must be 1.." + std::to_string(kMaxRenderSide) + " a side and at most " +
+                            std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
     Image img = renderer_->render(frame_settings(width, height));
     write_image(img, path);
   } catch (const Error& e) {

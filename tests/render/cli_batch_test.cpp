@@ -29,10 +29,12 @@ int lines_in(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-/// The six frames of a small turntable of the cube, rendered in one process (lines and all).
+/// The six frames of a small turntable of the cube, rendered in one process (lines and all). In a folder of
+/// the test's own: CTest runs the tests of this file side by side, each in its own process.
 const fs::path& reference_turntable() {
   static const fs::path dir = [] {
-    const fs::path d = test::output_dir("batch_reference");
+    const fs::path d = test::output_dir(std::string("batch_reference_") +
+                                        testing::UnitTest::GetInstance()->current_test_info()->name());
     const auto r = run_cli("render builtin:cube --size 40x48 --turntable 6 -o " + q(d / "cube.png"));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return d;

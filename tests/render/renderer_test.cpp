@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "../test_support.h"
+#include "airbrush/core/error.h"
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
@@ -301,6 +302,30 @@ TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
       EXPECT_GT(covered, 100) << name << " " << line_method_name(m);
     }
   }
+}
+
+}  // namespace
+}  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(Renderer, AFrameLargerThanTheContextCanMakeIsRefusedBeforeAllocating) {
+  test::gl();
+  const auto mesh = test::topology_of("builtin:cube");
+  Renderer r(mesh);
+  GLint max_texture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+  FrameSettings f;
+  f.camera = frame_camera({}, test::bounding_sphere(*mesh), max_texture + 1, 8);
+  try {
+    r.render(f);
+    ADD_FAILURE() << "rendered " << max_texture + 1 << " pixels wide";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than this OpenGL can make"), std::string::npos) << e.what();
+  }
+  f.camera = frame_camera({}, test::bounding_sphere(*mesh), 32, 32);
+  EXPECT_EQ(r.render(f).width, 32) << "the renderer still works after refusing";
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
 #include "airbrush/image/blur.h"
 #include "airbrush/shaders/bare_fs_glsl.h"
 #include "airbrush/shaders/composite_fs_glsl.h"
@@ -153,6 +154,16 @@ void attach_new_texture(GLuint fbo, GLenum attachment, GLuint texture, GLenum fo
 
 void Renderer::ensure_framebuffers(int width, int height) {
   if (width == fb_width_ && height == fb_height_ && msaa_fbo_) return;
+  // What this context can make, asked before allocating anything (the CLI's own limit is lower still).
+  GLint max_texture = 0, max_renderbuffer = 0, max_viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  const GLint max_side = std::min({max_texture, max_renderbuffer, max_viewport[0], max_viewport[1]});
+  if (width < 1 || height < 1 || width > max_side || height > max_side)
+    throw Error("render size", std::to_string(width) + "x" + std::to_string(height) +
+                                   " is more than this OpenGL can make (" + std::to_string(max_side) +
+                                   " a side)");
   if (!msaa_fbo_) {
     glGenFramebuffers(1, &msaa_fbo_);
     glGenFramebuffers(1, &resolve_fbo_);
@@ -184,8 +195,9 @@ void Renderer::ensure_framebuffers(int width, int height) {
 
 void Renderer::draw_frame(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
-  if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
-    throw Error("--size", "the image must be from 1x1 to 16384x16384");
+  if (cam.width < 1 || cam.height < 1 || static_cast<long long>(cam.width) * cam.height > kMaxRenderPixels)
+    throw Error("render size", std::to_string(cam.width) + "x" + std::to_string(cam.height) + ": at most " +
+                                   std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
   const int w = cam.width, h = cam.height;
   ensure_framebuffers(w, h);
   // The framebuffers hold premultiplied color, so a transparent background composites correctly.
