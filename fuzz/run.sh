@@ -67,7 +67,7 @@ mkdir -p "$dir/crashes"
 failed=0 failed_count=0
 for t in "${targets[@]}"; do
   log=$dir/$t.log
-  if ! LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp" "$dir/bin/$t" "$dir/corpus/$t" -runs="$runs" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=20 \
+  if ! LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" "$dir/bin/$t" "$dir/corpus/$t" -runs="$runs" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=20 \
     -max_len=262144 -artifact_prefix="$dir/crashes/$t-" -print_final_stats=1 -seed="$seed" >"$log" 2>&1; then
     echo "fuzz: $t FOUND A PROBLEM: see $log and $dir/crashes/" >&2
     failed=1

@@ -22,7 +22,10 @@ std::string bytes_of(const fs::path& p) {
 }
 
 std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string quoted = "'";  // appended, not concatenated: GCC 12 warns (-Wrestrict) on "'" + s + "'"
+  quoted += p.string();
+  quoted += "'";
+  return quoted;
 }
 
 int lines_in(const std::string& text) {
