@@ -22,7 +22,6 @@ struct BatchOptions {
   std::string jobs, shard = "0/1";
   bool skip_existing = false, stats = false;
   MakeJobsOptions make;
-  bool make_jobs = false;
 };
 
 /// Makes the folders the job writes into; throws Error naming the output when one cannot be made.
@@ -156,8 +155,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->make.jobs_path,
                   "With --make-jobs: the jobs file to write (default jobs.jsonl)");
   cmd->callback([o, cmd] {
-    o->make_jobs = !o->make.folder.empty();
-    if (o->make_jobs) {
+    if (!o->make.folder.empty()) {
       if (o->make.jobs_path.empty()) o->make.jobs_path = "jobs.jsonl";
       return run_make_jobs(*o);
     }

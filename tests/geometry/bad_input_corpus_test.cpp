@@ -96,7 +96,8 @@ TEST(BadInputCorpus, AGzipBombIsStoppedWhileInflating) {
 
 TEST(BadInputCorpus, AnExrWhoseDataWindowOutgrowsItsFile) {
   const fs::path out = test::output_dir("bad_input_exr");
-  ASSERT_EQ(run_cli("envmap palette --preset monk-3 --size 16 -o " + (out / "small.exr").string()).exit_code, 0);
+  ASSERT_EQ(run_cli("envmap palette --preset monk-3 --size 16 -o " + (out / "small.exr").string()).exit_code,
+            0);
   std::string bytes;
   {
     std::ifstream in(out / "small.exr", std::ios::binary);
@@ -111,8 +112,9 @@ TEST(BadInputCorpus, AnExrWhoseDataWindowOutgrowsItsFile) {
   const std::int32_t window[4] = {0, 0, 2047, 2047};
   std::memcpy(bytes.data() + at + attribute.size() + 4, window, sizeof window);
   test::write_file(out / "window.exr", bytes);
-  expect_one_line_error(run_cli("envmap sphere " + (out / "window.exr").string() + " -o " + (out / "m.png").string(), 60),
-                        2, "incomplete", "window.exr", "data window");
+  expect_one_line_error(
+      run_cli("envmap sphere " + (out / "window.exr").string() + " -o " + (out / "m.png").string(), 60), 2,
+      "incomplete", "window.exr", "data window");
 }
 
 TEST(BadInputCorpus, HostileCommandLinesAreOneLineErrors) {

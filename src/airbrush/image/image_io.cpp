@@ -45,7 +45,8 @@ Image read_exr(const std::string& path) {
     const long long h = static_cast<long long>(dw.max.y) - dw.min.y + 1;
     check_size(w, h, path);
     // A data window larger than the pixels the file holds: OpenEXR would leave the missing lines unread.
-    if (!file.isComplete()) throw Error(path, "EXR file is incomplete: it holds fewer pixels than its header claims");
+    if (!file.isComplete())
+      throw Error(path, "EXR file is incomplete: it holds fewer pixels than its header claims");
     Imf::Array2D<Imf::Rgba> px(h, w);
     for (long long y = 0; y < h; ++y)
       for (long long x = 0; x < w; ++x) px[y][x] = Imf::Rgba(0.0f, 0.0f, 0.0f, 0.0f);
