@@ -248,9 +248,12 @@ TEST(CliBatch, MakeJobsCoversEveryMeshAndFrame) {
       std::snprintf(file, sizeof file, "%s_%04d.png", name, i);
       EXPECT_TRUE(fs::exists(dir / "farm" / "frames" / name / file)) << file;
     }
-  // No meshes, or a bad look: one line, exit 2, no jobs file.
+  // No meshes, a bad look, or bad numbers: one line, exit 2, no jobs file.
   for (const std::string& args :
        {"batch --make-jobs " + q(dir / "farm" / "frames"),
+        "batch --make-jobs " + q(dir / "meshes") + " --chunk 0",
+        "batch --make-jobs " + q(dir / "meshes") + " --turntable 0",
+        "batch --make-jobs " + q(dir / "meshes") + " --size 0x10",
         "batch --make-jobs " + q(dir / "meshes") + " --look " + q(dir / "meshes/notes.txt")}) {
     const auto bad = run_cli(args + " -o " + q(dir / "bad.jsonl"));
     EXPECT_EQ(bad.exit_code, 2) << args;
