@@ -14,6 +14,7 @@ option(AIRBRUSH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(AIRBRUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIRBRUSH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AIRBRUSH_BUILD_STUDIO "Build the interactive studio (GLFW + Dear ImGui)" ON)
+option(AIRBRUSH_TSAN "Build with ThreadSanitizer (parallel passes then run on std::threads: see core/parallel.h)" OFF)
 option(AIRBRUSH_FUZZ "Build only the core library and the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 if(AIRBRUSH_FUZZ)
@@ -29,6 +30,10 @@ endif()
 if(AIRBRUSH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(AIRBRUSH_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 # Math functions never set errno here, which lets the compiler vectorise sqrt and friends.

@@ -48,7 +48,8 @@ void BM_TenThousandFramesFlatMemory(benchmark::State& state) {
         last = rss_mib();
         if (i + 1 == kWarmUp) warm = last;
         if (i + 1 > kWarmUp) most = std::max(most, last);
-        curve += (curve.empty() ? "" : " ") + std::to_string(static_cast<int>(last));
+        if (!curve.empty()) curve += ' ';
+        curve += std::to_string(static_cast<int>(last));
       }
     }
   }

@@ -1,6 +1,5 @@
 #include "airbrush/geometry/polygonize.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <array>
 #include <cmath>
@@ -26,7 +25,7 @@ Mesh polygonize(const std::function<float(const glm::vec3&)>& field, const Bound
   auto corner_pos = [&](int x, int y, int z) { return box.min + cell * glm::vec3(x, y, z); };
 
   std::vector<float> values(static_cast<std::size_t>(nx) * ny * nz);
-  tbb::parallel_for(0, nz, [&](int z) {
+  parallel_for(0, nz, [&](int z) {
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
         float v = field(corner_pos(x, y, z));
@@ -129,7 +128,7 @@ void relax_onto_surface(Mesh& mesh, const std::function<float(const glm::vec3&)>
   const float h = 0.25f * cell;
   std::vector<glm::vec3> next(nv);
   for (int pass = 0; pass < passes; ++pass) {
-    tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+    parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
       glm::vec3 sum(0.0f);
       for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) sum += mesh.positions[nbr[i]];
       glm::vec3 p = start[v + 1] > start[v] ? sum / float(start[v + 1] - start[v]) : mesh.positions[v];

@@ -1,7 +1,5 @@
 #include "airbrush/geometry/topology.h"
-
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +23,7 @@ std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& in, st
   };
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+  parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     const auto ka = key(a), kb = key(b);
     return ka != kb ? ka < kb : a < b;
   });
@@ -95,7 +93,7 @@ void build_edges(MeshTopology& t, std::vector<std::uint8_t>& halfedge_forward) {
         half[fill[std::min(a, b)]++] = {std::max(a, b), f, static_cast<std::uint8_t>(a < b)};
       }
   }
-  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+  parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
     std::sort(half.begin() + bucket_start[v], half.begin() + bucket_start[v + 1],
               [](const HalfEdge& x, const HalfEdge& y) {
                 return x.high != y.high ? x.high < y.high : x.face < y.face;
@@ -229,14 +227,14 @@ void order_spatially(MeshTopology& t) {
   const Bounds b = compute_bounds(t.positions);
   const glm::vec3 extent = glm::max(b.max - b.min, glm::vec3(1e-30f));
   std::vector<std::pair<std::uint32_t, std::uint32_t>> keys(t.triangles.size());
-  tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t f) {
+  parallel_for(std::size_t{0}, keys.size(), [&](std::size_t f) {
     const glm::uvec3 tri = t.triangles[f];
     const glm::vec3 c =
         ((t.positions[tri.x] + t.positions[tri.y] + t.positions[tri.z]) / 3.0f - b.min) / extent;
     const glm::uvec3 q = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 1023.0f);
     keys[f] = {morton3(q.x, q.y, q.z), static_cast<std::uint32_t>(f)};
   });
-  tbb::parallel_sort(keys.begin(), keys.end());
+  parallel_sort(keys.begin(), keys.end());
   std::vector<glm::uvec3> faces(t.triangles.size());
   std::vector<std::uint32_t> renumber(t.positions.size(), 0xFFFFFFFFu);
   std::vector<glm::vec3> positions;
@@ -271,7 +269,7 @@ void update_geometry(MeshTopology& t) {
   const std::size_t nf = t.face_count(), nv = t.vertex_count(), ne = t.edge_count();
   t.face_normals.resize(nf);
   t.face_offsets.resize(nf);
-  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+  parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
     const glm::vec3 a = t.positions[t.triangles[f].x], b = t.positions[t.triangles[f].y],
                     c = t.positions[t.triangles[f].z];
     const glm::dvec3 n = glm::cross(glm::dvec3(b - a), glm::dvec3(c - a));
@@ -298,7 +296,7 @@ void update_geometry(MeshTopology& t) {
 
   t.edge_cos_angle.assign(ne, 1.0f);
   t.edge_convex.assign(ne, 0);
-  tbb::parallel_for(std::size_t{0}, ne, [&](std::size_t e) {
+  parallel_for(std::size_t{0}, ne, [&](std::size_t e) {
     const glm::uvec2 f = t.edge_faces[e];
     if (f.y >= kNonmanifoldEdge) return;
     t.edge_cos_angle[e] = std::clamp(glm::dot(t.face_normals[f.x], t.face_normals[f.y]), -1.0f, 1.0f);

@@ -1,7 +1,5 @@
 #include "airbrush/image/blur.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,11 +30,11 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
   tmp_storage.resize(std::max(tmp_storage.size(), image.pixels.size()));
   glm::vec4* tmp = tmp_storage.data();
   // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.
-  tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+  parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
     // The row with `radius` copies of its end pixels on either side; four outputs at a time, so four
     // independent sums share each input.
     std::vector<float4> line(std::size_t(w) + 2 * radius + 4);
-    for (int y = rows.begin(); y != rows.end(); ++y) {
+    for (int y = rows_begin; y != rows_end; ++y) {
       const glm::vec4* row = &image.pixels[std::size_t(y) * w];
       for (int i = 0; i < radius; ++i) line[i] = load4(row[0]);
       for (int x = 0; x < w; ++x) line[radius + x] = load4(row[x]);
@@ -54,9 +52,9 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
       }
     }
   });
-  tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+  parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
     std::vector<const glm::vec4*> src(taps);  // the rows under each tap, clamped at the edges
-    for (int y = rows.begin(); y != rows.end(); ++y) {
+    for (int y = rows_begin; y != rows_end; ++y) {
       glm::vec4* out = &image.pixels[std::size_t(y) * w];
       for (int i = 0; i < taps; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
       for (int x = 0; x < w; ++x) {
@@ -72,17 +70,14 @@ void gaussian_blur(Image& image, float sigma) {
   if (sigma <= 0.0f || image.empty()) return;
   const std::size_t n = image.pixels.size();
   glm::vec4* px = image.pixels.data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        px[i] = glm::vec4(glm::vec3(px[i]) * px[i].w, px[i].w);
-                    });
+  parallel_for_ranges(std::size_t{0}, n, 1 << 14, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) px[i] = glm::vec4(glm::vec3(px[i]) * px[i].w, px[i].w);
+  });
   gaussian_blur_premultiplied(image, sigma);
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i)
-          px[i] = px[i].w > 0.0f ? glm::vec4(glm::vec3(px[i]) / px[i].w, px[i].w) : glm::vec4(0.0f);
-      });
+  parallel_for_ranges(std::size_t{0}, n, 1 << 14, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i)
+      px[i] = px[i].w > 0.0f ? glm::vec4(glm::vec3(px[i]) / px[i].w, px[i].w) : glm::vec4(0.0f);
+  });
 }
 
 }  // namespace airbrush

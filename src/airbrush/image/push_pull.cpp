@@ -1,7 +1,5 @@
 #include "airbrush/image/push_pull.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 
@@ -27,10 +25,9 @@ PushPull::Tap PushPull::coarse_tap(int i, int coarse_n) {
 void SampleGrid::reset(int w, int h) {
   width = w, height = h;
   sum.resize(std::size_t(w) * h);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sum.size(), 1 << 16),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      std::fill(sum.begin() + r.begin(), sum.begin() + r.end(), glm::vec4(0.0f));
-                    });
+  parallel_for_ranges(std::size_t{0}, sum.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
+    std::fill(sum.begin() + begin, sum.begin() + end, glm::vec4(0.0f));
+  });
 }
 
 void PushPull::fill(const SampleGrid& grid, glm::vec4* out) {
@@ -49,11 +46,11 @@ void PushPull::fill(const SampleGrid& grid, glm::vec4* out) {
     const glm::vec4* fine = k == 0 ? grid.sum.data() : levels_[k - 1].p.data();
     const int fw = k == 0 ? grid.width : levels_[k - 1].w, fh = k == 0 ? grid.height : levels_[k - 1].h;
     const bool clamp_fine = k == 0;
-    tbb::parallel_for(tbb::blocked_range<int>(0, c.h, 8), [&](const tbb::blocked_range<int>& rows) {
+    parallel_for_ranges(int{0}, c.h, 8, [&](int rows_begin, int rows_end) {
       const auto at = [&](const glm::vec4* row, int i) {
         return clamp_fine ? clamp_weight(load4(row[i])) : load4(row[i]);
       };
-      for (int y = rows.begin(); y != rows.end(); ++y) {
+      for (int y = rows_begin; y != rows_end; ++y) {
         const glm::vec4* r0 = fine + std::size_t(2 * y) * fw;
         const glm::vec4* r1 = 2 * y + 1 < fh ? r0 + fw : r0;
         const float row_weight = r1 != r0 ? 1.0f : 0.0f;
@@ -83,9 +80,9 @@ void PushPull::fill(const SampleGrid& grid, glm::vec4* out) {
     glm::vec4* fine = finest ? out : levels_[k - 1].p.data();
     taps_.resize(fw);
     for (int x = 0; x < fw; ++x) taps_[x] = coarse_tap(x, c.w);
-    tbb::parallel_for(tbb::blocked_range<int>(0, fh, 8), [&](const tbb::blocked_range<int>& rows) {
+    parallel_for_ranges(int{0}, fh, 8, [&](int rows_begin, int rows_end) {
       std::vector<glm::vec4> blended(c.w);  // the two coarse rows around a fine row, blended vertically
-      for (int y = rows.begin(); y != rows.end(); ++y) {
+      for (int y = rows_begin; y != rows_end; ++y) {
         const Tap ty = coarse_tap(y, c.h);
         const glm::vec4* c0 = c.p.data() + std::size_t(ty.i0) * c.w;
         const glm::vec4* c1 = c.p.data() + std::size_t(ty.i1) * c.w;

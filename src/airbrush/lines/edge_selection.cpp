@@ -1,5 +1,5 @@
 #include "airbrush/lines/edge_selection.h"
-#include "airbrush/core/parallel_tasks.h"
+#include "airbrush/core/parallel.h"
 
 #include <array>
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "airbrush/core/parallel_tasks.h"
+#include "airbrush/core/parallel.h"
 #include "airbrush/lines/feature_lines.h"
 
 namespace airbrush {

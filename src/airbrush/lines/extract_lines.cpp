@@ -1,7 +1,5 @@
 #include "airbrush/lines/extract_lines.h"
-#include "airbrush/core/parallel_tasks.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,5 @@
 #include "airbrush/lines/line_hierarchy.h"
-#include "airbrush/core/parallel_tasks.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <atomic>
@@ -168,7 +166,7 @@ void RunTree::fill(std::size_t items, Bounds&& bounds, bool merge_up) {
     counts_[level] = nodes;
     std::vector<Block>& out = levels_[level];
     out.resize((nodes + kFanout - 1) / kFanout);
-    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t b) {
+    parallel_for(std::size_t{0}, out.size(), [&](std::size_t b) {
       for (std::size_t lane = 0; lane < kFanout; ++lane) {
         const std::size_t i = b * kFanout + lane;
         FacingBounds f;
@@ -232,7 +230,7 @@ LineHierarchy::LineHierarchy(const MeshTopology& t, bool always)
   constexpr std::size_t kLeaf = RunTree::kLeaf;
   const std::size_t leaves = std::max<std::size_t>(1, (edge_count_ + kLeaf - 1) / kLeaf);
   edge_leaf_faces_.resize(leaves);
-  tbb::parallel_for(std::size_t{0}, leaves, [&](std::size_t l) {
+  parallel_for(std::size_t{0}, leaves, [&](std::size_t l) {
     std::uint32_t faces[2 * kLeaf];
     std::size_t n = 0;
     for (std::size_t e = l * kLeaf; e < std::min(edge_count_, (l + 1) * kLeaf); ++e) {

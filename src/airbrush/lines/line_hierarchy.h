@@ -127,7 +127,6 @@ class RunTree {
 class LineHierarchy {
  public:
   LineHierarchy() = default;
-  /// Builds both trees over `topology`, which must outlive every call that passes it back.
   /// Builds both trees over `topology`, which must outlive every call that passes it back. Then six probe
   /// views (along the axes, 2.5 radii out) measure how much each tree skips: where a tree would still visit
   /// more than kWorthwhile of the faces (noisy scans, whose normals vary too much within any small patch),

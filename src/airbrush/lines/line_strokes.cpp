@@ -1,6 +1,5 @@
 #include "airbrush/lines/line_strokes.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -101,7 +100,7 @@ void build_strokes(const FeatureLines& lines, const std::vector<glm::vec3>& posi
                    const StrokeParams& params, Strokes& out, StrokeScratch& scratch) {
   const glm::mat4 mvp = params.projection * params.view;
   const bool orthographic = params.projection[3][3] == 1.0f;
-  tbb::parallel_for(std::size_t{0}, kLineKindCount, [&](std::size_t kind) {
+  parallel_for(std::size_t{0}, kLineKindCount, [&](std::size_t kind) {
     const std::vector<glm::uvec2>& edges = lines.edges[kind];
     StrokeScratch::Kind& k = scratch.kinds[kind];
     std::vector<glm::vec4>& segments = out.segments[kind];

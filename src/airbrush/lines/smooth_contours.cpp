@@ -1,7 +1,5 @@
 #include "airbrush/lines/smooth_contours.h"
-#include "airbrush/core/parallel_tasks.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <glm/common.hpp>
 
@@ -55,13 +53,13 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
   float* g = scratch.g.data();
   const glm::vec3* n = t.vertex_normals.data();
   const glm::vec3* p = t.positions.data();
-  auto values = [=](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v < r.end(); ++v) g[v] = contour_value(n[v], p[v], w, ortho);
+  auto values = [=](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) g[v] = contour_value(n[v], p[v], w, ortho);
   };
   if (serial)
-    values({0, nv});
+    values(0, nv);
   else
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 15), values);
+    parallel_for_ranges(std::size_t{0}, nv, 1 << 15, values);
 
   const std::size_t blocks = (nf + kFaceBlock - 1) / kFaceBlock;
   scratch.picked.resize(nf);

@@ -1,6 +1,5 @@
 #include "airbrush/render/renderer.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -337,7 +336,7 @@ Image Renderer::render(const FrameSettings& frame) {
   if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f)
     gaussian_blur_premultiplied(raw, look_.blur_pixels);
   Image out(w, h);
-  tbb::parallel_for(0, h, [&](int y) {
+  parallel_for(0, h, [&](int y) {
     const glm::vec4* src = &raw.pixels[std::size_t(h - 1 - y) * w];
     glm::vec4* dst = &out.pixels[std::size_t(y) * w];
     for (int x = 0; x < w; ++x) {

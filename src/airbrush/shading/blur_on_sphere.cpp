@@ -1,7 +1,5 @@
 #include "airbrush/shading/blur_on_sphere.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +71,7 @@ Runs band_runs(float origin, float h, int len, float rho2, float width) {
 template <class Fn>
 void for_each_band_line(const Grid& g, int axis, float width, Fn&& fn) {
   const int inner = axis == 0 ? 1 : 0, outer = axis == 2 ? 1 : 2;
-  tbb::parallel_for(0, g.n[outer], [&](int jo) {
+  parallel_for(0, g.n[outer], [&](int jo) {
     const float co = g.coord(outer, jo);
     for (int ji = 0; ji < g.n[inner]; ++ji) {
       const float ci = g.coord(inner, ji);
@@ -140,7 +138,7 @@ struct Workspace {
 void plan_splat(const Grid& g, const DiskLayout& disk, Workspace& ws) {
   const std::size_t count = disk.inside.size();
   std::vector<std::uint32_t> layer(count);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+  parallel_for(std::size_t{0}, count, [&](std::size_t i) {
     int c[3];
     float4 t;
     g.corner(disk.normal[i], c, t);
@@ -154,7 +152,7 @@ void plan_splat(const Grid& g, const DiskLayout& disk, Workspace& ws) {
   for (std::size_t i = 0; i < count; ++i) ws.order[next[layer[i]]++] = std::uint32_t(i);
   ws.cell.resize(count);
   ws.weight.resize(count);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+  parallel_for(std::size_t{0}, count, [&](std::size_t k) {
     int c[3];
     g.corner(disk.normal[ws.order[k]], c, ws.weight[k]);
     ws.cell[k] = std::uint32_t(g.index(c[0], c[1], c[2]));
@@ -215,7 +213,7 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
   for (int k = 0; k < 8; ++k)
     corner_offset[k] = (k & 1) + ((k >> 1) & 1) * g.stride[1] + (k >> 2) * g.stride[2];
   for (int parity = 0; parity < 2; ++parity)
-    tbb::parallel_for(0, (g.n[2] - parity + 1) / 2, [&](int half) {
+    parallel_for(0, (g.n[2] - parity + 1) / 2, [&](int half) {
       // Neighbouring texels mostly share a cell: a run of them adds up in registers before the cell's
       // voxels are read and written once.
       const int layer = 2 * half + parity;
@@ -249,22 +247,20 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
   }
 
   // Read back: each texel takes the normalised trilinear blend of its cell's voxels.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disk.inside.size(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t k = range.begin(); k != range.end(); ++k) {
-                        const glm::vec4* cell = g.v + ws.cell[k];
-                        float tw[8];
-                        trilinear_weights(ws.weight[k], tw);
-                        float4 part[4];
-                        for (int c = 0; c < 4; ++c)
-                          part[c] = tw[2 * c] * load4(cell[corner_offset[2 * c]]) +
-                                    tw[2 * c + 1] * load4(cell[corner_offset[2 * c + 1]]);
-                        const float4 acc = (part[0] + part[1]) + (part[2] + part[3]);
-                        glm::vec4& out = map.image.pixels[disk.inside[ws.order[k]]];
-                        if (acc[3] > 0.0f)
-                          out = glm::vec4(acc[0] / acc[3], acc[1] / acc[3], acc[2] / acc[3], out.w);
-                      }
-                    });
+  parallel_for_ranges(std::size_t{0}, disk.inside.size(), 4096, [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k != last; ++k) {
+      const glm::vec4* cell = g.v + ws.cell[k];
+      float tw[8];
+      trilinear_weights(ws.weight[k], tw);
+      float4 part[4];
+      for (int c = 0; c < 4; ++c)
+        part[c] = tw[2 * c] * load4(cell[corner_offset[2 * c]]) +
+                  tw[2 * c + 1] * load4(cell[corner_offset[2 * c + 1]]);
+      const float4 acc = (part[0] + part[1]) + (part[2] + part[3]);
+      glm::vec4& out = map.image.pixels[disk.inside[ws.order[k]]];
+      if (acc[3] > 0.0f) out = glm::vec4(acc[0] / acc[3], acc[1] / acc[3], acc[2] / acc[3], out.w);
+    }
+  });
   finish_disk(map);
 }
 

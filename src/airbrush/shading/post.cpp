@@ -1,6 +1,5 @@
 #include "airbrush/shading/post.h"
-
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +23,7 @@ float smoothstep(float e0, float e1, float x) {
 template <class Fn>
 void map_texels(SphereMap& map, Fn&& fn) {
   const DiskLayout& d = disk_layout(map.size(), map.parameterization);
-  tbb::parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
+  parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
     glm::vec4& c = map.image.pixels[d.inside[i]];
     c = glm::vec4(fn(d.normal[i], glm::vec3(c)), c.w);
   });

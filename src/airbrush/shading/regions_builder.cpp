@@ -1,8 +1,5 @@
 #include "airbrush/shading/regions_builder.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -144,7 +141,7 @@ void RegionsBuilder::build(const Image& art, const std::vector<Region>& regions,
   // Samples are splatted in their order in the spans (region by region, row by row), chunk by chunk. Each
   // band of map rows is written by one task only, so every texel adds up its samples in that order whatever
   // the bands are: the result is the same on any number of threads.
-  const int bands = std::max(1, std::min(size, tbb::this_task_arena::max_concurrency()));
+  const int bands = std::max(1, std::min(size, parallel_thread_count()));
   for (std::size_t span_begin = 0, span_end = 0; span_begin < spans_.size(); span_begin = span_end) {
     const std::size_t first = spans_[span_begin].first;
     span_end = span_begin + 1;
@@ -153,14 +150,13 @@ void RegionsBuilder::build(const Image& art, const std::vector<Region>& regions,
     const std::size_t count = tail.first + std::size_t(tail.x1 - tail.x0 + 1) - first;
     samples_.resize(
         std::max(samples_.size(), count + 4));  // + 4: the lanes past the last span end point here
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(span_begin, span_end, 16),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t si = range.begin(); si != range.end(); ++si)
-                          compute_samples(art, spans_[si], size, p, &samples_[spans_[si].first - first]);
-                      });
+    parallel_for_ranges(span_begin, span_end, 16, [&](std::size_t spans_first, std::size_t spans_last) {
+      for (std::size_t si = spans_first; si != spans_last; ++si)
+        compute_samples(art, spans_[si], size, p, &samples_[spans_[si].first - first]);
+    });
     // Bands of equal sample counts, so that no task waits for another.
     balance_bands(count, size, bands);
-    tbb::parallel_for(std::size_t{0}, band_starts_.size() - 1, [&](std::size_t band) {
+    parallel_for(std::size_t{0}, band_starts_.size() - 1, [&](std::size_t band) {
       if (band_starts_[band] < band_starts_[band + 1])
         splat_band(count, band_starts_[band], band_starts_[band + 1]);
     });

@@ -1,7 +1,5 @@
 #include "airbrush/shading/sphere_map.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "airbrush/core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -62,9 +60,8 @@ SphereMap make_sphere_map(int size, Parameterization p,
                           const std::function<glm::vec3(const glm::vec3&)>& color) {
   SphereMap map{Image(size, size), p};
   const DiskLayout& d = disk_layout(size, p);
-  tbb::parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
-    map.image.pixels[d.inside[i]] = glm::vec4(color(d.normal[i]), 1.0f);
-  });
+  parallel_for(std::size_t{0}, d.inside.size(),
+               [&](std::size_t i) { map.image.pixels[d.inside[i]] = glm::vec4(color(d.normal[i]), 1.0f); });
   finish_disk(map);
   return map;
 }
@@ -73,17 +70,13 @@ void finish_disk(SphereMap& map) {
   const DiskLayout& d = disk_layout(map.size(), map.parameterization);
   glm::vec4* px = map.image.pixels.data();
   // The outside reads only inside texels' colors, which the first loop leaves as they are.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.inside.size(), 1 << 14),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t k = r.begin(); k != r.end(); ++k)
-                        px[d.inside[k]].w = d.coverage[d.inside[k]];
-                    });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.outside.size(), 1 << 14),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t k = r.begin(); k != r.end(); ++k)
-                        px[d.outside[k]] =
-                            glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
-                    });
+  parallel_for_ranges(std::size_t{0}, d.inside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k != end; ++k) px[d.inside[k]].w = d.coverage[d.inside[k]];
+  });
+  parallel_for_ranges(std::size_t{0}, d.outside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k != end; ++k)
+      px[d.outside[k]] = glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
+  });
 }
 
 SphereMap resample(const SphereMap& map, Parameterization to, int size) {
