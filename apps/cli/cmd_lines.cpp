@@ -1,8 +1,12 @@
 // airbrush lines MESH (--eye X,Y,Z | --view-dir X,Y,Z) [--light X,Y,Z] [--crease DEG] [--json] [--edges]
 //                [--search hierarchy|brute] [--repeat N]
+//                [--strokes --size WxH [--ortho] [--fov DEG] [--margin M] [--target P] [--up U] [--kinds
+//                LIST]
+//                 [--crease-low DEG] [--min-length PX] [--hidden]]
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
@@ -10,8 +14,42 @@
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "cli_common.h"
+#include "lines_strokes.h"
 
 namespace airbrush::cli {
+namespace {
+
+template <class Options>
+void add_stroke_options(CLI::App& cmd, Options& o) {
+  cmd.add_flag("--strokes", o.strokes,
+               "Print the visible strokes of the view as screen-space polylines (with --json: "
+               "{\"strokes\": [{\"kind\", \"closed\", \"points\": [[x, y, depth, warm], ...]}]}), framed as "
+               "render frames its image; --view-dir is then orthographic as with --ortho");
+  cmd.add_option("--size", o.size, "--strokes: image size WxH")->capture_default_str();
+  cmd.add_flag("--ortho", o.ortho, "--strokes: orthographic projection");
+  cmd.add_option("--fov", o.fov, "--strokes: perspective field of view across the shorter side, degrees")
+      ->check(CLI::Range(1.0f, 170.0f))
+      ->capture_default_str();
+  cmd.add_option("--margin", o.margin, "--strokes: room around the bounding sphere, fraction of its radius")
+      ->check(CLI::Range(0.0f, 10.0f))
+      ->capture_default_str();
+  cmd.add_option("--target", o.target, "--strokes: the point looked at (default: the bounding box centre)");
+  cmd.add_option("--up", o.up, "--strokes: the up direction (default 0,1,0)");
+  cmd.add_option("--kinds", o.kinds,
+                 "--strokes: kinds to find, comma-separated: contour (smooth), silhouette (polygonal), "
+                 "boundary, nonmanifold, ridge, valley")
+      ->capture_default_str();
+  cmd.add_option("--crease-low", o.crease_low,
+                 "--strokes: creases go on along edges of at least this angle once they reached --crease "
+                 "(hysteresis; default: 0.7 x --crease)")
+      ->check(CLI::Range(0.0f, 180.0f));
+  cmd.add_option("--min-length", o.min_length, "--strokes: drop visible strokes shorter than this (pixels)")
+      ->check(CLI::Range(0.0f, 1e6f))
+      ->capture_default_str();
+  cmd.add_flag("--hidden", o.hidden, "--strokes: also print the hidden parts (\"visible\": false)");
+}
+
+}  // namespace
 
 void add_lines_command(CLI::App& app) {
   struct Options {
@@ -19,6 +57,10 @@ void add_lines_command(CLI::App& app) {
     float crease = 60.0f;
     bool json = false, edges = false, keep_orientation = false, serial = false;
     int repeat = 0;
+    // --strokes
+    bool strokes = false, ortho = false, hidden = false;
+    std::string size = "1024x1280", target, up, kinds = "contour,boundary,nonmanifold,ridge,valley";
+    float fov = 30.0f, margin = 0.15f, crease_low = -1.0f, min_length = 4.0f;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd =
@@ -44,6 +86,7 @@ void add_lines_command(CLI::App& app) {
                   "(tests every edge); the results are identical")
       ->check(CLI::IsMember({"hierarchy", "brute"}))
       ->capture_default_str();
+  add_stroke_options(*cmd, *opt);
   cmd->callback([opt] {
     if (opt->eye.empty() == opt->view_dir.empty())
       throw Error("lines", "give exactly one of --eye or --view-dir");
@@ -66,6 +109,43 @@ void add_lines_command(CLI::App& app) {
     if (!opt->light.empty()) params.light = parse_vec3(opt->light, "--light");
     if (glm::length(params.light) > 0.0f) params.light = glm::normalize(params.light);
 
+    if (opt->strokes) {
+      StrokeRequest r;
+      const auto [w, h] = parse_size(opt->size);
+      r.width = w, r.height = h;
+      r.camera.orthographic = opt->ortho || !opt->view_dir.empty();
+      r.camera.fov_degrees = opt->fov;
+      r.camera.margin = opt->margin;
+      if (!opt->eye.empty()) r.camera.eye = view.eye;
+      if (!opt->view_dir.empty()) r.camera.view_dir = view.view_dir;
+      if (!opt->target.empty()) r.camera.target = parse_vec3(opt->target, "--target");
+      if (!opt->up.empty()) r.camera.up = parse_vec3(opt->up, "--up");
+      if (!opt->light.empty()) r.light = params.light;
+      r.settings.kinds.fill(false);
+      std::stringstream list(opt->kinds);
+      for (std::string name; std::getline(list, name, ',');) {
+        const auto kind = parse_stroke_kind(name);
+        if (!kind) throw Error("--kinds", "unknown kind '" + printable_line(name) + "'");
+        r.settings.kinds[static_cast<std::size_t>(*kind)] = true;
+      }
+      r.settings.crease_degrees = opt->crease;
+      r.settings.crease_low_degrees = opt->crease_low >= 0.0f ? opt->crease_low : 0.7f * opt->crease;
+      if (r.settings.crease_low_degrees > r.settings.crease_degrees)
+        throw Error("--crease-low", "must not exceed --crease");
+      r.settings.min_length_pixels = opt->min_length;
+      r.settings.keep_hidden = opt->hidden;
+      const LineHierarchy hierarchy = opt->search == "brute" ? LineHierarchy() : LineHierarchy(t);
+      nlohmann::json j = strokes_json(t, r, opt->search == "brute" ? nullptr : &hierarchy);
+      j["triangles"] = t.face_count();
+      j["edges"] = t.edge_count();
+      if (opt->json) {
+        print_json(j);
+        return;
+      }
+      std::cout << opt->mesh << ": " << t.face_count() << " triangles, " << t.edge_count() << " edges\n"
+                << strokes_summary(j);
+      return;
+    }
     const bool brute = opt->search == "brute";
     auto t0 = std::chrono::steady_clock::now();
     const LineHierarchy hierarchy = brute ? LineHierarchy() : LineHierarchy(t);

@@ -1,0 +1,72 @@
+#include "lines_strokes.h"
+
+#include <chrono>
+#include <sstream>
+
+#include "airbrush/look/look.h"
+#include "cli_common.h"
+
+namespace airbrush::cli {
+
+nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const LineHierarchy* hierarchy) {
+  const Camera cam = frame_camera(r.camera, bounding_sphere(t.positions), r.width, r.height);
+  StrokeCamera sc;
+  sc.view = cam.view;
+  sc.projection = cam.projection;
+  sc.width = cam.width, sc.height = cam.height;
+  sc.line_view = cam.line_view();
+  sc.light = r.light ? *r.light : cam.eye_to_mesh(default_look().palette.light);
+  sc.radius = cam.radius;
+
+  auto t0 = std::chrono::steady_clock::now();
+  DepthRaster depth;
+  rasterize_depth(t.positions, t.triangles, cam.view, cam.projection, cam.width, cam.height, depth);
+  const double depth_ms = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Stroke> strokes;
+  StrokeStats stats;
+  build_view_strokes(t, sc, r.settings, &depth, hierarchy, strokes, &stats);
+  const double strokes_ms = ms_since(t0);
+
+  nlohmann::json j;
+  j["width"] = cam.width;
+  j["height"] = cam.height;
+  j["projection"] = cam.orthographic ? "orthographic" : "perspective";
+  nlohmann::json list = nlohmann::json::array();
+  std::size_t under_6px = 0;
+  for (const Stroke& s : strokes) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const glm::vec4& p : s.points) points.push_back({p.x, p.y, p.z, p.w});
+    nlohmann::json js = {
+        {"kind", stroke_kind_name(s.kind)}, {"closed", s.closed}, {"points", std::move(points)}};
+    if (!s.visible) js["visible"] = false;
+    list.push_back(std::move(js));
+    if (s.visible && s.screen_length() < 6.0f) ++under_6px;
+  }
+  j["strokes"] = std::move(list);
+  nlohmann::json counts, chains;
+  for (std::size_t k = 0; k < kStrokeKindCount; ++k) {
+    const std::string name(stroke_kind_name(static_cast<StrokeKind>(k)));
+    counts[name] = stats.strokes[k];
+    chains[name] = stats.chains[k];
+  }
+  j["stroke_counts"] = std::move(counts);
+  j["chain_counts"] = std::move(chains);
+  j["strokes_dropped_short"] = stats.dropped_short;
+  j["strokes_under_6px"] = under_6px;
+  j["depth_raster_ms"] = depth_ms;
+  j["strokes_ms"] = strokes_ms;
+  return j;
+}
+
+std::string strokes_summary(const nlohmann::json& j) {
+  std::ostringstream out;
+  out << "  strokes (" << j["width"].get<int>() << "x" << j["height"].get<int>() << ", "
+      << j["projection"].get<std::string>() << "): " << j["strokes"].size() << "\n";
+  for (const auto& [kind, n] : j["stroke_counts"].items())
+    if (n.get<std::size_t>() > 0) out << "    " << kind << ": " << n.get<std::size_t>() << "\n";
+  out << "    dropped as shorter than the minimum: " << j["strokes_dropped_short"].get<std::size_t>() << "\n";
+  return out.str();
+}
+
+}  // namespace airbrush::cli

@@ -1,0 +1,171 @@
+#include "airbrush/lines/chains.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/parallel.h"
+
+namespace airbrush {
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// Edge ends are numbered 2e (at edges[e].x) and 2e + 1 (at edges[e].y).
+std::uint32_t end_vertex(std::span<const glm::uvec2> edges, std::uint32_t end) {
+  return edges[end >> 1][end & 1];
+}
+std::uint32_t far_vertex(std::span<const glm::uvec2> edges, std::uint32_t end) {
+  return edges[end >> 1][1 - (end & 1)];
+}
+
+// Pairs the edge ends that meet at one vertex, writing each pair into `link` both ways.
+void pair_at_vertex(std::span<const glm::uvec2> edges, const std::vector<glm::vec3>& positions,
+                    const std::uint64_t* ends, std::size_t count, std::vector<std::uint32_t>& link) {
+  auto end_of = [&](std::size_t i) { return static_cast<std::uint32_t>(ends[i]); };
+  if (count == 2) {
+    link[end_of(0)] = end_of(1), link[end_of(1)] = end_of(0);
+    return;
+  }
+  if (count < 2) return;
+  // Straightest pairs first: a chain arriving along a and leaving along b turns by the angle between
+  // (v - far(a)) and (far(b) - v), that is, the pair whose outgoing directions are most opposite.
+  const glm::vec3 v = positions[end_vertex(edges, end_of(0))];
+  std::vector<glm::vec3> dir(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::vec3 d = positions[far_vertex(edges, end_of(i))] - v;
+    const float len = glm::length(d);
+    dir[i] = len > 0.0f ? d / len : glm::vec3(0.0f);
+  }
+  struct Pair {
+    float cos_turn;
+    std::uint32_t i, j;
+  };
+  std::vector<Pair> pairs;
+  for (std::uint32_t i = 0; i < count; ++i)
+    for (std::uint32_t j = i + 1; j < count; ++j) {
+      const float cos_turn = -glm::dot(dir[i], dir[j]);
+      if (cos_turn > 0.0f) pairs.push_back({cos_turn, i, j});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.cos_turn != b.cos_turn ? a.cos_turn > b.cos_turn : (a.i != b.i ? a.i < b.i : a.j < b.j);
+  });
+  std::vector<std::uint8_t> used(count, 0);
+  for (const Pair& p : pairs) {
+    if (used[p.i] || used[p.j]) continue;
+    used[p.i] = used[p.j] = 1;
+    link[end_of(p.i)] = end_of(p.j), link[end_of(p.j)] = end_of(p.i);
+  }
+}
+
+// Follows the chain that leaves through edge end `start` (its vertex first) until it ends or comes back.
+void walk(std::span<const glm::uvec2> edges, const std::vector<std::uint32_t>& link, std::uint32_t start,
+          std::vector<std::uint8_t>& taken, EdgeChain& chain) {
+  chain.vertices.assign(1, end_vertex(edges, start));
+  chain.edges.clear();
+  for (std::uint32_t end = start; end != kNone && !taken[end >> 1];) {
+    taken[end >> 1] = 1;
+    chain.edges.push_back(end >> 1);
+    const std::uint32_t far_end = end ^ 1u;
+    chain.vertices.push_back(end_vertex(edges, far_end));
+    end = link[far_end];
+  }
+}
+
+}  // namespace
+
+void chain_edges(std::span<const glm::uvec2> edges, const std::vector<glm::vec3>& positions,
+                 std::vector<EdgeChain>& out) {
+  out.clear();
+  const std::size_t n = edges.size();
+  std::vector<std::uint64_t> ends(2 * n);
+  for (std::size_t e = 0; e < n; ++e)
+    for (std::uint32_t side = 0; side < 2; ++side)
+      ends[2 * e + side] = std::uint64_t(edges[e][side]) << 32 | std::uint32_t(2 * e + side);
+  parallel_sort(ends.begin(), ends.end());
+  std::vector<std::uint32_t> link(2 * n, kNone);
+  for (std::size_t i = 0; i < ends.size();) {
+    std::size_t j = i + 1;
+    while (j < ends.size() && ends[j] >> 32 == ends[i] >> 32) ++j;
+    pair_at_vertex(edges, positions, &ends[i], j - i, link);
+    i = j;
+  }
+  // Open chains from their unlinked ends, in edge order; what is left is closed loops.
+  std::vector<std::uint8_t> taken(n, 0);
+  EdgeChain chain;
+  for (std::uint32_t end = 0; end < 2 * n; ++end)
+    if (link[end] == kNone && !taken[end >> 1]) {
+      walk(edges, link, end, taken, chain);
+      out.push_back(chain);
+    }
+  for (std::uint32_t e = 0; e < n; ++e)
+    if (!taken[e]) {
+      walk(edges, link, 2 * e, taken, chain);
+      chain.vertices.pop_back();  // back at the start
+      chain.closed = true;
+      out.push_back(chain);
+      chain.closed = false;
+    }
+}
+
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out) {
+  out.clear();
+  const std::size_t n = segments.size();
+  auto key = [](const ContourPoint& p) { return std::uint64_t(p.edge.x) << 32 | p.edge.y; };
+  // The segments by the edge they start on: a segment's successor starts where it ends.
+  std::vector<std::uint32_t> by_start(n);
+  std::iota(by_start.begin(), by_start.end(), 0u);
+  parallel_sort(by_start.begin(), by_start.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint64_t ka = key(segments[a].from), kb = key(segments[b].from);
+    return ka != kb ? ka < kb : a < b;
+  });
+  std::vector<std::uint32_t> next(n, kNone);
+  std::vector<std::uint8_t> has_previous(n, 0);
+  parallel_for(std::size_t{0}, n, [&](std::size_t s) {
+    const std::uint64_t k = key(segments[s].to);
+    auto it = std::lower_bound(by_start.begin(), by_start.end(), k,
+                               [&](std::uint32_t a, std::uint64_t v) { return key(segments[a].from) < v; });
+    // On a manifold edge one other segment starts there; at a non-manifold edge the first one that is not
+    // this segment (the chain may then end at a branch that another chain takes).
+    for (; it != by_start.end() && key(segments[*it].from) == k; ++it)
+      if (*it != s) {
+        next[s] = *it;
+        break;
+      }
+  });
+  // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (next[s] != kNone) {
+      if (has_previous[next[s]])
+        next[s] = kNone;
+      else
+        has_previous[next[s]] = 1;
+    }
+  std::vector<std::uint8_t> taken(n, 0);
+  auto walk_from = [&](std::uint32_t start, ContourChain& chain) {
+    chain.points.assign(1, segments[start].from);
+    chain.faces.clear();
+    for (std::uint32_t s = start; s != kNone && !taken[s]; s = next[s]) {
+      taken[s] = 1;
+      chain.faces.push_back(segments[s].face);
+      chain.points.push_back(segments[s].to);
+    }
+  };
+  ContourChain chain;
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (!has_previous[s] && !taken[s]) {
+      walk_from(s, chain);
+      out.push_back(chain);
+    }
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (!taken[s]) {
+      walk_from(s, chain);
+      chain.points.pop_back();
+      chain.closed = true;
+      out.push_back(chain);
+      chain.closed = false;
+    }
+}
+
+}  // namespace airbrush

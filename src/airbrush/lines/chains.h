@@ -1,0 +1,43 @@
+// Chains: feature edges and contour segments joined into polylines, the skeleton of every stroke.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/lines/smooth_contours.h"
+
+namespace airbrush {
+
+/// A polyline over mesh vertices (or, for contours, over contour points); closed chains do not repeat their
+/// first element at the end.
+struct EdgeChain {
+  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint32_t>
+      edges;  ///< indices into the chained edge list, edges[i] joins vertices i and i+1
+  bool closed = false;
+};
+
+/// Joins `edges` (vertex pairs into `positions`) into chains. A chain passes through every vertex that
+/// exactly two of the edges share. Where three or more meet, branches are paired straightest first (the
+/// pair turning least, and by less than 90 degrees), a pair continuing one chain; the other branches end
+/// there. Every edge lies in exactly one chain, once. Deterministic: the same edges give the same chains.
+void chain_edges(std::span<const glm::uvec2> edges, const std::vector<glm::vec3>& positions,
+                 std::vector<EdgeChain>& out);
+
+/// A run of contour segments joined head to tail across the edges they share.
+struct ContourChain {
+  std::vector<ContourPoint> points;  ///< closed chains do not repeat their first point
+  std::vector<std::uint32_t> faces;  ///< faces[i]: the face of the segment from points[i] to points[i + 1]
+  bool closed = false;
+};
+
+/// Joins smooth contour segments (from extract_contours) into chains: a segment continues with the one that
+/// starts on the edge where it ends. On a closed manifold mesh every chain is a closed loop; chains end at
+/// boundary and non-manifold edges. Every segment lies in exactly one chain. Deterministic.
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out);
+
+}  // namespace airbrush

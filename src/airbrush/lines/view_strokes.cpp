@@ -1,0 +1,271 @@
+#include "airbrush/lines/view_strokes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/lines/chains.h"
+#include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/line_hierarchy.h"
+#include "airbrush/lines/smooth_contours.h"
+
+namespace airbrush {
+namespace {
+
+// Visibility is sampled at least this often along a stroke on screen (pixels).
+constexpr float kSampleSpacing = 0.5f;
+
+float warm_weight(const glm::vec3& normal, const glm::vec3& light, float blend) {
+  const float d = glm::dot(normal, light);
+  if (!(blend > 0.0f)) return d > 0.0f ? 1.0f : 0.0f;
+  const float t = std::clamp((d + blend) / (2.0f * blend), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// A chain in mesh space: positions and warm weights, before projection.
+struct MeshStroke {
+  StrokeKind kind;
+  bool closed;
+  std::vector<glm::vec3> positions;
+  std::vector<float> warm;
+};
+
+class Projector {
+ public:
+  Projector(const StrokeCamera& c, const DepthRaster* depth, const StrokeSettings& s)
+      : c_(c), depth_(depth), tolerance_(s.depth_tolerance * c.radius) {
+    orthographic_ = c.projection[3][3] == 1.0f;
+  }
+
+  // (x, y, depth, warm) of p, or false where p lies behind the eye.
+  bool project(const glm::vec3& p, float warm, glm::vec4& out) const {
+    const glm::vec4 e = c_.view * glm::vec4(p, 1.0f);
+    const glm::vec4 clip = c_.projection * e;
+    if (!orthographic_ && !(clip.w > 1e-6f * c_.radius)) return false;
+    const float inv_w = 1.0f / clip.w;
+    out = glm::vec4((clip.x * inv_w * 0.5f + 0.5f) * float(c_.width),
+                    (0.5f - clip.y * inv_w * 0.5f) * float(c_.height), -e.z, warm);
+    return std::isfinite(out.x) && std::isfinite(out.y);
+  }
+
+  // Visible unless the depth raster's farthest sample around the point lies in front of it by more than
+  // the tolerance: at a contour the pixels beside it show what is behind, so it stays visible.
+  bool visible(const glm::vec4& p) const {
+    if (!depth_) return true;
+    const int px = int(std::floor(p.x)), py = int(std::floor(p.y));
+    if (px < 0 || py < 0 || px >= depth_->width || py >= depth_->height) return true;
+    float farthest = 0.0f;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = px + dx, y = py + dy;
+        if (x < 0 || y < 0 || x >= depth_->width || y >= depth_->height) return true;  // nothing there
+        farthest = std::max(farthest, depth_->at(x, y));
+      }
+    return p.z <= farthest + tolerance_;
+  }
+
+ private:
+  const StrokeCamera& c_;
+  const DepthRaster* depth_;
+  float tolerance_;
+  bool orthographic_ = false;
+};
+
+// Splits one projected run (no point behind the eye) into pieces of one visibility, sampling each segment
+// every kSampleSpacing pixels; a piece ends half-way between the last sample of its visibility and the next.
+void split_by_visibility(const std::vector<glm::vec4>& run, bool closed, StrokeKind kind,
+                         const Projector& proj, std::vector<Stroke>& pieces) {
+  const std::size_t first_piece = pieces.size();
+  const std::size_t n = run.size();
+  const std::size_t segments = closed ? n : n - 1;
+  Stroke current{kind, false, proj.visible(run[0]), {run[0]}};
+  for (std::size_t i = 0; i < segments; ++i) {
+    const glm::vec4 a = run[i], b = run[(i + 1) % n];
+    const float len = glm::length(glm::vec2(b) - glm::vec2(a));
+    const int samples = std::max(1, int(std::ceil(len / kSampleSpacing)));
+    glm::vec4 previous = a;
+    for (int k = 1; k <= samples; ++k) {
+      const glm::vec4 s = k == samples ? b : a + (b - a) * (float(k) / float(samples));
+      const bool vis = proj.visible(s);
+      if (vis != current.visible) {
+        const glm::vec4 cut = 0.5f * (previous + s);
+        current.points.push_back(cut);
+        pieces.push_back(std::move(current));
+        current = Stroke{kind, false, vis, {cut}};
+      }
+      previous = s;
+    }
+    current.points.push_back(b);
+  }
+  if (closed && pieces.size() == first_piece) {
+    current.points.pop_back();  // back at the start
+    current.closed = true;
+    pieces.push_back(std::move(current));
+    return;
+  }
+  if (closed && current.visible == pieces[first_piece].visible) {
+    // The loop's last piece runs on into its first: one piece.
+    Stroke& head = pieces[first_piece];
+    current.points.insert(current.points.end(), head.points.begin() + 1, head.points.end());
+    head = std::move(current);
+    return;
+  }
+  pieces.push_back(std::move(current));
+}
+
+void emit(const MeshStroke& m, const Projector& proj, const StrokeSettings& settings,
+          std::vector<Stroke>& out, StrokeStats* stats) {
+  // Runs of points in front of the eye; a closed chain stays closed only if every point is.
+  std::vector<std::vector<glm::vec4>> runs(1);
+  bool all = true;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    glm::vec4 p;
+    if (proj.project(m.positions[i], m.warm[i], p)) {
+      runs.back().push_back(p);
+    } else {
+      all = false;
+      if (!runs.back().empty()) runs.emplace_back();
+    }
+  }
+  std::vector<Stroke> pieces;
+  for (const std::vector<glm::vec4>& run : runs)
+    if (run.size() >= 2) split_by_visibility(run, m.closed && all, m.kind, proj, pieces);
+  for (Stroke& s : pieces) {
+    if (!s.visible && !settings.keep_hidden) continue;
+    if (s.screen_length() < settings.min_length_pixels) {
+      if (s.visible && stats) ++stats->dropped_short;
+      continue;
+    }
+    if (s.visible && stats) ++stats->strokes[static_cast<std::size_t>(m.kind)];
+    out.push_back(std::move(s));
+  }
+}
+
+// The dihedral cosine of the edge (a, b) of `t`, found among its sorted edges (1 if it is not an edge).
+float edge_cosine(const MeshTopology& t, glm::uvec2 e) {
+  const glm::uvec2 key(std::min(e.x, e.y), std::max(e.x, e.y));
+  auto it = std::lower_bound(
+      t.edge_vertices.begin(), t.edge_vertices.end(), key,
+      [](const glm::uvec2& a, const glm::uvec2& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  if (it == t.edge_vertices.end() || *it != key) return 1.0f;
+  return t.edge_cos_angle[std::size_t(it - t.edge_vertices.begin())];
+}
+
+}  // namespace
+
+float Stroke::screen_length() const {
+  float len = 0.0f;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    len += glm::length(glm::vec2(points[i]) - glm::vec2(points[i - 1]));
+  if (closed && points.size() > 2) len += glm::length(glm::vec2(points.front()) - glm::vec2(points.back()));
+  return len;
+}
+
+std::string_view stroke_kind_name(StrokeKind kind) {
+  static constexpr std::string_view names[] = {"contour",     "silhouette", "boundary",
+                                               "nonmanifold", "ridge",      "valley"};
+  return names[static_cast<std::size_t>(kind)];
+}
+
+std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
+  for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+    if (stroke_kind_name(static_cast<StrokeKind>(k)) == name) return static_cast<StrokeKind>(k);
+  return std::nullopt;
+}
+
+void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const StrokeSettings& settings,
+                        const DepthRaster* depth, const LineHierarchy* hierarchy, std::vector<Stroke>& out,
+                        StrokeStats* stats) {
+  out.clear();
+  if (stats) *stats = StrokeStats{};
+  const Projector proj(camera, depth, settings);
+  auto wanted = [&](StrokeKind k) { return settings.kinds[static_cast<std::size_t>(k)]; };
+  auto count_chain = [&](StrokeKind k) {
+    if (stats) ++stats->chains[static_cast<std::size_t>(k)];
+  };
+  MeshStroke m;
+
+  if (wanted(StrokeKind::contour)) {
+    std::vector<ContourSegment> segments;
+    if (hierarchy) {
+      HierarchyScratch scratch;
+      hierarchy->extract_contours(t, camera.line_view, segments, scratch);
+    } else {
+      ContourScratch scratch;
+      extract_contours(t, camera.line_view, segments, scratch);
+    }
+    std::vector<ContourChain> chains;
+    chain_contours(segments, chains);
+    for (const ContourChain& c : chains) {
+      m = MeshStroke{StrokeKind::contour, c.closed, {}, {}};
+      for (const ContourPoint& p : c.points) {
+        const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
+        const float len = glm::length(n);
+        m.positions.push_back(contour_position(t, p));
+        m.warm.push_back(warm_weight(len > 0.0f ? n / len : n, camera.light, settings.warm_blend));
+      }
+      count_chain(StrokeKind::contour);
+      emit(m, proj, settings, out, stats);
+    }
+  }
+
+  const bool creases = wanted(StrokeKind::ridge) || wanted(StrokeKind::valley);
+  if (!(creases || wanted(StrokeKind::silhouette) || wanted(StrokeKind::boundary) ||
+        wanted(StrokeKind::nonmanifold)))
+    return;
+  LineParams params;
+  params.light = camera.light;
+  params.crease_degrees = std::min(settings.crease_low_degrees, settings.crease_degrees);
+  FeatureLines lines;
+  if (hierarchy) {
+    HierarchyScratch scratch;
+    hierarchy->extract(t, camera.line_view, params, lines, scratch);
+  } else {
+    LineScratch scratch;
+    extract_lines(t, camera.line_view, params, lines, scratch);
+  }
+  const float strong_cosine = crease_cosine(settings.crease_degrees);
+  struct Source {
+    StrokeKind kind;
+    std::vector<glm::uvec2> edges;
+  };
+  std::vector<Source> sources;
+  if (wanted(StrokeKind::silhouette)) {
+    Source s{StrokeKind::silhouette, lines[LineKind::silhouette_warm]};
+    s.edges.insert(s.edges.end(), lines[LineKind::silhouette_cool].begin(),
+                   lines[LineKind::silhouette_cool].end());
+    sources.push_back(std::move(s));
+  }
+  const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},
+                                                   {StrokeKind::nonmanifold, LineKind::nonmanifold},
+                                                   {StrokeKind::ridge, LineKind::ridge},
+                                                   {StrokeKind::valley, LineKind::valley}};
+  for (const auto& [kind, line_kind] : plain)
+    if (wanted(kind)) sources.push_back({kind, lines[line_kind]});
+  std::vector<EdgeChain> chains;
+  for (const Source& s : sources) {
+    chain_edges(s.edges, t.positions, chains);
+    const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
+    for (const EdgeChain& c : chains) {
+      // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
+      // high one.
+      if (crease && std::none_of(c.edges.begin(), c.edges.end(), [&](std::uint32_t e) {
+            return edge_cosine(t, s.edges[e]) <= strong_cosine;
+          }))
+        continue;
+      m = MeshStroke{s.kind, c.closed, {}, {}};
+      for (std::uint32_t v : c.vertices) {
+        m.positions.push_back(t.positions[v]);
+        m.warm.push_back(s.kind == StrokeKind::ridge ? 1.0f
+                         : s.kind == StrokeKind::valley
+                             ? 0.0f
+                             : warm_weight(t.vertex_normals[v], camera.light, settings.warm_blend));
+      }
+      count_chain(s.kind);
+      emit(m, proj, settings, out, stats);
+    }
+  }
+}
+
+}  // namespace airbrush
