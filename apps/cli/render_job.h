@@ -23,7 +23,7 @@ namespace airbrush::cli {
 /// render's options as given, before any checking.
 struct RenderOptions {
   std::string mesh = "builtin:head", look, matcap, size = "1024x1280", view_dir, eye, target, up, light;
-  std::string line_method = "cpu", background, frames, out = "portrait.png";
+  std::string line_method = "strokes", background, frames, out = "portrait.png";
   bool ortho = false, no_lines = false, no_blur = false, stats = false, bare = false,
        keep_orientation = false;
   float fov = 30.0f, margin = -1.0f;
@@ -41,7 +41,7 @@ std::string frame_path(const std::string& out, int i);
 struct RenderJob {
   RenderOptions options;
   int width = 0, height = 0;
-  LineMethod method = LineMethod::cpu;
+  LineMethod method = LineMethod::strokes;
   std::optional<glm::vec3> light;                      ///< --light, normalized
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
   CameraParams camera;

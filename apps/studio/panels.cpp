@@ -32,7 +32,7 @@ bool edit_color(const char* label, glm::vec3& linear) {
 
 const char* kParams[] = {"orthographic", "equal-angle", "equal-area"};
 const char* kSources[] = {"palette", "image", "regions"};
-const char* kMethods[] = {"cpu", "stencil", "geometry"};
+const char* kMethods[] = {"cpu", "stencil", "geometry", "strokes"};  // in LineMethod order
 
 }  // namespace
 
@@ -218,12 +218,22 @@ void StudioApp::draw_circle_editor() {
 
 void StudioApp::draw_lines_panel() {
   ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(330, 300), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(330, 380), ImGuiCond_Always);
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   int method = static_cast<int>(line_method_);
-  if (ImGui::Combo("method", &method, kMethods, 3)) line_method_ = static_cast<LineMethod>(method);
+  if (ImGui::Combo("method", &method, kMethods, 4)) line_method_ = static_cast<LineMethod>(method);
   ImGui::SliderFloat("crease", &doc_.look.crease_degrees, 0.0f, 180.0f, "%.0f deg");
+  StrokeLook& st = doc_.look.strokes;
+  if (ImGui::TreeNode("strokes")) {
+    ImGui::Checkbox("smooth contours", &st.smooth_contours);
+    ImGui::SliderFloat("crease low", &st.crease_low_degrees, 0.0f, doc_.look.crease_degrees, "%.0f deg");
+    ImGui::SliderFloat("taper", &st.taper_pixels, 0.0f, 64.0f, "%.0f px");
+    ImGui::SliderFloat("min length", &st.min_length_pixels, 0.0f, 32.0f, "%.0f px");
+    ImGui::SliderFloat("warm blend", &st.warm_blend, 0.0f, 1.0f);
+    ImGui::TreePop();
+  }
+  st.crease_low_degrees = std::min(st.crease_low_degrees, doc_.look.crease_degrees);
   for (std::size_t k = 0; k < kLineKindCount; ++k) {
     LineStyle& s = doc_.look.lines[k];
     ImGui::PushID(static_cast<int>(k));
@@ -286,10 +296,16 @@ void StudioApp::draw_status_bar(double frame_ms) {
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   const FrameStats& s = renderer_->stats();
-  ImGui::Text(
-      "%.1f ms | %zu triangles | lines: %zu (silhouette %zu/%zu, ridge %zu, valley %zu, boundary %zu) | %s",
-      frame_ms, mesh_->face_count(), s.lines_drawn, s.per_kind[0], s.per_kind[1], s.per_kind[4],
-      s.per_kind[5], s.per_kind[2], doc_.mesh.c_str());
+  if (line_method_ == LineMethod::strokes)
+    ImGui::Text(
+        "%.1f ms | %zu triangles | strokes: %zu (contour %zu, ridge %zu, valley %zu, boundary %zu) | %s",
+        frame_ms, mesh_->face_count(), s.strokes_drawn, s.strokes_per_kind[0], s.strokes_per_kind[4],
+        s.strokes_per_kind[5], s.strokes_per_kind[2], doc_.mesh.c_str());
+  else
+    ImGui::Text(
+        "%.1f ms | %zu triangles | lines: %zu (silhouette %zu/%zu, ridge %zu, valley %zu, boundary %zu) | %s",
+        frame_ms, mesh_->face_count(), s.lines_drawn, s.per_kind[0], s.per_kind[1], s.per_kind[4],
+        s.per_kind[5], s.per_kind[2], doc_.mesh.c_str());
   ImGui::End();
 }
 

@@ -24,7 +24,45 @@ TEST(Look, DefaultRoundTripsThroughJson) {
   EXPECT_EQ(to_json(back), j);
   EXPECT_TRUE(back.post.rim.has_value());
   EXPECT_EQ(back.palette.stops.size(), 3u);
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_TRUE(back.strokes.smooth_contours);
+}
+
+TEST(Look, AVersion1LookKeepsItsMeaningAndVersion2AddsStrokes) {
+  // Version 1 drew polygonal silhouettes edge by edge: no hysteresis, no taper, no minimum length.
+  Look v1 = parse_look(nlohmann::json::parse(R"({"version": 1, "lines": {"crease_degrees": 40}})"), "v1", "");
+  EXPECT_FALSE(v1.strokes.smooth_contours);
+  EXPECT_EQ(v1.strokes.crease_low_degrees, 40.0f);
+  EXPECT_EQ(v1.strokes.taper_pixels, 0.0f);
+  EXPECT_EQ(v1.strokes.min_length_pixels, 0.0f);
+  // Saved again it is a version 2 look that means the same.
+  const Look again = parse_look(to_json(v1), "again", "");
+  EXPECT_EQ(to_json(again), to_json(v1));
+  EXPECT_FALSE(again.strokes.smooth_contours);
+  // Version 2 keys, and the low crease angle following a lower crease angle by default.
+  const Look v2 = parse_look(nlohmann::json::parse(R"({"version": 2, "lines": {"crease_degrees": 30,
+      "contours": "polygonal", "taper_pixels": 8, "min_length_pixels": 2, "warm_blend": 0.5}})"),
+                             "v2", "");
+  EXPECT_FALSE(v2.strokes.smooth_contours);
+  EXPECT_EQ(v2.strokes.crease_low_degrees, 30.0f);
+  EXPECT_EQ(v2.strokes.taper_pixels, 8.0f);
+  EXPECT_EQ(v2.strokes.min_length_pixels, 2.0f);
+  EXPECT_EQ(v2.strokes.warm_blend, 0.5f);
+}
+
+TEST(Look, BadStrokeSettingsNameTheFileAndKey) {
+  EXPECT_EQ(error_of(R"({"lines": {"contours": "wiggly"}})"),
+            "look.json: lines.contours: must be \"smooth\" or \"polygonal\"");
+  EXPECT_EQ(error_of(R"({"lines": {"taper_pixels": -1}})"),
+            "look.json: lines.taper_pixels: must be from 0.0000 to 10000.");
+  EXPECT_EQ(error_of(R"({"lines": {"crease_low_degrees": 1e39}})").rfind("look.json: ", 0), 0u);
+  EXPECT_EQ(error_of(R"({"lines": {"crease_degrees": 30, "crease_low_degrees": 40}})"),
+            "look.json: lines.crease_low_degrees: must not exceed lines.crease_degrees");
+  EXPECT_EQ(error_of(R"({"lines": {"min_length_pixels": "4"}})"),
+            "look.json: lines.min_length_pixels: expected a number");
+  // Version 1 has no stroke keys.
+  EXPECT_EQ(error_of(R"({"version": 1, "lines": {"taper_pixels": 3}})"),
+            "look.json: lines.taper_pixels: unknown key");
 }
 
 TEST(Look, StrictValidationNamesTheJsonPath) {
@@ -42,7 +80,7 @@ TEST(Look, StrictValidationNamesTheJsonPath) {
   EXPECT_EQ(error_of(R"({"shading": {"palette": {"stops": [{"color": "#fff"}]}}})"),
             "look.json: shading.palette.stops[0].color: expected a color as #rrggbb, got '#fff'");
   EXPECT_EQ(error_of(R"({"version": 7})"),
-            "look.json: version: unsupported version 7 (this airbrush reads 1)");
+            "look.json: version: unsupported version 7 (this airbrush reads 1 and 2)");
   EXPECT_EQ(error_of(R"({"background": 3})"),
             "look.json: background: expected \"#rrggbb\" or \"transparent\"");
   EXPECT_EQ(error_of(R"([1, 2])"), "look.json: the file: expected an object");

@@ -88,7 +88,7 @@ TEST(CliLook, DefaultPrintsAValidLook) {
   const auto r = run_cli("look --default");
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   test::write_file(dir / "look.json", r.out);
   const auto check = run_cli("look --check '" + (dir / "look.json").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.err;

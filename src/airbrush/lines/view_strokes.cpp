@@ -114,8 +114,24 @@ void split_by_visibility(const std::vector<glm::vec4>& run, bool closed, StrokeK
   pieces.push_back(std::move(current));
 }
 
-void emit(const MeshStroke& m, const Projector& proj, const StrokeSettings& settings,
-          std::vector<Stroke>& out, StrokeStats* stats) {
+// Drops repeated positions (a contour through a vertex where g is 0 meets it along several edges), and a
+// closed chain's last point where it repeats the first.
+void drop_repeats(MeshStroke& m) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < m.positions.size(); ++i)
+    if (kept == 0 || m.positions[i] != m.positions[kept - 1]) {
+      m.positions[kept] = m.positions[i];
+      m.warm[kept++] = m.warm[i];
+    }
+  while (m.closed && kept > 1 && m.positions[kept - 1] == m.positions[0]) --kept;
+  m.positions.resize(kept);
+  m.warm.resize(kept);
+}
+
+void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, std::vector<Stroke>& out,
+          StrokeStats* stats) {
+  drop_repeats(m);
+  if (m.closed && m.positions.size() < 3) m.closed = false;
   // Runs of points in front of the eye; a closed chain stays closed only if every point is.
   std::vector<std::vector<glm::vec4>> runs(1);
   bool all = true;

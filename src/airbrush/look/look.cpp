@@ -1,5 +1,6 @@
 #include "airbrush/look/look.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,9 +100,10 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
   Look look = default_look();
   JsonObject root(j, where, "");
   const int version = root.optional_int("version", Look::kVersion);
-  if (version != Look::kVersion)
+  if (version < 1 || version > Look::kVersion)
     throw Error(where,
-                "version: unsupported version " + std::to_string(version) + " (this airbrush reads 1)");
+                "version: unsupported version " + std::to_string(version) + " (this airbrush reads 1 and 2)");
+  if (version == 1) look.strokes = StrokeLook{false, look.crease_degrees, 0.0f, 0.0f, 0.15f};
 
   if (auto s = root.optional_object("shading")) {
     const std::string source = s->optional_string("source", source_name(look.source));
@@ -214,6 +216,23 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
 
   if (auto l = root.optional_object("lines")) {
     look.crease_degrees = read_range(*l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);
+    StrokeLook& st = look.strokes;
+    if (version == 1) {
+      st.crease_low_degrees = look.crease_degrees;
+    } else {
+      const std::string contours =
+          l->optional_string("contours", st.smooth_contours ? "smooth" : "polygonal");
+      if (contours != "smooth" && contours != "polygonal")
+        throw Error(where, "lines.contours: must be \"smooth\" or \"polygonal\"");
+      st.smooth_contours = contours == "smooth";
+      st.crease_low_degrees = read_range(*l, "crease_low_degrees",
+                                         std::min(st.crease_low_degrees, look.crease_degrees), 0.0f, 180.0f);
+      if (st.crease_low_degrees > look.crease_degrees)
+        throw Error(where, "lines.crease_low_degrees: must not exceed lines.crease_degrees");
+      st.min_length_pixels = read_range(*l, "min_length_pixels", st.min_length_pixels, 0.0f, 1e4f);
+      st.taper_pixels = read_range(*l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
+      st.warm_blend = read_range(*l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
+    }
     for (std::size_t k = 0; k < kLineKindCount; ++k) {
       const std::string name(line_kind_name(static_cast<LineKind>(k)));
       auto o = l->optional_object(name);
@@ -277,7 +296,12 @@ nlohmann::json to_json(const Look& look) {
   shading["recolor"] =
       look.post.recolor ? nlohmann::json(to_hex_color(*look.post.recolor)) : nlohmann::json(nullptr);
 
-  nlohmann::json lines = {{"crease_degrees", look.crease_degrees}};
+  nlohmann::json lines = {{"crease_degrees", look.crease_degrees},
+                          {"contours", look.strokes.smooth_contours ? "smooth" : "polygonal"},
+                          {"crease_low_degrees", look.strokes.crease_low_degrees},
+                          {"min_length_pixels", look.strokes.min_length_pixels},
+                          {"taper_pixels", look.strokes.taper_pixels},
+                          {"warm_blend", look.strokes.warm_blend}};
   for (std::size_t k = 0; k < kLineKindCount; ++k) {
     const LineStyle& s = look.lines[k];
     lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = {{"enabled", s.enabled},

@@ -26,8 +26,21 @@ struct LineStyle {
   float softness = 0.6f;  ///< 0: a hard edge (antialiased) .. 1: fades from the centre out
 };
 
+/// How lines become strokes (look version 2; a version 1 look reads as polygonal silhouettes, no hysteresis,
+/// no taper and no minimum length, as it drew before strokes).
+struct StrokeLook {
+  /// Contours as the smooth zero set of the interpolated normals (drawn with the silhouette styles), or as
+  /// the polygonal silhouette edges.
+  bool smooth_contours = true;
+  /// Creases go on along edges of at least this angle once an edge reached crease_degrees (<= it).
+  float crease_low_degrees = 35.0f;
+  float min_length_pixels = 4.0f;  ///< visible strokes shorter than this are not drawn
+  float taper_pixels = 14.0f;      ///< width and opacity ramp up over this length from each open end
+  float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
+};
+
 struct Look {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
 
   ShadingSource source = ShadingSource::palette;
   PaletteParams palette;               ///< source palette; its light is the look's key light (eye space)
@@ -40,8 +53,9 @@ struct Look {
 
   float crease_degrees = 50.0f;
   std::array<LineStyle, kLineKindCount> lines;  ///< indexed by LineKind
-  float blur_pixels = 0.7f;                     ///< image-space Gaussian blur of the render
-  std::optional<glm::vec3> background;          ///< linear RGB; nullopt for transparent
+  StrokeLook strokes;
+  float blur_pixels = 0.7f;             ///< image-space Gaussian blur of the render
+  std::optional<glm::vec3> background;  ///< linear RGB; nullopt for transparent
 
   LineStyle& line(LineKind k) { return lines[static_cast<std::size_t>(k)]; }
   const LineStyle& line(LineKind k) const { return lines[static_cast<std::size_t>(k)]; }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -23,6 +24,9 @@
 #include "airbrush/shaders/shade_fs_glsl.h"
 #include "airbrush/shaders/stencil_fs_glsl.h"
 #include "airbrush/shaders/stencil_vs_glsl.h"
+#include "airbrush/shaders/stroke_composite_fs_glsl.h"
+#include "airbrush/shaders/stroke_fs_glsl.h"
+#include "airbrush/shaders/stroke_vs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
 
@@ -36,6 +40,8 @@ const char* line_method_name(LineMethod m) {
       return "stencil";
     case LineMethod::geometry:
       return "geometry";
+    case LineMethod::strokes:
+      return "strokes";
   }
   return "cpu";
 }
@@ -44,7 +50,9 @@ LineMethod parse_line_method(const std::string& name, const std::string& where) 
   if (name == "cpu") return LineMethod::cpu;
   if (name == "stencil") return LineMethod::stencil;
   if (name == "geometry") return LineMethod::geometry;
-  throw Error(where, "unknown line method '" + name + "' (use cpu, stencil or geometry)");
+  if (name == "strokes") return LineMethod::strokes;
+  throw Error(where, "unknown line method '" + printable_line(name, 40) +
+                         "' (use strokes, cpu, stencil or geometry)");
 }
 
 Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
@@ -59,6 +67,8 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
   shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
   composite_ = GlProgram("composite", k_present_vs_glsl, k_composite_fs_glsl);
+  stroke_program_ = GlProgram("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl);
+  stroke_composite_ = GlProgram("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl);
   glGenVertexArrays(1, &present_vao_);
 
   const MeshTopology& t = *topology_;
@@ -83,6 +93,17 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   glGenVertexArrays(1, &line_vao_);
   glGenBuffers(1, &line_endpoints_);
   glGenTextures(1, &line_endpoints_texture_);
+  // Strokes: strips of StripVertex.
+  glGenVertexArrays(1, &stroke_vao_);
+  glBindVertexArray(stroke_vao_);
+  glGenBuffers(1, &stroke_vertices_);
+  glBindBuffer(GL_ARRAY_BUFFER, stroke_vertices_);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex), nullptr);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, across)));
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, warm)));
+  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
   glBindVertexArray(0);
 
   glGenTextures(1, &map_texture_);
@@ -93,11 +114,12 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
 }
 
 Renderer::~Renderer() {
-  const GLuint buffers[] = {positions_, normals_, indices_, adjacency_indices_, line_endpoints_};
-  glDeleteBuffers(5, buffers);
+  const GLuint buffers[] = {positions_,         normals_,        indices_,
+                            adjacency_indices_, line_endpoints_, stroke_vertices_};
+  glDeleteBuffers(6, buffers);
   glDeleteTextures(1, &line_endpoints_texture_);
-  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_, present_vao_};
-  glDeleteVertexArrays(4, arrays);
+  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_, present_vao_, stroke_vao_};
+  glDeleteVertexArrays(5, arrays);
   glDeleteTextures(1, &map_texture_);
   glDeleteFramebuffers(1, &msaa_fbo_);
   glDeleteFramebuffers(1, &resolve_fbo_);
@@ -248,6 +270,9 @@ void Renderer::draw_frame(const FrameSettings& frame) {
         break;
       case LineMethod::geometry:
         draw_geometry_lines(frame, mvp);
+        break;
+      case LineMethod::strokes:
+        draw_strokes(frame);
         break;
     }
     glDepthMask(GL_TRUE);

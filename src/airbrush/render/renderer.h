@@ -18,6 +18,8 @@
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/line_strokes.h"
+#include "airbrush/lines/stroke_strips.h"
+#include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
 #include "airbrush/render/gl_program.h"
@@ -26,11 +28,13 @@
 namespace airbrush {
 
 enum class LineMethod {
-  cpu,       ///< brute-force extraction on the CPU, drawn as soft screen-space quads
+  cpu,       ///< feature edges found on the CPU, drawn edge by edge as soft screen-space quads
   stencil,   ///< back faces drawn as wide lines over the offset surface, each pixel once (stencil)
   geometry,  ///< silhouettes and creases found on the GPU by a geometry shader over triangles with adjacency
+  strokes,   ///< lines chained into tapered strokes on the CPU (smooth contours, crease hysteresis),
+            ///< visibility sampled against the surface's depth, each stroke one soft strip: the default
 };
-/// "cpu", "stencil", "geometry"; parse throws Error naming `where`.
+/// "cpu", "stencil", "geometry", "strokes"; parse throws Error naming `where`.
 const char* line_method_name(LineMethod m);
 LineMethod parse_line_method(const std::string& name, const std::string& where);
 
@@ -41,13 +45,16 @@ struct FrameSettings {
   bool blur = true;
   bool bare = false;    ///< the floor: the same geometry, depth test, one constant color, nothing else
   bool surface = true;  ///< false draws the lines alone (over the depth of the surface), for tests
-  LineMethod method = LineMethod::cpu;
+  LineMethod method = LineMethod::strokes;
 };
 
 struct FrameStats {
   std::size_t lines_drawn = 0;     ///< edges drawn by the CPU method (0 for the GPU methods)
   std::size_t segments_drawn = 0;  ///< the segments they were drawn as (straight runs joined)
   std::array<std::size_t, kLineKindCount> per_kind{};
+  std::size_t strokes_drawn = 0;  ///< the strokes method: strokes drawn ...
+  std::size_t stroke_points = 0;  ///< ... and their points
+  std::array<std::size_t, kStrokeKindCount> strokes_per_kind{};
 };
 
 class Renderer {
@@ -83,6 +90,9 @@ class Renderer {
   void draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
   void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);
+  void draw_strokes(const FrameSettings& frame);
+  /// The resolved surface depth as eye-space depths, for the strokes' visibility.
+  void read_depth(const Camera& camera, DepthRaster& out);
   void set_line_uniforms(const GlProgram& program, const FrameSettings& frame, const glm::mat4& mvp);
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
@@ -93,11 +103,13 @@ class Renderer {
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  GlProgram surface_, bare_, shade_, composite_, lines_, gpu_lines_, stencil_, present_;
+  GlProgram surface_, bare_, shade_, composite_, lines_, gpu_lines_, stencil_, present_, stroke_program_,
+      stroke_composite_;
   GLuint present_vao_ = 0;
   GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
   GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
   GLuint line_vao_ = 0, line_endpoints_ = 0, line_endpoints_texture_ = 0;
+  GLuint stroke_vao_ = 0, stroke_vertices_ = 0;
   GLuint map_texture_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
   GLuint depth_fbo_ = 0, depth_texture_ = 0;  ///< the surface's depth, resolved, for hidden-line removal
@@ -113,6 +125,10 @@ class Renderer {
   StrokeScratch stroke_scratch_;
   std::vector<glm::vec4>
       segment_endpoints_;  ///< CPU lines: two clip-space endpoints per segment, kinds in draw order
+  DepthRaster stroke_depth_;
+  std::vector<float> depth_readback_;
+  std::vector<Stroke> view_strokes_;
+  std::vector<StripVertex> strip_vertices_;
 };
 
 }  // namespace airbrush

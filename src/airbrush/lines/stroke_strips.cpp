@@ -1,0 +1,93 @@
+#include "airbrush/lines/stroke_strips.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace airbrush {
+namespace {
+
+constexpr float kMitreLimit = 3.0f;
+constexpr float kFringe = 1.0f;  // pixels of antialiasing fringe outside the half width
+
+float smoothstep01(float t) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+glm::vec2 perpendicular(const glm::vec2& d) {
+  return {-d.y, d.x};
+}
+
+}  // namespace
+
+std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
+                                std::vector<StripVertex>& out) {
+  // The distinct points (repeats would have no direction).
+  std::vector<glm::vec4> p;
+  p.reserve(stroke.points.size());
+  for (const glm::vec4& q : stroke.points)
+    if (p.empty() || glm::length(glm::vec2(q) - glm::vec2(p.back())) > 1e-3f) p.push_back(q);
+  // A closed stroke may come back to its first point's position (a contour through a vertex where g is 0).
+  while (stroke.closed && p.size() > 1 && glm::length(glm::vec2(p.front()) - glm::vec2(p.back())) <= 1e-3f)
+    p.pop_back();
+  const bool closed = stroke.closed && p.size() >= 3;
+  if (p.size() < 2) return 0;
+  const std::size_t n = p.size();
+  std::vector<float> arc(n, 0.0f);
+  for (std::size_t i = 1; i < n; ++i)
+    arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
+  const float total = arc.back();
+  auto direction = [&](std::size_t a, std::size_t b) {
+    return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
+  };
+
+  const std::size_t first = out.size();
+  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, const glm::vec4& q,
+                  float taper) {
+    const float w = q.w;
+    const float half =
+        0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) * (0.25f + 0.75f * taper);
+    const float opacity = (style.cool_opacity + (style.warm_opacity - style.cool_opacity) * w) * taper;
+    const float softness = style.cool_softness + (style.warm_softness - style.cool_softness) * w;
+    const float reach = half + kFringe;
+    for (float side : {-1.0f, 1.0f})
+      out.push_back({at + normal * (side * reach * mitre), side * reach, half, softness, opacity, w});
+  };
+  auto taper_at = [&](float s) {
+    if (closed || !(style.taper_pixels > 0.0f)) return 1.0f;
+    return smoothstep01(std::min(s, total - s) / style.taper_pixels);
+  };
+  auto join = [&](std::size_t i, glm::vec2& normal, float& mitre) {
+    const bool has_prev = i > 0 || closed, has_next = i + 1 < n || closed;
+    const glm::vec2 d_in = has_prev ? direction(i > 0 ? i - 1 : n - 1, i) : direction(i, i + 1);
+    const glm::vec2 d_out = has_next ? direction(i, i + 1 < n ? i + 1 : 0) : d_in;
+    glm::vec2 t = d_in + d_out;
+    const float len = glm::length(t);
+    t = len > 1e-4f ? t / len : d_in;
+    normal = perpendicular(t);
+    mitre = std::min(kMitreLimit, 1.0f / std::max(glm::dot(normal, perpendicular(d_in)), 1.0f / kMitreLimit));
+  };
+
+  glm::vec2 normal;
+  float mitre;
+  if (!closed) {  // a fringe beyond the first end
+    const glm::vec2 d = direction(0, 1);
+    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, p[0], taper_at(0.0f));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    join(i, normal, mitre);
+    emit(glm::vec2(p[i]), normal, mitre, p[i], taper_at(arc[i]));
+  }
+  if (closed) {
+    join(0, normal, mitre);
+    emit(glm::vec2(p[0]), normal, mitre, p[0], 1.0f);
+  } else {
+    const glm::vec2 d = direction(n - 2, n - 1);
+    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, p[n - 1], taper_at(total));
+  }
+  return out.size() - first;
+}
+
+}  // namespace airbrush

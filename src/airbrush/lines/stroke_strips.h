@@ -1,0 +1,43 @@
+// stroke_strips: a stroke as one continuous triangle strip in screen space, with the width, opacity and
+// warm weight it has at each point (tapered towards open ends), ready to draw with a soft profile. One strip
+// per stroke, so segments never overlap end to end and leave no darker knots.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "airbrush/lines/stroke.h"
+
+namespace airbrush {
+
+/// The line style at the cool (warm weight 0) and warm (1) ends; a point blends them by its warm weight.
+struct StrokeStyle {
+  float cool_width = 2.0f, warm_width = 2.0f;      ///< pixels
+  float cool_opacity = 0.8f, warm_opacity = 0.8f;  ///< 0..1 at the centre
+  float cool_softness = 0.6f, warm_softness = 0.6f;
+  /// Width and opacity ramp up from each end of an open stroke over this many pixels: the opacity from 0,
+  /// the width from a quarter. 0: no taper.
+  float taper_pixels = 0.0f;
+};
+
+/// One strip vertex. A fragment's coverage is opacity * (1 - smoothstep(h (1 - softness) - 0.5, h + 0.5,
+/// |across|)) for the interpolated half width h.
+struct StripVertex {
+  glm::vec2 position;  ///< pixels, y down
+  float across;        ///< signed distance from the centre line, pixels
+  float half_width;
+  float softness;
+  float opacity;
+  float warm;
+  float unused = 0.0f;
+};
+
+/// Appends the strip of `stroke` (two vertices per point, and for an open stroke one more pair a pixel
+/// beyond each end; a closed stroke repeats its first pair at the end) to `out`; returns the number of
+/// vertices appended (0 for a stroke of fewer than two distinct points). Joins are mitred, the mitre
+/// limited to three half widths.
+std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
+                                std::vector<StripVertex>& out);
+
+}  // namespace airbrush

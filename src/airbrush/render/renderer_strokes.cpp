@@ -1,0 +1,166 @@
+// The strokes line method of Renderer: the lines of the view chained into strokes on the CPU, their
+// visibility sampled against the surface's resolved depth, each drawn as one soft strip into its kind's layer
+// (MAX blending, so nothing is covered twice), each layer then laid over the frame in draw order.
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "airbrush/render/renderer.h"
+
+namespace airbrush {
+namespace {
+
+// Valleys first (cool), then ridges (warm), contours and silhouettes, boundaries and non-manifold edges.
+constexpr StrokeKind kStrokeDrawOrder[] = {StrokeKind::valley,   StrokeKind::ridge,
+                                           StrokeKind::contour,  StrokeKind::silhouette,
+                                           StrokeKind::boundary, StrokeKind::nonmanifold};
+
+// The line styles a stroke kind blends between: (cool, warm).
+std::pair<LineKind, LineKind> styles_of(StrokeKind k) {
+  switch (k) {
+    case StrokeKind::contour:
+    case StrokeKind::silhouette:
+      return {LineKind::silhouette_cool, LineKind::silhouette_warm};
+    case StrokeKind::boundary:
+      return {LineKind::boundary, LineKind::boundary};
+    case StrokeKind::nonmanifold:
+      return {LineKind::nonmanifold, LineKind::nonmanifold};
+    case StrokeKind::ridge:
+      return {LineKind::ridge, LineKind::ridge};
+    case StrokeKind::valley:
+      return {LineKind::valley, LineKind::valley};
+  }
+  return {LineKind::boundary, LineKind::boundary};
+}
+
+bool drawn(const LineStyle& s) {
+  return s.enabled && s.opacity > 0.0f && s.width > 0.0f;
+}
+
+}  // namespace
+
+void Renderer::read_depth(const Camera& cam, DepthRaster& out) {
+  const int w = cam.width, h = cam.height;
+  depth_readback_.resize(std::size_t(w) * h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, depth_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_readback_.data());
+  out.width = w, out.height = h;
+  out.depth.resize(std::size_t(w) * h);
+  const float n = cam.near_plane, f = cam.far_plane;
+  // GL's rows run bottom-up; the raster's top-down. Window depth 1 is the cleared background.
+  for (int y = 0; y < h; ++y) {
+    const float* src = &depth_readback_[std::size_t(h - 1 - y) * w];
+    float* dst = &out.depth[std::size_t(y) * w];
+    for (int x = 0; x < w; ++x) {
+      const float d = src[x];
+      const float z = 2.0f * d - 1.0f;
+      dst[x] = d >= 1.0f          ? DepthRaster::kEmpty
+               : cam.orthographic ? 0.5f * (z * (f - n) + (f + n))
+                                  : 2.0f * n * f / (f + n - z * (f - n));
+    }
+  }
+}
+
+void Renderer::draw_strokes(const FrameSettings& frame) {
+  const MeshTopology& t = *topology_;
+  const Camera& cam = frame.camera;
+  const StrokeLook& sl = look_.strokes;
+  StrokeSettings settings;
+  settings.kinds.fill(false);
+  for (StrokeKind k : kStrokeDrawOrder) {
+    const auto [cool, warm] = styles_of(k);
+    const bool on = drawn(look_.line(cool)) || drawn(look_.line(warm));
+    const bool contour_kind = k == StrokeKind::contour || k == StrokeKind::silhouette;
+    settings.kinds[static_cast<std::size_t>(k)] =
+        on && (!contour_kind || (k == StrokeKind::contour) == sl.smooth_contours);
+  }
+  settings.crease_degrees = look_.crease_degrees;
+  settings.crease_low_degrees = std::min(sl.crease_low_degrees, look_.crease_degrees);
+  settings.min_length_pixels = sl.min_length_pixels;
+  settings.warm_blend = sl.warm_blend;
+  StrokeCamera sc;
+  sc.view = cam.view;
+  sc.projection = cam.projection;
+  sc.width = cam.width, sc.height = cam.height;
+  sc.line_view = cam.line_view();
+  sc.light = cam.eye_to_mesh(frame.light_eye);
+  sc.radius = cam.radius;
+
+  read_depth(cam, stroke_depth_);
+  if (!hierarchy_) hierarchy_.emplace(t);
+  build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, view_strokes_);
+
+  // Every stroke's strip, kind by kind in draw order, into one buffer.
+  strip_vertices_.clear();
+  std::vector<GLint> firsts;
+  std::vector<GLsizei> counts;
+  std::size_t kind_begin[kStrokeKindCount + 1] = {};
+  std::size_t order = 0;
+  for (StrokeKind k : kStrokeDrawOrder) {
+    const auto [cool_kind, warm_kind] = styles_of(k);
+    const LineStyle &cool = look_.line(cool_kind), &warm = look_.line(warm_kind);
+    StrokeStyle style;
+    style.cool_width = cool.width, style.warm_width = warm.width;
+    style.cool_opacity = drawn(cool) ? cool.opacity : 0.0f;
+    style.warm_opacity = drawn(warm) ? warm.opacity : 0.0f;
+    style.cool_softness = cool.softness, style.warm_softness = warm.softness;
+    style.taper_pixels = sl.taper_pixels;
+    kind_begin[order] = counts.size();
+    for (const Stroke& s : view_strokes_) {
+      if (s.kind != k || !s.visible) continue;
+      const std::size_t first = strip_vertices_.size();
+      const std::size_t n = append_stroke_strip(s, style, strip_vertices_);
+      if (n == 0) continue;
+      firsts.push_back(static_cast<GLint>(first));
+      counts.push_back(static_cast<GLsizei>(n));
+      ++stats_.strokes_drawn;
+      ++stats_.strokes_per_kind[static_cast<std::size_t>(k)];
+      stats_.stroke_points += s.points.size();
+    }
+    ++order;
+  }
+  kind_begin[order] = counts.size();
+  if (strip_vertices_.empty()) return;
+
+  glBindBuffer(GL_ARRAY_BUFFER, stroke_vertices_);
+  glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
+               GL_STREAM_DRAW);
+  const int w = cam.width, h = cam.height;
+  for (std::size_t o = 0; o < order; ++o) {
+    const std::size_t begin = kind_begin[o], end = kind_begin[o + 1];
+    if (begin == end) continue;
+    // The kind's layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
+    glBindFramebuffer(GL_FRAMEBUFFER, normals_fbo_);
+    glViewport(0, 0, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBlendEquation(GL_MAX);
+    glBlendFunc(GL_ONE, GL_ONE);
+    stroke_program_.use();
+    glUniform2f(stroke_program_.uniform("u_viewport"), float(w), float(h));
+    glBindVertexArray(stroke_vao_);
+    glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts.data() + begin, counts.data() + begin,
+                      static_cast<GLsizei>(end - begin));
+    glBindVertexArray(0);
+    // Over the frame, premultiplied.
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    stroke_composite_.use();
+    const auto [cool_kind, warm_kind] = styles_of(kStrokeDrawOrder[o]);
+    glUniform3fv(stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(look_.line(warm_kind).color));
+    glUniform3fv(stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(look_.line(cool_kind).color));
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, normals_texture_);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(stroke_composite_.uniform("u_layer"), 1);
+    draw_full_screen();
+  }
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  stats_.lines_drawn = stats_.stroke_points;
+  stats_.segments_drawn = stats_.strokes_drawn;
+}
+
+}  // namespace airbrush

@@ -1,0 +1,162 @@
+// The strokes line method: smooth, even, tapered strokes, and the same lines as the edge-by-edge method.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/geometry/procedural.h"
+#include "airbrush/shading/sphere_map.h"
+#include "render_support.h"
+
+namespace airbrush {
+namespace {
+
+using test::bounding_sphere;
+using test::topology_of;
+
+// A flat light-grey surface on a white ground, one black line style for every kind, no blur: whatever a
+// line darkens is the line.
+Look flat_look() {
+  Look look = default_look();
+  look.post.rim.reset();
+  look.blur_pixels = 0.0f;
+  look.background = glm::vec3(1.0f);
+  for (LineStyle& s : look.lines) s = LineStyle{true, glm::vec3(0.0f), 3.0f, 0.9f, 0.6f};
+  return look;
+}
+
+SphereMap flat_map() {
+  return make_sphere_map(64, Parameterization::orthographic,
+                         [](const glm::vec3&) { return glm::vec3(0.8f); });
+}
+
+float luminance(const glm::vec4& c) {
+  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
+Image render(Renderer& r, const MeshTopology& t, const CameraParams& cp, int size, bool lines,
+             LineMethod method = LineMethod::strokes) {
+  FrameSettings f;
+  f.lines = lines;
+  f.blur = false;
+  f.method = method;
+  f.camera = frame_camera(cp, bounding_sphere(t), size, size);
+  return r.render(f);
+}
+
+// How much the lines darken each pixel.
+std::vector<float> darkness(const Image& with, const Image& without) {
+  std::vector<float> d(with.pixels.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = luminance(without.pixels[i]) - luminance(with.pixels[i]);
+  return d;
+}
+
+TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:128");
+  Renderer r(sphere);
+  r.set_map(flat_map());
+  r.set_look(flat_look());
+  CameraParams cp;
+  cp.orthographic = true;
+  const int size = 512;
+  const std::vector<float> d =
+      darkness(render(r, *sphere, cp, size, true), render(r, *sphere, cp, size, false));
+  EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::contour)], 1u);
+  // The darkness summed over 10-degree wedges of the annulus around the contour.
+  const float c = 0.5f * size, radius = c / 1.15f;  // the default margin
+  std::vector<double> wedge(36, 0.0);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float dx = float(x) + 0.5f - c, dy = float(y) + 0.5f - c;
+      if (std::abs(std::hypot(dx, dy) - radius) > 6.0f) continue;
+      const double angle = std::atan2(dy, dx) + M_PI;
+      wedge[std::min(35, int(angle / (2.0 * M_PI) * 36.0))] += d[std::size_t(y) * size + x];
+    }
+  const double mean = std::accumulate(wedge.begin(), wedge.end(), 0.0) / 36.0;
+  double var = 0.0;
+  for (double w : wedge) var += (w - mean) * (w - mean);
+  const double cv = std::sqrt(var / 36.0) / mean;
+  std::cout << "darkness along the contour: mean " << mean << " per wedge, coefficient of variation " << cv
+            << "\n";
+  EXPECT_GT(mean, 10.0);
+  EXPECT_LE(cv, 0.03);
+}
+
+// A folded sheet: two planes meeting at a 45-degree ridge along x (from -2 to 2), seen from above.
+std::shared_ptr<const MeshTopology> ridge_sheet() {
+  Mesh m;
+  const int nx = 81, nu = 9;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nu; ++j) {
+      const float u = -1.0f + 2.0f * float(j) / float(nu - 1);
+      m.positions.push_back({-2.0f + 4.0f * float(i) / float(nx - 1), u, -std::tan(0.3927f) * std::abs(u)});
+    }
+  for (int i = 0; i + 1 < nx; ++i)
+    for (int j = 0; j + 1 < nu; ++j) {
+      const auto a = std::uint32_t(i * nu + j), b = a + nu;
+      m.triangles.push_back({a, b, b + 1});
+      m.triangles.push_back({a, b + 1, a + 1});
+    }
+  return std::make_shared<const MeshTopology>(build_topology(m));
+}
+
+TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
+  test::gl();
+  auto sheet = ridge_sheet();
+  Renderer r(sheet);
+  r.set_map(flat_map());
+  Look look = flat_look();
+  for (LineKind k : {LineKind::boundary, LineKind::silhouette_warm, LineKind::silhouette_cool})
+    look.line(k).enabled = false;
+  look.crease_degrees = 30.0f;
+  look.strokes.taper_pixels = 20.0f;
+  r.set_look(look);
+  CameraParams cp;
+  cp.orthographic = true;
+  const int size = 400;
+  const std::vector<float> d =
+      darkness(render(r, *sheet, cp, size, true), render(r, *sheet, cp, size, false));
+  EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::ridge)], 1u);
+  // Column sums of the darkness over the rows around the ridge.
+  std::vector<double> column(size, 0.0);
+  for (int y = size / 2 - 8; y < size / 2 + 8; ++y)
+    for (int x = 0; x < size; ++x) column[x] += d[std::size_t(y) * size + x];
+  const double peak = *std::max_element(column.begin(), column.end());
+  ASSERT_GT(peak, 1.0);
+  // The ridge's ends on screen: the sheet's bounding sphere (radius sqrt(5) with the fold) fills the image
+  // less the margin.
+  const double scale = 0.5 * size / (std::sqrt(4.0 + 1.0 + std::pow(std::tan(0.3927), 2)) * 1.15);
+  const int left = int(std::floor(0.5 * size - 2.0 * scale)),
+            right = int(std::ceil(0.5 * size + 2.0 * scale));
+  for (int x : {left, left + 1, right - 1, right})
+    EXPECT_LE(column[x], 0.1 * peak) << "column " << x << " of " << size << ", peak " << peak;
+  EXPECT_GE(column[size / 2], 0.9 * peak);
+}
+
+TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
+  test::gl();
+  for (const char* mesh : {"builtin:sphere:64", "builtin:torus:24"}) {
+    auto t = topology_of(mesh);
+    Renderer r(t);
+    r.set_map(flat_map());
+    Look look = flat_look();
+    look.crease_degrees = 25.0f;
+    look.strokes = StrokeLook{false, 25.0f, 0.0f, 0.0f, 0.15f};  // as a version 1 look draws
+    r.set_look(look);
+    CameraParams cp;
+    cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
+    const Image none = render(r, *t, cp, 384, false);
+    const auto edges = test::difference_mask(render(r, *t, cp, 384, true, LineMethod::cpu), none, 0.1f);
+    const auto strokes = test::difference_mask(render(r, *t, cp, 384, true, LineMethod::strokes), none, 0.1f);
+    const double overlap = test::iou(edges, strokes);
+    std::cout << mesh << ": IoU(cpu, strokes) = " << overlap << "\n";
+    EXPECT_GE(overlap, 0.85) << mesh;
+  }
+}
+
+}  // namespace
+}  // namespace airbrush
