@@ -37,7 +37,8 @@ void add_stroke_options(CLI::App& cmd, Options& o) {
   cmd.add_option("--up", o.up, "--strokes: the up direction (default 0,1,0)");
   cmd.add_option("--kinds", o.kinds,
                  "--strokes: kinds to find, comma-separated: contour (smooth), silhouette (polygonal), "
-                 "boundary, nonmanifold, ridge, valley")
+                 "boundary, nonmanifold, ridge, valley (dihedral creases), suggestive, curvature_ridge, "
+                 "curvature_valley")
       ->capture_default_str();
   cmd.add_option("--crease-low", o.crease_low,
                  "--strokes: creases go on along edges of at least this angle once they reached --crease "
@@ -46,6 +47,19 @@ void add_stroke_options(CLI::App& cmd, Options& o) {
   cmd.add_option("--min-length", o.min_length, "--strokes: drop visible strokes shorter than this (pixels)")
       ->check(CLI::Range(0.0f, 1e6f))
       ->capture_default_str();
+  cmd.add_option(
+         "--suggestive-threshold", o.suggestive_threshold,
+         "--strokes: suggestive contours where D_w kr / (n . v) times the bounding radius squared is at "
+         "least this (faded in up to twice it)")
+      ->check(CLI::Range(0.0f, 1e6f))
+      ->capture_default_str();
+  cmd.add_option("--curvature-threshold", o.curvature_threshold,
+                 "--strokes: curvature lines start where |k| times the bounding radius reaches this")
+      ->check(CLI::Range(0.0f, 1e6f))
+      ->capture_default_str();
+  cmd.add_option("--curvature-low", o.curvature_low,
+                 "--strokes: ... and go on while it is at least this (default: 2/3 of --curvature-threshold)")
+      ->check(CLI::Range(0.0f, 1e6f));
   cmd.add_flag("--hidden", o.hidden, "--strokes: also print the hidden parts (\"visible\": false)");
 }
 
@@ -61,6 +75,7 @@ void add_lines_command(CLI::App& app) {
     bool strokes = false, ortho = false, hidden = false;
     std::string size = "1024x1280", target, up, kinds = "contour,boundary,nonmanifold,ridge,valley";
     float fov = 30.0f, margin = 0.15f, crease_low = -1.0f, min_length = 4.0f;
+    float suggestive_threshold = 20.0f, curvature_threshold = 12.0f, curvature_low = -1.0f;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd =
@@ -133,6 +148,12 @@ void add_lines_command(CLI::App& app) {
       if (r.settings.crease_low_degrees > r.settings.crease_degrees)
         throw Error("--crease-low", "must not exceed --crease");
       r.settings.min_length_pixels = opt->min_length;
+      r.settings.suggestive_threshold = opt->suggestive_threshold;
+      r.settings.curvature_threshold = opt->curvature_threshold;
+      r.settings.curvature_low_threshold =
+          opt->curvature_low >= 0.0f ? opt->curvature_low : opt->curvature_threshold * 2.0f / 3.0f;
+      if (r.settings.curvature_low_threshold > r.settings.curvature_threshold)
+        throw Error("--curvature-low", "must not exceed --curvature-threshold");
       r.settings.keep_hidden = opt->hidden;
       const LineHierarchy hierarchy = opt->search == "brute" ? LineHierarchy() : LineHierarchy(t);
       nlohmann::json j = strokes_json(t, r, opt->search == "brute" ? nullptr : &hierarchy);

@@ -25,7 +25,7 @@ nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const
   t0 = std::chrono::steady_clock::now();
   std::vector<Stroke> strokes;
   StrokeStats stats;
-  build_view_strokes(t, sc, r.settings, &depth, hierarchy, strokes, &stats);
+  build_view_strokes(t, sc, r.settings, &depth, hierarchy, nullptr, strokes, &stats);
   const double strokes_ms = ms_since(t0);
 
   nlohmann::json j;

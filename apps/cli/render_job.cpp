@@ -41,7 +41,9 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "Direction towards the light in eye space X,Y,Z (default: upper left front)");
   cmd.add_flag("--no-lines", o.no_lines, "Draw no lines");
   cmd.add_flag("--no-blur", o.no_blur, "Skip the image-space blur");
-  cmd.add_option("--line-method", o.line_method, "Line method: strokes (chained, tapered; every kind), cpu (edge by edge), stencil (polygonal silhouettes only) or geometry (silhouettes, boundaries and creases on the GPU)")
+  cmd.add_option("--line-method", o.line_method,
+                 "Line method: strokes (chained, tapered; every kind), cpu (edge by edge), stencil "
+                 "(polygonal silhouettes only) or geometry (silhouettes, boundaries and creases on the GPU)")
       ->capture_default_str();
   cmd.add_option("--background", o.background, "Background #rrggbb or transparent (default: the look's)");
   cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")

@@ -48,7 +48,8 @@ TEST(Curvature, ATorusHasItsAnalyticCurvaturesAndDerivative) {
       ++inner;
       EXPECT_NEAR(c.k1[i], 1.0f / r, 0.03f / r);
       EXPECT_NEAR(c.k2[i], -1.0f / (R - r), 0.05f);
-    } else if (std::abs(p.y - r) < 1e-4f) {  // the top: the ring's curvature changes at -1/(r R) along the tube
+    } else if (std::abs(p.y - r) <
+               1e-4f) {  // the top: the ring's curvature changes at -1/(r R) along the tube
       ++top;
       EXPECT_NEAR(c.k2[i], 0.0f, 0.03f);
       EXPECT_NEAR(std::abs(c.dcurv[i].z), 1.0f / (r * R), 0.1f / (r * R));

@@ -47,7 +47,7 @@ std::vector<Stroke> strokes_of(const MeshTopology& t, const StrokeCamera& c, con
   rasterize_depth(t.positions, t.triangles, c.view, c.projection, c.width, c.height, depth);
   std::vector<Stroke> out;
   const LineHierarchy h = hierarchy ? LineHierarchy(t, true) : LineHierarchy();
-  build_view_strokes(t, c, s, &depth, hierarchy ? &h : nullptr, out, stats);
+  build_view_strokes(t, c, s, &depth, hierarchy ? &h : nullptr, nullptr, out, stats);
   return out;
 }
 
@@ -269,6 +269,39 @@ TEST(ViewStrokes, AHiddenSphereBehindAnotherIsSplitAndShortStrokesAreDropped) {
   StrokeStats stats;
   EXPECT_TRUE(strokes_of(t, c, s, &stats).empty());
   EXPECT_EQ(stats.dropped_short, 2u);
+}
+
+}  // namespace
+}  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(ViewStrokes, SuggestiveContoursAndCurvatureLinesBecomeFadedStrokes) {
+  Mesh m = make_sphere(160);
+  const glm::vec3 axis = glm::normalize(glm::vec3(1, 0, 1));
+  for (glm::vec3& p : m.positions) {
+    const float a = std::acos(std::clamp(glm::dot(glm::normalize(p), axis), -1.0f, 1.0f));
+    p *= 1.0f + 0.5f * std::exp(-a * a / (2.0f * 0.25f * 0.25f));
+  }
+  const MeshTopology t = build_topology(m);
+  StrokeCamera c = z_camera(true, 800, 4.0f, 40.0f, 1.8f);
+  c.radius = 1.5f;
+  StrokeStats stats;
+  StrokeSettings s = only({StrokeKind::suggestive, StrokeKind::curvature_ridge});
+  const std::vector<Stroke> strokes = strokes_of(t, c, s, &stats);
+  EXPECT_GE(stats.strokes[static_cast<std::size_t>(StrokeKind::suggestive)], 1u);
+  for (const Stroke& st : strokes) {
+    ASSERT_EQ(st.fade.size(), st.points.size());
+    for (float f : st.fade) {
+      EXPECT_GE(f, 0.0f);
+      EXPECT_LE(f, 1.0f);
+    }
+  }
+  // None on a plain sphere.
+  const MeshTopology sphere = build_topology(make_sphere(96));
+  c.radius = 1.0f;
+  EXPECT_TRUE(strokes_of(sphere, c, only({StrokeKind::suggestive})).empty());
 }
 
 }  // namespace

@@ -145,7 +145,10 @@ TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
     r.set_map(flat_map());
     Look look = flat_look();
     look.crease_degrees = 25.0f;
-    look.strokes = StrokeLook{false, 25.0f, 0.0f, 0.0f, 0.15f};  // as a version 1 look draws
+    // As a version 1 look draws: polygonal silhouettes, no hysteresis, taper or minimum length.
+    look.strokes.smooth_contours = false;
+    look.strokes.crease_low_degrees = look.crease_degrees;
+    look.strokes.taper_pixels = look.strokes.min_length_pixels = 0.0f;
     r.set_look(look);
     CameraParams cp;
     cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));

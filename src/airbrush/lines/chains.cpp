@@ -109,8 +109,66 @@ void chain_edges(std::span<const glm::uvec2> edges, const std::vector<glm::vec3>
     }
 }
 
-void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out) {
+namespace {
+
+// The undirected case: segment ends numbered 2s (from) and 2s + 1 (to), paired with another segment's end
+// on the same edge, and walked like chain_edges' edges.
+void chain_undirected(std::span<const ContourSegment> segments, std::vector<ContourChain>& out) {
+  const std::size_t n = segments.size();
+  auto point = [&](std::uint32_t end) { return end & 1 ? segments[end >> 1].to : segments[end >> 1].from; };
+  auto key = [&](std::uint32_t end) {
+    const ContourPoint p = point(end);
+    return std::uint64_t(p.edge.x) << 32 | p.edge.y;
+  };
+  std::vector<std::uint32_t> ends(2 * n);
+  std::iota(ends.begin(), ends.end(), 0u);
+  parallel_sort(ends.begin(), ends.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint64_t ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : a < b;
+  });
+  std::vector<std::uint32_t> link(2 * n, kNone);
+  for (std::size_t i = 0; i + 1 < ends.size(); ++i)
+    if (key(ends[i]) == key(ends[i + 1]) && (ends[i] >> 1) != (ends[i + 1] >> 1)) {
+      link[ends[i]] = ends[i + 1], link[ends[i + 1]] = ends[i];
+      ++i;  // pairs, in order along the edge's group
+    }
+  std::vector<std::uint8_t> taken(n, 0);
+  auto walk = [&](std::uint32_t start, ContourChain& chain) {
+    chain.points.assign(1, point(start));
+    chain.segments.clear();
+    chain.reversed.clear();
+    for (std::uint32_t end = start; end != kNone && !taken[end >> 1];) {
+      taken[end >> 1] = 1;
+      chain.segments.push_back(end >> 1);
+      chain.reversed.push_back(end & 1);
+      chain.points.push_back(point(end ^ 1u));
+      end = link[end ^ 1u];
+    }
+  };
+  ContourChain chain;
+  for (std::uint32_t end = 0; end < 2 * n; ++end)
+    if (link[end] == kNone && !taken[end >> 1]) {
+      walk(end, chain);
+      out.push_back(chain);
+    }
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (!taken[s]) {
+      walk(2 * s, chain);
+      chain.points.pop_back();
+      chain.closed = true;
+      out.push_back(chain);
+      chain.closed = false;
+    }
+}
+
+}  // namespace
+
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out, bool directed) {
   out.clear();
+  if (!directed) {
+    chain_undirected(segments, out);
+    return;
+  }
   const std::size_t n = segments.size();
   auto key = [](const ContourPoint& p) { return std::uint64_t(p.edge.x) << 32 | p.edge.y; };
   // The segments by the edge they start on: a segment's successor starts where it ends.
@@ -145,10 +203,12 @@ void chain_contours(std::span<const ContourSegment> segments, std::vector<Contou
   std::vector<std::uint8_t> taken(n, 0);
   auto walk_from = [&](std::uint32_t start, ContourChain& chain) {
     chain.points.assign(1, segments[start].from);
-    chain.faces.clear();
+    chain.segments.clear();
+    chain.reversed.clear();
     for (std::uint32_t s = start; s != kNone && !taken[s]; s = next[s]) {
       taken[s] = 1;
-      chain.faces.push_back(segments[s].face);
+      chain.segments.push_back(s);
+      chain.reversed.push_back(0);
       chain.points.push_back(segments[s].to);
     }
   };

@@ -30,14 +30,19 @@ void chain_edges(std::span<const glm::uvec2> edges, const std::vector<glm::vec3>
 
 /// A run of contour segments joined head to tail across the edges they share.
 struct ContourChain {
-  std::vector<ContourPoint> points;  ///< closed chains do not repeat their first point
-  std::vector<std::uint32_t> faces;  ///< faces[i]: the face of the segment from points[i] to points[i + 1]
+  std::vector<ContourPoint> points;     ///< closed chains do not repeat their first point
+  std::vector<std::uint32_t> segments;  ///< segments[i]: the one from points[i] to points[i + 1]
+  std::vector<std::uint8_t> reversed;   ///< reversed[i]: that segment runs to -> from here (undirected only)
   bool closed = false;
 };
 
-/// Joins smooth contour segments (from extract_contours) into chains: a segment continues with the one that
-/// starts on the edge where it ends. On a closed manifold mesh every chain is a closed loop; chains end at
-/// boundary and non-manifold edges. Every segment lies in exactly one chain. Deterministic.
-void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out);
+/// Joins segments whose ends lie on mesh edges into chains. Directed (smooth contours from
+/// extract_contours, oriented head to tail): a segment continues with the one that starts on the edge where
+/// it ends. Undirected (lines whose segments have no consistent orientation): with any other segment that
+/// has an end on that edge, reversed as needed. On a closed manifold mesh every contour chain is a closed
+/// loop; chains end at boundary and non-manifold edges. Every segment lies in exactly one chain.
+/// Deterministic.
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out,
+                    bool directed = true);
 
 }  // namespace airbrush

@@ -12,16 +12,20 @@
 namespace airbrush {
 
 enum class StrokeKind : std::uint8_t {
-  contour,      ///< smooth contour: the zero set of the interpolated n . (eye - p)
-  silhouette,   ///< polygonal silhouette edges (one face front, one back)
-  boundary,     ///< edges with one face
-  nonmanifold,  ///< edges with three or more faces
-  ridge,        ///< convex dihedral creases between front faces
-  valley,       ///< concave dihedral creases between front faces
+  contour,           ///< smooth contour: the zero set of the interpolated n . (eye - p)
+  silhouette,        ///< polygonal silhouette edges (one face front, one back)
+  boundary,          ///< edges with one face
+  nonmanifold,       ///< edges with three or more faces
+  ridge,             ///< convex dihedral creases between front faces
+  valley,            ///< concave dihedral creases between front faces
+  suggestive,        ///< suggestive contours: zeros of the radial curvature, where it grows towards the eye
+  curvature_ridge,   ///< maxima of the larger principal curvature along its direction (view-independent)
+  curvature_valley,  ///< minima of the smaller principal curvature along its direction
 };
-inline constexpr std::size_t kStrokeKindCount = 6;
+inline constexpr std::size_t kStrokeKindCount = 9;
 
-/// The JSON and CLI name of a kind: "contour", "silhouette", "boundary", "nonmanifold", "ridge", "valley".
+/// The JSON and CLI name of a kind: "contour", "silhouette", "boundary", "nonmanifold", "ridge", "valley",
+/// "suggestive", "curvature_ridge", "curvature_valley".
 std::string_view stroke_kind_name(StrokeKind kind);
 /// The kind named `name`, if any.
 std::optional<StrokeKind> parse_stroke_kind(std::string_view name);
@@ -33,6 +37,9 @@ struct Stroke {
   /// (x, y, depth, warm): pixels with y down (pixel centres at +0.5), eye-space depth in mesh units, and the
   /// warm weight 0 (cool) .. 1 (warm).
   std::vector<glm::vec4> points;
+  /// Per point, 0..1: how strongly the stroke shows there (suggestive contours and curvature lines fade by
+  /// their strength); empty for full strength everywhere.
+  std::vector<float> fade;
 
   /// The length on screen, in pixels (closing segment included when closed).
   float screen_length() const;

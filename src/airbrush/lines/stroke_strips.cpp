@@ -24,11 +24,15 @@ glm::vec2 perpendicular(const glm::vec2& d) {
 
 std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
                                 std::vector<StripVertex>& out) {
-  // The distinct points (repeats would have no direction).
+  // The distinct points (repeats would have no direction) as (x, y, fade, warm): the depth is not needed.
   std::vector<glm::vec4> p;
   p.reserve(stroke.points.size());
-  for (const glm::vec4& q : stroke.points)
-    if (p.empty() || glm::length(glm::vec2(q) - glm::vec2(p.back())) > 1e-3f) p.push_back(q);
+  for (std::size_t i = 0; i < stroke.points.size(); ++i) {
+    const glm::vec4 q = stroke.points[i];
+    const float fade = i < stroke.fade.size() ? stroke.fade[i] : 1.0f;
+    if (p.empty() || glm::length(glm::vec2(q) - glm::vec2(p.back())) > 1e-3f)
+      p.push_back({q.x, q.y, fade, q.w});
+  }
   // A closed stroke may come back to its first point's position (a contour through a vertex where g is 0).
   while (stroke.closed && p.size() > 1 && glm::length(glm::vec2(p.front()) - glm::vec2(p.back())) <= 1e-3f)
     p.pop_back();
@@ -49,7 +53,7 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     const float w = q.w;
     const float half =
         0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) * (0.25f + 0.75f * taper);
-    const float opacity = (style.cool_opacity + (style.warm_opacity - style.cool_opacity) * w) * taper;
+    const float opacity = (style.cool_opacity + (style.warm_opacity - style.cool_opacity) * w) * taper * q.z;
     const float softness = style.cool_softness + (style.warm_softness - style.cool_softness) * w;
     const float reach = half + kFringe;
     for (float side : {-1.0f, 1.0f})

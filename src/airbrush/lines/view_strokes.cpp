@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/lines/chains.h"
+#include "airbrush/lines/curvature_lines.h"
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/smooth_contours.h"
@@ -29,6 +30,7 @@ struct MeshStroke {
   bool closed;
   std::vector<glm::vec3> positions;
   std::vector<float> warm;
+  std::vector<float> fade;  ///< empty: 1 everywhere
 };
 
 class Projector {
@@ -72,42 +74,58 @@ class Projector {
   bool orthographic_ = false;
 };
 
+// A projected point and its fade, as the split interpolates them.
+struct Sample {
+  glm::vec4 p;
+  float fade;
+};
+Sample lerp(const Sample& a, const Sample& b, float t) {
+  return {a.p + (b.p - a.p) * t, a.fade + (b.fade - a.fade) * t};
+}
+
+// A piece of one visibility under construction.
+struct Piece {
+  bool visible;
+  std::vector<Sample> samples;
+  bool closed = false;
+};
+
 // Splits one projected run (no point behind the eye) into pieces of one visibility, sampling each segment
 // every kSampleSpacing pixels; a piece ends half-way between the last sample of its visibility and the next.
-void split_by_visibility(const std::vector<glm::vec4>& run, bool closed, StrokeKind kind,
-                         const Projector& proj, std::vector<Stroke>& pieces) {
+void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj,
+                         std::vector<Piece>& pieces) {
   const std::size_t first_piece = pieces.size();
   const std::size_t n = run.size();
   const std::size_t segments = closed ? n : n - 1;
-  Stroke current{kind, false, proj.visible(run[0]), {run[0]}};
+  Piece current{proj.visible(run[0].p), {run[0]}};
   for (std::size_t i = 0; i < segments; ++i) {
-    const glm::vec4 a = run[i], b = run[(i + 1) % n];
-    const float len = glm::length(glm::vec2(b) - glm::vec2(a));
-    const int samples = std::max(1, int(std::ceil(len / kSampleSpacing)));
-    glm::vec4 previous = a;
-    for (int k = 1; k <= samples; ++k) {
-      const glm::vec4 s = k == samples ? b : a + (b - a) * (float(k) / float(samples));
-      const bool vis = proj.visible(s);
+    const Sample a = run[i], b = run[(i + 1) % n];
+    const float len = glm::length(glm::vec2(b.p) - glm::vec2(a.p));
+    const int steps = std::max(1, int(std::ceil(len / kSampleSpacing)));
+    Sample previous = a;
+    for (int k = 1; k <= steps; ++k) {
+      const Sample here = k == steps ? b : lerp(a, b, float(k) / float(steps));
+      const bool vis = proj.visible(here.p);
       if (vis != current.visible) {
-        const glm::vec4 cut = 0.5f * (previous + s);
-        current.points.push_back(cut);
+        const Sample cut = lerp(previous, here, 0.5f);
+        current.samples.push_back(cut);
         pieces.push_back(std::move(current));
-        current = Stroke{kind, false, vis, {cut}};
+        current = Piece{vis, {cut}};
       }
-      previous = s;
+      previous = here;
     }
-    current.points.push_back(b);
+    current.samples.push_back(b);
   }
   if (closed && pieces.size() == first_piece) {
-    current.points.pop_back();  // back at the start
+    current.samples.pop_back();  // back at the start
     current.closed = true;
     pieces.push_back(std::move(current));
     return;
   }
   if (closed && current.visible == pieces[first_piece].visible) {
     // The loop's last piece runs on into its first: one piece.
-    Stroke& head = pieces[first_piece];
-    current.points.insert(current.points.end(), head.points.begin() + 1, head.points.end());
+    Piece& head = pieces[first_piece];
+    current.samples.insert(current.samples.end(), head.samples.begin() + 1, head.samples.end());
     head = std::move(current);
     return;
   }
@@ -121,11 +139,14 @@ void drop_repeats(MeshStroke& m) {
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     if (kept == 0 || m.positions[i] != m.positions[kept - 1]) {
       m.positions[kept] = m.positions[i];
-      m.warm[kept++] = m.warm[i];
+      m.warm[kept] = m.warm[i];
+      if (!m.fade.empty()) m.fade[kept] = m.fade[i];
+      ++kept;
     }
   while (m.closed && kept > 1 && m.positions[kept - 1] == m.positions[0]) --kept;
   m.positions.resize(kept);
   m.warm.resize(kept);
+  if (!m.fade.empty()) m.fade.resize(kept);
 }
 
 void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, std::vector<Stroke>& out,
@@ -133,22 +154,26 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   drop_repeats(m);
   if (m.closed && m.positions.size() < 3) m.closed = false;
   // Runs of points in front of the eye; a closed chain stays closed only if every point is.
-  std::vector<std::vector<glm::vec4>> runs(1);
+  std::vector<std::vector<Sample>> runs(1);
   bool all = true;
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     glm::vec4 p;
     if (proj.project(m.positions[i], m.warm[i], p)) {
-      runs.back().push_back(p);
+      runs.back().push_back({p, m.fade.empty() ? 1.0f : m.fade[i]});
     } else {
       all = false;
       if (!runs.back().empty()) runs.emplace_back();
     }
   }
-  std::vector<Stroke> pieces;
-  for (const std::vector<glm::vec4>& run : runs)
-    if (run.size() >= 2) split_by_visibility(run, m.closed && all, m.kind, proj, pieces);
-  for (Stroke& s : pieces) {
-    if (!s.visible && !settings.keep_hidden) continue;
+  std::vector<Piece> pieces;
+  for (const std::vector<Sample>& run : runs)
+    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, pieces);
+  for (Piece& piece : pieces) {
+    if (!piece.visible && !settings.keep_hidden) continue;
+    Stroke s{m.kind, piece.closed, piece.visible, {}, {}};
+    for (const Sample& x : piece.samples) s.points.push_back(x.p);
+    if (!m.fade.empty())
+      for (const Sample& x : piece.samples) s.fade.push_back(x.fade);
     if (s.screen_length() < settings.min_length_pixels) {
       if (s.visible && stats) ++stats->dropped_short;
       continue;
@@ -179,8 +204,9 @@ float Stroke::screen_length() const {
 }
 
 std::string_view stroke_kind_name(StrokeKind kind) {
-  static constexpr std::string_view names[] = {"contour",     "silhouette", "boundary",
-                                               "nonmanifold", "ridge",      "valley"};
+  static constexpr std::string_view names[] = {"contour",     "silhouette",      "boundary",
+                                               "nonmanifold", "ridge",           "valley",
+                                               "suggestive",  "curvature_ridge", "curvature_valley"};
   return names[static_cast<std::size_t>(kind)];
 }
 
@@ -191,8 +217,8 @@ std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
 }
 
 void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const StrokeSettings& settings,
-                        const DepthRaster* depth, const LineHierarchy* hierarchy, std::vector<Stroke>& out,
-                        StrokeStats* stats) {
+                        const DepthRaster* depth, const LineHierarchy* hierarchy,
+                        const MeshCurvature* curvature, std::vector<Stroke>& out, StrokeStats* stats) {
   out.clear();
   if (stats) *stats = StrokeStats{};
   const Projector proj(camera, depth, settings);
@@ -214,7 +240,7 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     std::vector<ContourChain> chains;
     chain_contours(segments, chains);
     for (const ContourChain& c : chains) {
-      m = MeshStroke{StrokeKind::contour, c.closed, {}, {}};
+      m = MeshStroke{StrokeKind::contour, c.closed, {}, {}, {}};
       for (const ContourPoint& p : c.points) {
         const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
         const float len = glm::length(n);
@@ -226,61 +252,125 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     }
   }
 
-  const bool creases = wanted(StrokeKind::ridge) || wanted(StrokeKind::valley);
-  if (!(creases || wanted(StrokeKind::silhouette) || wanted(StrokeKind::boundary) ||
-        wanted(StrokeKind::nonmanifold)))
-    return;
-  LineParams params;
-  params.light = camera.light;
-  params.crease_degrees = std::min(settings.crease_low_degrees, settings.crease_degrees);
-  FeatureLines lines;
-  if (hierarchy) {
-    HierarchyScratch scratch;
-    hierarchy->extract(t, camera.line_view, params, lines, scratch);
-  } else {
-    LineScratch scratch;
-    extract_lines(t, camera.line_view, params, lines, scratch);
-  }
-  const float strong_cosine = crease_cosine(settings.crease_degrees);
-  struct Source {
-    StrokeKind kind;
-    std::vector<glm::uvec2> edges;
-  };
-  std::vector<Source> sources;
-  if (wanted(StrokeKind::silhouette)) {
-    Source s{StrokeKind::silhouette, lines[LineKind::silhouette_warm]};
-    s.edges.insert(s.edges.end(), lines[LineKind::silhouette_cool].begin(),
-                   lines[LineKind::silhouette_cool].end());
-    sources.push_back(std::move(s));
-  }
-  const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},
-                                                   {StrokeKind::nonmanifold, LineKind::nonmanifold},
-                                                   {StrokeKind::ridge, LineKind::ridge},
-                                                   {StrokeKind::valley, LineKind::valley}};
-  for (const auto& [kind, line_kind] : plain)
-    if (wanted(kind)) sources.push_back({kind, lines[line_kind]});
-  std::vector<EdgeChain> chains;
-  for (const Source& s : sources) {
-    chain_edges(s.edges, t.positions, chains);
-    const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
-    for (const EdgeChain& c : chains) {
-      // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
-      // high one.
-      if (crease && std::none_of(c.edges.begin(), c.edges.end(), [&](std::uint32_t e) {
-            return edge_cosine(t, s.edges[e]) <= strong_cosine;
-          }))
-        continue;
-      m = MeshStroke{s.kind, c.closed, {}, {}};
-      for (std::uint32_t v : c.vertices) {
-        m.positions.push_back(t.positions[v]);
-        m.warm.push_back(s.kind == StrokeKind::ridge ? 1.0f
-                         : s.kind == StrokeKind::valley
-                             ? 0.0f
-                             : warm_weight(t.vertex_normals[v], camera.light, settings.warm_blend));
+  auto polygonal = [&] {
+    const bool creases = wanted(StrokeKind::ridge) || wanted(StrokeKind::valley);
+    if (!(creases || wanted(StrokeKind::silhouette) || wanted(StrokeKind::boundary) ||
+          wanted(StrokeKind::nonmanifold)))
+      return;
+    LineParams params;
+    params.light = camera.light;
+    params.crease_degrees = std::min(settings.crease_low_degrees, settings.crease_degrees);
+    FeatureLines lines;
+    if (hierarchy) {
+      HierarchyScratch scratch;
+      hierarchy->extract(t, camera.line_view, params, lines, scratch);
+    } else {
+      LineScratch scratch;
+      extract_lines(t, camera.line_view, params, lines, scratch);
+    }
+    const float strong_cosine = crease_cosine(settings.crease_degrees);
+    struct Source {
+      StrokeKind kind;
+      std::vector<glm::uvec2> edges;
+    };
+    std::vector<Source> sources;
+    if (wanted(StrokeKind::silhouette)) {
+      Source s{StrokeKind::silhouette, lines[LineKind::silhouette_warm]};
+      s.edges.insert(s.edges.end(), lines[LineKind::silhouette_cool].begin(),
+                     lines[LineKind::silhouette_cool].end());
+      sources.push_back(std::move(s));
+    }
+    const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},
+                                                     {StrokeKind::nonmanifold, LineKind::nonmanifold},
+                                                     {StrokeKind::ridge, LineKind::ridge},
+                                                     {StrokeKind::valley, LineKind::valley}};
+    for (const auto& [kind, line_kind] : plain)
+      if (wanted(kind)) sources.push_back({kind, lines[line_kind]});
+    std::vector<EdgeChain> chains;
+    for (const Source& s : sources) {
+      chain_edges(s.edges, t.positions, chains);
+      const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
+      for (const EdgeChain& c : chains) {
+        // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
+        // high one.
+        if (crease && std::none_of(c.edges.begin(), c.edges.end(), [&](std::uint32_t e) {
+              return edge_cosine(t, s.edges[e]) <= strong_cosine;
+            }))
+          continue;
+        m = MeshStroke{s.kind, c.closed, {}, {}, {}};
+        for (std::uint32_t v : c.vertices) {
+          m.positions.push_back(t.positions[v]);
+          m.warm.push_back(s.kind == StrokeKind::ridge ? 1.0f
+                           : s.kind == StrokeKind::valley
+                               ? 0.0f
+                               : warm_weight(t.vertex_normals[v], camera.light, settings.warm_blend));
+        }
+        count_chain(s.kind);
+        emit(m, proj, settings, out, stats);
       }
-      count_chain(s.kind);
+    }
+  };
+  polygonal();
+
+  // The lines from curvature: chained undirected, faded by their strength; curvature lines keep a chain
+  // that reaches the high threshold somewhere (hysteresis).
+  const bool suggestive = wanted(StrokeKind::suggestive);
+  const bool ridges = wanted(StrokeKind::curvature_ridge), valleys = wanted(StrokeKind::curvature_valley);
+  if (!(suggestive || ridges || valleys)) return;
+  MeshCurvature own;
+  if (!curvature) {
+    own = estimate_curvature(t);
+    curvature = &own;
+  }
+  const float radius = camera.radius;
+  std::vector<FadedSegment> segments;
+  std::vector<ContourSegment> plain;
+  std::vector<ContourChain> chains;
+  auto strokes_of = [&](StrokeKind kind, float low, float high) {
+    plain.clear();
+    for (const FadedSegment& f : segments) plain.push_back(f.segment);
+    chain_contours(plain, chains, false);
+    const float span = std::max(high - low, 1e-6f);
+    for (const ContourChain& c : chains) {
+      float strongest = 0.0f;
+      std::vector<float> strength(c.points.size());
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        // The strength at point i: the start of segment i (its end, reversed), or the last segment's end.
+        const bool last = i == c.segments.size();
+        const FadedSegment& f = segments[c.segments[last ? i - 1 : i]];
+        const bool at_to = last != bool(c.reversed[last ? i - 1 : i]);
+        strength[i] = at_to ? f.strength_to : f.strength_from;
+        strongest = std::max(strongest, strength[i]);
+      }
+      if (strongest < high) continue;
+      m = MeshStroke{kind, c.closed, {}, {}, {}};
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const ContourPoint& p = c.points[i];
+        const glm::vec3 n =
+            glm::normalize(glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t));
+        m.positions.push_back(contour_position(t, p));
+        m.warm.push_back(kind == StrokeKind::curvature_ridge ? 1.0f
+                         : kind == StrokeKind::curvature_valley
+                             ? 0.0f
+                             : warm_weight(n, camera.light, settings.warm_blend));
+        m.fade.push_back(std::clamp((strength[i] - low) / span, 0.0f, 1.0f));
+      }
+      count_chain(kind);
       emit(m, proj, settings, out, stats);
     }
+  };
+  if (suggestive) {
+    extract_suggestive_contours(t, *curvature, camera.line_view, settings.suggestive_threshold, radius,
+                                segments);
+    // Faded in from the threshold to twice it, as rtsc does.
+    strokes_of(StrokeKind::suggestive, settings.suggestive_threshold, 2.0f * settings.suggestive_threshold);
+  }
+  const float low = std::min(settings.curvature_low_threshold, settings.curvature_threshold);
+  for (const bool ridge : {true, false}) {
+    if (!(ridge ? ridges : valleys)) continue;
+    extract_curvature_lines(t, *curvature, camera.line_view, ridge, low, radius, segments);
+    strokes_of(ridge ? StrokeKind::curvature_ridge : StrokeKind::curvature_valley, low,
+               settings.curvature_threshold);
   }
 }
 

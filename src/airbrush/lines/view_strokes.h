@@ -10,6 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/geometry/curvature.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/stroke.h"
@@ -27,6 +28,13 @@ struct StrokeSettings {
   /// >= crease_low_degrees (hysteresis), so a noisy crease stays one stroke. low <= high.
   float crease_degrees = 50.0f;
   float crease_low_degrees = 35.0f;
+  /// Suggestive contours where D_w kr / (n . v), in units of the bounding radius, is at least this; faded in
+  /// up to twice it.
+  float suggestive_threshold = 20.0f;
+  /// Curvature lines: a stroke starts where |k| times the bounding radius reaches curvature_threshold and
+  /// goes on while it stays at least curvature_low_threshold (<= it).
+  float curvature_threshold = 12.0f;
+  float curvature_low_threshold = 8.0f;
   /// Visible strokes shorter than this on screen are dropped.
   float min_length_pixels = 4.0f;
   /// The warm weight goes from 0 to 1 as dot(normal, light) goes from -warm_blend to +warm_blend.
@@ -57,10 +65,12 @@ struct StrokeStats {
 
 /// The strokes of `camera`'s view of `topology`, visible ones against `depth` (nullptr: every point counts
 /// as visible; points behind the eye never do). `hierarchy`, when given, finds the lines output-sensitively
-/// (the result is the same). Order: by kind, then chain. Deterministic.
+/// (the result is the same). `curvature` (of the topology) serves the suggestive contours and curvature
+/// lines; when null and they are asked for it is estimated here. Order: the polygonal and contour kinds,
+/// then suggestive contours and curvature lines; chain by chain. Deterministic.
 void build_view_strokes(const MeshTopology& topology, const StrokeCamera& camera,
                         const StrokeSettings& settings, const DepthRaster* depth,
-                        const LineHierarchy* hierarchy, std::vector<Stroke>& out,
-                        StrokeStats* stats = nullptr);
+                        const LineHierarchy* hierarchy, const MeshCurvature* curvature,
+                        std::vector<Stroke>& out, StrokeStats* stats = nullptr);
 
 }  // namespace airbrush

@@ -60,6 +60,26 @@ float read_range(JsonObject& o, const std::string& key, float fallback, float lo
   return v;
 }
 
+// Reads the line style object `key` of `lines`, if present, over `style`.
+void read_style(JsonObject& lines, const std::string& key, LineStyle& style) {
+  auto o = lines.optional_object(key);
+  if (!o) return;
+  style.enabled = o->optional_bool("enabled", style.enabled);
+  style.color = read_color(*o, "color", style.color);
+  style.width = read_range(*o, "width", style.width, 0.0f, 64.0f);
+  style.opacity = read_range(*o, "opacity", style.opacity, 0.0f, 1.0f);
+  style.softness = read_range(*o, "softness", style.softness, 0.0f, 1.0f);
+  o->finish();
+}
+
+nlohmann::json style_json(const LineStyle& s) {
+  return {{"enabled", s.enabled},
+          {"color", to_hex_color(s.color)},
+          {"width", s.width},
+          {"opacity", s.opacity},
+          {"softness", s.softness}};
+}
+
 std::string resolve(const std::string& path, const std::string& base_dir) {
   if (path.empty() || base_dir.empty() || fs::path(path).is_absolute()) return path;
   return (fs::path(base_dir) / path).lexically_normal().string();
@@ -91,6 +111,11 @@ Look default_look() {
   look.line(LineKind::nonmanifold) = {true, parse_hex_color("#4a2c2c", "default"), 2.0f, 0.6f, 0.6f};
   look.line(LineKind::ridge) = {true, warm, 2.2f, 0.5f, 0.8f};
   look.line(LineKind::valley) = {true, cool, 2.2f, 0.55f, 0.8f};
+  // Off by default: suggestive contours, and curvature ridges and valleys for smooth scans (the studio and
+  // looks turn them on).
+  look.strokes.suggestive = {false, cool, 2.0f, 0.55f, 0.8f};
+  look.strokes.curvature_ridge = {false, warm, 2.2f, 0.5f, 0.8f};
+  look.strokes.curvature_valley = {false, cool, 2.2f, 0.55f, 0.8f};
   look.blur_pixels = 0.8f;
   look.background = parse_hex_color("#f4eee6", "default");
   return look;
@@ -103,7 +128,13 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
   if (version < 1 || version > Look::kVersion)
     throw Error(where,
                 "version: unsupported version " + std::to_string(version) + " (this airbrush reads 1 and 2)");
-  if (version == 1) look.strokes = StrokeLook{false, look.crease_degrees, 0.0f, 0.0f, 0.15f};
+  if (version == 1) {
+    look.strokes.smooth_contours = false;
+    look.strokes.crease_low_degrees = look.crease_degrees;
+    look.strokes.min_length_pixels = look.strokes.taper_pixels = 0.0f;
+    look.strokes.suggestive.enabled = look.strokes.curvature_ridge.enabled = false;
+    look.strokes.curvature_valley.enabled = false;
+  }
 
   if (auto s = root.optional_object("shading")) {
     const std::string source = s->optional_string("source", source_name(look.source));
@@ -233,17 +264,19 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
       st.taper_pixels = read_range(*l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
       st.warm_blend = read_range(*l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
     }
-    for (std::size_t k = 0; k < kLineKindCount; ++k) {
-      const std::string name(line_kind_name(static_cast<LineKind>(k)));
-      auto o = l->optional_object(name);
-      if (!o) continue;
-      LineStyle& st = look.lines[k];
-      st.enabled = o->optional_bool("enabled", st.enabled);
-      st.color = read_color(*o, "color", st.color);
-      st.width = read_range(*o, "width", st.width, 0.0f, 64.0f);
-      st.opacity = read_range(*o, "opacity", st.opacity, 0.0f, 1.0f);
-      st.softness = read_range(*o, "softness", st.softness, 0.0f, 1.0f);
-      o->finish();
+    for (std::size_t k = 0; k < kLineKindCount; ++k)
+      read_style(*l, std::string(line_kind_name(static_cast<LineKind>(k))), look.lines[k]);
+    if (version >= 2) {
+      read_style(*l, "suggestive", st.suggestive);
+      read_style(*l, "curvature_ridge", st.curvature_ridge);
+      read_style(*l, "curvature_valley", st.curvature_valley);
+      st.suggestive_threshold = read_range(*l, "suggestive_threshold", st.suggestive_threshold, 0.0f, 1e6f);
+      st.curvature_threshold = read_range(*l, "curvature_threshold", st.curvature_threshold, 0.0f, 1e6f);
+      st.curvature_low_threshold =
+          read_range(*l, "curvature_low_threshold",
+                     std::min(st.curvature_low_threshold, st.curvature_threshold), 0.0f, 1e6f);
+      if (st.curvature_low_threshold > st.curvature_threshold)
+        throw Error(where, "lines.curvature_low_threshold: must not exceed lines.curvature_threshold");
     }
     l->finish();
   }
@@ -302,14 +335,14 @@ nlohmann::json to_json(const Look& look) {
                           {"min_length_pixels", look.strokes.min_length_pixels},
                           {"taper_pixels", look.strokes.taper_pixels},
                           {"warm_blend", look.strokes.warm_blend}};
-  for (std::size_t k = 0; k < kLineKindCount; ++k) {
-    const LineStyle& s = look.lines[k];
-    lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = {{"enabled", s.enabled},
-                                                                    {"color", to_hex_color(s.color)},
-                                                                    {"width", s.width},
-                                                                    {"opacity", s.opacity},
-                                                                    {"softness", s.softness}};
-  }
+  for (std::size_t k = 0; k < kLineKindCount; ++k)
+    lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = style_json(look.lines[k]);
+  lines["suggestive"] = style_json(look.strokes.suggestive);
+  lines["curvature_ridge"] = style_json(look.strokes.curvature_ridge);
+  lines["curvature_valley"] = style_json(look.strokes.curvature_valley);
+  lines["suggestive_threshold"] = look.strokes.suggestive_threshold;
+  lines["curvature_threshold"] = look.strokes.curvature_threshold;
+  lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
   return {{"version", Look::kVersion},
           {"shading", shading},
           {"lines", lines},

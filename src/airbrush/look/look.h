@@ -37,6 +37,14 @@ struct StrokeLook {
   float min_length_pixels = 4.0f;  ///< visible strokes shorter than this are not drawn
   float taper_pixels = 14.0f;      ///< width and opacity ramp up over this length from each open end
   float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
+  /// Suggestive contours (warm to cool like contours) and curvature ridges and valleys, with their
+  /// thresholds (see StrokeSettings); off in version 1 looks.
+  LineStyle suggestive{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};
+  LineStyle curvature_ridge{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};
+  LineStyle curvature_valley{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};
+  float suggestive_threshold = 20.0f;
+  float curvature_threshold = 12.0f;
+  float curvature_low_threshold = 8.0f;
 };
 
 struct Look {

@@ -32,7 +32,7 @@ enum class LineMethod {
   stencil,   ///< back faces drawn as wide lines over the offset surface, each pixel once (stencil)
   geometry,  ///< silhouettes and creases found on the GPU by a geometry shader over triangles with adjacency
   strokes,   ///< lines chained into tapered strokes on the CPU (smooth contours, crease hysteresis),
-            ///< visibility sampled against the surface's depth, each stroke one soft strip: the default
+             ///< visibility sampled against the surface's depth, each stroke one soft strip: the default
 };
 /// "cpu", "stencil", "geometry", "strokes"; parse throws Error naming `where`.
 const char* line_method_name(LineMethod m);
@@ -125,6 +125,7 @@ class Renderer {
   StrokeScratch stroke_scratch_;
   std::vector<glm::vec4>
       segment_endpoints_;  ///< CPU lines: two clip-space endpoints per segment, kinds in draw order
+  std::optional<MeshCurvature> curvature_;  ///< for suggestive contours and curvature lines, on first use
   DepthRaster stroke_depth_;
   std::vector<float> depth_readback_;
   std::vector<Stroke> view_strokes_;

@@ -10,27 +10,36 @@
 namespace airbrush {
 namespace {
 
-// Valleys first (cool), then ridges (warm), contours and silhouettes, boundaries and non-manifold edges.
-constexpr StrokeKind kStrokeDrawOrder[] = {StrokeKind::valley,   StrokeKind::ridge,
-                                           StrokeKind::contour,  StrokeKind::silhouette,
-                                           StrokeKind::boundary, StrokeKind::nonmanifold};
+// Valleys first (cool), then ridges (warm), suggestive contours, contours and silhouettes, boundaries and
+// non-manifold edges.
+constexpr StrokeKind kStrokeDrawOrder[] = {
+    StrokeKind::valley,          StrokeKind::curvature_valley, StrokeKind::ridge,
+    StrokeKind::curvature_ridge, StrokeKind::suggestive,       StrokeKind::contour,
+    StrokeKind::silhouette,      StrokeKind::boundary,         StrokeKind::nonmanifold};
 
 // The line styles a stroke kind blends between: (cool, warm).
-std::pair<LineKind, LineKind> styles_of(StrokeKind k) {
+std::pair<const LineStyle&, const LineStyle&> styles_of(const Look& look, StrokeKind k) {
+  auto one = [](const LineStyle& s) { return std::pair<const LineStyle&, const LineStyle&>(s, s); };
   switch (k) {
     case StrokeKind::contour:
     case StrokeKind::silhouette:
-      return {LineKind::silhouette_cool, LineKind::silhouette_warm};
+      return {look.line(LineKind::silhouette_cool), look.line(LineKind::silhouette_warm)};
     case StrokeKind::boundary:
-      return {LineKind::boundary, LineKind::boundary};
+      return one(look.line(LineKind::boundary));
     case StrokeKind::nonmanifold:
-      return {LineKind::nonmanifold, LineKind::nonmanifold};
+      return one(look.line(LineKind::nonmanifold));
     case StrokeKind::ridge:
-      return {LineKind::ridge, LineKind::ridge};
+      return one(look.line(LineKind::ridge));
     case StrokeKind::valley:
-      return {LineKind::valley, LineKind::valley};
+      return one(look.line(LineKind::valley));
+    case StrokeKind::suggestive:
+      return one(look.strokes.suggestive);
+    case StrokeKind::curvature_ridge:
+      return one(look.strokes.curvature_ridge);
+    case StrokeKind::curvature_valley:
+      return one(look.strokes.curvature_valley);
   }
-  return {LineKind::boundary, LineKind::boundary};
+  return one(look.line(LineKind::boundary));
 }
 
 bool drawn(const LineStyle& s) {
@@ -69,8 +78,8 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   StrokeSettings settings;
   settings.kinds.fill(false);
   for (StrokeKind k : kStrokeDrawOrder) {
-    const auto [cool, warm] = styles_of(k);
-    const bool on = drawn(look_.line(cool)) || drawn(look_.line(warm));
+    const auto [cool, warm] = styles_of(look_, k);
+    const bool on = drawn(cool) || drawn(warm);
     const bool contour_kind = k == StrokeKind::contour || k == StrokeKind::silhouette;
     settings.kinds[static_cast<std::size_t>(k)] =
         on && (!contour_kind || (k == StrokeKind::contour) == sl.smooth_contours);
@@ -78,6 +87,9 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   settings.crease_degrees = look_.crease_degrees;
   settings.crease_low_degrees = std::min(sl.crease_low_degrees, look_.crease_degrees);
   settings.min_length_pixels = sl.min_length_pixels;
+  settings.suggestive_threshold = sl.suggestive_threshold;
+  settings.curvature_threshold = sl.curvature_threshold;
+  settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
   settings.warm_blend = sl.warm_blend;
   StrokeCamera sc;
   sc.view = cam.view;
@@ -89,7 +101,12 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
 
   read_depth(cam, stroke_depth_);
   if (!hierarchy_) hierarchy_.emplace(t);
-  build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, view_strokes_);
+  const bool needs_curvature = settings.kinds[static_cast<std::size_t>(StrokeKind::suggestive)] ||
+                               settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_ridge)] ||
+                               settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_valley)];
+  if (needs_curvature && !curvature_) curvature_ = estimate_curvature(t);
+  build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, curvature_ ? &*curvature_ : nullptr,
+                     view_strokes_);
 
   // Every stroke's strip, kind by kind in draw order, into one buffer.
   strip_vertices_.clear();
@@ -98,8 +115,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   std::size_t kind_begin[kStrokeKindCount + 1] = {};
   std::size_t order = 0;
   for (StrokeKind k : kStrokeDrawOrder) {
-    const auto [cool_kind, warm_kind] = styles_of(k);
-    const LineStyle &cool = look_.line(cool_kind), &warm = look_.line(warm_kind);
+    const auto [cool, warm] = styles_of(look_, k);
     StrokeStyle style;
     style.cool_width = cool.width, style.warm_width = warm.width;
     style.cool_opacity = drawn(cool) ? cool.opacity : 0.0f;
@@ -148,9 +164,9 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     stroke_composite_.use();
-    const auto [cool_kind, warm_kind] = styles_of(kStrokeDrawOrder[o]);
-    glUniform3fv(stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(look_.line(warm_kind).color));
-    glUniform3fv(stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(look_.line(cool_kind).color));
+    const auto [cool, warm] = styles_of(look_, kStrokeDrawOrder[o]);
+    glUniform3fv(stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
+    glUniform3fv(stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, normals_texture_);
     glActiveTexture(GL_TEXTURE0);
