@@ -40,6 +40,7 @@ nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const
     nlohmann::json js = {
         {"kind", stroke_kind_name(s.kind)}, {"closed", s.closed}, {"points", std::move(points)}};
     if (!s.visible) js["visible"] = false;
+    if (!s.fade.empty()) js["fade"] = s.fade;
     list.push_back(std::move(js));
     if (s.visible && s.screen_length() < 6.0f) ++under_6px;
   }

@@ -218,7 +218,7 @@ void StudioApp::draw_circle_editor() {
 
 void StudioApp::draw_lines_panel() {
   ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(330, 380), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(330, 440), ImGuiCond_Always);
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   int method = static_cast<int>(line_method_);
@@ -234,21 +234,37 @@ void StudioApp::draw_lines_panel() {
     ImGui::TreePop();
   }
   st.crease_low_degrees = std::min(st.crease_low_degrees, doc_.look.crease_degrees);
-  for (std::size_t k = 0; k < kLineKindCount; ++k) {
-    LineStyle& s = doc_.look.lines[k];
-    ImGui::PushID(static_cast<int>(k));
-    ImGui::Checkbox("##on", &s.enabled);
+  // Every kind's style: the feature-line kinds, then the strokes' own (suggestive contours, curvature lines).
+  auto edit_style = [&](int id, const char* name, LineStyle& style) {
+    ImGui::PushID(id);
+    ImGui::Checkbox("##on", &style.enabled);
     ImGui::SameLine();
-    edit_color("##color", s.color);
+    edit_color("##color", style.color);
     ImGui::SameLine();
-    if (ImGui::TreeNode(std::string(line_kind_name(static_cast<LineKind>(k))).c_str())) {
-      ImGui::SliderFloat("width", &s.width, 0.0f, 16.0f, "%.1f px");
-      ImGui::SliderFloat("opacity", &s.opacity, 0.0f, 1.0f);
-      ImGui::SliderFloat("softness", &s.softness, 0.0f, 1.0f);
+    if (ImGui::TreeNode(name)) {
+      ImGui::SliderFloat("width", &style.width, 0.0f, 16.0f, "%.1f px");
+      ImGui::SliderFloat("opacity", &style.opacity, 0.0f, 1.0f);
+      ImGui::SliderFloat("softness", &style.softness, 0.0f, 1.0f);
       ImGui::TreePop();
     }
     ImGui::PopID();
+  };
+  for (std::size_t k = 0; k < kLineKindCount; ++k)
+    edit_style(static_cast<int>(k), std::string(line_kind_name(static_cast<LineKind>(k))).c_str(),
+               doc_.look.lines[k]);
+  edit_style(100, "suggestive", st.suggestive);
+  edit_style(101, "curvature_ridge", st.curvature_ridge);
+  edit_style(102, "curvature_valley", st.curvature_valley);
+  if (st.suggestive.enabled)
+    ImGui::SliderFloat("suggestive threshold", &st.suggestive_threshold, 0.0f, 200.0f, "%.1f",
+                       ImGuiSliderFlags_Logarithmic);
+  if (st.curvature_ridge.enabled || st.curvature_valley.enabled) {
+    ImGui::SliderFloat("curvature threshold", &st.curvature_threshold, 0.5f, 100.0f, "%.1f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("curvature low", &st.curvature_low_threshold, 0.0f, st.curvature_threshold, "%.1f");
   }
+  ImGui::SliderFloat("hidden lines", &st.hidden_opacity, 0.0f, 1.0f,
+                     st.hidden_opacity > 0.0f ? "%.2f" : "off");
   ImGui::SliderFloat("image blur", &doc_.look.blur_pixels, 0.0f, 8.0f, "%.1f px");
   ImGui::End();
 }

@@ -171,26 +171,26 @@ void chain_contours(std::span<const ContourSegment> segments, std::vector<Contou
   }
   const std::size_t n = segments.size();
   auto key = [](const ContourPoint& p) { return std::uint64_t(p.edge.x) << 32 | p.edge.y; };
-  // The segments by the edge they start on: a segment's successor starts where it ends.
-  std::vector<std::uint32_t> by_start(n);
-  std::iota(by_start.begin(), by_start.end(), 0u);
-  parallel_sort(by_start.begin(), by_start.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const std::uint64_t ka = key(segments[a].from), kb = key(segments[b].from);
-    return ka != kb ? ka < kb : a < b;
-  });
+  // The segments by the edge they start on (key, segment), sorted: a segment's successor starts where it
+  // ends.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> by_start(n);
+  for (std::uint32_t s = 0; s < n; ++s) by_start[s] = {key(segments[s].from), s};
+  parallel_sort(by_start.begin(), by_start.end());
   std::vector<std::uint32_t> next(n, kNone);
   std::vector<std::uint8_t> has_previous(n, 0);
-  parallel_for(std::size_t{0}, n, [&](std::size_t s) {
-    const std::uint64_t k = key(segments[s].to);
-    auto it = std::lower_bound(by_start.begin(), by_start.end(), k,
-                               [&](std::uint32_t a, std::uint64_t v) { return key(segments[a].from) < v; });
-    // On a manifold edge one other segment starts there; at a non-manifold edge the first one that is not
-    // this segment (the chain may then end at a branch that another chain takes).
-    for (; it != by_start.end() && key(segments[*it].from) == k; ++it)
-      if (*it != s) {
-        next[s] = *it;
-        break;
-      }
+  parallel_for_ranges(std::size_t{0}, n, 1 << 12, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      const std::uint64_t k = key(segments[s].to);
+      auto it =
+          std::lower_bound(by_start.begin(), by_start.end(), std::pair<std::uint64_t, std::uint32_t>(k, 0));
+      // On a manifold edge one other segment starts there; at a non-manifold edge the first one that is not
+      // this segment (the chain may then end at a branch that another chain takes).
+      for (; it != by_start.end() && it->first == k; ++it)
+        if (it->second != s) {
+          next[s] = it->second;
+          break;
+        }
+    }
   });
   // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
   for (std::uint32_t s = 0; s < n; ++s)

@@ -15,7 +15,7 @@ namespace airbrush {
 namespace {
 
 // Visibility is sampled at least this often along a stroke on screen (pixels).
-constexpr float kSampleSpacing = 0.5f;
+constexpr float kSampleSpacing = 1.0f;
 
 float warm_weight(const glm::vec3& normal, const glm::vec3& light, float blend) {
   const float d = glm::dot(normal, light);
@@ -183,6 +183,30 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   }
 }
 
+// Builds (make(i, m) fills chain i's MeshStroke, or returns false to skip it) and emits n chains in
+// parallel, appending their strokes in chain order and adding up their counts.
+template <class Make>
+void emit_chains(std::size_t n, StrokeKind kind, const Projector& proj, const StrokeSettings& settings,
+                 std::vector<Stroke>& out, StrokeStats* stats, Make&& make) {
+  std::vector<std::vector<Stroke>> per(n);
+  std::vector<StrokeStats> counts(n);
+  parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    MeshStroke m{kind, false, {}, {}, {}};
+    if (!make(i, m)) return;
+    ++counts[i].chains[static_cast<std::size_t>(kind)];
+    emit(m, proj, settings, per[i], &counts[i]);
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    out.insert(out.end(), std::make_move_iterator(per[i].begin()), std::make_move_iterator(per[i].end()));
+    if (!stats) continue;
+    for (std::size_t k = 0; k < kStrokeKindCount; ++k) {
+      stats->chains[k] += counts[i].chains[k];
+      stats->strokes[k] += counts[i].strokes[k];
+    }
+    stats->dropped_short += counts[i].dropped_short;
+  }
+}
+
 // The dihedral cosine of the edge (a, b) of `t`, found among its sorted edges (1 if it is not an edge).
 float edge_cosine(const MeshTopology& t, glm::uvec2 e) {
   const glm::uvec2 key(std::min(e.x, e.y), std::max(e.x, e.y));
@@ -218,38 +242,35 @@ std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
 
 void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const StrokeSettings& settings,
                         const DepthRaster* depth, const LineHierarchy* hierarchy,
-                        const MeshCurvature* curvature, std::vector<Stroke>& out, StrokeStats* stats) {
+                        const MeshCurvature* curvature, std::vector<Stroke>& out, StrokeStats* stats,
+                        ViewStrokeScratch* scratch) {
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
   out.clear();
   if (stats) *stats = StrokeStats{};
   const Projector proj(camera, depth, settings);
   auto wanted = [&](StrokeKind k) { return settings.kinds[static_cast<std::size_t>(k)]; };
-  auto count_chain = [&](StrokeKind k) {
-    if (stats) ++stats->chains[static_cast<std::size_t>(k)];
-  };
-  MeshStroke m;
 
   if (wanted(StrokeKind::contour)) {
-    std::vector<ContourSegment> segments;
-    if (hierarchy) {
-      HierarchyScratch scratch;
-      hierarchy->extract_contours(t, camera.line_view, segments, scratch);
-    } else {
-      ContourScratch scratch;
-      extract_contours(t, camera.line_view, segments, scratch);
-    }
-    std::vector<ContourChain> chains;
+    std::vector<ContourSegment>& segments = sc.segments;
+    if (hierarchy)
+      hierarchy->extract_contours(t, camera.line_view, segments, sc.hierarchy);
+    else
+      extract_contours(t, camera.line_view, segments, sc.contour);
+    std::vector<ContourChain>& chains = sc.contour_chains;
     chain_contours(segments, chains);
-    for (const ContourChain& c : chains) {
-      m = MeshStroke{StrokeKind::contour, c.closed, {}, {}, {}};
-      for (const ContourPoint& p : c.points) {
-        const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
-        const float len = glm::length(n);
-        m.positions.push_back(contour_position(t, p));
-        m.warm.push_back(warm_weight(len > 0.0f ? n / len : n, camera.light, settings.warm_blend));
-      }
-      count_chain(StrokeKind::contour);
-      emit(m, proj, settings, out, stats);
-    }
+    emit_chains(
+        chains.size(), StrokeKind::contour, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
+          const ContourChain& c = chains[i];
+          m.closed = c.closed;
+          for (const ContourPoint& p : c.points) {
+            const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
+            const float len = glm::length(n);
+            m.positions.push_back(contour_position(t, p));
+            m.warm.push_back(warm_weight(len > 0.0f ? n / len : n, camera.light, settings.warm_blend));
+          }
+          return true;
+        });
   }
 
   auto polygonal = [&] {
@@ -260,14 +281,11 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     LineParams params;
     params.light = camera.light;
     params.crease_degrees = std::min(settings.crease_low_degrees, settings.crease_degrees);
-    FeatureLines lines;
-    if (hierarchy) {
-      HierarchyScratch scratch;
-      hierarchy->extract(t, camera.line_view, params, lines, scratch);
-    } else {
-      LineScratch scratch;
-      extract_lines(t, camera.line_view, params, lines, scratch);
-    }
+    FeatureLines& lines = sc.feature_lines;
+    if (hierarchy)
+      hierarchy->extract(t, camera.line_view, params, lines, sc.hierarchy);
+    else
+      extract_lines(t, camera.line_view, params, lines, sc.lines);
     const float strong_cosine = crease_cosine(settings.crease_degrees);
     struct Source {
       StrokeKind kind;
@@ -286,18 +304,19 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
                                                      {StrokeKind::valley, LineKind::valley}};
     for (const auto& [kind, line_kind] : plain)
       if (wanted(kind)) sources.push_back({kind, lines[line_kind]});
-    std::vector<EdgeChain> chains;
+    std::vector<EdgeChain>& chains = sc.edge_chains;
     for (const Source& s : sources) {
       chain_edges(s.edges, t.positions, chains);
       const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
-      for (const EdgeChain& c : chains) {
+      emit_chains(chains.size(), s.kind, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
+        const EdgeChain& c = chains[i];
         // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
         // high one.
         if (crease && std::none_of(c.edges.begin(), c.edges.end(), [&](std::uint32_t e) {
               return edge_cosine(t, s.edges[e]) <= strong_cosine;
             }))
-          continue;
-        m = MeshStroke{s.kind, c.closed, {}, {}, {}};
+          return false;
+        m.closed = c.closed;
         for (std::uint32_t v : c.vertices) {
           m.positions.push_back(t.positions[v]);
           m.warm.push_back(s.kind == StrokeKind::ridge ? 1.0f
@@ -305,9 +324,8 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
                                ? 0.0f
                                : warm_weight(t.vertex_normals[v], camera.light, settings.warm_blend));
         }
-        count_chain(s.kind);
-        emit(m, proj, settings, out, stats);
-      }
+        return true;
+      });
     }
   };
   polygonal();
@@ -323,15 +341,16 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     curvature = &own;
   }
   const float radius = camera.radius;
-  std::vector<FadedSegment> segments;
-  std::vector<ContourSegment> plain;
-  std::vector<ContourChain> chains;
+  std::vector<FadedSegment>& segments = sc.faded;
+  std::vector<ContourSegment>& plain = sc.segments;
+  std::vector<ContourChain>& chains = sc.contour_chains;
   auto strokes_of = [&](StrokeKind kind, float low, float high) {
     plain.clear();
     for (const FadedSegment& f : segments) plain.push_back(f.segment);
     chain_contours(plain, chains, false);
     const float span = std::max(high - low, 1e-6f);
-    for (const ContourChain& c : chains) {
+    emit_chains(chains.size(), kind, proj, settings, out, stats, [&](std::size_t ci, MeshStroke& m) {
+      const ContourChain& c = chains[ci];
       float strongest = 0.0f;
       std::vector<float> strength(c.points.size());
       for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -342,8 +361,8 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
         strength[i] = at_to ? f.strength_to : f.strength_from;
         strongest = std::max(strongest, strength[i]);
       }
-      if (strongest < high) continue;
-      m = MeshStroke{kind, c.closed, {}, {}, {}};
+      if (strongest < high) return false;
+      m.closed = c.closed;
       for (std::size_t i = 0; i < c.points.size(); ++i) {
         const ContourPoint& p = c.points[i];
         const glm::vec3 n =
@@ -355,9 +374,8 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
                              : warm_weight(n, camera.light, settings.warm_blend));
         m.fade.push_back(std::clamp((strength[i] - low) / span, 0.0f, 1.0f));
       }
-      count_chain(kind);
-      emit(m, proj, settings, out, stats);
-    }
+      return true;
+    });
   };
   if (suggestive) {
     extract_suggestive_contours(t, *curvature, camera.line_view, settings.suggestive_threshold, radius,

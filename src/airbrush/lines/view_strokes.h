@@ -12,13 +12,15 @@
 
 #include "airbrush/geometry/curvature.h"
 #include "airbrush/geometry/topology.h"
+#include "airbrush/lines/chains.h"
+#include "airbrush/lines/curvature_lines.h"
 #include "airbrush/lines/depth_raster.h"
+#include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/lines/view.h"
 
 namespace airbrush {
-
-class LineHierarchy;
 
 struct StrokeSettings {
   /// Which kinds to find, by StrokeKind. The default draws smooth contours rather than polygonal
@@ -63,6 +65,18 @@ struct StrokeStats {
   std::size_t dropped_short = 0;                        ///< visible pieces under min_length_pixels
 };
 
+/// Buffers reused across calls (a renderer keeps one), so that a warm call allocates little.
+struct ViewStrokeScratch {
+  HierarchyScratch hierarchy;
+  ContourScratch contour;
+  LineScratch lines;
+  FeatureLines feature_lines;
+  std::vector<ContourSegment> segments;
+  std::vector<ContourChain> contour_chains;
+  std::vector<EdgeChain> edge_chains;
+  std::vector<FadedSegment> faded;
+};
+
 /// The strokes of `camera`'s view of `topology`, visible ones against `depth` (nullptr: every point counts
 /// as visible; points behind the eye never do). `hierarchy`, when given, finds the lines output-sensitively
 /// (the result is the same). `curvature` (of the topology) serves the suggestive contours and curvature
@@ -71,6 +85,7 @@ struct StrokeStats {
 void build_view_strokes(const MeshTopology& topology, const StrokeCamera& camera,
                         const StrokeSettings& settings, const DepthRaster* depth,
                         const LineHierarchy* hierarchy, const MeshCurvature* curvature,
-                        std::vector<Stroke>& out, StrokeStats* stats = nullptr);
+                        std::vector<Stroke>& out, StrokeStats* stats = nullptr,
+                        ViewStrokeScratch* scratch = nullptr);
 
 }  // namespace airbrush

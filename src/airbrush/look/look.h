@@ -43,6 +43,8 @@ struct StrokeLook {
   LineStyle curvature_ridge{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};
   LineStyle curvature_valley{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};
   float suggestive_threshold = 20.0f;
+  /// Hidden parts of strokes drawn at this fraction of their opacity (0: not drawn, the default).
+  float hidden_opacity = 0.0f;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
 };

@@ -129,6 +129,7 @@ class Renderer {
   DepthRaster stroke_depth_;
   std::vector<float> depth_readback_;
   std::vector<Stroke> view_strokes_;
+  ViewStrokeScratch view_stroke_scratch_;
   std::vector<StripVertex> strip_vertices_;
 };
 

@@ -91,6 +91,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   settings.curvature_threshold = sl.curvature_threshold;
   settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
   settings.warm_blend = sl.warm_blend;
+  settings.keep_hidden = sl.hidden_opacity > 0.0f;
   StrokeCamera sc;
   sc.view = cam.view;
   sc.projection = cam.projection;
@@ -106,7 +107,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
                                settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_valley)];
   if (needs_curvature && !curvature_) curvature_ = estimate_curvature(t);
   build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, curvature_ ? &*curvature_ : nullptr,
-                     view_strokes_);
+                     view_strokes_, nullptr, &view_stroke_scratch_);
 
   // Every stroke's strip, kind by kind in draw order, into one buffer.
   strip_vertices_.clear();
@@ -123,10 +124,12 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     style.cool_softness = cool.softness, style.warm_softness = warm.softness;
     style.taper_pixels = sl.taper_pixels;
     kind_begin[order] = counts.size();
+    StrokeStyle hidden = style;  // hidden parts, when drawn: faint
+    hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
     for (const Stroke& s : view_strokes_) {
-      if (s.kind != k || !s.visible) continue;
+      if (s.kind != k) continue;
       const std::size_t first = strip_vertices_.size();
-      const std::size_t n = append_stroke_strip(s, style, strip_vertices_);
+      const std::size_t n = append_stroke_strip(s, s.visible ? style : hidden, strip_vertices_);
       if (n == 0) continue;
       firsts.push_back(static_cast<GLint>(first));
       counts.push_back(static_cast<GLsizei>(n));
