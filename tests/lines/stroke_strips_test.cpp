@@ -50,6 +50,18 @@ TEST(StrokeStrips, AnOpenStrokeTapersFromNothingAndBlendsWarmToCool) {
   EXPECT_NEAR(std::abs(middle.position.y - 10.0f), 1.5f + 1.0f, 1e-4f);
 }
 
+TEST(StrokeStrips, AnEndWhereTheStrokeGoesBehindSomethingIsNotTapered) {
+  Stroke s;
+  for (int i = 0; i <= 100; ++i) s.points.push_back({float(i), 10.0f, 1.0f, 1.0f});
+  s.cut_end = true;
+  StrokeStyle style;
+  style.taper_pixels = 10.0f;
+  std::vector<StripVertex> v;
+  append_stroke_strip(s, style, v);
+  EXPECT_EQ(v.front().opacity, 0.0f);                     // the line's own end: tapered
+  EXPECT_FLOAT_EQ(v.back().opacity, style.warm_opacity);  // where it is cut: full
+}
+
 TEST(StrokeStrips, FewerThanTwoDistinctPointsDrawNothing) {
   Stroke s;
   s.points = {{1, 1, 1, 1}, {1, 1, 1, 1}};

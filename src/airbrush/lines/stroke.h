@@ -34,6 +34,9 @@ struct Stroke {
   StrokeKind kind = StrokeKind::contour;
   bool closed = false;  ///< the last point joins the first
   bool visible = true;  ///< false for a hidden part (only kept on request)
+  /// Whether the first / last point is where visibility changes (the stroke goes behind something there),
+  /// rather than where the line itself ends: such ends are not tapered.
+  bool cut_start = false, cut_end = false;
   /// (x, y, depth, warm): pixels with y down (pixel centres at +0.5), eye-space depth in mesh units, and the
   /// warm weight 0 (cool) .. 1 (warm).
   std::vector<glm::vec4> points;

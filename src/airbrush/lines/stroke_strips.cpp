@@ -61,7 +61,9 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   };
   auto taper_at = [&](float s) {
     if (closed || !(style.taper_pixels > 0.0f)) return 1.0f;
-    return smoothstep01(std::min(s, total - s) / style.taper_pixels);
+    // Ends where the stroke goes behind something meet the occluder untapered.
+    const float from_start = stroke.cut_start ? total : s, from_end = stroke.cut_end ? total : total - s;
+    return smoothstep01(std::min(from_start, from_end) / style.taper_pixels);
   };
   auto join = [&](std::size_t i, glm::vec2& normal, float& mitre) {
     const bool has_prev = i > 0 || closed, has_next = i + 1 < n || closed;

@@ -17,7 +17,7 @@ struct StrokeStyle {
   float cool_opacity = 0.8f, warm_opacity = 0.8f;  ///< 0..1 at the centre
   float cool_softness = 0.6f, warm_softness = 0.6f;
   /// Width and opacity ramp up from each end of an open stroke over this many pixels: the opacity from 0,
-  /// the width from a quarter. 0: no taper.
+  /// the width from a quarter (not at ends where the stroke goes behind something). 0: no taper.
   float taper_pixels = 0.0f;
 };
 

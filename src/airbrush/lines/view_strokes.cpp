@@ -88,6 +88,7 @@ struct Piece {
   bool visible;
   std::vector<Sample> samples;
   bool closed = false;
+  bool cut_start = false, cut_end = false;
 };
 
 // Splits one projected run (no point behind the eye) into pieces of one visibility, sampling each segment
@@ -109,8 +110,10 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
       if (vis != current.visible) {
         const Sample cut = lerp(previous, here, 0.5f);
         current.samples.push_back(cut);
+        current.cut_end = true;
         pieces.push_back(std::move(current));
         current = Piece{vis, {cut}};
+        current.cut_start = true;
       }
       previous = here;
     }
@@ -126,6 +129,7 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
     // The loop's last piece runs on into its first: one piece.
     Piece& head = pieces[first_piece];
     current.samples.insert(current.samples.end(), head.samples.begin() + 1, head.samples.end());
+    current.cut_end = head.cut_end;
     head = std::move(current);
     return;
   }
@@ -170,7 +174,7 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
     if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, pieces);
   for (Piece& piece : pieces) {
     if (!piece.visible && !settings.keep_hidden) continue;
-    Stroke s{m.kind, piece.closed, piece.visible, {}, {}};
+    Stroke s{m.kind, piece.closed, piece.visible, piece.cut_start, piece.cut_end, {}, {}};
     for (const Sample& x : piece.samples) s.points.push_back(x.p);
     if (!m.fade.empty())
       for (const Sample& x : piece.samples) s.fade.push_back(x.fade);

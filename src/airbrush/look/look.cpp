@@ -105,12 +105,14 @@ Look default_look() {
   look.post.rim = rim;
   look.crease_degrees = 50.0f;
   const glm::vec3 warm = parse_hex_color("#6e3520", "default"), cool = parse_hex_color("#3a2c55", "default");
-  look.line(LineKind::silhouette_warm) = {true, warm, 3.4f, 0.8f, 0.65f};
-  look.line(LineKind::silhouette_cool) = {true, cool, 3.4f, 0.85f, 0.65f};
-  look.line(LineKind::boundary) = {true, parse_hex_color("#4a2c2c", "default"), 2.6f, 0.75f, 0.6f};
-  look.line(LineKind::nonmanifold) = {true, parse_hex_color("#4a2c2c", "default"), 2.0f, 0.6f, 0.6f};
-  look.line(LineKind::ridge) = {true, warm, 2.2f, 0.5f, 0.8f};
-  look.line(LineKind::valley) = {true, cool, 2.2f, 0.55f, 0.8f};
+  // Strokes are drawn once each (no overlapping segments darken them), so they carry a little more opacity
+  // than edge-by-edge lines needed.
+  look.line(LineKind::silhouette_warm) = {true, warm, 3.4f, 0.92f, 0.6f};
+  look.line(LineKind::silhouette_cool) = {true, cool, 3.4f, 0.95f, 0.6f};
+  look.line(LineKind::boundary) = {true, parse_hex_color("#4a2c2c", "default"), 2.6f, 0.85f, 0.6f};
+  look.line(LineKind::nonmanifold) = {true, parse_hex_color("#4a2c2c", "default"), 2.0f, 0.7f, 0.6f};
+  look.line(LineKind::ridge) = {true, warm, 2.4f, 0.72f, 0.75f};
+  look.line(LineKind::valley) = {true, cool, 2.4f, 0.78f, 0.75f};
   // Off by default: suggestive contours, and curvature ridges and valleys for smooth scans (the studio and
   // looks turn them on).
   look.strokes.suggestive = {false, cool, 2.0f, 0.55f, 0.8f};

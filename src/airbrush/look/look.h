@@ -35,7 +35,7 @@ struct StrokeLook {
   /// Creases go on along edges of at least this angle once an edge reached crease_degrees (<= it).
   float crease_low_degrees = 35.0f;
   float min_length_pixels = 4.0f;  ///< visible strokes shorter than this are not drawn
-  float taper_pixels = 14.0f;      ///< width and opacity ramp up over this length from each open end
+  float taper_pixels = 10.0f;      ///< width and opacity ramp up over this length from each open end
   float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
   /// Suggestive contours (warm to cool like contours) and curvature ridges and valleys, with their
   /// thresholds (see StrokeSettings); off in version 1 looks.
