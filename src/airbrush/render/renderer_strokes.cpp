@@ -1,6 +1,7 @@
 // The strokes line method of Renderer: the lines of the view chained into strokes on the CPU, their
 // visibility sampled against the surface's resolved depth, each drawn as one soft strip into its kind's layer
 // (MAX blending, so nothing is covered twice), each layer then laid over the frame in draw order.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -146,9 +147,21 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
                GL_STREAM_DRAW);
   const int w = cam.width, h = cam.height;
+  glEnable(GL_SCISSOR_TEST);
   for (std::size_t o = 0; o < order; ++o) {
     const std::size_t begin = kind_begin[o], end = kind_begin[o + 1];
     if (begin == end) continue;
+    // Only the kind's strips' screen rectangle is cleared, drawn and laid over the frame (full-screen passes
+    // cost the most on a software rasterizer).
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (std::size_t v = std::size_t(firsts[begin]); v < std::size_t(firsts[end - 1] + counts[end - 1]); ++v)
+      lo = glm::min(lo, strip_vertices_[v].position), hi = glm::max(hi, strip_vertices_[v].position);
+    const int x0 = std::clamp(int(std::floor(lo.x)) - 1, 0, w),
+              x1 = std::clamp(int(std::ceil(hi.x)) + 1, 0, w);
+    const int y0 = std::clamp(h - int(std::ceil(hi.y)) - 1, 0, h),
+              y1 = std::clamp(h - int(std::floor(lo.y)) + 1, 0, h);
+    if (x1 <= x0 || y1 <= y0) continue;
+    glScissor(x0, y0, x1 - x0, y1 - y0);
     // The kind's layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
     glBindFramebuffer(GL_FRAMEBUFFER, normals_fbo_);
     glViewport(0, 0, w, h);
@@ -176,6 +189,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     glUniform1i(stroke_composite_.uniform("u_layer"), 1);
     draw_full_screen();
   }
+  glDisable(GL_SCISSOR_TEST);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   stats_.lines_drawn = stats_.stroke_points;
