@@ -62,6 +62,20 @@ TEST(StrokeStrips, AnEndWhereTheStrokeGoesBehindSomethingIsNotTapered) {
   EXPECT_FLOAT_EQ(v.back().opacity, style.warm_opacity);  // where it is cut: full
 }
 
+TEST(StrokeStrips, WidthByDepthWidensNearerPoints) {
+  Stroke s;
+  for (int i = 0; i <= 10; ++i) s.points.push_back({float(10 * i), 10.0f, 2.0f + 0.2f * float(i), 1.0f});
+  StrokeStyle style;
+  style.width_by_depth = 1.0f;
+  style.depth_reference = 3.0f;
+  std::vector<StripVertex> v;
+  append_stroke_strip(s, style, v);
+  // Point i is pair i + 1 (after the fringe): depth 2 is 1.5 times the width of depth 3, depth 4 0.75 times.
+  EXPECT_FLOAT_EQ(v[2].half_width, 0.5f * style.warm_width * 1.5f);
+  EXPECT_FLOAT_EQ(v[2 * 6].half_width, 0.5f * style.warm_width);
+  EXPECT_FLOAT_EQ(v[2 * 11].half_width, 0.5f * style.warm_width * 0.75f);
+}
+
 TEST(StrokeStrips, FewerThanTwoDistinctPointsDrawNothing) {
   Stroke s;
   s.points = {{1, 1, 1, 1}, {1, 1, 1, 1}};

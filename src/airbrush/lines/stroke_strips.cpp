@@ -24,18 +24,24 @@ glm::vec2 perpendicular(const glm::vec2& d) {
 
 std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
                                 std::vector<StripVertex>& out) {
-  // The distinct points (repeats would have no direction) as (x, y, fade, warm): the depth is not needed.
+  // The distinct points (repeats would have no direction) as (x, y, fade, warm), and a width factor each.
   std::vector<glm::vec4> p;
+  std::vector<float> width_factor;
   p.reserve(stroke.points.size());
   for (std::size_t i = 0; i < stroke.points.size(); ++i) {
     const glm::vec4 q = stroke.points[i];
     const float fade = i < stroke.fade.size() ? stroke.fade[i] : 1.0f;
-    if (p.empty() || glm::length(glm::vec2(q) - glm::vec2(p.back())) > 1e-3f)
-      p.push_back({q.x, q.y, fade, q.w});
+    if (!p.empty() && glm::length(glm::vec2(q) - glm::vec2(p.back())) <= 1e-3f) continue;
+    p.push_back({q.x, q.y, fade, q.w});
+    // Nearer strokes wider: (reference depth / depth) ^ width_by_depth.
+    const bool by_depth = style.width_by_depth > 0.0f && q.z > 0.0f && style.depth_reference > 0.0f;
+    width_factor.push_back(
+        by_depth ? std::clamp(std::pow(style.depth_reference / q.z, style.width_by_depth), 0.25f, 4.0f)
+                 : 1.0f);
   }
   // A closed stroke may come back to its first point's position (a contour through a vertex where g is 0).
   while (stroke.closed && p.size() > 1 && glm::length(glm::vec2(p.front()) - glm::vec2(p.back())) <= 1e-3f)
-    p.pop_back();
+    p.pop_back(), width_factor.pop_back();
   const bool closed = stroke.closed && p.size() >= 3;
   if (p.size() < 2) return 0;
   const std::size_t n = p.size();
@@ -48,11 +54,11 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   };
 
   const std::size_t first = out.size();
-  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, const glm::vec4& q,
-                  float taper) {
+  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper) {
+    const glm::vec4 q = p[i];
     const float w = q.w;
-    const float half =
-        0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) * (0.25f + 0.75f * taper);
+    const float half = 0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) *
+                       (0.25f + 0.75f * taper) * width_factor[i];
     const float opacity = (style.cool_opacity + (style.warm_opacity - style.cool_opacity) * w) * taper * q.z;
     const float softness = style.cool_softness + (style.warm_softness - style.cool_softness) * w;
     const float reach = half + kFringe;
@@ -80,18 +86,18 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   float mitre;
   if (!closed) {  // a fringe beyond the first end
     const glm::vec2 d = direction(0, 1);
-    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, p[0], taper_at(0.0f));
+    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f));
   }
   for (std::size_t i = 0; i < n; ++i) {
     join(i, normal, mitre);
-    emit(glm::vec2(p[i]), normal, mitre, p[i], taper_at(arc[i]));
+    emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]));
   }
   if (closed) {
     join(0, normal, mitre);
-    emit(glm::vec2(p[0]), normal, mitre, p[0], 1.0f);
+    emit(glm::vec2(p[0]), normal, mitre, 0, 1.0f);
   } else {
     const glm::vec2 d = direction(n - 2, n - 1);
-    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, p[n - 1], taper_at(total));
+    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total));
   }
   return out.size() - first;
 }

@@ -19,6 +19,10 @@ struct StrokeStyle {
   /// Width and opacity ramp up from each end of an open stroke over this many pixels: the opacity from 0,
   /// the width from a quarter (not at ends where the stroke goes behind something). 0: no taper.
   float taper_pixels = 0.0f;
+  /// Width by depth: each point's width times (depth_reference / its depth) ^ width_by_depth (clamped to
+  /// 1/4 .. 4), so nearer strokes are wider. 0: off.
+  float width_by_depth = 0.0f;
+  float depth_reference = 1.0f;  ///< eye-space depth, mesh units (the renderer: the framed centre's)
 };
 
 /// One strip vertex. A fragment's coverage is opacity * (1 - smoothstep(h (1 - softness) - 0.5, h + 0.5,

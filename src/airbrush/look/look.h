@@ -37,6 +37,7 @@ struct StrokeLook {
   float min_length_pixels = 4.0f;  ///< visible strokes shorter than this are not drawn
   float taper_pixels = 10.0f;      ///< width and opacity ramp up over this length from each open end
   float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
+  float width_by_depth = 0.0f;     ///< 0..2: strokes nearer than the mesh's centre wider (see StrokeStyle)
   /// Suggestive contours (warm to cool like contours) and curvature ridges and valleys, with their
   /// thresholds (see StrokeSettings); off in version 1 looks.
   LineStyle suggestive{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};

@@ -124,6 +124,8 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     style.warm_opacity = drawn(warm) ? warm.opacity : 0.0f;
     style.cool_softness = cool.softness, style.warm_softness = warm.softness;
     style.taper_pixels = sl.taper_pixels;
+    style.width_by_depth = sl.width_by_depth;
+    style.depth_reference = -(cam.view * glm::vec4(bounds_.center, 1.0f)).z;
     kind_begin[order] = counts.size();
     StrokeStyle hidden = style;  // hidden parts, when drawn: faint
     hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
