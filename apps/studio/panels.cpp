@@ -227,6 +227,7 @@ void StudioApp::draw_lines_panel() {
   StrokeLook& st = doc_.look.strokes;
   if (ImGui::TreeNode("strokes")) {
     ImGui::Checkbox("smooth contours", &st.smooth_contours);
+    ImGui::Checkbox("one-sided contours", &st.one_sided_contours);
     ImGui::SliderFloat("crease low", &st.crease_low_degrees, 0.0f, doc_.look.crease_degrees, "%.0f deg");
     ImGui::SliderFloat("taper", &st.taper_pixels, 0.0f, 64.0f, "%.0f px");
     ImGui::SliderFloat("min length", &st.min_length_pixels, 0.0f, 32.0f, "%.0f px");

@@ -86,6 +86,38 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   EXPECT_LE(cv, 0.03);
 }
 
+TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
+  test::gl();
+  auto sphere = topology_of("builtin:sphere:96");
+  Renderer r(sphere);
+  r.set_map(flat_map());
+  Look look = flat_look();
+  CameraParams cp;
+  cp.orthographic = true;
+  const int size = 400;
+  const float c = 0.5f * size, radius = c / 1.15f;
+  // The darkness-weighted mean distance of the line from the contour circle: 0 when centred on it, about
+  // half the width inside when one-sided.
+  auto offset = [&](bool one_sided) {
+    look.strokes.one_sided_contours = one_sided;
+    r.set_look(look);
+    const std::vector<float> d =
+        darkness(render(r, *sphere, cp, size, true), render(r, *sphere, cp, size, false));
+    double sum = 0.0, weight = 0.0;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const float dist = std::hypot(float(x) + 0.5f - c, float(y) + 0.5f - c) - radius;
+        const float w = std::max(0.0f, d[std::size_t(y) * size + x]);
+        if (std::abs(dist) < 8.0f) sum += w * dist, weight += w;
+      }
+    return sum / weight;
+  };
+  const double centred = offset(false), inside = offset(true);
+  std::cout << "mean offset from the contour: centred " << centred << " px, one-sided " << inside << " px\n";
+  EXPECT_NEAR(centred, 0.0, 0.35);
+  EXPECT_LT(inside, -0.5);  // width 3: most of the line inside
+}
+
 // A folded sheet: two planes meeting at a 45-degree ridge along x (from -2 to 2), seen from above.
 std::shared_ptr<const MeshTopology> ridge_sheet() {
   Mesh m;

@@ -37,6 +37,9 @@ struct Stroke {
   /// Whether the first / last point is where visibility changes (the stroke goes behind something there),
   /// rather than where the line itself ends: such ends are not tapered.
   bool cut_start = false, cut_end = false;
+  /// Contours and silhouettes: the side the surface lies on, seen along the stroke on screen (y down): +1
+  /// left, -1 right, 0 unknown (no depth to tell, or another kind). For one-sided profiles.
+  int inside = 0;
   /// (x, y, depth, warm): pixels with y down (pixel centres at +0.5), eye-space depth in mesh units, and the
   /// warm weight 0 (cool) .. 1 (warm).
   std::vector<glm::vec4> points;

@@ -54,6 +54,10 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   };
 
   const std::size_t first = out.size();
+  // The strip's normal is the left of the direction in y-up terms, which on a y-down screen is the right:
+  // the surface's side is +normal when it lies on the stroke's right (inside = -1).
+  const bool one_sided = style.one_sided && stroke.inside != 0;
+  const float inside_sign = stroke.inside < 0 ? 1.0f : -1.0f;
   auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper) {
     const glm::vec4 q = p[i];
     const float w = q.w;
@@ -61,6 +65,14 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
                        (0.25f + 0.75f * taper) * width_factor[i];
     const float opacity = (style.cool_opacity + (style.warm_opacity - style.cool_opacity) * w) * taper * q.z;
     const float softness = style.cool_softness + (style.warm_softness - style.cool_softness) * w;
+    if (one_sided) {
+      // From a pixel outside the line to its full width inside, on the surface's side (`inside` sign).
+      const glm::vec2 in = normal * inside_sign;
+      out.push_back({at - in * (kFringe * mitre), -kFringe, half, softness, opacity, w, 1.0f});
+      out.push_back({at + in * ((2.0f * half + kFringe) * mitre), 2.0f * half + kFringe, half, softness,
+                     opacity, w, 1.0f});
+      return;
+    }
     const float reach = half + kFringe;
     for (float side : {-1.0f, 1.0f})
       out.push_back({at + normal * (side * reach * mitre), side * reach, half, softness, opacity, w});

@@ -22,11 +22,15 @@ struct StrokeStyle {
   /// Width by depth: each point's width times (depth_reference / its depth) ^ width_by_depth (clamped to
   /// 1/4 .. 4), so nearer strokes are wider. 0: off.
   float width_by_depth = 0.0f;
+  /// One-sided (the paper's Fig. 1b): the stroke's darkest edge on the line itself, fading over its width
+  /// towards the side the surface lies on (Stroke::inside); strokes whose side is unknown stay centred.
+  bool one_sided = false;
   float depth_reference = 1.0f;  ///< eye-space depth, mesh units (the renderer: the framed centre's)
 };
 
-/// One strip vertex. A fragment's coverage is opacity * (1 - smoothstep(h (1 - softness) - 0.5, h + 0.5,
-/// |across|)) for the interpolated half width h.
+/// One strip vertex. A centred fragment's coverage is opacity * (1 - smoothstep(h (1 - softness) - 0.5,
+/// h + 0.5, |across|)) for the interpolated half width h; a one-sided one's falls from the line (across 0)
+/// over 2h towards positive across, with a pixel of antialiasing on the other side.
 struct StripVertex {
   glm::vec2 position;  ///< pixels, y down
   float across;        ///< signed distance from the centre line, pixels
@@ -34,7 +38,7 @@ struct StripVertex {
   float softness;
   float opacity;
   float warm;
-  float unused = 0.0f;
+  float one_sided = 0.0f;  ///< 1 for the one-sided profile
 };
 
 /// Appends the strip of `stroke` (two vertices per point, and for an open stroke one more pair a pixel

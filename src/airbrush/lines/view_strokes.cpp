@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -49,6 +50,14 @@ class Projector {
     out = glm::vec4((clip.x * inv_w * 0.5f + 0.5f) * float(c_.width),
                     (0.5f - clip.y * inv_w * 0.5f) * float(c_.height), -e.z, warm);
     return std::isfinite(out.x) && std::isfinite(out.y);
+  }
+
+  // The depth at pixel position (x, y), +infinity off the raster or where no surface is; NaN without one.
+  float depth_at(const glm::vec2& q) const {
+    if (!depth_) return std::numeric_limits<float>::quiet_NaN();
+    const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+    if (x < 0 || y < 0 || x >= depth_->width || y >= depth_->height) return DepthRaster::kEmpty;
+    return depth_->at(x, y);
   }
 
   // Visible unless the depth raster's farthest sample around the point lies in front of it by more than
@@ -153,6 +162,22 @@ void drop_repeats(MeshStroke& m) {
   if (!m.fade.empty()) m.fade.resize(kept);
 }
 
+// The side of the stroke on screen where the surface lies: +1 left, -1 right (seen along it, y down), by a
+// vote over its points of which side's depth, two pixels out, is nearer; 0 without a depth raster.
+int inside_side(const Stroke& s, const Projector& proj) {
+  int votes = 0;
+  for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+    const glm::vec2 a(s.points[i]), b(s.points[i + 1]);
+    const float len = glm::length(b - a);
+    if (!(len > 0.0f)) continue;
+    const glm::vec2 mid = 0.5f * (a + b), left = glm::vec2((b - a).y, -(b - a).x) / len;  // y down
+    const float dl = proj.depth_at(mid + 2.0f * left), dr = proj.depth_at(mid - 2.0f * left);
+    if (std::isnan(dl)) return 0;
+    votes += dl < dr ? 1 : dr < dl ? -1 : 0;
+  }
+  return votes > 0 ? 1 : votes < 0 ? -1 : 0;
+}
+
 void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, std::vector<Stroke>& out,
           StrokeStats* stats) {
   drop_repeats(m);
@@ -183,6 +208,7 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
       continue;
     }
     if (s.visible && stats) ++stats->strokes[static_cast<std::size_t>(m.kind)];
+    if (m.kind == StrokeKind::contour || m.kind == StrokeKind::silhouette) s.inside = inside_side(s, proj);
     out.push_back(std::move(s));
   }
 }

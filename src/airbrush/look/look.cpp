@@ -266,6 +266,11 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
       st.taper_pixels = read_range(*l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
       st.warm_blend = read_range(*l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
       st.width_by_depth = read_range(*l, "width_by_depth", st.width_by_depth, 0.0f, 2.0f);
+      const std::string profile =
+          l->optional_string("contour_profile", st.one_sided_contours ? "inside" : "centred");
+      if (profile != "inside" && profile != "centred")
+        throw Error(where, "lines.contour_profile: must be \"centred\" or \"inside\"");
+      st.one_sided_contours = profile == "inside";
     }
     for (std::size_t k = 0; k < kLineKindCount; ++k)
       read_style(*l, std::string(line_kind_name(static_cast<LineKind>(k))), look.lines[k]);
@@ -339,7 +344,8 @@ nlohmann::json to_json(const Look& look) {
                           {"min_length_pixels", look.strokes.min_length_pixels},
                           {"taper_pixels", look.strokes.taper_pixels},
                           {"warm_blend", look.strokes.warm_blend},
-                          {"width_by_depth", look.strokes.width_by_depth}};
+                          {"width_by_depth", look.strokes.width_by_depth},
+                          {"contour_profile", look.strokes.one_sided_contours ? "inside" : "centred"}};
   for (std::size_t k = 0; k < kLineKindCount; ++k)
     lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = style_json(look.lines[k]);
   lines["suggestive"] = style_json(look.strokes.suggestive);

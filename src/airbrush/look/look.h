@@ -38,6 +38,9 @@ struct StrokeLook {
   float taper_pixels = 10.0f;      ///< width and opacity ramp up over this length from each open end
   float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
   float width_by_depth = 0.0f;     ///< 0..2: strokes nearer than the mesh's centre wider (see StrokeStyle)
+  /// Contour strokes darkest on the contour and fading into the surface (the paper's Fig. 1b), rather than
+  /// centred on it.
+  bool one_sided_contours = false;
   /// Suggestive contours (warm to cool like contours) and curvature ridges and valleys, with their
   /// thresholds (see StrokeSettings); off in version 1 looks.
   LineStyle suggestive{false, glm::vec3(0.1f), 2.0f, 0.5f, 0.8f};

@@ -3,11 +3,20 @@
 // pixel that two triangles of a strip (or two strokes) cover keeps the stronger, never the sum.
 in vec4 v_profile;
 in float v_warm;
+in float v_one_sided;
 out vec4 frag_color;
 void main() {
   float half_width = v_profile.y;
-  float inner = half_width * (1.0 - v_profile.z);
-  float a = v_profile.w * (1.0 - smoothstep(inner - 0.5, half_width + 0.5, abs(v_profile.x)));
+  float a;
+  if (v_one_sided > 0.5) {
+    // Darkest on the line, fading over the full width towards the surface; a pixel of antialiasing outside.
+    float across = v_profile.x, width = 2.0 * half_width;
+    float fall = 1.0 - smoothstep(width * (1.0 - v_profile.z) - 0.5, width + 0.5, across);
+    a = v_profile.w * (across < 0.0 ? clamp(1.0 + across, 0.0, 1.0) : fall);
+  } else {
+    float inner = half_width * (1.0 - v_profile.z);
+    a = v_profile.w * (1.0 - smoothstep(inner - 0.5, half_width + 0.5, abs(v_profile.x)));
+  }
   if (a <= 0.0) discard;
   frag_color = vec4(a, a * v_warm, a * (1.0 - v_warm), a);
 }
