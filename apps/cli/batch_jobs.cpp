@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/file_kind.h"
 #include "airbrush/look/look.h"
 
 namespace airbrush::cli {
@@ -42,16 +43,8 @@ std::string command_line_value(const std::string& key, const nlohmann::json& v) 
   throw Error(key, "expected a string, number or boolean as on the command line, got " + v.dump());
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool is_mesh_file(const fs::path& p) {
-  static const std::set<std::string> extensions = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
-  std::string name = lower(p.filename().string());
-  if (name.size() > 3 && name.ends_with(".gz")) name.resize(name.size() - 3);
-  return extensions.count(fs::path(name).extension().string()) > 0;
+  return file_kind(p.string()) == FileKind::mesh;
 }
 
 /// `to` relative to `from_dir` when it lies inside it (so the folder can move as a whole), else absolute.
@@ -158,16 +151,16 @@ std::vector<std::string> make_job_lines(const MakeJobsOptions& o) {
   const fs::path out_dir = o.out_dir.empty() ? jobs_dir / "frames" : fs::path(o.out_dir);
   const auto name_of = [](const fs::path& m) {  // the file's name less any .gz
     std::string name = m.filename().string();
-    if (lower(name).ends_with(".gz")) name.resize(name.size() - 3);
+    if (lower_case(name).ends_with(".gz")) name.resize(name.size() - 3);
     return name;
   };
   std::map<std::string, int> stems;
-  for (const fs::path& m : meshes) ++stems[lower(fs::path(name_of(m)).stem().string())];
+  for (const fs::path& m : meshes) ++stems[lower_case(fs::path(name_of(m)).stem().string())];
   std::vector<std::string> lines;
   for (const fs::path& m : meshes) {
     std::string stem = name_of(m);
     // Two meshes of one name (head.obj, head.ply) keep their extension in the output's name.
-    if (stems[lower(fs::path(stem).stem().string())] > 1)
+    if (stems[lower_case(fs::path(stem).stem().string())] > 1)
       std::replace(stem.begin(), stem.end(), '.', '_');
     else
       stem = fs::path(stem).stem().string();

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
@@ -104,8 +105,7 @@ RenderJob check_render_job(const RenderOptions& o) {
   if (o.out == "-") {
     if (!o.stats && o.repeat == 0) throw Error("--output", "'-' writes nothing; it is only for --stats");
   } else {
-    std::string ext = fs::path(o.out).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(o.out);
     if (ext != ".png" && ext != ".exr")
       throw Error(o.out, "unsupported output format '" + ext + "' (use .png or .exr)");
   }

@@ -56,14 +56,7 @@ void StudioApp::draw_menu() {
           "Open look", [this](const std::string& p) { open_look(p); }, "");
     if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
       for (const std::string& p : std::vector<std::string>(recent_.begin(), recent_.end()))
-        if (ImGui::MenuItem(p.c_str())) {
-          if (p.size() > 5 && p.compare(p.size() - 5, 5, ".json") == 0)
-            open_look(p);
-          else if (fs::path(p).extension() == ".png" || fs::path(p).extension() == ".jpg")
-            open_painting(p);
-          else
-            open_mesh(p);
-        }
+        if (ImGui::MenuItem(p.c_str())) open_any(p);
       ImGui::EndMenu();
     }
     ImGui::Separator();

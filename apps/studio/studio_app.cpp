@@ -17,6 +17,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
@@ -34,16 +35,6 @@ std::string recent_path() {
   const char* home = std::getenv("HOME");
   return (xdg && *xdg ? std::string(xdg) : std::string(home && *home ? home : "/tmp") + "/.config") +
          "/airbrush/recent.json";
-}
-
-bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
-  std::string lower = path;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* e : exts)
-    if (lower.size() >= std::strlen(e) &&
-        lower.compare(lower.size() - std::strlen(e), std::string::npos, e) == 0)
-      return true;
-  return false;
 }
 
 constexpr int kLeftPanel = 346, kRightPanel = 246;
@@ -69,13 +60,7 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
     for (int i = 0; i < count; ++i) {
-      const std::string p = paths[i];
-      if (has_extension(p, {".json"}))
-        app_of(w)->open_look(p);
-      else if (has_extension(p, {".png", ".jpg", ".jpeg", ".exr"}))
-        app_of(w)->open_painting(p);
-      else
-        app_of(w)->open_mesh(p);
+      app_of(w)->open_any(paths[i]);
     }
   });
   glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) {
@@ -177,6 +162,18 @@ void StudioApp::open_look(const std::string& path) {
     remember_recent(path);
   } catch (const Error& e) {
     set_error(e.what());
+  }
+}
+
+void StudioApp::open_any(const std::string& path) {
+  switch (file_kind(path)) {
+    case FileKind::look:
+      return open_look(path);
+    case FileKind::image:
+      return open_painting(path);
+    case FileKind::mesh:
+    case FileKind::unknown:  // the loader names what it cannot read
+      return open_mesh(path);
   }
 }
 

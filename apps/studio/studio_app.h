@@ -47,6 +47,9 @@ class StudioApp {
   void open_mesh(const std::string& path);
   void open_look(const std::string& path);
   void open_painting(const std::string& path);
+  /// Opens a look, a painting or a mesh by what file_kind says the file is: the one rule for drag-and-drop
+  /// and recent files.
+  void open_any(const std::string& path);
   void save_look_to(const std::string& path);
   void save_map_to(const std::string& path);
   void export_render(const std::string& path, int width, int height);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/geometry/mesh_readers.h"
@@ -62,17 +63,9 @@ std::string gunzip(const std::string& bytes, const std::string& where) {
   return out;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-// The format's extension, lower case, with a trailing .gz removed.
-std::string format_extension(const std::string& path) {
-  fs::path p(path);
-  std::string ext = lower(p.extension().string());
-  if (ext == ".gz") ext = lower(p.stem().extension().string());
+// The format's extension without its dot, lower case, through a trailing .gz.
+std::string format_name(const std::string& path) {
+  const std::string ext = format_extension(path);
   return ext.empty() ? ext : ext.substr(1);
 }
 
@@ -101,7 +94,7 @@ Mesh load_mesh(const std::string& path) {
 Mesh load_mesh_from_memory(std::string bytes, const std::string& path) {
   if (bytes.empty()) throw Error(path, "file is empty");
   if (is_gzip(bytes)) bytes = gunzip(bytes, path);
-  std::string ext = format_extension(path);
+  std::string ext = format_name(path);
   // Sniff the two formats with a magic word, so a misnamed file still reads.
   if (bytes.rfind("ply", 0) == 0) ext = "ply";
   Mesh mesh;

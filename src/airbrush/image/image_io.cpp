@@ -14,6 +14,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/file_kind.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/image/color.h"
 
@@ -21,13 +22,6 @@ namespace airbrush {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 void check_size(long long w, long long h, const std::string& path) {
   if (w <= 0 || h <= 0) throw Error(path, "image has zero size");
