@@ -178,7 +178,7 @@ Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings&
   use_mesh(job);
   apply_look(job);
   const RenderOptions& o = job.options;
-  frame.light_eye = job.light.value_or(glm::normalize(look_.palette.light));
+  frame.light_eye = job.light.value_or(glm::normalize(look_.light));
   frame.lines = !o.no_lines;
   frame.blur = !o.no_blur;
   frame.bare = o.bare;

@@ -103,9 +103,7 @@ void StudioApp::draw_shading_panel() {
     ImGui::SliderInt("Monk preset", &preset, 1, 10);
     ImGui::SameLine();
     if (ImGui::SmallButton("apply")) {
-      const glm::vec3 light = look.palette.light;
       look.palette = preset_palette("monk-" + std::to_string(preset), "preset");
-      look.palette.light = light;
     }
     auto& stops = look.palette.stops;
     for (std::size_t i = 0; i < stops.size(); ++i) {
@@ -287,13 +285,12 @@ void StudioApp::draw_view_panel() {
     const ImVec2 m = ImGui::GetIO().MousePos;
     glm::vec2 d((m.x - centre.x) / radius, -(m.y - centre.y) / radius);
     if (glm::length(d) > 0.98f) d *= 0.98f / glm::length(d);
-    light_eye_ = glm::vec3(d, std::sqrt(1.0f - glm::dot(d, d)));
-    doc_.look.palette.light = light_eye_;
+    doc_.look.light = glm::vec3(d, std::sqrt(1.0f - glm::dot(d, d)));
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddCircleFilled(centre, radius, IM_COL32(235, 220, 205, 255), 48);
   dl->AddCircle(centre, radius, IM_COL32(120, 90, 80, 255), 48);
-  const glm::vec3 l = glm::normalize(light_eye_);
+  const glm::vec3 l = glm::normalize(doc_.look.light);
   dl->AddCircleFilled(ImVec2(centre.x + l.x * radius, centre.y - l.y * radius), 6.0f,
                       IM_COL32(255, 190, 60, 255));
   ImGui::End();

@@ -252,7 +252,6 @@ void StudioApp::rebuild_map_if_needed() {
   nlohmann::json key = doc_.to_json();
   key.erase("mesh");
   key["look"].erase("lines");
-  key["light"] = {light_eye_.x, light_eye_.y, light_eye_.z};
   const std::string k = key.dump();
   if (k == map_key_) return;
   map_key_ = k;
@@ -270,11 +269,11 @@ void StudioApp::rebuild_map_if_needed() {
       } else {
         regions_builder_.build(art_, doc_.regions, doc_.look.map_size, doc_.look.parameterization, map_);
         PostParams post = doc_.look.post;
-        if (post.rim) post.rim->light = glm::normalize(light_eye_);
+        if (post.rim) post.rim->light = glm::normalize(doc_.look.light);
         apply_post(map_, post);
       }
     } else {
-      map_ = build_map(doc_.look, light_eye_);
+      map_ = build_map(doc_.look);
     }
   } catch (const Error& e) {
     set_error(e.what());
@@ -296,7 +295,7 @@ FrameSettings StudioApp::frame_settings(int width, int height) const {
   cp.target = sphere.center + sphere.radius * (pan_.x * right + pan_.y * cp.up);
   FrameSettings f;
   f.camera = frame_camera(cp, sphere, std::max(width, 1), std::max(height, 1));
-  f.light_eye = glm::normalize(light_eye_);
+  f.light_eye = glm::normalize(doc_.look.light);
   f.method = line_method_;
   return f;
 }

@@ -106,7 +106,6 @@ class StudioApp {
   float zoom_ = 1.0f;
   glm::vec2 pan_{0.0f};
   bool orthographic_ = false;
-  glm::vec3 light_eye_{-0.45f, 0.55f, 0.70f};
   LineMethod line_method_ = LineMethod::strokes;
   glm::vec3 viewport_background_{0.956f, 0.933f, 0.902f};
 

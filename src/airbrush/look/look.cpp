@@ -96,7 +96,8 @@ Look default_look() {
                         {parse_hex_color("#f6d5bd", "default"), 0.93f}};
   look.palette.highlight = Highlight{parse_hex_color("#fff3e8", "default"), 28.0f, 0.4f};
   RimParams rim;
-  rim.light = look.palette.light;
+  look.light = look.palette.light;
+  rim.light = look.light;
   rim.width_degrees = 26.0f;
   rim.softness = 0.9f;
   rim.strength = 0.4f;
@@ -158,9 +159,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
     if (auto p = s->optional_object("palette")) {
       if (p->has("preset")) {
         const std::string preset = p->required_string("preset");
-        const glm::vec3 light = look.palette.light;
         look.palette = preset_palette(preset, where + ": shading.palette.preset");
-        look.palette.light = light;
       }
       if (const nlohmann::json* stops = p->optional_raw("stops")) {
         if (!stops->is_array()) throw Error(where, "shading.palette.stops: expected an array");
@@ -179,9 +178,9 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
         if (look.palette.stops.size() < 2)
           throw Error(where, "shading.palette.stops: needs at least two color stops");
       }
-      look.palette.light = read_vec3(*p, "light", look.palette.light);
-      if (glm::length(look.palette.light) == 0.0f)
-        throw Error(where, "shading.palette.light: must not be zero");
+      // Where version 1 kept the key light; still read, as the look's one light.
+      look.light = read_vec3(*p, "light", look.light);
+      if (glm::length(look.light) == 0.0f) throw Error(where, "shading.palette.light: must not be zero");
       if (const nlohmann::json* h = p->optional_raw("highlight")) {
         if (h->is_null()) {
           look.palette.highlight.reset();
@@ -245,7 +244,12 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
     }
     s->finish();
   }
-  if (look.post.rim) look.post.rim->light = look.palette.light;
+  if (root.has("light")) {
+    look.light = read_vec3(root, "light", look.light);
+    if (glm::length(look.light) == 0.0f) throw Error(where, "light: must not be zero");
+  }
+  look.palette.light = look.light;
+  if (look.post.rim) look.post.rim->light = look.light;
 
   if (auto l = root.optional_object("lines")) {
     look.crease_degrees = read_range(*l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);
@@ -311,7 +315,7 @@ nlohmann::json to_json(const Look& look) {
   nlohmann::json stops = nlohmann::json::array();
   for (const ColorStop& s : look.palette.stops)
     stops.push_back({{"color", to_hex_color(s.color)}, {"t", s.t}});
-  nlohmann::json palette = {{"stops", stops}, {"light", vec3_json(look.palette.light)}};
+  nlohmann::json palette = {{"stops", stops}};
   palette["highlight"] = look.palette.highlight
                              ? nlohmann::json{{"color", to_hex_color(look.palette.highlight->color)},
                                               {"shininess", look.palette.highlight->shininess},
@@ -356,6 +360,7 @@ nlohmann::json to_json(const Look& look) {
   lines["curvature_threshold"] = look.strokes.curvature_threshold;
   lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
   return {{"version", Look::kVersion},
+          {"light", vec3_json(look.light)},
           {"shading", shading},
           {"lines", lines},
           {"blur_pixels", look.blur_pixels},

@@ -57,7 +57,11 @@ struct Look {
   static constexpr int kVersion = 2;
 
   ShadingSource source = ShadingSource::palette;
-  PaletteParams palette;               ///< source palette; its light is the look's key light (eye space)
+  /// The key light: the direction towards it in eye space. The one light of a look: the palette's shading
+  /// and highlight, the rim's warm side, the warm/cool rule of the lines and the studio's gizmo all follow
+  /// it.
+  glm::vec3 light{-0.45f, 0.55f, 0.70f};
+  PaletteParams palette;               ///< source palette (its own `light` is set from `light` when used)
   std::string image_path;              ///< source image: a painted lit sphere or matcap
   std::optional<Circle> image_circle;  ///< its disk; found automatically when absent
   std::string regions_path;            ///< source regions: a spec file (see regions.h)

@@ -10,11 +10,13 @@ namespace airbrush {
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
   SphereMap map;
   PostParams post = look.post;
+  // The one key light: the palette's shading and highlight and the rim's warm side, for every source.
+  const glm::vec3 key = glm::normalize(light.value_or(look.light));
+  if (post.rim) post.rim->light = key;
   switch (look.source) {
     case ShadingSource::palette: {
       PaletteParams p = look.palette;
-      if (light) p.light = glm::normalize(*light);
-      if (post.rim) post.rim->light = p.light;
+      p.light = key;
       map = from_palette(p, look.map_size, look.parameterization, "look palette");
       break;
     }
@@ -22,14 +24,12 @@ SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
       const Image painting = read_image(look.image_path);
       map =
           from_lit_sphere(painting, look.image_circle, look.map_size, look.parameterization, look.image_path);
-      if (post.rim && light) post.rim->light = glm::normalize(*light);
       break;
     }
     case ShadingSource::regions: {
       const RegionsSpec spec = load_regions_spec(look.regions_path);
       const Image art = read_image(spec.art_path);
       map = from_regions(art, spec.regions, look.map_size, look.parameterization);
-      if (post.rim && light) post.rim->light = glm::normalize(*light);
       break;
     }
   }
