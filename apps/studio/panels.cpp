@@ -224,6 +224,7 @@ void StudioApp::draw_lines_panel() {
     ImGui::SliderFloat("min length", &st.min_length_pixels, 0.0f, 32.0f, "%.0f px");
     ImGui::SliderFloat("warm blend", &st.warm_blend, 0.0f, 1.0f);
     ImGui::SliderFloat("width by depth", &st.width_by_depth, 0.0f, 2.0f);
+    ImGui::SliderFloat("width by curvature", &st.width_by_curvature, 0.0f, 4.0f);
     ImGui::TreePop();
   }
   st.crease_low_degrees = std::min(st.crease_low_degrees, doc_.look.crease_degrees);

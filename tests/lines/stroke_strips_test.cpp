@@ -76,6 +76,19 @@ TEST(StrokeStrips, WidthByDepthWidensNearerPoints) {
   EXPECT_FLOAT_EQ(v[2 * 11].half_width, 0.5f * style.warm_width * 0.75f);
 }
 
+TEST(StrokeStrips, WidthByCurvatureThinsTightTurns) {
+  // A straight run, then a tight corner: with width by curvature the corner point is thinner, the straight
+  // points keep their width.
+  Stroke s;
+  s.points = {{0, 0, 1, 1}, {10, 0, 1, 1}, {20, 0, 1, 1}, {20, 2, 1, 1}, {20, 12, 1, 1}};
+  StrokeStyle style;
+  style.width_by_curvature = 1.0f;
+  std::vector<StripVertex> v;
+  append_stroke_strip(s, style, v);
+  EXPECT_FLOAT_EQ(v[2 * 2].half_width, 0.5f * style.warm_width);   // point 1: straight
+  EXPECT_LT(v[2 * 3].half_width, 0.5f * 0.5f * style.warm_width);  // point 2: a right angle over 6 px
+}
+
 TEST(StrokeStrips, FewerThanTwoDistinctPointsDrawNothing) {
   Stroke s;
   s.points = {{1, 1, 1, 1}, {1, 1, 1, 1}};

@@ -9,7 +9,9 @@ namespace airbrush {
 namespace {
 
 constexpr float kMitreLimit = 3.0f;
-constexpr float kFringe = 1.0f;  // pixels of antialiasing fringe outside the half width
+constexpr float kFringe = 1.0f;
+// Width by curvature: a turn of this radius (pixels) halves the width at width_by_curvature 1.
+constexpr float kCurvatureRadius = 10.0f;  // pixels of antialiasing fringe outside the half width
 
 float smoothstep01(float t) {
   t = std::clamp(t, 0.0f, 1.0f);
@@ -49,6 +51,19 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   for (std::size_t i = 1; i < n; ++i)
     arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
   const float total = arc.back();
+  // Width by curvature: thinner where the stroke turns tightly on screen, as a brush does. The turning
+  // angle at a point over the mean length of its two segments is the curvature (1 / pixels).
+  if (style.width_by_curvature > 0.0f)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool inner = closed || (i > 0 && i + 1 < n);
+      if (!inner) continue;
+      const glm::vec2 a(p[i > 0 ? i - 1 : n - 1]), b(p[i]), c(p[i + 1 < n ? i + 1 : 0]);
+      const float la = glm::length(b - a), lc = glm::length(c - b);
+      const float cosine = glm::dot(b - a, c - b) / (la * lc);
+      const float curvature = std::acos(std::clamp(cosine, -1.0f, 1.0f)) / (0.5f * (la + lc));
+      width_factor[i] *=
+          std::max(0.25f, 1.0f / (1.0f + style.width_by_curvature * kCurvatureRadius * curvature));
+    }
   auto direction = [&](std::size_t a, std::size_t b) {
     return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
   };

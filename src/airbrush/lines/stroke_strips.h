@@ -26,6 +26,9 @@ struct StrokeStyle {
   /// towards the side the surface lies on (Stroke::inside); strokes whose side is unknown stay centred.
   bool one_sided = false;
   float depth_reference = 1.0f;  ///< eye-space depth, mesh units (the renderer: the framed centre's)
+  /// Width by curvature: thinner where the stroke turns tightly on screen, by 1 / (1 + width_by_curvature *
+  /// 10 px * curvature) (at least a quarter). 0: off.
+  float width_by_curvature = 0.0f;
 };
 
 /// One strip vertex. A centred fragment's coverage is opacity * (1 - smoothstep(h (1 - softness) - 0.5,

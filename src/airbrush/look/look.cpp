@@ -270,6 +270,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
       st.taper_pixels = read_range(*l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
       st.warm_blend = read_range(*l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
       st.width_by_depth = read_range(*l, "width_by_depth", st.width_by_depth, 0.0f, 2.0f);
+      st.width_by_curvature = read_range(*l, "width_by_curvature", st.width_by_curvature, 0.0f, 4.0f);
       const std::string profile =
           l->optional_string("contour_profile", st.one_sided_contours ? "inside" : "centred");
       if (profile != "inside" && profile != "centred")
@@ -349,6 +350,7 @@ nlohmann::json to_json(const Look& look) {
                           {"taper_pixels", look.strokes.taper_pixels},
                           {"warm_blend", look.strokes.warm_blend},
                           {"width_by_depth", look.strokes.width_by_depth},
+                          {"width_by_curvature", look.strokes.width_by_curvature},
                           {"contour_profile", look.strokes.one_sided_contours ? "inside" : "centred"}};
   for (std::size_t k = 0; k < kLineKindCount; ++k)
     lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = style_json(look.lines[k]);

@@ -34,10 +34,11 @@ struct StrokeLook {
   bool smooth_contours = true;
   /// Creases go on along edges of at least this angle once an edge reached crease_degrees (<= it).
   float crease_low_degrees = 35.0f;
-  float min_length_pixels = 4.0f;  ///< visible strokes shorter than this are not drawn
-  float taper_pixels = 10.0f;      ///< width and opacity ramp up over this length from each open end
-  float warm_blend = 0.15f;        ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
-  float width_by_depth = 0.0f;     ///< 0..2: strokes nearer than the mesh's centre wider (see StrokeStyle)
+  float min_length_pixels = 4.0f;   ///< visible strokes shorter than this are not drawn
+  float taper_pixels = 10.0f;       ///< width and opacity ramp up over this length from each open end
+  float warm_blend = 0.15f;         ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
+  float width_by_depth = 0.0f;      ///< 0..2: strokes nearer than the mesh's centre wider (see StrokeStyle)
+  float width_by_curvature = 0.0f;  ///< 0..4: strokes thinner where they turn tightly (see StrokeStyle)
   /// Contour strokes darkest on the contour and fading into the surface (the paper's Fig. 1b), rather than
   /// centred on it.
   bool one_sided_contours = false;

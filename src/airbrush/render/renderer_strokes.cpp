@@ -125,6 +125,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     style.cool_softness = cool.softness, style.warm_softness = warm.softness;
     style.taper_pixels = sl.taper_pixels;
     style.width_by_depth = sl.width_by_depth;
+    style.width_by_curvature = sl.width_by_curvature;
     style.one_sided = sl.one_sided_contours && (k == StrokeKind::contour || k == StrokeKind::silhouette);
     style.depth_reference = -(cam.view * glm::vec4(bounds_.center, 1.0f)).z;
     kind_begin[order] = counts.size();
