@@ -67,7 +67,7 @@ void BM_DragonStrokes(benchmark::State& state) {
     contour_s =
         bench::median_seconds(5, [&] { extract_contours(t, c.line_view, segments, contour_scratch); });
     chain_s = bench::median_seconds(5, [&] { chain_contours(segments, chains); });
-    strokes_s = bench::median_seconds(std::getenv("AB_REPEAT") ? 300 : 5, [&] {
+    strokes_s = bench::median_seconds(5, [&] {
       build_view_strokes(t, c, contours, &depth, &hierarchy, nullptr, strokes, &stats, &stroke_scratch);
     });
   }

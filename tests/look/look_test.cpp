@@ -60,6 +60,18 @@ TEST(Look, BadStrokeSettingsNameTheFileAndKey) {
             "look.json: lines.crease_low_degrees: must not exceed lines.crease_degrees");
   EXPECT_EQ(error_of(R"({"lines": {"min_length_pixels": "4"}})"),
             "look.json: lines.min_length_pixels: expected a number");
+  EXPECT_EQ(error_of(R"({"lines": {"contour_profile": "outside"}})"),
+            "look.json: lines.contour_profile: must be \"centred\" or \"inside\"");
+  EXPECT_EQ(error_of(R"({"lines": {"curvature_threshold": 5, "curvature_low_threshold": 9}})"),
+            "look.json: lines.curvature_low_threshold: must not exceed lines.curvature_threshold");
+  for (const char* bad :
+       {R"({"lines": {"width_by_depth": 3}})", R"({"lines": {"width_by_curvature": -1}})",
+        R"({"lines": {"hidden_opacity": 2}})", R"({"lines": {"warm_blend": -0.1}})",
+        R"({"lines": {"suggestive_threshold": -1}})", R"({"lines": {"suggestive": {"width": -2}}})",
+        R"({"lines": {"curvature_ridge": {"colour": "#ffffff"}}})"})
+    EXPECT_EQ(error_of(bad).rfind("look.json: lines.", 0), 0u) << bad << ": " << error_of(bad);
+  EXPECT_EQ(error_of(R"({"light": [0, 0, 0]})"), "look.json: light: must not be zero");
+  EXPECT_EQ(error_of(R"({"light": [1, 2]})"), "look.json: light: expected [x, y, z]");
   // Version 1 has no stroke keys.
   EXPECT_EQ(error_of(R"({"version": 1, "lines": {"taper_pixels": 3}})"),
             "look.json: lines.taper_pixels: unknown key");

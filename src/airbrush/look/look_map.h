@@ -12,8 +12,8 @@
 namespace airbrush {
 
 /// Builds the look's map: the palette, the lit-sphere image, or the regions spec; then its post-processing.
-/// The palette's shading and highlight and the rim follow `light` when given, else the look's key light. Reads image and spec files; throws
-/// Error naming them on bad input.
+/// The palette's shading and highlight and the rim follow `light` when given, else the look's key light.
+/// Reads image and spec files; throws Error naming them on bad input.
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light = std::nullopt);
 
 }  // namespace airbrush
