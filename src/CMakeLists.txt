@@ -12,6 +12,12 @@ if(AIRBRUSH_FUZZ)
   return()
 endif()
 
+# airbrush_vector: strokes as layered SVG and PDF (cairo), for illustrators and pen plotters. No OpenGL.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
+file(GLOB AIRBRUSH_VECTOR_SOURCES CONFIGURE_DEPENDS airbrush/vector/*.cpp)
+add_library(airbrush_vector STATIC ${AIRBRUSH_VECTOR_SOURCES})
+target_link_libraries(airbrush_vector PUBLIC airbrush_core PRIVATE PkgConfig::CAIRO)
+
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
 # Shaders are .glsl files here, embedded into generated headers at build time.
 file(GLOB AIRBRUSH_RENDER_SOURCES CONFIGURE_DEPENDS airbrush/render/*.cpp)
@@ -29,4 +35,4 @@ foreach(shader ${AIRBRUSH_SHADERS})
 endforeach()
 add_library(airbrush_render STATIC ${AIRBRUSH_RENDER_SOURCES} ${AIRBRUSH_SHADER_HEADERS})
 target_include_directories(airbrush_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(airbrush_render PUBLIC airbrush_core PkgConfig::EPOXY)
+target_link_libraries(airbrush_render PUBLIC airbrush_core airbrush_vector PkgConfig::EPOXY)

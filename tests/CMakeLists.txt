@@ -23,12 +23,16 @@ endfunction()
 file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS core/*.cpp geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
+# The vector exporters' own tests (no GL).
+file(GLOB AIRBRUSH_VECTOR_TESTS CONFIGURE_DEPENDS vector/*.cpp)
+airbrush_add_test_suite(airbrush_vector_tests SOURCES ${AIRBRUSH_VECTOR_TESTS} LIBS airbrush_vector TIMEOUT 300)
+
 # The renderer's tests: headless (EGL), labelled gl. scripts/test runs every test with DISPLAY unset, and
 # under ASan runs the gl ones with leak checking off: Mesa's llvmpipe leaves allocations from its JIT-compiled
 # code at exit, which LSan cannot attribute to a library to suppress. Address and UB checks stay on.
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
-airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render TIMEOUT 600
-  LABEL gl)
+airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render airbrush_vector
+  TIMEOUT 600 LABEL gl)
 
 # The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
 if(AIRBRUSH_BUILD_STUDIO)

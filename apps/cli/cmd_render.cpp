@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "airbrush/image/image_io.h"
+#include "airbrush/vector/vector_file.h"
 #include "cli_common.h"
 #include "progress.h"
 #include "render_job.h"
@@ -16,27 +17,48 @@ void run_timed(const RenderJob& job) {
   RenderSession session;
   FrameSettings frame;
   Renderer& renderer = session.prepare(job, job.frames.first, frame);
-  renderer.render(frame);  // warm-up: shader compilation, uploads
+  const std::vector<std::string> files = job.outputs();
+  // A vector drawing is timed whole: the render, its strokes as paths, and the file written.
+  auto export_vector = [&] {
+    const VectorDrawing drawing = render_vector_drawing(renderer, frame, job.vector, job.embed_shading);
+    write_vector_file(drawing, files.front());
+    return pen_travel(drawing);
+  };
+  PenTravel pen;
+  if (job.vector_output)
+    export_vector();
+  else
+    renderer.render(frame);  // warm-up: shader compilation, uploads
   const int n = std::max(job.options.repeat, 1);
   std::vector<double> times;
   Image last;
   for (int i = 0; i < n; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    last = renderer.render(frame);
+    if (job.vector_output)
+      pen = export_vector();
+    else
+      last = renderer.render(frame);
     times.push_back(ms_since(t0));
   }
-  const std::vector<std::string> files = job.outputs();
-  if (!files.empty()) write_image(last, files.front());
-  print_json({{"frame_ms_median", median(times)},
-              {"frames", n},
-              {"width", job.width},
-              {"height", job.height},
-              {"triangles", session.topology().face_count()},
-              {"lines", renderer.stats().lines_drawn},
-              {"line_segments", renderer.stats().segments_drawn},
-              {"line_method", line_method_name(job.method)},
-              {"bare", job.options.bare},
-              {"gl", session.gl().description()}});
+  if (!files.empty() && !job.vector_output) write_image(last, files.front());
+  nlohmann::json vector;
+  if (job.vector_output)
+    vector = {{"vector_strokes", vector_strokes_name(job.vector.strokes)},
+              {"paths", pen.paths},
+              {"pen_up_px", pen.pen_up_px},
+              {"pen_down_px", pen.pen_down_px}};
+  nlohmann::json stats = {{"frame_ms_median", median(times)},
+                          {"frames", n},
+                          {"width", job.width},
+                          {"height", job.height},
+                          {"triangles", session.topology().face_count()},
+                          {"lines", renderer.stats().lines_drawn},
+                          {"line_segments", renderer.stats().segments_drawn},
+                          {"line_method", line_method_name(job.method)},
+                          {"bare", job.options.bare},
+                          {"gl", session.gl().description()}};
+  if (job.vector_output) stats.update(vector);
+  print_json(stats);
 }
 
 void run_render(const RenderOptions& o) {
@@ -58,15 +80,20 @@ void run_render(const RenderOptions& o) {
   }
   const RenderSession::Result r = session.run(job);
   std::cerr << "airbrush: wrote " << o.out << " (" << job.width << "x" << job.height << ", " << r.triangles
-            << " triangles, " << r.lines << " lines, " << static_cast<int>(ms_since(start)) << " ms)\n";
+            << " triangles, ";
+  if (job.vector_output)
+    std::cerr << r.pen.paths << " paths";
+  else
+    std::cerr << r.lines << " lines";
+  std::cerr << ", " << static_cast<int>(ms_since(start)) << " ms)\n";
 }
 
 }  // namespace
 
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("render", "Render a mesh as an air-brushed portrait (headless; PNG or EXR)");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a mesh as an air-brushed portrait (headless; PNG, EXR, or SVG and PDF drawings)");
   add_render_options(*cmd, *o);
   cmd->callback([o] { run_render(*o); });
 }

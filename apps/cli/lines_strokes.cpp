@@ -10,13 +10,8 @@ namespace airbrush::cli {
 
 nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const LineHierarchy* hierarchy) {
   const Camera cam = frame_camera(r.camera, bounding_sphere(t.positions), r.width, r.height);
-  StrokeCamera sc;
-  sc.view = cam.view;
-  sc.projection = cam.projection;
-  sc.width = cam.width, sc.height = cam.height;
-  sc.line_view = cam.line_view();
-  sc.light = r.light ? *r.light : cam.eye_to_mesh(default_look().palette.light);
-  sc.radius = cam.radius;
+  StrokeCamera sc = stroke_camera(cam, default_look().light);
+  if (r.light) sc.light = *r.light;
 
   auto t0 = std::chrono::steady_clock::now();
   DepthRaster depth;

@@ -13,6 +13,7 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/vector/vector_file.h"
 #include "cli_common.h"
 
 namespace airbrush::cli {
@@ -58,7 +59,23 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag("--bare", o.bare,
                "The floor: the same geometry, one constant color, depth test, nothing else");
   cmd.add_flag("--keep-orientation", o.keep_orientation, "Do not re-orient faces consistently");
-  cmd.add_option("-o,--output", o.out, "Output image (.png sRGB, or .exr linear)")->capture_default_str();
+  cmd.add_option("-o,--output", o.out,
+                 "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
+                 ".pdf)")
+      ->capture_default_str();
+  cmd.add_option("--vector-shading", o.vector_shading,
+                 "SVG/PDF: embed (the shaded picture under the lines, as a PNG) or none (lines alone)")
+      ->capture_default_str();
+  cmd.add_option("--vector-strokes", o.vector_strokes,
+                 "SVG/PDF: outline (filled, tapered outlines, as rendered) or centerline (polylines with a "
+                 "width, merged end to end and ordered for pen plotters)")
+      ->capture_default_str();
+  cmd.add_flag("--vector-hidden", o.vector_hidden,
+               "SVG/PDF: add the hidden lines, dashed, in a layer of their own");
+  cmd.add_option("--vector-merge", o.vector_merge,
+                 "SVG/PDF centerline: join strokes whose ends are this close, pixels")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
 }
 
 std::string frame_path(const std::string& out, int i) {
@@ -106,9 +123,20 @@ RenderJob check_render_job(const RenderOptions& o) {
     if (!o.stats && o.repeat == 0) throw Error("--output", "'-' writes nothing; it is only for --stats");
   } else {
     const std::string ext = lower_extension(o.out);
-    if (ext != ".png" && ext != ".exr")
-      throw Error(o.out, "unsupported output format '" + ext + "' (use .png or .exr)");
+    job.vector_output = is_vector_path(o.out);
+    if (ext != ".png" && ext != ".exr" && !job.vector_output)
+      throw Error(o.out, "unsupported output format '" + ext + "' (use .png, .exr, .svg or .pdf)");
   }
+  if (o.vector_shading != "embed" && o.vector_shading != "none")
+    throw Error("--vector-shading", "must be embed or none, not '" + o.vector_shading + "'");
+  job.embed_shading = o.vector_shading == "embed";
+  job.vector.strokes = parse_vector_strokes(o.vector_strokes, "--vector-strokes");
+  job.vector.hidden = o.vector_hidden;
+  job.vector.merge_pixels = o.vector_merge;
+  if (job.vector_output && job.method != LineMethod::strokes)
+    throw Error("--line-method", std::string("an SVG or PDF drawing is made of strokes; '") +
+                                     line_method_name(job.method) + "' draws pixels only (use strokes)");
+  if (job.vector_output && o.bare) throw Error("--bare", "is for timing PNG renders, not for SVG or PDF");
   return job;
 }
 
@@ -200,8 +228,15 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
   for (int i = job.frames.first; i <= job.frames.last; ++i) {
     FrameSettings frame;
     Renderer& renderer = prepare(job, i, frame);
-    const Image image = renderer.render(frame);
-    if (!files.empty()) write_image(image, files[static_cast<std::size_t>(i - job.frames.first)]);
+    const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
+    if (job.vector_output) {
+      const VectorDrawing drawing = render_vector_drawing(renderer, frame, job.vector, job.embed_shading);
+      result.pen = pen_travel(drawing);
+      if (!file.empty()) write_vector_file(drawing, file);
+    } else {
+      const Image image = renderer.render(frame);
+      if (!file.empty()) write_image(image, file);
+    }
     ++result.frames;
     result.lines = renderer.stats().lines_drawn;
     result.segments = renderer.stats().segments_drawn;

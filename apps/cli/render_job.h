@@ -15,6 +15,7 @@
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
 #include "airbrush/render/gl_context.h"
+#include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
 #include "cli_parse.h"
 
@@ -24,8 +25,10 @@ namespace airbrush::cli {
 struct RenderOptions {
   std::string mesh = "builtin:head", look, matcap, size = "1024x1280", view_dir, eye, target, up, light;
   std::string line_method = "strokes", background, frames, out = "portrait.png";
+  std::string vector_shading = "embed", vector_strokes = "outline";
   bool ortho = false, no_lines = false, no_blur = false, stats = false, bare = false,
-       keep_orientation = false;
+       keep_orientation = false, vector_hidden = false;
+  float vector_merge = 1.5f;
   float fov = 30.0f, margin = -1.0f;
   int turntable = 0, repeat = 0;
 };
@@ -46,6 +49,9 @@ struct RenderJob {
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
   CameraParams camera;
   FrameRange frames;
+  bool vector_output = false;  ///< -o names an .svg or .pdf
+  bool embed_shading = true;   ///< --vector-shading embed
+  VectorOptions vector;
 
   /// The files the job writes, frame by frame (none for `-o -`).
   std::vector<std::string> outputs() const;
@@ -64,6 +70,7 @@ class RenderSession {
   struct Result {
     int frames = 0;  ///< frames written
     std::size_t triangles = 0, lines = 0, segments = 0;
+    PenTravel pen;  ///< vector output: the last frame's pen travel
   };
   /// Renders the job's frames and writes each atomically; `on_frame` is called after each. Throws Error.
   Result run(const RenderJob& job, const std::function<void()>& on_frame = {});

@@ -69,7 +69,7 @@ void StudioApp::draw_menu() {
           "Save map (.png or .exr)", [this](const std::string& p) { save_map_to(p); }, "");
     if (ImGui::MenuItem("Export render..."))
       ask(
-          "Export render (.png or .exr)",
+          "Export render (.png, .exr; .svg or .pdf: the lines as vectors)",
           [this](const std::string& p) { export_render(p, export_size_[0], export_size_[1]); }, "");
     ImGui::InputInt2("export size", export_size_);
     ImGui::Separator();

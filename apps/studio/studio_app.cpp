@@ -23,7 +23,9 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/render/render_vector.h"
 #include "airbrush/shading/regions_builder.h"
+#include "airbrush/vector/vector_file.h"
 
 namespace airbrush::studio {
 namespace {
@@ -216,6 +218,11 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
         static_cast<long long>(width) * height > kMaxRenderPixels)
       throw Error(path, "the size must be 1.." + std::to_string(kMaxRenderSide) + " a side and at most " +
                             std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
+    if (is_vector_path(path)) {  // the strokes as paths over the shaded picture, as `render -o X.svg` does
+      write_vector_file(
+          render_vector_drawing(*renderer_, frame_settings(width, height), VectorOptions{}, true), path);
+      return;
+    }
     Image img = renderer_->render(frame_settings(width, height));
     write_image(img, path);
   } catch (const Error& e) {

@@ -58,6 +58,8 @@ TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
                                      << "open_look look.json\n"
                                      << "save_look again.json\n"
                                      << "export render.png 320x400\n"
+                                     << "export render.svg 320x400\n"
+                                     << "export render.pdf 320x400\n"
                                      << "screenshot window.png\n"
                                      << "quit\n";
   ASSERT_EQ(run_studio("--script session.txt", dir), 0) << std::ifstream(dir / "studio.log").rdbuf();
@@ -78,6 +80,15 @@ TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
   j1["shading"].erase("regions"), j2["shading"].erase("regions");
   EXPECT_EQ(j1, j2);
   EXPECT_EQ(read_image((dir / "render.png").string()).width, 320);
+  // The export dialog's vector formats: an SVG with the line layers over the picture, and a PDF.
+  std::stringstream svg;
+  svg << std::ifstream(dir / "render.svg").rdbuf();
+  EXPECT_NE(svg.str().find("viewBox=\"0 0 320 400\""), std::string::npos);
+  EXPECT_NE(svg.str().find("inkscape:label=\"0 shading\""), std::string::npos);
+  EXPECT_NE(svg.str().find("contour warm\""), std::string::npos);
+  std::stringstream pdf;
+  pdf << std::ifstream(dir / "render.pdf").rdbuf();
+  EXPECT_EQ(pdf.str().rfind("%PDF", 0), 0u);
   EXPECT_EQ(read_image((dir / "window.png").string()).width, 1400);
   EXPECT_FALSE(fs::exists(dir / "recovery.json")) << "a clean exit leaves no recovery file";
 }

@@ -147,6 +147,16 @@ Image read_image(const std::string& path) {
   return img;
 }
 
+std::string encode_png_srgb(const Image& image, const std::string& where) {
+  std::vector<png_byte> px(image.pixels.size() * 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const glm::vec4& c = image.pixels[i];
+    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(c[k]);
+    px[4 * i + 3] = static_cast<png_byte>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
+  }
+  return encode_png(px, image.width, image.height, where);
+}
+
 void write_image(const Image& image, const std::string& path) {
   if (image.empty()) throw Error(path, "nothing to write: the image is empty", Error::Kind::internal);
   const std::string ext = lower_extension(path);
@@ -168,13 +178,7 @@ void write_image(const Image& image, const std::string& path) {
     return;
   }
   if (ext != ".png") throw Error(path, "unsupported output format '" + ext + "' (use .png or .exr)");
-  std::vector<png_byte> px(image.pixels.size() * 4);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const glm::vec4& c = image.pixels[i];
-    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(c[k]);
-    px[4 * i + 3] = static_cast<png_byte>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
-  }
-  const std::string encoded = encode_png(px, image.width, image.height, path);
+  const std::string encoded = encode_png_srgb(image, path);
   write_file_atomically(path, encoded);
 }
 

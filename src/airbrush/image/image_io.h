@@ -20,4 +20,7 @@ Image read_image(const std::string& path);
 /// The file is replaced atomically.
 void write_image(const Image& image, const std::string& path);
 
+/// The bytes of a PNG file of `image` (sRGB, 8-bit RGBA), as write_image writes it; errors name `where`.
+std::string encode_png_srgb(const Image& image, const std::string& where);
+
 }  // namespace airbrush

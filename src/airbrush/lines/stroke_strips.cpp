@@ -9,6 +9,12 @@ namespace airbrush {
 namespace {
 
 constexpr float kMitreLimit = 3.0f;
+// Turns sharper than this (the cosine between the segments' directions) get a bevel, two pairs of vertices
+// at the point, rather than a mitre: a mitre there would reach far past the line as a spike.
+constexpr float kBevelCosine = -0.5f;
+// Points closer than this to the previous one are skipped (the last point is kept): their direction is
+// noise at the scale of a pixel, and would turn the strip's normal at random.
+constexpr float kMinSpacing = 0.3f;
 constexpr float kFringe = 1.0f;
 // Width by curvature: a turn of this radius (pixels) halves the width at width_by_curvature 1.
 constexpr float kCurvatureRadius = 10.0f;  // pixels of antialiasing fringe outside the half width
@@ -33,7 +39,9 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   for (std::size_t i = 0; i < stroke.points.size(); ++i) {
     const glm::vec4 q = stroke.points[i];
     const float fade = i < stroke.fade.size() ? stroke.fade[i] : 1.0f;
-    if (!p.empty() && glm::length(glm::vec2(q) - glm::vec2(p.back())) <= 1e-3f) continue;
+    const bool last = i + 1 == stroke.points.size();
+    if (!p.empty() && glm::length(glm::vec2(q) - glm::vec2(p.back())) <= (last ? 1e-3f : kMinSpacing))
+      continue;
     p.push_back({q.x, q.y, fade, q.w});
     // Nearer strokes wider: (reference depth / depth) ^ width_by_depth.
     const bool by_depth = style.width_by_depth > 0.0f && q.z > 0.0f && style.depth_reference > 0.0f;
@@ -115,13 +123,27 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     const glm::vec2 d = direction(0, 1);
     emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f));
   }
+  auto sharp = [&](std::size_t i) {  // a turn at point i sharp enough for a bevel
+    if (!closed && (i == 0 || i + 1 == n)) return false;
+    return glm::dot(direction(i > 0 ? i - 1 : n - 1, i), direction(i, i + 1 < n ? i + 1 : 0)) < kBevelCosine;
+  };
   for (std::size_t i = 0; i < n; ++i) {
+    if (sharp(i)) {  // the incoming segment's end, then the outgoing one's start (a closed stroke's first
+                     // point: the outgoing only, its incoming end closes the strip)
+      if (i > 0) emit(glm::vec2(p[i]), perpendicular(direction(i - 1, i)), 1.0f, i, taper_at(arc[i]));
+      emit(glm::vec2(p[i]), perpendicular(direction(i, i + 1 < n ? i + 1 : 0)), 1.0f, i, taper_at(arc[i]));
+      continue;
+    }
     join(i, normal, mitre);
     emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]));
   }
   if (closed) {
-    join(0, normal, mitre);
-    emit(glm::vec2(p[0]), normal, mitre, 0, 1.0f);
+    if (sharp(0)) {
+      emit(glm::vec2(p[0]), perpendicular(direction(n - 1, 0)), 1.0f, 0, 1.0f);
+    } else {
+      join(0, normal, mitre);
+      emit(glm::vec2(p[0]), normal, mitre, 0, 1.0f);
+    }
   } else {
     const glm::vec2 d = direction(n - 2, n - 1);
     emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total));

@@ -44,10 +44,11 @@ struct StripVertex {
   float one_sided = 0.0f;  ///< 1 for the one-sided profile
 };
 
-/// Appends the strip of `stroke` (two vertices per point, and for an open stroke one more pair a pixel
-/// beyond each end; a closed stroke repeats its first pair at the end) to `out`; returns the number of
-/// vertices appended (0 for a stroke of fewer than two distinct points). Joins are mitred, the mitre
-/// limited to three half widths.
+/// Appends the strip of `stroke` (a pair of vertices per point, two at a turn sharper than 120 degrees, and
+/// for an open stroke one more pair a pixel beyond each end; a closed stroke repeats its first pair at the
+/// end) to `out`; returns the number of vertices appended (0 for a stroke of fewer than two distinct points).
+/// Points within 0.3 px of the previous one are skipped. Joins are mitred, the mitre limited to three half
+/// widths, and bevelled at sharper turns.
 std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
                                 std::vector<StripVertex>& out);
 

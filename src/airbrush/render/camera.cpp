@@ -66,4 +66,15 @@ Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int wid
   return cam;
 }
 
+StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye) {
+  StrokeCamera sc;
+  sc.view = camera.view;
+  sc.projection = camera.projection;
+  sc.width = camera.width, sc.height = camera.height;
+  sc.line_view = camera.line_view();
+  sc.light = camera.eye_to_mesh(light_eye);
+  sc.radius = camera.radius;
+  return sc;
+}
+
 }  // namespace airbrush

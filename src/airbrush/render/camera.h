@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/view.h"
+#include "airbrush/lines/view_strokes.h"
 
 namespace airbrush {
 
@@ -52,5 +53,8 @@ struct Camera {
 /// where it is). Orthographic: the sphere grown by the margin exactly spans the shorter side, so a margin of
 /// 0 makes the sphere touch it. Throws Error for a zero view direction or an eye at the target.
 Camera frame_camera(const CameraParams& params, const BoundingSphere& sphere, int width, int height);
+
+/// The camera as stroke extraction takes it, with the key light `light_eye` (towards the light, eye space).
+StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye);
 
 }  // namespace airbrush

@@ -258,6 +258,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
   shade_surface(frame, background);
 
+  if (!frame.lines || frame.method != LineMethod::strokes) view_strokes_.clear();
   if (frame.lines) {
     const glm::mat4 mvp = cam.projection * cam.view;
     glEnable(GL_BLEND);

@@ -46,6 +46,12 @@ struct FrameSettings {
   bool bare = false;    ///< the floor: the same geometry, depth test, one constant color, nothing else
   bool surface = true;  ///< false draws the lines alone (over the depth of the surface), for tests
   LineMethod method = LineMethod::strokes;
+  /// The strokes method: find the view's strokes (Renderer::view_strokes) but draw none of them, for a
+  /// vector exporter that writes them itself over the picture.
+  bool strokes_as_vectors = false;
+  /// The strokes method: keep the hidden parts of strokes in view_strokes (drawn only when the look draws
+  /// hidden lines).
+  bool keep_hidden_strokes = false;
 };
 
 struct FrameStats {
@@ -79,7 +85,12 @@ class Renderer {
   void render_to(const FrameSettings& frame, GLuint target, int x, int y, const glm::vec3& background);
 
   const FrameStats& stats() const { return stats_; }
+  /// The strokes of the last frame drawn with the strokes method (screen space, that frame's camera).
+  const std::vector<Stroke>& view_strokes() const { return view_strokes_; }
   const MeshTopology& topology() const { return *topology_; }
+  const Look& look() const { return look_; }
+  /// The mesh's bounding sphere, as frames are framed to it.
+  const BoundingSphere& bounds() const { return bounds_; }
 
  private:
   void ensure_framebuffers(int width, int height);

@@ -6,48 +6,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "airbrush/look/look_strokes.h"
 #include "airbrush/render/renderer.h"
 
 namespace airbrush {
-namespace {
-
-// Valleys first (cool), then ridges (warm), suggestive contours, contours and silhouettes, boundaries and
-// non-manifold edges.
-constexpr StrokeKind kStrokeDrawOrder[] = {
-    StrokeKind::valley,          StrokeKind::curvature_valley, StrokeKind::ridge,
-    StrokeKind::curvature_ridge, StrokeKind::suggestive,       StrokeKind::contour,
-    StrokeKind::silhouette,      StrokeKind::boundary,         StrokeKind::nonmanifold};
-
-// The line styles a stroke kind blends between: (cool, warm).
-std::pair<const LineStyle&, const LineStyle&> styles_of(const Look& look, StrokeKind k) {
-  auto one = [](const LineStyle& s) { return std::pair<const LineStyle&, const LineStyle&>(s, s); };
-  switch (k) {
-    case StrokeKind::contour:
-    case StrokeKind::silhouette:
-      return {look.line(LineKind::silhouette_cool), look.line(LineKind::silhouette_warm)};
-    case StrokeKind::boundary:
-      return one(look.line(LineKind::boundary));
-    case StrokeKind::nonmanifold:
-      return one(look.line(LineKind::nonmanifold));
-    case StrokeKind::ridge:
-      return one(look.line(LineKind::ridge));
-    case StrokeKind::valley:
-      return one(look.line(LineKind::valley));
-    case StrokeKind::suggestive:
-      return one(look.strokes.suggestive);
-    case StrokeKind::curvature_ridge:
-      return one(look.strokes.curvature_ridge);
-    case StrokeKind::curvature_valley:
-      return one(look.strokes.curvature_valley);
-  }
-  return one(look.line(LineKind::boundary));
-}
-
-bool drawn(const LineStyle& s) {
-  return s.enabled && s.opacity > 0.0f && s.width > 0.0f;
-}
-
-}  // namespace
 
 void Renderer::read_depth(const Camera& cam, DepthRaster& out) {
   const int w = cam.width, h = cam.height;
@@ -76,30 +38,9 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   const MeshTopology& t = *topology_;
   const Camera& cam = frame.camera;
   const StrokeLook& sl = look_.strokes;
-  StrokeSettings settings;
-  settings.kinds.fill(false);
-  for (StrokeKind k : kStrokeDrawOrder) {
-    const auto [cool, warm] = styles_of(look_, k);
-    const bool on = drawn(cool) || drawn(warm);
-    const bool contour_kind = k == StrokeKind::contour || k == StrokeKind::silhouette;
-    settings.kinds[static_cast<std::size_t>(k)] =
-        on && (!contour_kind || (k == StrokeKind::contour) == sl.smooth_contours);
-  }
-  settings.crease_degrees = look_.crease_degrees;
-  settings.crease_low_degrees = std::min(sl.crease_low_degrees, look_.crease_degrees);
-  settings.min_length_pixels = sl.min_length_pixels;
-  settings.suggestive_threshold = sl.suggestive_threshold;
-  settings.curvature_threshold = sl.curvature_threshold;
-  settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
-  settings.warm_blend = sl.warm_blend;
-  settings.keep_hidden = sl.hidden_opacity > 0.0f;
-  StrokeCamera sc;
-  sc.view = cam.view;
-  sc.projection = cam.projection;
-  sc.width = cam.width, sc.height = cam.height;
-  sc.line_view = cam.line_view();
-  sc.light = cam.eye_to_mesh(frame.light_eye);
-  sc.radius = cam.radius;
+  StrokeSettings settings = stroke_settings(look_);
+  settings.keep_hidden = settings.keep_hidden || frame.keep_hidden_strokes;
+  const StrokeCamera sc = stroke_camera(cam, frame.light_eye);
 
   read_depth(cam, stroke_depth_);
   if (!hierarchy_) hierarchy_.emplace(t);
@@ -109,6 +50,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   if (needs_curvature && !curvature_) curvature_ = estimate_curvature(t);
   build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, curvature_ ? &*curvature_ : nullptr,
                      view_strokes_, nullptr, &view_stroke_scratch_);
+  if (frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
 
   // Every stroke's strip, kind by kind in draw order, into one buffer.
   strip_vertices_.clear();
@@ -117,22 +59,12 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   std::size_t kind_begin[kStrokeKindCount + 1] = {};
   std::size_t order = 0;
   for (StrokeKind k : kStrokeDrawOrder) {
-    const auto [cool, warm] = styles_of(look_, k);
-    StrokeStyle style;
-    style.cool_width = cool.width, style.warm_width = warm.width;
-    style.cool_opacity = drawn(cool) ? cool.opacity : 0.0f;
-    style.warm_opacity = drawn(warm) ? warm.opacity : 0.0f;
-    style.cool_softness = cool.softness, style.warm_softness = warm.softness;
-    style.taper_pixels = sl.taper_pixels;
-    style.width_by_depth = sl.width_by_depth;
-    style.width_by_curvature = sl.width_by_curvature;
-    style.one_sided = sl.one_sided_contours && (k == StrokeKind::contour || k == StrokeKind::silhouette);
-    style.depth_reference = -(cam.view * glm::vec4(bounds_.center, 1.0f)).z;
+    const StrokeStyle style = stroke_style(look_, k, -(cam.view * glm::vec4(bounds_.center, 1.0f)).z);
     kind_begin[order] = counts.size();
     StrokeStyle hidden = style;  // hidden parts, when drawn: faint
     hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
     for (const Stroke& s : view_strokes_) {
-      if (s.kind != k) continue;
+      if (s.kind != k || (!s.visible && !(sl.hidden_opacity > 0.0f))) continue;
       const std::size_t first = strip_vertices_.size();
       const std::size_t n = append_stroke_strip(s, s.visible ? style : hidden, strip_vertices_);
       if (n == 0) continue;
@@ -184,7 +116,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     stroke_composite_.use();
-    const auto [cool, warm] = styles_of(look_, kStrokeDrawOrder[o]);
+    const auto [cool, warm] = stroke_line_styles(look_, kStrokeDrawOrder[o]);
     glUniform3fv(stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
     glUniform3fv(stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
     glActiveTexture(GL_TEXTURE1);

@@ -1,0 +1,75 @@
+#include "airbrush/look/look_strokes.h"
+
+#include <algorithm>
+
+namespace airbrush {
+
+std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const Look& look, StrokeKind k) {
+  auto one = [](const LineStyle& s) { return std::pair<const LineStyle&, const LineStyle&>(s, s); };
+  switch (k) {
+    case StrokeKind::contour:
+    case StrokeKind::silhouette:
+      return {look.line(LineKind::silhouette_cool), look.line(LineKind::silhouette_warm)};
+    case StrokeKind::boundary:
+      return one(look.line(LineKind::boundary));
+    case StrokeKind::nonmanifold:
+      return one(look.line(LineKind::nonmanifold));
+    case StrokeKind::ridge:
+      return one(look.line(LineKind::ridge));
+    case StrokeKind::valley:
+      return one(look.line(LineKind::valley));
+    case StrokeKind::suggestive:
+      return one(look.strokes.suggestive);
+    case StrokeKind::curvature_ridge:
+      return one(look.strokes.curvature_ridge);
+    case StrokeKind::curvature_valley:
+      return one(look.strokes.curvature_valley);
+  }
+  return one(look.line(LineKind::boundary));
+}
+
+bool line_style_drawn(const LineStyle& s) {
+  return s.enabled && s.opacity > 0.0f && s.width > 0.0f;
+}
+
+bool look_draws_kind(const Look& look, StrokeKind k) {
+  const auto [cool, warm] = stroke_line_styles(look, k);
+  if (!line_style_drawn(cool) && !line_style_drawn(warm)) return false;
+  if (k == StrokeKind::contour) return look.strokes.smooth_contours;
+  if (k == StrokeKind::silhouette) return !look.strokes.smooth_contours;
+  return true;
+}
+
+StrokeSettings stroke_settings(const Look& look) {
+  const StrokeLook& sl = look.strokes;
+  StrokeSettings settings;
+  for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+    settings.kinds[k] = look_draws_kind(look, static_cast<StrokeKind>(k));
+  settings.crease_degrees = look.crease_degrees;
+  settings.crease_low_degrees = std::min(sl.crease_low_degrees, look.crease_degrees);
+  settings.min_length_pixels = sl.min_length_pixels;
+  settings.suggestive_threshold = sl.suggestive_threshold;
+  settings.curvature_threshold = sl.curvature_threshold;
+  settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
+  settings.warm_blend = sl.warm_blend;
+  settings.keep_hidden = sl.hidden_opacity > 0.0f;
+  return settings;
+}
+
+StrokeStyle stroke_style(const Look& look, StrokeKind k, float depth_reference) {
+  const StrokeLook& sl = look.strokes;
+  const auto [cool, warm] = stroke_line_styles(look, k);
+  StrokeStyle style;
+  style.cool_width = cool.width, style.warm_width = warm.width;
+  style.cool_opacity = line_style_drawn(cool) ? cool.opacity : 0.0f;
+  style.warm_opacity = line_style_drawn(warm) ? warm.opacity : 0.0f;
+  style.cool_softness = cool.softness, style.warm_softness = warm.softness;
+  style.taper_pixels = sl.taper_pixels;
+  style.width_by_depth = sl.width_by_depth;
+  style.width_by_curvature = sl.width_by_curvature;
+  style.one_sided = sl.one_sided_contours && (k == StrokeKind::contour || k == StrokeKind::silhouette);
+  style.depth_reference = depth_reference;
+  return style;
+}
+
+}  // namespace airbrush

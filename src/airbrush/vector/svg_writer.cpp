@@ -1,0 +1,110 @@
+#include "airbrush/vector/svg_writer.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+
+namespace airbrush {
+namespace {
+
+// Base64 for the embedded PNG: a dozen lines, where a library (OpenSSL, GLib) would be a dependency for
+// this alone.
+void append_base64(std::string& out, const std::string& bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t n = bytes.size();
+  out.reserve(out.size() + (n + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < n; i += 3) {
+    const unsigned v = b[i] << 16 | b[i + 1] << 8 | b[i + 2];
+    out += {kDigits[v >> 18], kDigits[(v >> 12) & 63], kDigits[(v >> 6) & 63], kDigits[v & 63]};
+  }
+  if (i + 1 == n) {
+    const unsigned v = b[i] << 16;
+    out += {kDigits[v >> 18], kDigits[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == n) {
+    const unsigned v = b[i] << 16 | b[i + 1] << 8;
+    out += {kDigits[v >> 18], kDigits[(v >> 12) & 63], kDigits[(v >> 6) & 63], '='};
+  }
+}
+
+// A number to 1/100, without trailing zeros.
+void append_number(std::string& out, float v) {
+  char buf[32];
+  const long long hundredths = std::llround(static_cast<double>(v) * 100.0);
+  const long long whole = hundredths / 100, frac = std::llabs(hundredths % 100);
+  char* p = buf;
+  if (hundredths < 0 && whole == 0) *p++ = '-';
+  p = std::to_chars(p, buf + sizeof buf, whole).ptr;
+  if (frac) {
+    *p++ = '.';
+    *p++ = static_cast<char>('0' + frac / 10);
+    if (frac % 10) *p++ = static_cast<char>('0' + frac % 10);
+  }
+  out.append(buf, p);
+}
+
+void append_path_data(std::string& out, const VectorPath& path) {
+  out += " d=\"";
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    out += i == 0 ? 'M' : (i == 1 ? 'L' : ' ');
+    append_number(out, path.points[i].x);
+    out += ' ';
+    append_number(out, path.points[i].y);
+  }
+  if (path.closed) out += 'Z';
+  out += '"';
+}
+
+}  // namespace
+
+std::string svg_text(const VectorDrawing& d) {
+  std::string out;
+  std::string w, h;
+  append_number(w, static_cast<float>(d.width));
+  append_number(h, static_cast<float>(d.height));
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
+  out += "<!-- Drawn by airbrush: one layer per line kind, in drawing order; 1 unit = 1 pixel. -->\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\"\n";
+  out += "     xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"\n";
+  out +=
+      "     version=\"1.1\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+  if (d.shading) {
+    out += "<g inkscape:groupmode=\"layer\" id=\"layer0-shading\" inkscape:label=\"0 shading\">\n";
+    out += "<image x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h +
+           "\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,";
+    append_base64(out, encode_png_srgb(*d.shading, "the embedded shading"));
+    out += "\"/>\n</g>\n";
+  }
+  for (std::size_t l = 0; l < d.layers.size(); ++l) {
+    const VectorLayer& layer = d.layers[l];
+    out += "<g inkscape:groupmode=\"layer\" id=\"layer" + std::to_string(l + 1) + "-" + layer.name +
+           "\" inkscape:label=\"" + layer.label + "\"";
+    const bool stroked = !layer.paths.empty() && layer.paths.front().width > 0.0f;
+    if (stroked || layer.dashed) out += " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+    if (layer.dashed) out += " stroke-dasharray=\"4 3\"";
+    out += ">\n";
+    for (const VectorPath& p : layer.paths) {
+      if (p.points.size() < 2) continue;
+      out += "<path";
+      if (p.width > 0.0f) {
+        out += " stroke=\"" + to_hex_color(p.color) + "\" stroke-width=\"";
+        append_number(out, p.width);
+        out += "\" stroke-opacity=\"";
+      } else {
+        out += " fill=\"" + to_hex_color(p.color) + "\" fill-opacity=\"";
+      }
+      append_number(out, p.opacity);
+      out += '"';
+      append_path_data(out, p);
+      out += "/>\n";
+    }
+    out += "</g>\n";
+  }
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace airbrush

@@ -1,0 +1,82 @@
+// vector_drawing: the strokes of a view as a layered vector drawing, ready for SVG or PDF. One layer per
+// stroke kind (per warm and cool style where a kind has both), in the order the renderer draws them, each
+// named with its number first ("3 contour cool"), so that pen-plotter tools take them as pens in order;
+// optionally the shaded picture underneath and the hidden parts in a dashed layer of their own.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/image/image.h"
+#include "airbrush/lines/stroke.h"
+#include "airbrush/look/look.h"
+
+namespace airbrush {
+
+/// How strokes become paths.
+enum class VectorStrokes {
+  /// Each stroke as filled outlines that keep its taper, its width along it, its soft profile (three nested
+  /// outlines of rising opacity) and its warm-to-cool color (in steps): for illustrators.
+  outline,
+  /// Each stroke as a polyline with a stroke width, strokes that meet end to end merged, the order in each
+  /// layer chosen to keep pen-up travel short: for pen plotters.
+  centerline,
+};
+/// "outline", "centerline"; parse throws Error naming `where` otherwise.
+const char* vector_strokes_name(VectorStrokes s);
+VectorStrokes parse_vector_strokes(const std::string& name, const std::string& where);
+
+/// One path: a filled outline, or a stroked polyline.
+struct VectorPath {
+  std::vector<glm::vec2> points;  ///< pixels, y down
+  bool closed = false;            ///< outlines always are
+  glm::vec3 color{0.0f};          ///< linear RGB
+  float opacity = 1.0f;           ///< of the fill, or of the stroke
+  float width = 0.0f;             ///< 0: filled; otherwise the stroke width in pixels
+};
+
+struct VectorLayer {
+  std::string label;  ///< "1 valley", "4 contour warm", "6 hidden": its number first
+  std::string name;   ///< "valley", "contour-warm", "hidden": for ids
+  bool dashed = false;
+  std::vector<VectorPath> paths;  ///< in drawing (and plotting) order
+};
+
+struct VectorDrawing {
+  int width = 0, height = 0;     ///< pixels: the SVG's viewBox, the PDF's page in points
+  std::optional<Image> shading;  ///< the picture under the lines (linear, straight alpha), if embedded
+  std::vector<VectorLayer> layers;
+};
+
+struct VectorOptions {
+  VectorStrokes strokes = VectorStrokes::outline;
+  bool hidden = false;        ///< add the hidden parts of strokes, dashed, in a last layer
+  float merge_pixels = 1.5f;  ///< centerline: ends closer than this join into one path
+};
+
+/// The drawing of `strokes` (one view's, in its pixels) as `look` styles them, with `depth_reference` the
+/// eye-space depth that width by depth is relative to (as the renderer's). Every kind the look draws gets
+/// its layer, empty or not, so that the frames of a turntable share their layers. Hidden strokes are only
+/// used with options.hidden.
+///
+/// `picture`, if given, is the render the strokes go over (width x height): embedded underneath when
+/// `embed`, and in any case what each path's opacity is matched against. The renderer blends lines in
+/// linear light, SVG and PDF viewers in sRGB, where the same opacity looks heavier; each path's opacity is
+/// chosen so that over the picture's color where it lies it gives the renderer's result.
+VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const Look& look, float depth_reference,
+                                  int width, int height, const VectorOptions& options,
+                                  const Image* picture = nullptr, bool embed = false);
+
+/// Pen travel over a drawing, layer by layer in path order, each layer from the origin (the pen's home).
+struct PenTravel {
+  double pen_up_px = 0.0;    ///< moving between paths
+  double pen_down_px = 0.0;  ///< along paths (a closed one back to its start)
+  std::size_t paths = 0;
+};
+PenTravel pen_travel(const VectorDrawing& drawing);
+
+}  // namespace airbrush

@@ -1,0 +1,283 @@
+// `airbrush render -o X.svg / X.pdf`, checked with real consumers: Python's XML parser for the layers,
+// librsvg's rsvg-convert for the drawing against the raster render, poppler's pdfinfo and pdftoppm for the
+// PDF, and headless Chromium for the SVG in a browser.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../test_support.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+
+namespace airbrush {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have(const std::string& tool) {
+  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Runs a shell command; its stdout, or nullopt when it fails.
+std::optional<std::string> run(const std::string& command) {
+  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return std::nullopt;
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  return pclose(pipe) == 0 ? std::optional(out) : std::nullopt;
+}
+
+// `p` single-quoted for the shell.
+std::string q(const fs::path& p) {
+  std::string quoted = "'";
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
+
+nlohmann::json svg_layers(const fs::path& svg) {
+  const auto out = run("/usr/bin/python3 '" AIRBRUSH_SOURCE_DIR "/tests/vector/svg_layers.py' " + q(svg));
+  EXPECT_TRUE(out.has_value()) << svg << " does not parse as XML";
+  return out ? nlohmann::json::parse(*out) : nlohmann::json();
+}
+
+// Pixels where `a` differs from `base` by more than a tenth in some sRGB channel: the lines.
+std::vector<bool> line_mask(const Image& a, const Image& base) {
+  std::vector<bool> mask(a.pixels.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const glm::vec3 d =
+        glm::abs(linear_to_srgb(glm::vec3(a.pixels[i])) - linear_to_srgb(glm::vec3(base.pixels[i])));
+    mask[i] = std::max({d.x, d.y, d.z}) > 0.1f;
+  }
+  return mask;
+}
+
+// Intersection over union; a mask pair with nothing in it fails rather than passes.
+double iou(const std::vector<bool>& a, const std::vector<bool>& b) {
+  std::size_t both = 0, either = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) both += a[i] && b[i], either += a[i] || b[i];
+  return either == 0 ? 0.0 : double(both) / double(either);
+}
+
+double mean_difference(const Image& a, const Image& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    sum += glm::length(linear_to_srgb(glm::vec3(a.pixels[i])) - linear_to_srgb(glm::vec3(b.pixels[i])));
+  return sum / double(a.pixels.size());
+}
+
+void render(const std::string& args) {
+  const test::CliResult r = test::run_cli("render " + args, 300);
+  ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+}
+
+std::string head_mesh() {
+  const fs::path p = test::shared_data() / "meshes/human/leeperrysmith_head.glb";
+  return test::shared_data().empty() || !fs::exists(p) ? "" : p.string();
+}
+
+TEST(VectorExport, TheDrawingsLinesMatchTheRasterRendersLines) {
+  if (!have("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
+  std::vector<std::pair<std::string, std::string>> cases = {
+      {"sphere", "builtin:sphere --size 320x320"},
+      {"torus", "builtin:torus --size 320x320 --view-dir 0,-1,-1"}};
+  if (!head_mesh().empty()) cases.push_back({"head", "'" + head_mesh() + "' --size 320x400"});
+  const fs::path dir = test::output_dir("vector_iou");
+  for (const auto& [name, view] : cases) {
+    const fs::path png = dir / (name + ".png"), bare = dir / (name + "_nolines.png"),
+                   svg = dir / (name + ".svg"), svg_png = dir / (name + "_svg.png");
+    render(view + " --no-blur -o " + q(png));
+    render(view + " --no-blur --no-lines -o " + q(bare));
+    render(view + " --no-blur -o " + q(svg));
+    ASSERT_TRUE(run("rsvg-convert " + q(svg) + " -o " + q(svg_png))) << name;
+    const Image raster = read_image(png.string()), surface = read_image(bare.string()),
+                drawing = read_image(svg_png.string());
+    ASSERT_EQ(drawing.width, raster.width);
+    ASSERT_EQ(drawing.height, raster.height);
+    const auto raster_lines = line_mask(raster, surface), drawing_lines = line_mask(drawing, surface);
+    const double score = iou(raster_lines, drawing_lines);
+    EXPECT_GE(score, 0.9) << name << ": the SVG's lines, rasterized by librsvg, against the PNG's";
+    std::cout << "[ iou ] " << name << " " << score << "\n";
+    EXPECT_LT(mean_difference(drawing, raster), 0.01) << name << ": the SVG alone reproduces the render";
+  }
+}
+
+TEST(VectorExport, SvgLayersParseAndTheBrowserShowsTheRender) {
+  const fs::path dir = test::output_dir("vector_svg");
+  const std::string mesh = head_mesh().empty() ? "builtin:head" : "'" + head_mesh() + "'";
+  render(mesh + " --size 300x360 -o " + q(dir / "head.svg"));
+  render(mesh + " --size 300x360 -o " + q(dir / "head.png"));
+  const nlohmann::json j = svg_layers(dir / "head.svg");
+  ASSERT_TRUE(j.contains("layers"));
+  EXPECT_EQ(j["viewBox"], "0 0 300 360");
+  const auto& layers = j["layers"];
+  ASSERT_GE(layers.size(), 4u);
+  EXPECT_EQ(layers[0]["label"], "0 shading");
+  EXPECT_EQ(layers[0]["images"], 1);
+  std::size_t paths = 0;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const std::string label = layers[i]["label"];
+    EXPECT_EQ(label.substr(0, label.find(' ')), std::to_string(i)) << "layers numbered in order: " << label;
+    paths += layers[i]["paths"].size();
+  }
+  EXPECT_GT(paths, 10u);
+  bool warm = false, cool = false;
+  for (const auto& l : layers)
+    warm |= l["label"] == std::to_string(&l - &layers[0]) + " contour warm",
+        cool |= l["label"] == std::to_string(&l - &layers[0]) + " contour cool";
+  EXPECT_TRUE(warm && cool) << "the contour's warm and cool layers";
+
+  if (!have("chromium")) GTEST_SKIP() << "chromium is not installed";
+  const fs::path shot = dir / "chromium.png";
+  const std::string chromium =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars "
+      "--user-data-dir=" +
+      q(dir / "chromium-profile") + " --window-size=300,360 --screenshot=" + q(shot) + " 'file://" +
+      (dir / "head.svg").string() + "'";
+  ASSERT_TRUE(run(chromium)) << chromium;
+  const Image browser = read_image(shot.string()), png = read_image((dir / "head.png").string());
+  ASSERT_EQ(browser.width, 300);
+  ASSERT_EQ(browser.height, 360);
+  EXPECT_LT(mean_difference(browser, png), 0.02) << "Chromium shows what the PNG shows";
+  // Not blank: the portrait's pixels differ from its corner's.
+  std::size_t differing = 0;
+  for (const glm::vec4& p : browser.pixels)
+    differing += glm::length(glm::vec3(p - browser.pixels[0])) > 0.05f;
+  EXPECT_GT(differing, browser.pixels.size() / 10);
+}
+
+TEST(VectorExport, PdfIsOnePageOfTheImageSize) {
+  if (!have("pdfinfo") || !have("pdftoppm")) GTEST_SKIP() << "poppler-utils is not installed";
+  const fs::path dir = test::output_dir("vector_pdf");
+  render("builtin:head --size 240x300 -o " + q(dir / "head.pdf"));
+  render("builtin:head --size 240x300 -o " + q(dir / "head.png"));
+  const auto info = run("pdfinfo " + q(dir / "head.pdf"));
+  ASSERT_TRUE(info) << "pdfinfo opens it";
+  EXPECT_NE(info->find("Pages:           1\n"), std::string::npos) << *info;
+  EXPECT_NE(info->find("Page size:       240 x 300 pts"), std::string::npos) << *info;
+  ASSERT_TRUE(run("pdftoppm -png -r 72 -singlefile " + q(dir / "head.pdf") + " " + q(dir / "page")));
+  const Image page = read_image((dir / "page.png").string()), png = read_image((dir / "head.png").string());
+  ASSERT_EQ(page.width, 240);
+  EXPECT_LT(mean_difference(page, png), 0.02) << "the page shows the render";
+}
+
+// The pen-up travel of a plain nearest-neighbour order of the layer's paths, from the origin.
+double nearest_neighbour(const nlohmann::json& paths) {
+  std::vector<bool> done(paths.size(), false);
+  double x = 0, y = 0, travel = 0;
+  for (std::size_t step = 0; step < paths.size(); ++step) {
+    double best = 1e300, nx = 0, ny = 0;
+    std::size_t bi = 0;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      if (done[i]) continue;
+      const auto& p = paths[i];
+      const double fx = p["first"][0], fy = p["first"][1], lx = p["last"][0], ly = p["last"][1];
+      const bool closed = p["closed"];
+      const double df = std::hypot(fx - x, fy - y), dl = std::hypot(lx - x, ly - y);
+      if (df < best) best = df, bi = i, nx = closed ? fx : lx, ny = closed ? fy : ly;
+      if (!closed && dl < best) best = dl, bi = i, nx = fx, ny = fy;
+    }
+    done[bi] = true, travel += best, x = nx, y = ny;
+  }
+  return travel;
+}
+
+double travel_in_order(const nlohmann::json& paths) {
+  double x = 0, y = 0, travel = 0;
+  for (const auto& p : paths) {
+    travel += std::hypot(double(p["first"][0]) - x, double(p["first"][1]) - y);
+    const auto& exit = p["closed"] ? p["first"] : p["last"];
+    x = exit[0], y = exit[1];
+  }
+  return travel;
+}
+
+TEST(VectorExport, CenterlinesMergeAndKeepPenTravelShort) {
+  AIRBRUSH_REQUIRE_SHARED_DATA();
+  const fs::path dir = test::output_dir("vector_centerline");
+  const std::string mesh =
+      "'" + (test::shared_data() / "meshes/human/demosthenes_bust_lowres.obj").string() + "'";
+  auto stats = [&](const std::string& extra, const fs::path& out) {
+    const test::CliResult r = test::run_cli(
+        "render " + mesh + " --size 800x1000 --vector-strokes centerline --stats " + extra + " -o " + q(out),
+        300);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json unmerged = stats("--vector-merge 0", dir / "unmerged.svg");
+  const nlohmann::json merged = stats("", dir / "merged.svg");
+  std::cout << "[ paths ] strokes " << unmerged["paths"] << ", merged " << merged["paths"] << "; pen up "
+            << merged["pen_up_px"] << " px, down " << merged["pen_down_px"] << " px\n";
+  EXPECT_LT(merged["paths"].get<int>(), unmerged["paths"].get<int>()) << "strokes that meet end to end join";
+  EXPECT_GT(merged["paths"].get<int>(), 10);
+  EXPECT_NEAR(merged["pen_down_px"].get<double>(), unmerged["pen_down_px"].get<double>(),
+              0.05 * unmerged["pen_down_px"].get<double>())
+      << "merging loses no line";
+  const nlohmann::json j = svg_layers(dir / "merged.svg");
+  double travel = 0, nn = 0;
+  std::size_t paths = 0;
+  for (const auto& layer : j["layers"]) {
+    travel += travel_in_order(layer["paths"]);
+    nn += nearest_neighbour(layer["paths"]);
+    paths += layer["paths"].size();
+  }
+  EXPECT_EQ(paths, merged["paths"].get<std::size_t>());
+  EXPECT_NEAR(travel, merged["pen_up_px"].get<double>(), 1.0) << "the reported travel is the file's";
+  std::cout << "[ pen up ] ours " << travel << " px, nearest neighbour " << nn << " px\n";
+  EXPECT_LE(travel, nn + 1.0) << "no longer than a plain nearest-neighbour order";
+}
+
+TEST(VectorExport, HiddenLinesOnlyOnRequestInADashedLayer) {
+  const fs::path dir = test::output_dir("vector_hidden");
+  const std::string view = "builtin:torus --size 200x200 --view-dir 0,-0.5,-1";
+  render(view + " -o " + q(dir / "plain.svg"));
+  render(view + " --vector-hidden -o " + q(dir / "hidden.svg"));
+  for (const auto& l : svg_layers(dir / "plain.svg")["layers"])
+    EXPECT_EQ(std::string(l["label"]).find("hidden"), std::string::npos);
+  const auto layers = svg_layers(dir / "hidden.svg")["layers"];
+  ASSERT_FALSE(layers.empty());
+  const auto& last = layers.back();
+  EXPECT_EQ(last["label"], std::to_string(layers.size() - 1) + " hidden");
+  EXPECT_TRUE(last["dashed"].get<bool>());
+  EXPECT_GT(last["paths"].size(), 0u) << "a torus seen from above hides part of its inner contour";
+}
+
+TEST(VectorExport, TurntablesWriteOneFilePerFrameAndErrorsAreOneLine) {
+  const fs::path dir = test::output_dir("vector_turntable");
+  render("builtin:head --size 96x120 --turntable 3 -o " + q(dir / "t.svg"));
+  render("builtin:head --size 96x120 --turntable 3 --frames 1:1 -o " + q(dir / "t.pdf"));
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(dir / ("t_000" + std::to_string(i) + ".svg"))) << i;
+  EXPECT_TRUE(fs::exists(dir / "t_0001.pdf"));
+  EXPECT_FALSE(fs::exists(dir / "t_0000.pdf"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find("tmp"), std::string::npos) << "no temp files: " << e.path();
+
+  auto one_line_error = [&](const std::string& args, const std::string& starts) {
+    const test::CliResult r = test::run_cli("render builtin:sphere --size 64x64 " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err.rfind("airbrush: " + starts, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  const fs::path kept = dir / "kept.svg";
+  test::write_file(kept, "<svg/>");
+  one_line_error("--line-method cpu -o " + q(kept), "--line-method:");
+  one_line_error("--vector-strokes dotted -o " + q(kept), "--vector-strokes:");
+  one_line_error("--vector-shading maybe -o " + q(kept), "--vector-shading:");
+  one_line_error("-o /nonexistent-folder/x.svg", "/nonexistent-folder/x.svg:");
+  one_line_error("-o " + q(dir / "x.eps"), (dir / "x.eps").string() + ":");
+  std::stringstream still;
+  still << std::ifstream(kept).rdbuf();
+  EXPECT_EQ(still.str(), "<svg/>") << "a failed export leaves the old file as it was";
+}
+
+}  // namespace
+}  // namespace airbrush
