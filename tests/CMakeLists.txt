@@ -47,3 +47,12 @@ add_test(NAME farm.slurm_array
   COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:airbrush> ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/test-output/slurm)
 set_tests_properties(farm.slurm_array PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 400)
+
+# The Python module's tests (pytest), on the module in build/python and the CLI beside it (labels gl and
+# python: they render through EGL).
+if(AIRBRUSH_BUILD_PYTHON)
+  add_test(NAME python.pytest
+    COMMAND ${AIRBRUSH_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS "gl;python" TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AIRBRUSH_CLI=$<TARGET_FILE:airbrush>;AIRBRUSH_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data;AIRBRUSH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output;AIRBRUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()

@@ -38,18 +38,6 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-LoadedMesh load_topology(const std::string& path, const TopologyOptions& options) {
-  LoadedMesh out;
-  auto t0 = std::chrono::steady_clock::now();
-  Mesh mesh = load_mesh(path);
-  out.load_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  out.topology = build_topology(mesh, options);
-  out.topology_ms = ms_since(t0);
-  if (out.topology.face_count() == 0) throw Error(path, "every face is degenerate; nothing is left to draw");
-  return out;
-}
-
 void print_json(const nlohmann::json& json) {
   std::cout << json.dump(2) << std::endl;
 }

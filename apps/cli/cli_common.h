@@ -9,18 +9,11 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "airbrush/geometry/mesh_info.h"
 #include "airbrush/geometry/topology.h"
 #include "cli_parse.h"
 
 namespace airbrush::cli {
-
-/// Loads a mesh (path or builtin:NAME) and builds its topology, logging the times to stderr when verbose.
-struct LoadedMesh {
-  MeshTopology topology;
-  double load_ms = 0;
-  double topology_ms = 0;
-};
-LoadedMesh load_topology(const std::string& path, const TopologyOptions& options);
 
 /// Milliseconds since `start`.
 double ms_since(std::chrono::steady_clock::time_point start);

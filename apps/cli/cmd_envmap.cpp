@@ -64,19 +64,14 @@ glm::vec3 light_of(const CommonOptions& o) {
 PostParams post_of(const CommonOptions& o) {
   PostParams post;
   if (!o.recolor.empty()) {
-    post.recolor = o.recolor.rfind("monk-", 0) == 0 ? preset_palette(o.recolor, "--recolor").stops[1].color
-                                                    : parse_hex_color(o.recolor, "--recolor");
+    post.recolor = recolor_target(o.recolor, "--recolor");
   }
   post.rotate_degrees = o.rotate;
   post.blur_degrees = o.blur;
   const bool custom = o.rim_width >= 0 || o.rim_softness >= 0 || o.rim_strength >= 0 || !o.rim_warm.empty() ||
                       !o.rim_cool.empty();
   if (o.rim != "none" || custom) {
-    RimParams rim;
-    if (o.rim == "strong")
-      rim.strength = 0.8f, rim.width_degrees = 30.0f;
-    else if (o.rim != "soft" && o.rim != "none")
-      throw Error("--rim", "expected none, soft or strong, got '" + o.rim + "'");
+    RimParams rim = rim_preset(o.rim == "none" ? "soft" : o.rim, "--rim");
     if (o.rim_width >= 0) rim.width_degrees = o.rim_width;
     if (o.rim_softness >= 0) rim.softness = o.rim_softness;
     if (o.rim_strength >= 0) rim.strength = o.rim_strength;

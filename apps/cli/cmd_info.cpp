@@ -23,26 +23,8 @@ void add_info_command(CLI::App& app) {
   cmd->add_flag("--keep-orientation", opt->keep_orientation, "Do not re-orient faces consistently");
   cmd->callback([opt] {
     const LoadedMesh loaded = load_topology(opt->mesh, {opt->keep_orientation});
-    const MeshTopology& t = loaded.topology;
-    const Bounds b = compute_bounds(t.positions);
-    nlohmann::json j = {
-        {"mesh", opt->mesh},
-        {"triangles", t.face_count()},
-        {"source_triangles", t.source_triangles},
-        {"vertices", t.vertex_count()},
-        {"edges", t.edge_count()},
-        {"boundary_edges", t.boundary_edges},
-        {"nonmanifold_edges", t.nonmanifold_edges},
-        {"components", t.component_count},
-        {"closed_components", t.closed_component_count},
-        {"dropped_faces", t.dropped_faces},
-        {"flipped_faces", t.flipped_faces},
-        {"inconsistent_edges", t.inconsistent_edges},
-        {"nonorientable_components", t.nonorientable_components},
-        {"bounds", {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}},
-        {"load_ms", loaded.load_ms},
-        {"topology_ms", loaded.topology_ms},
-    };
+    const Bounds b = compute_bounds(loaded.topology.positions);
+    nlohmann::json j = mesh_info(loaded.topology, opt->mesh, loaded.load_ms, loaded.topology_ms);
     if (opt->json) {
       print_json(j);
       return;

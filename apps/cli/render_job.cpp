@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
@@ -172,15 +171,25 @@ void RenderSession::load_look(const RenderJob& job) {
   map_.reset();
 }
 
+PortraitRequest RenderJob::request(int index) const {
+  PortraitRequest r;
+  r.width = width, r.height = height;
+  r.camera = camera;
+  r.light = light;
+  r.matcap = options.matcap;
+  r.background = background;
+  r.lines = !options.no_lines;
+  r.blur = !options.no_blur;
+  r.bare = options.bare;
+  r.method = method;
+  if (options.turntable > 0)
+    r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable);
+  return r;
+}
+
 void RenderSession::apply_look(const RenderJob& job) {
   const RenderOptions& o = job.options;
-  Look look = look_;
-  if (!o.matcap.empty()) {
-    look.source = ShadingSource::image;
-    look.image_path = o.matcap;
-    look.image_circle.reset();
-  }
-  if (job.background) look.background = *job.background;
+  const Look look = requested_look(look_, job.request(0));
   // With --matcap the image is a standard orthographic matcap; the map keeps its own texels where it can.
   const std::string map_key = look_path_ + "\n" + o.matcap + "\n" + o.light;
   if (!map_ || map_key != map_key_) {
@@ -205,20 +214,7 @@ Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings&
   load_look(job);  // first: a bad look is reported before a large mesh is loaded
   use_mesh(job);
   apply_look(job);
-  const RenderOptions& o = job.options;
-  frame.light_eye = job.light.value_or(glm::normalize(look_.light));
-  frame.lines = !o.no_lines;
-  frame.blur = !o.no_blur;
-  frame.bare = o.bare;
-  frame.method = job.method;
-  CameraParams cp = job.camera;
-  if (o.turntable > 0) {
-    const float angle = 360.0f * static_cast<float>(index) / static_cast<float>(o.turntable);
-    const glm::mat4 rot = glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(cp.up));
-    cp.view_dir = glm::vec3(rot * glm::vec4(job.camera.view_dir, 0.0f));
-    if (cp.eye) cp.eye = sphere_.center + glm::vec3(rot * glm::vec4(*job.camera.eye - sphere_.center, 0.0f));
-  }
-  frame.camera = frame_camera(cp, sphere_, job.width, job.height);
+  frame = portrait_frame(job.request(index), sphere_, look_);
   return *renderer_;
 }
 

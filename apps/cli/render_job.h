@@ -15,6 +15,7 @@
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
 #include "airbrush/render/gl_context.h"
+#include "airbrush/render/portrait.h"
 #include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
 #include "cli_parse.h"
@@ -53,6 +54,8 @@ struct RenderJob {
   bool embed_shading = true;   ///< --vector-shading embed
   VectorOptions vector;
 
+  /// Frame `index` of the job as a portrait request.
+  PortraitRequest request(int index) const;
   /// The files the job writes, frame by frame (none for `-o -`).
   std::vector<std::string> outputs() const;
 };

@@ -354,16 +354,25 @@ void Renderer::draw_surface(const FrameSettings& frame) {
 }
 
 Image Renderer::render(const FrameSettings& frame) {
+  Image out;
+  render_into(frame, out);
+  return out;
+}
+
+void Renderer::render_into(const FrameSettings& frame, Image& out) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  Image raw(w, h);
+  Image& raw = readback_;  // kept between frames: fresh pages cost more than the copy on some machines
+  raw.width = w, raw.height = h;
+  raw.pixels.resize(std::size_t(w) * h);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
   if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f)
     gaussian_blur_premultiplied(raw, look_.blur_pixels);
-  Image out(w, h);
+  out.width = w, out.height = h;
+  out.pixels.resize(std::size_t(w) * h);
   parallel_for(0, h, [&](int y) {
     const glm::vec4* src = &raw.pixels[std::size_t(h - 1 - y) * w];
     glm::vec4* dst = &out.pixels[std::size_t(y) * w];
@@ -372,7 +381,6 @@ Image Renderer::render(const FrameSettings& frame) {
       dst[x] = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
     }
   });
-  return out;
 }
 
 void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y,

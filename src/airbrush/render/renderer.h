@@ -79,6 +79,8 @@ class Renderer {
   /// Renders a frame into the internal framebuffer (resized to the camera's size) and reads it back as
   /// straight-alpha linear RGBA, top row first.
   Image render(const FrameSettings& frame);
+  /// The same into `out`, reusing its pixels' memory when it is large enough (for many frames).
+  void render_into(const FrameSettings& frame, Image& out);
   /// Renders into the internal framebuffer and draws the result, sRGB-encoded over `background`, into the
   /// rectangle (x, y, width, height) of framebuffer `target` (0: the window), for the studio. No read back,
   /// no blur.
@@ -139,6 +141,7 @@ class Renderer {
   std::optional<MeshCurvature> curvature_;  ///< for suggestive contours and curvature lines, on first use
   DepthRaster stroke_depth_;
   std::vector<float> depth_readback_;
+  Image readback_;  ///< the frame as read back (premultiplied, bottom-up), kept between frames
   std::vector<Stroke> view_strokes_;
   ViewStrokeScratch view_stroke_scratch_;
   std::vector<StripVertex> strip_vertices_;

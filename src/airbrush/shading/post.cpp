@@ -1,5 +1,7 @@
 #include "airbrush/shading/post.h"
+#include "airbrush/core/error.h"
 #include "airbrush/core/parallel.h"
+#include "airbrush/shading/palette.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +33,20 @@ void map_texels(SphereMap& map, Fn&& fn) {
 }
 
 }  // namespace
+
+RimParams rim_preset(const std::string& name, const std::string& where) {
+  RimParams rim;
+  if (name == "strong")
+    rim.strength = 0.8f, rim.width_degrees = 30.0f;
+  else if (name != "soft")
+    throw Error(where, "expected none, soft or strong, got '" + name + "'");
+  return rim;
+}
+
+glm::vec3 recolor_target(const std::string& text, const std::string& where) {
+  return text.rfind("monk-", 0) == 0 ? preset_palette(text, where).stops[1].color
+                                     : parse_hex_color(text, where);
+}
 
 void add_rim(SphereMap& map, const RimParams& rim) {
   const glm::vec2 lxy(rim.light.x, rim.light.y);

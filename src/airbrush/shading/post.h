@@ -2,6 +2,8 @@
 // recoloring to another skin tone. (The blur on the sphere is in blur_on_sphere.h.)
 #pragma once
 
+#include <string>
+
 #include <optional>
 
 #include <glm/vec3.hpp>
@@ -18,6 +20,14 @@ struct RimParams {
   glm::vec3 cool{0.10f, 0.06f, 0.16f};    ///< linear; the rim on the side away from it
   glm::vec3 light{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space
 };
+
+/// The rim presets of the CLI's --rim and the Python envmap functions: "soft" (the defaults above) or
+/// "strong" (strength 0.8 over 30 degrees). Throws Error naming `where` for another name.
+RimParams rim_preset(const std::string& name, const std::string& where);
+
+/// A recolor target: "#rrggbb", or "monk-1" .. "monk-10" (that Monk swatch's mid tone). Throws Error naming
+/// `where`.
+glm::vec3 recolor_target(const std::string& text, const std::string& where);
 
 /// Darkens the map towards its rim, blending from the cool color (away from the light) to the warm one
 /// (towards it), by mix(color, rim, strength * band(angle from the silhouette)).

@@ -1,0 +1,20 @@
+# The Python module: airbrush/ (a package) in build/python, importable with PYTHONPATH=build/python.
+# Built with Debian's python3 (/usr/bin/python3, with python3-pybind11 and python3-numpy) when present, so a
+# pyenv or virtualenv python on the PATH does not change what the module is built for.
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(AIRBRUSH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/airbrush)
+pybind11_add_module(airbrush_python MODULE src/module.cpp src/look_bindings.cpp src/envmap_bindings.cpp
+  src/renderer_bindings.cpp)
+set_target_properties(airbrush_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${AIRBRUSH_PYTHON_DIR})
+target_link_libraries(airbrush_python PRIVATE airbrush_render)
+foreach(file __init__.py __init__.pyi envmap.pyi py.typed)
+  configure_file(airbrush/${file} ${AIRBRUSH_PYTHON_DIR}/${file} COPYONLY)
+endforeach()
+# For the tests (tests/CMakeLists.txt runs pytest with this interpreter).
+set(AIRBRUSH_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "The python the module is built for")

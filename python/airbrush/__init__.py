@@ -1,0 +1,17 @@
+"""airbrush: meshes rendered as air-brushed portrait illustration, headless, with NumPy in and out.
+
+    import airbrush
+    head = airbrush.Mesh.load("builtin:head")
+    image = airbrush.Renderer(512, 640).render(head)   # (640, 512, 4) uint8, sRGB
+
+See docs/python.md for the whole API and a worked example.
+"""
+import sys as _sys
+
+from . import _native
+from ._native import Look, Mesh, Renderer, envmap, lines, strokes
+
+# `import airbrush.envmap` as well as `airbrush.envmap`.
+_sys.modules[__name__ + ".envmap"] = envmap
+
+__all__ = ["Mesh", "Look", "Renderer", "envmap", "lines", "strokes"]

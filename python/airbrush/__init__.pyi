@@ -1,0 +1,99 @@
+"""Type stubs for airbrush (the native module airbrush._native)."""
+from os import PathLike
+from typing import Any, Literal, Sequence, TypedDict, overload
+
+import numpy as np
+import numpy.typing as npt
+
+from . import envmap as envmap
+
+Vec3 = Sequence[float]
+StrPath = str | PathLike[str]
+
+class Mesh:
+    """A triangle mesh as airbrush draws it: welded by exact position, degenerate faces dropped, each
+    component oriented consistently."""
+
+    def __init__(self, V: npt.ArrayLike, F: npt.ArrayLike) -> None:
+        """From an (N, 3) array of positions and an (M, 3) array of integer vertex indices, checked
+        (ValueError for a wrong shape or dtype, a non-finite position or an index out of range)."""
+    @staticmethod
+    def load(path: StrPath) -> Mesh:
+        """A mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES].
+        FileNotFoundError for a missing file, ValueError for a bad one."""
+    @property
+    def vertices(self) -> npt.NDArray[np.float32]:
+        """(#V, 3) positions, read-only, no copy."""
+    @property
+    def faces(self) -> npt.NDArray[np.uint32]:
+        """(#F, 3) vertex indices, read-only, no copy."""
+    def info(self) -> dict[str, Any]:
+        """The same keys and values as `airbrush info --json`."""
+
+class Look:
+    """A look: shading source and map, key light, line styles and strokes, blur, background. Its fields
+    (as in its JSON file: background, blur_pixels, light, lines, shading, version) read and write as
+    attributes; nested ones as dicts, assigned back whole. Every value is checked as in a look file."""
+
+    @staticmethod
+    def default() -> Look: ...
+    @staticmethod
+    def load(path: StrPath) -> Look: ...
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Look: ...
+    def save(self, path: StrPath) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def __getattr__(self, name: str) -> Any: ...
+    def __setattr__(self, name: str, value: Any) -> None: ...
+
+class Lines(TypedDict):
+    edges: dict[str, npt.NDArray[np.uint32]]
+    counts: dict[str, int]
+
+def lines(
+    mesh: Mesh, *, eye: Vec3 | None = None, view_dir: Vec3 | None = None, light: Vec3 | None = None,
+    crease: float = 50.0,
+) -> Lines:
+    """The feature edges of one view by kind (silhouette, boundary, nonmanifold, ridge, valley), as
+    (N, 2) vertex index arrays into mesh.vertices, as `airbrush lines --json --edges`."""
+
+class Stroke(TypedDict):
+    kind: str
+    closed: bool
+    visible: bool
+    points: npt.NDArray[np.float32]  # (N, 4): x, y (pixels, y down), eye depth, warm weight
+
+def strokes(
+    mesh: Mesh, width: int, height: int, look: Look | None = None, *, view_dir: Vec3 | None = None,
+    eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
+    fov: float | None = None, margin: float | None = None, light: Vec3 | None = None,
+) -> list[Stroke]:
+    """The visible strokes of the view, the kinds and thresholds the look draws, framed as render
+    frames it."""
+
+class Renderer:
+    """Headless renders of width x height (OpenGL through EGL); reusable across many frames and meshes."""
+
+    def __init__(self, width: int, height: int) -> None: ...
+    @property
+    def width(self) -> int: ...
+    @property
+    def height(self) -> int: ...
+    @property
+    def gl(self) -> str: ...
+    @overload
+    def render(
+        self, mesh: Mesh, look: Look | None = None, *, view_dir: Vec3 | None = None, eye: Vec3 | None = None,
+        target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False, fov: float | None = None,
+        margin: float | None = None, light: Vec3 | None = None,
+        matcap: StrPath | npt.ArrayLike | None = None, lines: bool = True, blur: bool = True,
+        linear: Literal[False] = False,
+    ) -> npt.NDArray[np.uint8]: ...
+    @overload
+    def render(
+        self, mesh: Mesh, look: Look | None = None, *, view_dir: Vec3 | None = None, eye: Vec3 | None = None,
+        target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False, fov: float | None = None,
+        margin: float | None = None, light: Vec3 | None = None,
+        matcap: StrPath | npt.ArrayLike | None = None, lines: bool = True, blur: bool = True,
+        linear: Literal[True] = ...,
+    ) -> npt.NDArray[np.float32]: ...

@@ -1,0 +1,189 @@
+// airbrush.envmap: the three ways to make a lit-sphere shading model, and conversion between
+// parameterizations, as the CLI's `airbrush envmap` subcommands; maps are (H, W, 4) float32 in linear light.
+#include <filesystem>
+
+#include <pybind11/stl.h>
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
+#include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/palette.h"
+#include "airbrush/shading/post.h"
+#include "airbrush/shading/regions_builder.h"
+#include "bindings.h"
+
+namespace airbrush::python {
+namespace {
+
+struct PostKeywords {
+  std::optional<py::object> light;
+  std::string rim = "none";
+  float blur = 0.0f, rotate = 0.0f;
+  std::optional<std::string> recolor;
+};
+
+glm::vec3 light_of(const PostKeywords& k) {
+  if (!k.light) return PaletteParams{}.light;
+  const glm::vec3 l = vec3_of(*k.light, "light");
+  if (glm::length(l) == 0.0f) throw Error("light", "must not be zero");
+  return glm::normalize(l);
+}
+
+// The map after the post-processing the keywords ask for, as an array; the GIL released meanwhile.
+py::array_t<float> finish(SphereMap map, const PostKeywords& k) {
+  PostParams post;
+  if (k.recolor) post.recolor = recolor_target(*k.recolor, "recolor");
+  if (!(k.blur >= 0.0f && k.blur <= 45.0f)) throw Error("blur", "must be 0..45 degrees");
+  post.blur_degrees = k.blur;
+  post.rotate_degrees = k.rotate;
+  if (k.rim != "none") {
+    post.rim = rim_preset(k.rim, "rim");
+    post.rim->light = light_of(k);
+  }
+  {
+    py::gil_scoped_release release;
+    apply_post(map, post);
+  }
+  return array_of(map.image);
+}
+
+int checked_size(int size) {
+  if (size < 8 || size > 8192) throw Error("size", "must be 8..8192 pixels");
+  return size;
+}
+
+Image image_or_path(const py::object& source, const std::string& where) {
+  if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__"))
+    return read_image(py::str(py::module_::import("os").attr("fspath")(source)));
+  return image_of(source.cast<py::array>(), where);
+}
+
+PostKeywords post_keywords(std::optional<py::object> light, const std::string& rim, float blur, float rotate,
+                           std::optional<std::string> recolor) {
+  return {std::move(light), rim, blur, rotate, std::move(recolor)};
+}
+
+}  // namespace
+
+void register_envmap(py::module_& root) {
+  py::module_ m =
+      root.def_submodule("envmap", "Lit-sphere (matcap) shading models, (H, W, 4) float32 linear");
+  m.def(
+      "palette",
+      [](std::optional<std::string> cool, std::optional<std::string> mid, std::optional<std::string> warm,
+         std::optional<std::vector<std::pair<std::string, float>>> stops, std::optional<std::string> preset,
+         std::optional<std::string> highlight, std::optional<float> shininess, int size,
+         const std::string& param, std::optional<py::object> light, const std::string& rim, float blur,
+         float rotate, std::optional<std::string> recolor) {
+        PaletteParams p;
+        if (preset) p = preset_palette(*preset, "preset");
+        const bool three = cool || mid || warm;
+        if (three && stops) throw Error("palette", "give either cool/mid/warm or stops, not both");
+        if (three) {
+          if (!cool || !mid || !warm) throw Error("palette", "cool, mid and warm go together");
+          p.stops = {{parse_hex_color(*cool, "cool"), 0.0f},
+                     {parse_hex_color(*mid, "mid"), 0.5f},
+                     {parse_hex_color(*warm, "warm"), 1.0f}};
+        } else if (stops) {
+          p.stops.clear();
+          for (const auto& [hex, t] : *stops) p.stops.push_back({parse_hex_color(hex, "stops"), t});
+        } else if (!preset) {
+          throw Error("palette", "give cool/mid/warm, stops or preset");
+        }
+        if (highlight && *highlight == "none") {
+          p.highlight.reset();
+        } else if (highlight) {
+          Highlight h = p.highlight.value_or(Highlight{});
+          h.color = parse_hex_color(*highlight, "highlight");
+          p.highlight = h;
+        }
+        if (shininess) {
+          if (!p.highlight) throw Error("shininess", "needs a highlight");
+          if (!(*shininess >= 1.0f && *shininess <= 10000.0f)) throw Error("shininess", "must be 1..10000");
+          p.highlight->shininess = *shininess;
+        }
+        const PostKeywords k = post_keywords(light, rim, blur, rotate, recolor);
+        p.light = light_of(k);
+        SphereMap map = [&] {
+          const Parameterization pm = parse_parameterization(param, "param");
+          const int s = checked_size(size);
+          py::gil_scoped_release release;
+          return from_palette(p, s, pm, "palette");
+        }();
+        return finish(std::move(map), k);
+      },
+      py::kw_only(), py::arg("cool") = py::none(), py::arg("mid") = py::none(), py::arg("warm") = py::none(),
+      py::arg("stops") = py::none(), py::arg("preset") = py::none(), py::arg("highlight") = py::none(),
+      py::arg("shininess") = py::none(), py::arg("size") = 512, py::arg("param") = "orthographic",
+      py::arg("light") = py::none(), py::arg("rim") = "none", py::arg("blur") = 0.0f,
+      py::arg("rotate") = 0.0f, py::arg("recolor") = py::none(),
+      R"(A multi-color Gooch cool-to-warm map, as `airbrush envmap palette`: cool/mid/warm (#rrggbb), stops
+[(hex, t), ...], or preset "monk-1".."monk-10"; then highlight, light (eye space), rim none|soft|strong, blur
+(degrees on the sphere), rotate (degrees), recolor (#rrggbb or monk-N).)");
+  m.def(
+      "sphere",
+      [](const py::object& image, std::optional<std::tuple<float, float, float>> circle, int size,
+         const std::string& param, std::optional<py::object> light, const std::string& rim, float blur,
+         float rotate, std::optional<std::string> recolor) {
+        const Image painting = image_or_path(image, "image");
+        std::optional<Circle> disk;
+        if (circle) disk = Circle{std::get<0>(*circle), std::get<1>(*circle), std::get<2>(*circle)};
+        const Parameterization pm = parse_parameterization(param, "param");
+        const int s = checked_size(size);
+        SphereMap map = [&] {
+          py::gil_scoped_release release;
+          if (!disk) disk = find_disk(painting, "image");
+          return from_lit_sphere(painting, disk, s, pm, "image");
+        }();
+        return finish(std::move(map), post_keywords(light, rim, blur, rotate, recolor));
+      },
+      py::arg("image"), py::arg("circle") = py::none(), py::kw_only(), py::arg("size") = 512,
+      py::arg("param") = "orthographic", py::arg("light") = py::none(), py::arg("rim") = "none",
+      py::arg("blur") = 0.0f, py::arg("rotate") = 0.0f, py::arg("recolor") = py::none(),
+      R"(A map from a painted or scanned lit sphere (a path, or an (H, W, 3|4) array: float linear or uint8
+sRGB), as `airbrush envmap sphere`; circle (cx, cy, r) in pixels, found automatically when None.)");
+  m.def(
+      "regions",
+      [](const py::object& spec, std::optional<int> size, std::optional<std::string> param) {
+        RegionsSpec s;
+        if (py::isinstance<py::dict>(spec))
+          s = parse_regions_spec(json_from_python(spec, "spec"), "spec",
+                                 std::filesystem::current_path().string());
+        else
+          s = load_regions_spec(py::str(py::module_::import("os").attr("fspath")(spec)));
+        const Image art = read_image(s.art_path);
+        const int n = size ? checked_size(*size) : s.size;
+        const Parameterization pm = param ? parse_parameterization(*param, "param") : s.parameterization;
+        SphereMap map = [&] {
+          py::gil_scoped_release release;
+          return from_regions(art, s.regions, n, pm);
+        }();
+        return array_of(map.image);
+      },
+      py::arg("spec"), py::kw_only(), py::arg("size") = py::none(), py::arg("param") = py::none(),
+      R"(A map from triangles of an artwork placed on the sphere: a regions spec file or dict (see
+docs/SHADING.md), as `airbrush envmap regions`.)");
+  m.def(
+      "convert",
+      [](const py::object& source, const std::string& to, const std::string& from) {
+        SphereMap map{image_or_path(source, "map"), parse_parameterization(from, "from_")};
+        if (map.image.width != map.image.height)
+          throw Error("map", "a map must be square, this is " + std::to_string(map.image.width) + "x" +
+                                 std::to_string(map.image.height));
+        const Parameterization target = parse_parameterization(to, "to");
+        SphereMap out = [&] {
+          py::gil_scoped_release release;
+          finish_disk(map);
+          return resample(map, target, map.size());
+        }();
+        return array_of(out.image);
+      },
+      py::arg("map"), py::arg("to"), py::kw_only(), py::arg("from_") = "orthographic",
+      "A map converted between parameterizations (orthographic, equal-angle, equal-area), as `airbrush "
+      "envmap "
+      "convert`.");
+}
+
+}  // namespace airbrush::python

@@ -1,0 +1,72 @@
+// airbrush.Look: a look (everything but the mesh and the camera), its fields as attributes, read and
+// written through the look's own JSON, so every value is checked as a look file's would be.
+#include <filesystem>
+
+#include <pybind11/stl/filesystem.h>
+
+#include "airbrush/core/error.h"
+#include "bindings.h"
+
+namespace airbrush::python {
+namespace {
+
+Look look_from(const py::handle& dict, const std::string& where) {
+  return parse_look(json_from_python(dict, where), where, std::filesystem::current_path().string());
+}
+
+}  // namespace
+
+void register_look(py::module_& m) {
+  py::class_<PyLook>(m, "Look", R"(A look: the shading source and its map, the key light, line styles and
+strokes, blur and background. Fields read and write as attributes (look.blur_pixels = 1.2); nested ones
+(lines, shading) as dicts, assigned back whole. Every value is checked as in a look file.)")
+      .def_static(
+          "default", [] { return PyLook{default_look()}; }, "The default look (airbrush look --default).")
+      .def_static(
+          "load", [](const std::filesystem::path& path) { return PyLook{load_look(path.string())}; },
+          py::arg("path"), "Reads a look file (JSON, version 1 or 2).")
+      .def_static(
+          "from_dict", [](const py::dict& d) { return PyLook{look_from(d, "look")}; }, py::arg("d"),
+          "A look from a dict of a look file's keys.")
+      .def(
+          "save",
+          [](const PyLook& l, const std::filesystem::path& path) { save_look(l.look, path.string()); },
+          py::arg("path"), "Writes the look file, atomically.")
+      .def(
+          "to_dict", [](const PyLook& l) { return json_to_python(to_json(l.look)); },
+          "The look as a dict, as its file has it.")
+      .def(
+          "__getattr__",
+          [](const PyLook& l, const std::string& name) -> py::object {
+            const nlohmann::json j = to_json(l.look);
+            if (!j.contains(name)) throw py::attribute_error("Look has no field '" + name + "'");
+            return json_to_python(j[name]);
+          },
+          py::arg("name"))
+      .def(
+          "__setattr__",
+          [](PyLook& l, const std::string& name, const py::object& value) {
+            nlohmann::json j = to_json(l.look);
+            if (!j.contains(name) || name == "version")
+              throw py::attribute_error("Look has no field '" + name + "'");
+            j[name] = json_from_python(value, "look." + name);
+            l.look = parse_look(j, "look", std::filesystem::current_path().string());
+          },
+          py::arg("name"), py::arg("value"))
+      .def("__dir__",
+           [](const PyLook& l) {
+             py::list names;
+             for (const auto& [key, value] : to_json(l.look).items()) names.append(key);
+             for (const char* method : {"save", "to_dict", "load", "default", "from_dict"})
+               names.append(method);
+             return names;
+           })
+      .def("__eq__", [](const PyLook& a, const PyLook& b) { return to_json(a.look) == to_json(b.look); })
+      .def("__repr__", [](const PyLook& l) {
+        const nlohmann::json j = to_json(l.look);
+        return "<airbrush.Look version " + j["version"].dump() + ", shading " +
+               j["shading"]["source"].dump() + ">";
+      });
+}
+
+}  // namespace airbrush::python

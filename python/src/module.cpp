@@ -1,0 +1,336 @@
+// The `airbrush` Python module (its native part, airbrush._native): meshes, lines and strokes here; looks,
+// shading models and the renderer in their own files.
+#include <cmath>
+#include <cstring>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/load_mesh.h"
+#include "airbrush/image/color.h"
+#include "airbrush/lines/depth_raster.h"
+#include "airbrush/lines/extract_lines.h"
+#include "airbrush/look/look_strokes.h"
+#include "bindings.h"
+
+namespace airbrush::python {
+
+glm::vec3 vec3_of(const py::handle& value, const std::string& where) {
+  try {
+    const auto v = value.cast<std::vector<double>>();
+    if (v.size() == 3 && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))
+      return glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
+  } catch (const py::cast_error&) {
+  }
+  throw Error(where, "expected three finite numbers X, Y, Z");
+}
+
+PortraitRequest portrait_request(int width, int height, const ViewKeywords& view) {
+  if (width < 1 || height < 1 || width > 8192 || height > 8192 ||
+      static_cast<long long>(width) * height > (32LL << 20))
+    throw Error("size", "must be 1..8192 pixels a side and at most 32 megapixels, not " +
+                            std::to_string(width) + "x" + std::to_string(height));
+  PortraitRequest r;
+  r.width = width, r.height = height;
+  CameraParams& cp = r.camera;
+  if (view.view_dir && view.eye) throw Error("view_dir", "give view_dir or eye, not both");
+  if (!(view.fov >= 1.0f && view.fov <= 170.0f)) throw Error("fov", "must be 1..170 degrees");
+  cp.orthographic = view.ortho;
+  cp.fov_degrees = view.fov;
+  if (view.margin) {
+    if (!(*view.margin >= 0.0f && *view.margin <= 10.0f)) throw Error("margin", "must be 0..10");
+    cp.margin = *view.margin;
+  }
+  if (view.view_dir) cp.view_dir = vec3_of(*view.view_dir, "view_dir");
+  if (view.eye) cp.eye = vec3_of(*view.eye, "eye");
+  if (view.target) cp.target = vec3_of(*view.target, "target");
+  if (view.up) cp.up = vec3_of(*view.up, "up");
+  if (view.light) {
+    const glm::vec3 l = vec3_of(*view.light, "light");
+    if (glm::length(l) == 0.0f) throw Error("light", "must not be zero");
+    r.light = glm::normalize(l);
+  }
+  return r;
+}
+
+Image image_of(const py::array& array, const std::string& where) {
+  if (array.ndim() != 3 || (array.shape(2) != 3 && array.shape(2) != 4) || array.shape(0) < 1 ||
+      array.shape(1) < 1)
+    throw Error(where, "expected an (H, W, 3) or (H, W, 4) array");
+  const int h = static_cast<int>(array.shape(0)), w = static_cast<int>(array.shape(1));
+  const int channels = static_cast<int>(array.shape(2));
+  Image image(w, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  if (py::isinstance<py::array_t<std::uint8_t>>(array)) {
+    const auto a = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(array);
+    const std::uint8_t* p = a.data();
+    for (std::size_t i = 0; i < image.pixels.size(); ++i, p += channels)
+      image.pixels[i] = glm::vec4(srgb_to_linear(glm::vec3(p[0], p[1], p[2]) / 255.0f),
+                                  channels == 4 ? p[3] / 255.0f : 1.0f);
+    return image;
+  }
+  if (array.dtype().kind() != 'f') throw Error(where, "expected float (linear) or uint8 (sRGB) values");
+  const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  const float* p = a.data();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i, p += channels) {
+    image.pixels[i] = glm::vec4(p[0], p[1], p[2], channels == 4 ? p[3] : 1.0f);
+    if (!std::isfinite(p[0] + p[1] + p[2] + (channels == 4 ? p[3] : 0.0f)))
+      throw Error(where, "has values that are not finite");
+  }
+  return image;
+}
+
+py::array_t<float> array_of(const Image& image) {
+  py::array_t<float> out({image.height, image.width, 4});
+  std::memcpy(out.mutable_data(), image.pixels.data(), image.pixels.size() * sizeof(glm::vec4));
+  return out;
+}
+
+py::object json_to_python(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+nlohmann::json json_from_python(const py::handle& value, const std::string& where) {
+  const std::string text = py::str(py::module_::import("json").attr("dumps")(value));
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw Error(where, "not JSON-like data");
+  }
+}
+
+namespace {
+
+// The one-line messages of the CLI as Python exceptions: a missing file FileNotFoundError, a file that
+// cannot be written OSError, an internal failure RuntimeError, any other bad input ValueError.
+void translate_errors() {
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      if (e.kind() == Error::Kind::internal)
+        PyErr_SetString(PyExc_RuntimeError, what.c_str());
+      else if (what.find("no such file") != std::string::npos)
+        PyErr_SetString(PyExc_FileNotFoundError, what.c_str());
+      else if (what.find("cannot write") != std::string::npos ||
+               what.find("not writable") != std::string::npos ||
+               what.find("cannot create") != std::string::npos ||
+               what.find("permission") != std::string::npos)
+        PyErr_SetString(PyExc_OSError, what.c_str());
+      else
+        PyErr_SetString(PyExc_ValueError, what.c_str());
+    }
+  });
+}
+
+// A read-only NumPy view of `data` (rows of `columns` values), kept alive by `owner`.
+template <class T>
+py::array view_of(const T* data, std::size_t rows, std::size_t columns, py::handle owner) {
+  py::array a(py::dtype::of<T>(), {rows, columns}, {columns * sizeof(T), sizeof(T)}, data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+PyMesh mesh_from_arrays(const py::object& V_in, const py::object& F_in) {
+  const py::object asarray = py::module_::import("numpy").attr("asarray");
+  const py::array V = asarray(V_in), F = asarray(F_in);
+  if (V.ndim() != 2 || V.shape(1) != 3) throw Error("V", "expected an (N, 3) array of vertex positions");
+  if (F.ndim() != 2 || F.shape(1) != 3) throw Error("F", "expected an (M, 3) array of vertex indices");
+  if (V.dtype().kind() != 'f' && V.dtype().kind() != 'i' && V.dtype().kind() != 'u')
+    throw Error("V", "expected numbers, not " + std::string(py::str(V.dtype())));
+  if (F.dtype().kind() != 'i' && F.dtype().kind() != 'u')
+    throw Error("F", "expected integer indices, not " + std::string(py::str(F.dtype())));
+  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(V);
+  const auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(F);
+  Mesh mesh;
+  const std::size_t nv = static_cast<std::size_t>(v.shape(0)), nf = static_cast<std::size_t>(f.shape(0));
+  if (nv > 20'000'000 || nf > 20'000'000) throw Error("V", "more than 20 million vertices or faces");
+  mesh.positions.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double* p = v.data() + 3 * i;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || std::abs(p[0]) > 1e30 ||
+        std::abs(p[1]) > 1e30 || std::abs(p[2]) > 1e30)
+      throw Error("V", "vertex " + std::to_string(i) + " is not finite");
+    mesh.positions[i] = glm::vec3(p[0], p[1], p[2]);
+  }
+  mesh.triangles.resize(nf);
+  for (std::size_t i = 0; i < nf; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const long long index = f.data()[3 * i + k];
+      if (index < 0 || static_cast<std::size_t>(index) >= nv)
+        throw Error("F", "face " + std::to_string(i) + " has index " + std::to_string(index) +
+                             ", out of range for " + std::to_string(nv) + " vertices");
+      mesh.triangles[i][k] = static_cast<unsigned>(index);
+    }
+  if (nf == 0) throw Error("F", "no faces");
+  LoadedMesh loaded;
+  {
+    py::gil_scoped_release release;
+    loaded = topology_of(mesh, "Mesh(V, F)");
+  }
+  return {std::make_shared<const MeshTopology>(std::move(loaded.topology)), "Mesh(V, F)", 0.0,
+          loaded.topology_ms};
+}
+
+PyMesh load(const std::filesystem::path& file) {
+  const std::string path = file.string();
+  LoadedMesh loaded;
+  {
+    py::gil_scoped_release release;
+    loaded = load_topology(path);
+  }
+  return {std::make_shared<const MeshTopology>(std::move(loaded.topology)), path, loaded.load_ms,
+          loaded.topology_ms};
+}
+
+py::dict lines(const PyMesh& mesh, std::optional<py::object> eye, std::optional<py::object> view_dir,
+               std::optional<py::object> light, float crease) {
+  if (eye.has_value() == view_dir.has_value()) throw Error("lines", "give exactly one of eye or view_dir");
+  const MeshTopology& t = *mesh.topology;
+  View view;
+  LineParams params;
+  params.crease_degrees = crease;
+  if (!(crease >= 0.0f && crease <= 180.0f)) throw Error("crease", "must be 0..180 degrees");
+  const Bounds b = compute_bounds(t.positions);
+  if (eye) {  // as `airbrush lines` sets the view and its default light
+    view = View::perspective(vec3_of(*eye, "eye"));
+    params.light = view.eye - b.center();
+  } else {
+    view = View::ortho(vec3_of(*view_dir, "view_dir"));
+    if (glm::length(view.view_dir) == 0.0f) throw Error("view_dir", "must not be zero");
+    params.light = -view.view_dir;
+  }
+  if (light) params.light = vec3_of(*light, "light");
+  if (glm::length(params.light) > 0.0f) params.light = glm::normalize(params.light);
+  FeatureLines found;
+  {
+    py::gil_scoped_release release;
+    LineScratch scratch;
+    extract_lines(t, view, params, found, scratch);
+  }
+  py::dict edges, counts;
+  for (std::size_t k = 0; k < kLineKindCount; ++k) {
+    const std::string name(line_kind_name(static_cast<LineKind>(k)));
+    const auto& list = found.edges[k];
+    py::array_t<std::uint32_t> a({list.size(), std::size_t(2)});
+    if (!list.empty()) std::memcpy(a.mutable_data(), list.data(), list.size() * 2 * sizeof(std::uint32_t));
+    edges[name.c_str()] = a;
+    counts[name.c_str()] = list.size();
+  }
+  py::dict out;
+  out["edges"] = edges;
+  out["counts"] = counts;
+  return out;
+}
+
+py::list strokes(const PyMesh& mesh, int width, int height, const PyLook* look, const ViewKeywords& view) {
+  const PortraitRequest request = portrait_request(width, height, view);
+  const Look l = look ? look->look : default_look();
+  const MeshTopology& t = *mesh.topology;
+  std::vector<Stroke> found;
+  {
+    py::gil_scoped_release release;
+    const Camera cam = frame_camera(request.camera, bounding_sphere(t.positions), width, height);
+    const StrokeCamera sc = stroke_camera(cam, request.light.value_or(glm::normalize(l.light)));
+    DepthRaster depth;
+    rasterize_depth(t.positions, t.triangles, cam.view, cam.projection, cam.width, cam.height, depth);
+    const StrokeSettings settings = stroke_settings(l);
+    const bool curved = settings.kinds[std::size_t(StrokeKind::suggestive)] ||
+                        settings.kinds[std::size_t(StrokeKind::curvature_ridge)] ||
+                        settings.kinds[std::size_t(StrokeKind::curvature_valley)];
+    const std::optional<MeshCurvature> curvature =
+        curved ? std::optional<MeshCurvature>(estimate_curvature(t)) : std::nullopt;
+    build_view_strokes(t, sc, settings, &depth, nullptr, curvature ? &*curvature : nullptr, found);
+  }
+  py::list out;
+  for (const Stroke& s : found) {
+    py::array_t<float> points({s.points.size(), std::size_t(4)});
+    std::memcpy(points.mutable_data(), s.points.data(), s.points.size() * sizeof(glm::vec4));
+    py::dict d;
+    d["kind"] = std::string(stroke_kind_name(s.kind));
+    d["closed"] = s.closed;
+    d["visible"] = s.visible;
+    d["points"] = points;
+    out.append(d);
+  }
+  return out;
+}
+
+ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
+                           std::optional<py::object> target, std::optional<py::object> up, bool ortho,
+                           std::optional<float> fov, std::optional<float> margin,
+                           std::optional<py::object> light) {
+  ViewKeywords v;
+  v.view_dir = view_dir, v.eye = eye, v.target = target, v.up = up, v.light = light;
+  v.ortho = ortho;
+  if (fov) v.fov = *fov;
+  v.margin = margin;
+  return v;
+}
+
+}  // namespace
+
+}  // namespace airbrush::python
+
+PYBIND11_MODULE(_native, m) {
+  using namespace airbrush;
+  using namespace airbrush::python;
+  m.doc() = "airbrush: air-brushed portrait rendering of meshes (native part; import airbrush)";
+  translate_errors();
+
+  py::class_<PyMesh>(m, "Mesh", R"(A triangle mesh as airbrush draws it: welded by exact position, degenerate
+faces dropped, each component oriented consistently.)")
+      .def(py::init(&mesh_from_arrays), py::arg("V"), py::arg("F"),
+           "From an (N, 3) array of positions and an (M, 3) array of vertex indices, checked.")
+      .def_static("load", &load, py::arg("path"),
+                  "Loads a mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES].")
+      .def_property_readonly(
+          "vertices",
+          [](py::object self) {
+            const PyMesh& m = self.cast<const PyMesh&>();
+            return view_of(&m.topology->positions[0].x, m.topology->vertex_count(), 3, self);
+          },
+          "The (#V, 3) float32 positions (read-only, no copy).")
+      .def_property_readonly(
+          "faces",
+          [](py::object self) {
+            const PyMesh& m = self.cast<const PyMesh&>();
+            return view_of(&m.topology->triangles[0].x, m.topology->face_count(), 3, self);
+          },
+          "The (#F, 3) uint32 vertex indices (read-only, no copy).")
+      .def(
+          "info",
+          [](const PyMesh& m) {
+            return json_to_python(mesh_info(*m.topology, m.name, m.load_ms, m.topology_ms));
+          },
+          "The same keys and values as `airbrush info --json`.")
+      .def("__repr__", [](const PyMesh& m) {
+        return "<airbrush.Mesh " + m.name + ": " + std::to_string(m.topology->vertex_count()) +
+               " vertices, " + std::to_string(m.topology->face_count()) + " triangles>";
+      });
+
+  m.def("lines", &lines, py::arg("mesh"), py::kw_only(), py::arg("eye") = py::none(),
+        py::arg("view_dir") = py::none(), py::arg("light") = py::none(), py::arg("crease") = 50.0f,
+        R"(The feature edges of one view, as `airbrush lines --json --edges`: {"edges": {kind: (N, 2) uint32
+vertex indices}, "counts": {kind: N}}.)");
+  m.def(
+      "strokes",
+      [](const PyMesh& mesh, int width, int height, const PyLook* look, std::optional<py::object> view_dir,
+         std::optional<py::object> eye, std::optional<py::object> target, std::optional<py::object> up,
+         bool ortho, std::optional<float> fov, std::optional<float> margin, std::optional<py::object> light) {
+        return strokes(mesh, width, height, look,
+                       view_keywords(view_dir, eye, target, up, ortho, fov, margin, light));
+      },
+      py::arg("mesh"), py::arg("width"), py::arg("height"), py::arg("look") = nullptr, py::kw_only(),
+      py::arg("view_dir") = py::none(), py::arg("eye") = py::none(), py::arg("target") = py::none(),
+      py::arg("up") = py::none(), py::arg("ortho") = false, py::arg("fov") = py::none(),
+      py::arg("margin") = py::none(), py::arg("light") = py::none(),
+      R"(The visible strokes of the view the look draws, framed as render frames it: a list of {"kind",
+"closed", "visible", "points": (N, 4) float32 (x, y, depth, warm)}.)");
+
+  register_look(m);
+  register_envmap(m);
+  register_renderer(m);
+}

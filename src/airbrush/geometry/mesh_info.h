@@ -1,0 +1,34 @@
+// mesh_info: a mesh loaded with its topology, and what `airbrush info` says about it.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "airbrush/geometry/mesh.h"
+#include "airbrush/geometry/topology.h"
+
+namespace airbrush {
+
+/// A mesh's topology and how long loading and building it took.
+struct LoadedMesh {
+  MeshTopology topology;
+  double load_ms = 0;
+  double topology_ms = 0;
+};
+
+/// Loads a mesh (a path or builtin:NAME) and builds its topology. Throws Error as load_mesh does, and for a
+/// mesh whose every face is degenerate.
+LoadedMesh load_topology(const std::string& path, const TopologyOptions& options = {});
+
+/// The topology of `mesh` (arrays given by a caller), timed; `name` names it in errors.
+LoadedMesh topology_of(const Mesh& mesh, const std::string& name, const TopologyOptions& options = {});
+
+/// The facts `airbrush info --json` prints about `topology`: "mesh" (`name`), "triangles",
+/// "source_triangles", "vertices", "edges", "boundary_edges", "nonmanifold_edges", "components",
+/// "closed_components", "dropped_faces", "flipped_faces", "inconsistent_edges", "nonorientable_components",
+/// "bounds" {"min", "max"}, "load_ms", "topology_ms".
+nlohmann::json mesh_info(const MeshTopology& topology, const std::string& name, double load_ms,
+                         double topology_ms);
+
+}  // namespace airbrush

@@ -1,0 +1,45 @@
+"""Shared fixtures for the Python module's tests: the module from the build tree, the CLI beside it, the
+shared data (tests that need it skip, with a message, where it is absent) and an output folder."""
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+import airbrush
+
+CLI = os.environ.get("AIRBRUSH_CLI", "")
+SHARED = Path(os.environ.get("AIRBRUSH_SHARED_DATA", Path(__file__).resolve().parents[3] / "shared" / "data"))
+
+
+def run_cli(*args, check=True):
+    """Runs the airbrush CLI; its stdout parsed as JSON when it printed any."""
+    if not CLI:
+        pytest.skip("AIRBRUSH_CLI is not set (run through ctest)")
+    r = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=300)
+    if check:
+        assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout) if r.stdout.strip() else None
+
+
+@pytest.fixture
+def out(tmp_path_factory, request):
+    base = os.environ.get("AIRBRUSH_TEST_OUTPUT")
+    if base:
+        d = Path(base) / "python" / request.node.name
+        d.mkdir(parents=True, exist_ok=True)
+        return d
+    return tmp_path_factory.mktemp(request.node.name)
+
+
+@pytest.fixture
+def shared():
+    if not SHARED.is_dir():
+        pytest.skip(f"{SHARED} is absent")
+    return SHARED
+
+
+@pytest.fixture(scope="session")
+def head():
+    return airbrush.Mesh.load("builtin:head")

@@ -1,0 +1,22 @@
+"""The worked example of docs/python.md runs as written."""
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+
+
+def test_the_worked_example_runs(out):
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text()
+    code = re.search(r"## A worked example.*?```python\n(.*?)```", doc, re.S).group(1)
+    here = os.getcwd()
+    os.chdir(out)
+    try:
+        scope = {}
+        exec(compile(code, "docs/python.md", "exec"), scope)
+    finally:
+        os.chdir(here)
+    assert scope["frames"].shape == (12, 320, 256, 4)
+    assert (out / "spin_0011.png").is_file()
+    # The turntable turns: the first and a quarter-turn frame differ.
+    assert np.abs(scope["frames"][0].astype(int) - scope["frames"][3]).mean() > 1

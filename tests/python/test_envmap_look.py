@@ -1,0 +1,83 @@
+"""Shading models and looks, against the CLI."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import airbrush
+from conftest import run_cli
+
+
+def srgb8(linear):
+    linear = np.clip(linear, 0.0, 1.0)
+    s = np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * np.power(linear, 1 / 2.4) - 0.055)
+    return np.round(s * 255).astype(int)
+
+
+def cli_map(out, *args):
+    png = out / "cli_map.png"
+    run_cli("envmap", *args, "-o", png)
+    return np.asarray(Image.open(png).convert("RGBA")).astype(int)
+
+
+def test_palette_equals_the_cli(out):
+    m = airbrush.envmap.palette(preset="monk-6", rim="soft", size=128)
+    assert m.shape == (128, 128, 4) and m.dtype == np.float32
+    cli = cli_map(out, "palette", "--preset", "monk-6", "--rim", "soft", "--size", 128)
+    assert np.abs(srgb8(m[..., :3]) - cli[..., :3]).max() <= 1
+    three = airbrush.envmap.palette(cool="#30204a", mid="#b07060", warm="#ffe0c0", size=64, param="equal-area")
+    cli = cli_map(out, "palette", "--cool", "#30204a", "--mid", "#b07060", "--warm", "#ffe0c0", "--size", 64,
+                  "--param", "equal-area")
+    assert np.abs(srgb8(three[..., :3]) - cli[..., :3]).max() <= 1
+    with pytest.raises(ValueError, match="^preset:"):
+        airbrush.envmap.palette(preset="monk-11")
+    with pytest.raises(ValueError, match="cool, mid and warm go together"):
+        airbrush.envmap.palette(cool="#000000")
+
+
+def test_sphere_accepts_a_path_or_an_array_and_convert_round_trips(out, shared):
+    jade = shared / "matcaps" / "blender" / "jade.png"
+    from_path = airbrush.envmap.sphere(str(jade), size=128)
+    from_array = airbrush.envmap.sphere(np.asarray(Image.open(jade).convert("RGB")), size=128)
+    np.testing.assert_allclose(from_path, from_array, atol=1e-5)
+    cli = cli_map(out, "sphere", jade, "--size", 128)
+    assert np.abs(srgb8(from_path[..., :3]) - cli[..., :3]).max() <= 1
+    there = airbrush.envmap.convert(from_path, "equal-area")
+    back = airbrush.envmap.convert(there, "orthographic", from_="equal-area")
+    inner = np.hypot(*np.mgrid[-1:1:128j, -1:1:128j]) < 0.8
+    assert np.abs(back - from_path)[inner].mean() < 0.01
+
+
+def test_regions_from_a_spec_file(out):
+    spec = Path(__file__).resolve().parents[2] / "docs" / "examples" / "vermeer_regions.json"
+    try:
+        m = airbrush.envmap.regions(spec, size=64)
+    except FileNotFoundError as e:
+        pytest.skip(f"the example's painting is absent: {e}")
+    assert m.shape == (64, 64, 4)
+    with pytest.raises(FileNotFoundError):
+        airbrush.envmap.regions("/nonexistent/spec.json")
+
+
+def test_looks_round_trip_with_attribute_access(out):
+    look = airbrush.Look.default()
+    d = look.to_dict()
+    assert d == json.loads(json.dumps(run_cli("look", "--default")))
+    assert look.blur_pixels == pytest.approx(d["blur_pixels"])
+    look.blur_pixels = 1.5
+    look.light = [0.2, 0.9, 0.4]
+    lines = look.lines
+    lines["ridge"]["width"] = 3.5
+    look.lines = lines
+    look.save(out / "look.json")
+    again = airbrush.Look.load(out / "look.json")
+    assert again == look and again.blur_pixels == 1.5 and again.lines["ridge"]["width"] == 3.5
+    run_cli("look", "--check", out / "look.json")
+    with pytest.raises(ValueError, match="blur_pixels"):
+        look.blur_pixels = -1
+    with pytest.raises(AttributeError):
+        look.no_such_field
+    with pytest.raises(FileNotFoundError, match="no such file"):
+        airbrush.Look.load("/nonexistent/look.json")

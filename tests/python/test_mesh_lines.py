@@ -1,0 +1,84 @@
+"""Meshes from files and arrays, their info, and lines, against the CLI's JSON."""
+import numpy as np
+import pytest
+
+import airbrush
+from conftest import run_cli
+
+
+def test_arrays_round_trip_without_copies():
+    sphere = airbrush.Mesh.load("builtin:sphere:16")
+    V, F = sphere.vertices, sphere.faces
+    assert V.shape[1] == 3 and V.dtype == np.float32 and F.dtype == np.uint32
+    assert not V.flags.owndata and not V.flags.writeable, "a read-only view of the mesh, not a copy"
+    assert np.shares_memory(V, sphere.vertices)
+    again = airbrush.Mesh(V, F)
+    np.testing.assert_array_equal(again.vertices, V)
+    np.testing.assert_array_equal(again.faces, F)
+    # From other dtypes: float64 positions, int64 indices.
+    tri = airbrush.Mesh(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0.0]]), np.array([[0, 1, 2]], dtype=np.int64))
+    assert tri.info()["triangles"] == 1 and tri.info()["boundary_edges"] == 3
+
+
+def test_bad_arrays_and_paths_raise_the_cli_messages():
+    V = np.zeros((3, 3), dtype=np.float32)
+    with pytest.raises(ValueError, match=r"^V: expected an \(N, 3\) array"):
+        airbrush.Mesh(np.zeros((3, 2)), [[0, 1, 2]])
+    with pytest.raises(ValueError, match=r"^F: expected integer indices"):
+        airbrush.Mesh(V, np.array([[0.0, 1.0, 2.0]]))
+    with pytest.raises(ValueError, match=r"^F: face 0 has index 7, out of range for 3 vertices"):
+        airbrush.Mesh(V, np.array([[0, 1, 7]]))
+    with pytest.raises(ValueError, match=r"not finite"):
+        airbrush.Mesh(np.array([[0, 0, np.nan], [1, 0, 0], [0, 1, 0]]), np.array([[0, 1, 2]]))
+    with pytest.raises(ValueError, match="every face is degenerate"):
+        airbrush.Mesh(V, np.array([[0, 1, 2]]))
+    with pytest.raises(FileNotFoundError, match=r"^/nonexistent/head\.obj: no such file"):
+        airbrush.Mesh.load("/nonexistent/head.obj")
+    with pytest.raises(ValueError, match="builtin:teapot"):
+        airbrush.Mesh.load("builtin:teapot")
+
+
+def shared_meshes(shared):
+    return [p for p in sorted((shared / "meshes" / "human").glob("*")) if p.suffix in (".obj", ".glb", ".off")][:3]
+
+
+TIMES = ("load_ms", "topology_ms")
+
+
+def test_info_agrees_with_the_cli(shared):
+    for path in shared_meshes(shared):
+        ours = airbrush.Mesh.load(str(path)).info()
+        cli = run_cli("info", path, "--json")
+        for key in TIMES:
+            assert ours.pop(key) >= 0
+            cli.pop(key)
+        assert ours == cli, path
+
+
+def test_lines_agree_with_the_cli(shared):
+    for path in shared_meshes(shared):
+        mesh = airbrush.Mesh.load(str(path))
+        for view in (("--view-dir", "0,0,-1"), ("--eye", "0.3,0.2,3")):
+            key = view[0][2:].replace("-", "_")
+            vec = [float(x) for x in view[1].split(",")]
+            ours = airbrush.lines(mesh, **{key: vec}, crease=40)
+            cli = run_cli("lines", path, *view, "--crease", 40, "--json", "--edges")
+            for kind, edges in ours["edges"].items():
+                assert ours["counts"][kind] == cli[kind] == len(edges), (path, view, kind)
+                assert edges.tolist() == cli["edge_lists"][kind], (path, view, kind)
+    with pytest.raises(ValueError, match="give exactly one of eye or view_dir"):
+        airbrush.lines(mesh)
+
+
+def test_strokes_of_a_sphere_are_one_closed_circular_contour():
+    sphere = airbrush.Mesh.load("builtin:sphere:96")
+    strokes = airbrush.strokes(sphere, 200, 200, ortho=True, margin=0.0)
+    contours = [s for s in strokes if s["kind"] == "contour"]
+    assert len(contours) == 1 and contours[0]["closed"] and contours[0]["visible"]
+    p = contours[0]["points"]
+    assert p.shape[1] == 4 and p.dtype == np.float32
+    r = np.hypot(p[:, 0] - 100.0, p[:, 1] - 100.0)
+    assert abs(r.mean() - 100.0) < 1.0 and r.std() < 0.5, "the sphere touches the image sides"
+    assert ((p[:, 3] >= 0) & (p[:, 3] <= 1)).all()
+    with pytest.raises(ValueError, match="^size: must be"):
+        airbrush.strokes(sphere, 0, 10)
