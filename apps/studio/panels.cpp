@@ -259,6 +259,9 @@ void StudioApp::draw_lines_panel() {
   }
   ImGui::SliderFloat("hidden lines", &st.hidden_opacity, 0.0f, 1.0f,
                      st.hidden_opacity > 0.0f ? "%.2f" : "off");
+  if (st.hidden_opacity > 0.0f)
+    ImGui::SliderFloat("hidden dashes", &st.hidden_dash_pixels, 0.0f, 40.0f,
+                       st.hidden_dash_pixels > 0.0f ? "%.0f px" : "solid");
   ImGui::SliderFloat("image blur", &doc_.look.blur_pixels, 0.0f, 8.0f, "%.1f px");
   ImGui::End();
 }

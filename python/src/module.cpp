@@ -102,8 +102,8 @@ nlohmann::json json_from_python(const py::handle& value, const std::string& wher
 
 namespace {
 
-// The one-line messages of the CLI as Python exceptions: a missing file FileNotFoundError, a file that
-// cannot be written OSError, an internal failure RuntimeError, any other bad input ValueError.
+// The one-line messages of the CLI as Python exceptions: a missing file or folder FileNotFoundError, a file
+// that cannot be written OSError, an internal failure RuntimeError, any other bad input ValueError.
 void translate_errors() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -112,11 +112,12 @@ void translate_errors() {
       const std::string what = e.what();
       if (e.kind() == Error::Kind::internal)
         PyErr_SetString(PyExc_RuntimeError, what.c_str());
-      else if (what.find("no such file") != std::string::npos)
+      else if (what.find("no such file") != std::string::npos ||
+               what.find("does not exist") != std::string::npos)
         PyErr_SetString(PyExc_FileNotFoundError, what.c_str());
       else if (what.find("cannot write") != std::string::npos ||
-               what.find("not writable") != std::string::npos ||
-               what.find("cannot create") != std::string::npos ||
+               what.find("write failed") != std::string::npos ||
+               what.find("cannot replace the file") != std::string::npos ||
                what.find("permission") != std::string::npos)
         PyErr_SetString(PyExc_OSError, what.c_str());
       else

@@ -99,3 +99,25 @@ TEST(StrokeStrips, FewerThanTwoDistinctPointsDrawNothing) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(StrokeStrips, VerticesCarryTheirDistanceAlongTheStrokeForDashes) {
+  Stroke s;
+  for (int i = 0; i <= 10; ++i) s.points.emplace_back(10.0f + 3.0f * i, 20.0f, 1.0f, 0.5f);
+  StrokeStyle style;
+  style.dash_pixels = 6.0f;
+  std::vector<StripVertex> strip;
+  append_stroke_strip(s, style, strip);
+  ASSERT_FALSE(strip.empty());
+  for (std::size_t i = 0; i + 1 < strip.size(); ++i) {
+    EXPECT_LE(strip[i].arc, strip[i + 1].arc) << i;
+    EXPECT_EQ(strip[i].dash, 6.0f);
+    EXPECT_NEAR(strip[i].arc, strip[i].position.x - 10.0f, 1e-4f) << "pixels along a straight stroke";
+  }
+  EXPECT_NEAR(strip.back().arc, 31.0f, 1e-4f) << "the end's fringe a pixel beyond it";
+}
+
+}  // namespace
+}  // namespace airbrush

@@ -67,6 +67,7 @@ TEST(Look, BadStrokeSettingsNameTheFileAndKey) {
   for (const char* bad :
        {R"({"lines": {"width_by_depth": 3}})", R"({"lines": {"width_by_curvature": -1}})",
         R"({"lines": {"hidden_opacity": 2}})", R"({"lines": {"warm_blend": -0.1}})",
+        R"({"lines": {"hidden_dash_pixels": -3}})", R"({"lines": {"hidden_dash_pixels": "6"}})",
         R"({"lines": {"suggestive_threshold": -1}})", R"({"lines": {"suggestive": {"width": -2}}})",
         R"({"lines": {"curvature_ridge": {"colour": "#ffffff"}}})"})
     EXPECT_EQ(error_of(bad).rfind("look.json: lines.", 0), 0u) << bad << ": " << error_of(bad);

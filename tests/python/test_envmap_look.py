@@ -1,5 +1,6 @@
 """Shading models and looks, against the CLI."""
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -81,3 +82,13 @@ def test_looks_round_trip_with_attribute_access(out):
         look.no_such_field
     with pytest.raises(FileNotFoundError, match="no such file"):
         airbrush.Look.load("/nonexistent/look.json")
+    with pytest.raises(FileNotFoundError, match=r"^/nonexistent/dir/look\.json: folder /nonexistent/dir does not exist"):
+        look.save("/nonexistent/dir/look.json")
+    (out / "readonly").mkdir(exist_ok=True)
+    (out / "readonly").chmod(0o500)
+    try:
+        if not os.access(out / "readonly", os.W_OK):  # root writes anywhere
+            with pytest.raises(OSError, match="cannot"):
+                look.save(out / "readonly" / "look.json")
+    finally:
+        (out / "readonly").chmod(0o700)

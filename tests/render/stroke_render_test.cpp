@@ -195,3 +195,39 @@ TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(StrokeRender, HiddenLinesAreDrawnFaintOrDashedOnRequest) {
+  test::gl();
+  auto torus = topology_of("builtin:torus:48");
+  Renderer r(torus);
+  r.set_map(flat_map());
+  CameraParams cp;
+  cp.orthographic = true;
+  cp.view_dir = glm::vec3(0.0f, -0.5f, -1.0f);  // part of the inner contour lies behind the tube
+  auto total_darkness = [&](float hidden_opacity, float dash) {
+    Look look = flat_look();
+    look.strokes.hidden_opacity = hidden_opacity;
+    look.strokes.hidden_dash_pixels = dash;
+    r.set_look(look);
+    const std::vector<float> d =
+        darkness(render(r, *torus, cp, 256, true), render(r, *torus, cp, 256, false));
+    double sum = 0;
+    for (float v : d) sum += std::max(v, 0.0f);
+    return sum;
+  };
+  const double none = total_darkness(0.0f, 0.0f), solid = total_darkness(1.0f, 0.0f),
+               dashed = total_darkness(1.0f, 10.0f);
+  const double hidden_solid = solid - none, hidden_dashed = dashed - none;
+  EXPECT_GT(hidden_solid, 0.01 * none) << "the hidden parts show when asked for";
+  std::cout << "[ hidden ] solid " << hidden_solid << ", dashed " << hidden_dashed << " (visible " << none
+            << ")\n";
+  // Dashes are on for 60% of their period (their ends softened): a little over half the ink.
+  EXPECT_GT(hidden_dashed, 0.4 * hidden_solid);
+  EXPECT_LT(hidden_dashed, 0.8 * hidden_solid);
+}
+
+}  // namespace
+}  // namespace airbrush

@@ -80,8 +80,10 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   // The strip's normal is the left of the direction in y-up terms, which on a y-down screen is the right:
   // the surface's side is +normal when it lies on the stroke's right (inside = -1).
   const bool one_sided = style.one_sided && stroke.inside != 0;
+  const float dash = style.dash_pixels > 0.0f ? style.dash_pixels : 0.0f;
   const float inside_sign = stroke.inside < 0 ? 1.0f : -1.0f;
-  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper) {
+  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper,
+                  float s) {
     const glm::vec4 q = p[i];
     const float w = q.w;
     const float half = 0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) *
@@ -91,14 +93,15 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     if (one_sided) {
       // From a pixel outside the line to its full width inside, on the surface's side (`inside` sign).
       const glm::vec2 in = normal * inside_sign;
-      out.push_back({at - in * (kFringe * mitre), -kFringe, half, softness, opacity, w, 1.0f});
+      out.push_back({at - in * (kFringe * mitre), -kFringe, half, softness, opacity, w, 1.0f, s, dash});
       out.push_back({at + in * ((2.0f * half + kFringe) * mitre), 2.0f * half + kFringe, half, softness,
-                     opacity, w, 1.0f});
+                     opacity, w, 1.0f, s, dash});
       return;
     }
     const float reach = half + kFringe;
     for (float side : {-1.0f, 1.0f})
-      out.push_back({at + normal * (side * reach * mitre), side * reach, half, softness, opacity, w});
+      out.push_back(
+          {at + normal * (side * reach * mitre), side * reach, half, softness, opacity, w, 0.0f, s, dash});
   };
   auto taper_at = [&](float s) {
     if (closed || !(style.taper_pixels > 0.0f)) return 1.0f;
@@ -121,7 +124,7 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   float mitre;
   if (!closed) {  // a fringe beyond the first end
     const glm::vec2 d = direction(0, 1);
-    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f));
+    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f), -kFringe);
   }
   auto sharp = [&](std::size_t i) {  // a turn at point i sharp enough for a bevel
     if (!closed && (i == 0 || i + 1 == n)) return false;
@@ -130,23 +133,25 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   for (std::size_t i = 0; i < n; ++i) {
     if (sharp(i)) {  // the incoming segment's end, then the outgoing one's start (a closed stroke's first
                      // point: the outgoing only, its incoming end closes the strip)
-      if (i > 0) emit(glm::vec2(p[i]), perpendicular(direction(i - 1, i)), 1.0f, i, taper_at(arc[i]));
-      emit(glm::vec2(p[i]), perpendicular(direction(i, i + 1 < n ? i + 1 : 0)), 1.0f, i, taper_at(arc[i]));
+      if (i > 0) emit(glm::vec2(p[i]), perpendicular(direction(i - 1, i)), 1.0f, i, taper_at(arc[i]), arc[i]);
+      emit(glm::vec2(p[i]), perpendicular(direction(i, i + 1 < n ? i + 1 : 0)), 1.0f, i, taper_at(arc[i]),
+           arc[i]);
       continue;
     }
     join(i, normal, mitre);
-    emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]));
+    emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]), arc[i]);
   }
   if (closed) {
+    const float closing = total + glm::length(glm::vec2(p[0]) - glm::vec2(p[n - 1]));
     if (sharp(0)) {
-      emit(glm::vec2(p[0]), perpendicular(direction(n - 1, 0)), 1.0f, 0, 1.0f);
+      emit(glm::vec2(p[0]), perpendicular(direction(n - 1, 0)), 1.0f, 0, 1.0f, closing);
     } else {
       join(0, normal, mitre);
-      emit(glm::vec2(p[0]), normal, mitre, 0, 1.0f);
+      emit(glm::vec2(p[0]), normal, mitre, 0, 1.0f, closing);
     }
   } else {
     const glm::vec2 d = direction(n - 2, n - 1);
-    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total));
+    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total), total + kFringe);
   }
   return out.size() - first;
 }

@@ -285,6 +285,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
       read_style(*l, "curvature_valley", st.curvature_valley);
       st.suggestive_threshold = read_range(*l, "suggestive_threshold", st.suggestive_threshold, 0.0f, 1e6f);
       st.hidden_opacity = read_range(*l, "hidden_opacity", st.hidden_opacity, 0.0f, 1.0f);
+      st.hidden_dash_pixels = read_range(*l, "hidden_dash_pixels", st.hidden_dash_pixels, 0.0f, 1000.0f);
       st.curvature_threshold = read_range(*l, "curvature_threshold", st.curvature_threshold, 0.0f, 1e6f);
       st.curvature_low_threshold =
           read_range(*l, "curvature_low_threshold",
@@ -359,6 +360,7 @@ nlohmann::json to_json(const Look& look) {
   lines["curvature_valley"] = style_json(look.strokes.curvature_valley);
   lines["suggestive_threshold"] = look.strokes.suggestive_threshold;
   lines["hidden_opacity"] = look.strokes.hidden_opacity;
+  lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;
   lines["curvature_threshold"] = look.strokes.curvature_threshold;
   lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
   return {{"version", Look::kVersion},

@@ -50,6 +50,8 @@ struct StrokeLook {
   float suggestive_threshold = 20.0f;
   /// Hidden parts of strokes drawn at this fraction of their opacity (0: not drawn, the default).
   float hidden_opacity = 0.0f;
+  /// Hidden parts dashed with this period in pixels (0: solid, faint).
+  float hidden_dash_pixels = 0.0f;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
 };

@@ -105,7 +105,9 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
                         reinterpret_cast<const void*>(offsetof(StripVertex, warm)));
   glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
                         reinterpret_cast<const void*>(offsetof(StripVertex, one_sided)));
-  for (GLuint a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, arc)));
+  for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
   glBindVertexArray(0);
 
   glGenTextures(1, &map_texture_);

@@ -63,6 +63,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     kind_begin[order] = counts.size();
     StrokeStyle hidden = style;  // hidden parts, when drawn: faint
     hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
+    hidden.dash_pixels = sl.hidden_dash_pixels;
     for (const Stroke& s : view_strokes_) {
       if (s.kind != k || (!s.visible && !(sl.hidden_opacity > 0.0f))) continue;
       const std::size_t first = strip_vertices_.size();

@@ -4,6 +4,7 @@
 in vec4 v_profile;
 in float v_warm;
 in float v_one_sided;
+in vec2 v_dash;
 out vec4 frag_color;
 void main() {
   float half_width = v_profile.y;
@@ -16,6 +17,11 @@ void main() {
   } else {
     float inner = half_width * (1.0 - v_profile.z);
     a = v_profile.w * (1.0 - smoothstep(inner - 0.5, half_width + 0.5, abs(v_profile.x)));
+  }
+  // Dashes: on for 60% of each period, their ends softened over a pixel.
+  if (v_dash.y > 0.0) {
+    float along = mod(v_dash.x, v_dash.y);
+    a *= clamp(min(along, 0.6 * v_dash.y - along) + 0.5, 0.0, 1.0);
   }
   if (a <= 0.0) discard;
   frag_color = vec4(a, a * v_warm, a * (1.0 - v_warm), a);
