@@ -47,8 +47,8 @@ glm::vec3 vec3_of(const py::handle& value, const std::string& where);
 
 /// An image from an (H, W, 3|4) array: floats are linear, uint8 sRGB. Throws Error(where, ...).
 Image image_of(const py::array& array, const std::string& where);
-/// An (H, W, 4) float32 array (linear) holding a copy of `image`.
-py::array_t<float> array_of(const Image& image);
+/// An (H, W, 4) float32 array (linear) of `image`'s pixels, taken over without a copy.
+py::array_t<float> array_of(Image&& image);
 
 /// JSON to Python values (through the json module) and back; errors name `where`.
 py::object json_to_python(const nlohmann::json& j);

@@ -46,7 +46,7 @@ py::array_t<float> finish(SphereMap map, const PostKeywords& k) {
     py::gil_scoped_release release;
     apply_post(map, post);
   }
-  return array_of(map.image);
+  return array_of(std::move(map.image));
 }
 
 int checked_size(int size) {
@@ -160,7 +160,7 @@ sRGB), as `airbrush envmap sphere`; circle (cx, cy, r) in pixels, found automati
           py::gil_scoped_release release;
           return from_regions(art, s.regions, n, pm);
         }();
-        return array_of(map.image);
+        return array_of(std::move(map.image));
       },
       py::arg("spec"), py::kw_only(), py::arg("size") = py::none(), py::arg("param") = py::none(),
       R"(A map from triangles of an artwork placed on the sphere: a regions spec file or dict (see
@@ -178,7 +178,7 @@ docs/SHADING.md), as `airbrush envmap regions`.)");
           finish_disk(map);
           return resample(map, target, map.size());
         }();
-        return array_of(out.image);
+        return array_of(std::move(out.image));
       },
       py::arg("map"), py::arg("to"), py::kw_only(), py::arg("from_") = "orthographic",
       "A map converted between parameterizations (orthographic, equal-angle, equal-area), as `airbrush "

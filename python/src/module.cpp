@@ -81,10 +81,10 @@ Image image_of(const py::array& array, const std::string& where) {
   return image;
 }
 
-py::array_t<float> array_of(const Image& image) {
-  py::array_t<float> out({image.height, image.width, 4});
-  std::memcpy(out.mutable_data(), image.pixels.data(), image.pixels.size() * sizeof(glm::vec4));
-  return out;
+py::array_t<float> array_of(Image&& image) {
+  auto* pixels = new std::vector<glm::vec4>(std::move(image.pixels));
+  py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<glm::vec4>*>(p); });
+  return py::array_t<float>({image.height, image.width, 4}, &pixels->front().x, owner);
 }
 
 py::object json_to_python(const nlohmann::json& j) {

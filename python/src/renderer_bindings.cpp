@@ -87,10 +87,7 @@ class PyRenderer {
             });
     }
     if (srgb) return std::move(*srgb);
-    // The rendered pixels themselves, handed to NumPy without a copy.
-    auto* pixels = new std::vector<glm::vec4>(std::move(image.pixels));
-    py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<glm::vec4>*>(p); });
-    return py::array_t<float>({image.height, image.width, 4}, &pixels->front().x, owner);
+    return array_of(std::move(image));  // the rendered pixels themselves
   }
 
   std::string gl_description() const { return gl_->description(); }

@@ -26,6 +26,7 @@ def cli_map(out, *args):
 def test_palette_equals_the_cli(out):
     m = airbrush.envmap.palette(preset="monk-6", rim="soft", size=128)
     assert m.shape == (128, 128, 4) and m.dtype == np.float32
+    assert not m.flags.owndata, "the map's own pixels, handed over without a copy"
     cli = cli_map(out, "palette", "--preset", "monk-6", "--rim", "soft", "--size", 128)
     assert np.abs(srgb8(m[..., :3]) - cli[..., :3]).max() <= 1
     three = airbrush.envmap.palette(cool="#30204a", mid="#b07060", warm="#ffe0c0", size=64, param="equal-area")
