@@ -8,9 +8,7 @@
 
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/image_io.h"
-#include "airbrush/look/look_map.h"
-#include "airbrush/render/gl_context.h"
-#include "airbrush/render/render_vector.h"
+#include "airbrush/render/portrait.h"
 #include "airbrush/vector/vector_file.h"
 #include "bench_support.h"
 
@@ -20,23 +18,23 @@ namespace {
 void dragon_vector_vs_png(benchmark::State& state, VectorStrokes strokes, const char* extension) {
   const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
   if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  static std::unique_ptr<HeadlessGl> gl = HeadlessGl::create();
   static auto mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
-  gl->make_current();
-  Renderer renderer(mesh);
+  PortraitRenderer portrait;
   const Look look = default_look();
-  renderer.set_map(build_map(look));
-  renderer.set_look(look);
-  FrameSettings frame;
-  frame.camera = frame_camera(CameraParams{}, bounding_sphere(mesh->positions), 1920, 1080);
+  PortraitRequest request;
+  request.width = 1920, request.height = 1080;
   VectorOptions options;
   options.strokes = strokes;
   const std::string png = "/tmp/airbrush_bench_vector.png",
                     vector = std::string("/tmp/airbrush_bench_vector") + extension;
   PenTravel pen;
-  auto export_png = [&] { write_image(renderer.render(frame), png); };
+  Image image;
+  auto export_png = [&] {
+    portrait.render_into(mesh, look, request, image);
+    write_image(image, png);
+  };
   auto export_vector = [&] {
-    const VectorDrawing drawing = render_vector_drawing(renderer, frame, options, true);
+    const VectorDrawing drawing = portrait.render_vector(mesh, look, request, options, true);
     write_vector_file(drawing, vector);
     pen = pen_travel(drawing);
   };

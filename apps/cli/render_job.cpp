@@ -139,24 +139,13 @@ RenderJob check_render_job(const RenderOptions& o) {
   return job;
 }
 
-RenderSession::RenderSession() = default;
-RenderSession::~RenderSession() {
-  renderer_.reset();  // before the context it lives in
-}
-
 void RenderSession::use_mesh(const RenderJob& job) {
   const std::string key = job.options.mesh + (job.options.keep_orientation ? "\n1" : "\n0");
-  if (renderer_ && key == mesh_key_) return;
-  renderer_.reset();
+  if (topology_ && key == mesh_key_) return;
   topology_.reset();
   mesh_key_.clear();
   LoadedMesh loaded = load_topology(job.options.mesh, {job.options.keep_orientation});
   topology_ = std::make_shared<const MeshTopology>(std::move(loaded.topology));
-  sphere_ = bounding_sphere(topology_->positions);
-  if (!gl_) gl_ = HeadlessGl::create();
-  renderer_ = std::make_unique<Renderer>(topology_);
-  renderer_look_key_.clear();
-  renderer_map_key_.clear();
   mesh_key_ = key;
   ++meshes_loaded_;
 }
@@ -168,7 +157,6 @@ void RenderSession::load_look(const RenderJob& job) {
   look_path_ = job.options.look;
   look_loaded_ = true;
   ++looks_loaded_;
-  map_.reset();
 }
 
 PortraitRequest RenderJob::request(int index) const {
@@ -187,55 +175,32 @@ PortraitRequest RenderJob::request(int index) const {
   return r;
 }
 
-void RenderSession::apply_look(const RenderJob& job) {
-  const RenderOptions& o = job.options;
-  const Look look = requested_look(look_, job.request(0));
-  // With --matcap the image is a standard orthographic matcap; the map keeps its own texels where it can.
-  const std::string map_key = look_path_ + "\n" + o.matcap + "\n" + o.light;
-  if (!map_ || map_key != map_key_) {
-    map_.reset();
-    map_ = build_map(look, job.light);
-    map_key_ = map_key;
-    renderer_map_key_.clear();
-    ++maps_built_;
-  }
-  if (renderer_map_key_ != map_key_) {
-    renderer_->set_map(*map_);
-    renderer_map_key_ = map_key_;
-  }
-  const std::string look_key = map_key_ + "\n" + o.background;
-  if (renderer_look_key_ != look_key) {
-    renderer_->set_look(look);
-    renderer_look_key_ = look_key;
-  }
-}
-
 Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings& frame) {
   load_look(job);  // first: a bad look is reported before a large mesh is loaded
   use_mesh(job);
-  apply_look(job);
-  frame = portrait_frame(job.request(index), sphere_, look_);
-  return *renderer_;
+  frame = portrait_.prepare(topology_, look_, job.request(index));
+  return portrait_.renderer();
 }
 
 RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
   Result result;
   const std::vector<std::string> files = job.outputs();
+  load_look(job);  // first: a bad look is reported before a large mesh is loaded
+  use_mesh(job);
   for (int i = job.frames.first; i <= job.frames.last; ++i) {
-    FrameSettings frame;
-    Renderer& renderer = prepare(job, i, frame);
     const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
     if (job.vector_output) {
-      const VectorDrawing drawing = render_vector_drawing(renderer, frame, job.vector, job.embed_shading);
+      const VectorDrawing drawing =
+          portrait_.render_vector(topology_, look_, job.request(i), job.vector, job.embed_shading);
       result.pen = pen_travel(drawing);
       if (!file.empty()) write_vector_file(drawing, file);
     } else {
-      const Image image = renderer.render(frame);
-      if (!file.empty()) write_image(image, file);
+      portrait_.render_into(topology_, look_, job.request(i), frame_);
+      if (!file.empty()) write_image(frame_, file);
     }
     ++result.frames;
-    result.lines = renderer.stats().lines_drawn;
-    result.segments = renderer.stats().segments_drawn;
+    result.lines = portrait_.renderer().stats().lines_drawn;
+    result.segments = portrait_.renderer().stats().segments_drawn;
     if (on_frame) on_frame();
   }
   result.triangles = topology_ ? topology_->face_count() : 0;

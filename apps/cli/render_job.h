@@ -64,12 +64,10 @@ struct RenderJob {
 /// Error naming the option.
 RenderJob check_render_job(const RenderOptions& o);
 
-/// Renders jobs in one GL context, reusing the mesh, look and map of the previous job when they are the same.
+/// Renders jobs through one PortraitRenderer (one GL context), reusing the mesh, look and map of the
+/// previous job when they are the same.
 class RenderSession {
  public:
-  RenderSession();
-  ~RenderSession();
-
   struct Result {
     int frames = 0;  ///< frames written
     std::size_t triangles = 0, lines = 0, segments = 0;
@@ -85,25 +83,21 @@ class RenderSession {
   /// How often a mesh, a look and a map were loaded or built (not reused from the previous job).
   int meshes_loaded() const { return meshes_loaded_; }
   int looks_loaded() const { return looks_loaded_; }
-  int maps_built() const { return maps_built_; }
-  const HeadlessGl& gl() const { return *gl_; }
+  int maps_built() const { return portrait_.maps_built(); }
+  const HeadlessGl& gl() { return portrait_.gl(); }
 
  private:
   void load_look(const RenderJob& job);
   void use_mesh(const RenderJob& job);
-  /// The job's map and line styles on the renderer, the map built again only when its source changed.
-  void apply_look(const RenderJob& job);
 
-  std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
+  PortraitRenderer portrait_;
   std::string mesh_key_;
   std::shared_ptr<const MeshTopology> topology_;
-  BoundingSphere sphere_;
-  std::unique_ptr<Renderer> renderer_;
   bool look_loaded_ = false;
-  std::string look_path_, map_key_, renderer_map_key_, renderer_look_key_;
+  std::string look_path_;
   Look look_;
-  std::optional<SphereMap> map_;
-  int meshes_loaded_ = 0, looks_loaded_ = 0, maps_built_ = 0;
+  Image frame_;  ///< the last frame, its memory reused
+  int meshes_loaded_ = 0, looks_loaded_ = 0;
 };
 
 }  // namespace airbrush::cli

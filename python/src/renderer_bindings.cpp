@@ -1,4 +1,4 @@
-// airbrush.Renderer: headless renders (EGL) as NumPy arrays, through the same request rule as `airbrush
+// airbrush.Renderer: headless renders (EGL) as NumPy arrays, through the same PortraitRenderer as `airbrush
 // render` (portrait.h), so the same keywords give the CLI's picture. One GL context per Renderer; the mesh's
 // GPU copy and the map are kept while consecutive calls share them.
 #include <mutex>
@@ -8,9 +8,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/parallel.h"
 #include "airbrush/image/color.h"
-#include "airbrush/look/look_map.h"
-#include "airbrush/render/gl_context.h"
-#include "airbrush/render/renderer.h"
+#include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
 #include "bindings.h"
 
@@ -22,12 +20,7 @@ class PyRenderer {
   PyRenderer(int width, int height) : width_(width), height_(height) {
     portrait_request(width, height, {});  // checks the size
     py::gil_scoped_release release;
-    gl_ = HeadlessGl::create();
-  }
-  ~PyRenderer() {
-    std::lock_guard lock(mutex_);
-    if (gl_) gl_->make_current();
-    renderer_.reset();  // in its context
+    portrait_.gl();
   }
 
   py::array render(const PyMesh& mesh, const PyLook* look, const ViewKeywords& view,
@@ -35,19 +28,14 @@ class PyRenderer {
     PortraitRequest request = portrait_request(width_, height_, view);
     request.lines = lines;
     request.blur = blur;
-    std::optional<Image> matcap_image;
+    std::optional<SphereMap> matcap_map;  // an array: an orthographic matcap, as is
     if (matcap && (py::isinstance<py::str>(*matcap) || py::hasattr(*matcap, "__fspath__")))
       request.matcap = py::str(py::module_::import("os").attr("fspath")(*matcap));
     else if (matcap)
-      matcap_image = image_of(matcap->cast<py::array>(), "matcap");
+      matcap_map = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
+    if (matcap_map && matcap_map->image.width != matcap_map->image.height)
+      throw Error("matcap", "a matcap must be square");
     const Look base = look ? look->look : default_look();
-    const Look drawn = requested_look(base, request);
-    // The map is built again only when what it is made from changed.
-    std::string map_key = to_json(drawn).dump() + "\n" + request.matcap;
-    if (request.light)
-      map_key += "\n" + std::to_string(request.light->x) + "," + std::to_string(request.light->y) + "," +
-                 std::to_string(request.light->z);
-    if (matcap_image) map_key.clear();
     Image image;
     std::optional<py::array_t<std::uint8_t>> srgb;
     std::uint8_t* px = nullptr;
@@ -55,27 +43,11 @@ class PyRenderer {
     {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
-      gl_->make_current();
-      if (!renderer_ || mesh.topology != mesh_) {
-        renderer_.reset();
-        renderer_ = std::make_unique<Renderer>(mesh.topology);
-        mesh_ = mesh.topology;
-        map_key_.clear();
-      }
-      if (matcap_image) {
-        SphereMap map{std::move(*matcap_image), Parameterization::orthographic};
-        if (map.image.width != map.image.height) throw Error("matcap", "a matcap must be square");
-        finish_disk(map);
-        renderer_->set_map(map);
-        map_key_.clear();
-      } else if (map_key != map_key_) {
-        renderer_->set_map(build_map(drawn, request.light));
-        map_key_ = map_key;
-      }
-      renderer_->set_look(drawn);
+      if (matcap_map) finish_disk(*matcap_map);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
-      renderer_->render_into(portrait_frame(request, renderer_->bounds(), base), linear ? image : frame_);
+      portrait_.render_into(mesh.topology, base, request, linear ? image : frame_,
+                            matcap_map ? &*matcap_map : nullptr);
       if (px)
         parallel_for_ranges(
             std::size_t(0), frame_.pixels.size(), 1 << 16, [&](std::size_t lo, std::size_t hi) {
@@ -90,17 +62,14 @@ class PyRenderer {
     return array_of(std::move(image));  // the rendered pixels themselves
   }
 
-  std::string gl_description() const { return gl_->description(); }
+  std::string gl_description() { return portrait_.gl().description(); }
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
   int width_, height_;
   std::mutex mutex_;
-  std::unique_ptr<HeadlessGl> gl_;
-  std::shared_ptr<const MeshTopology> mesh_;
-  std::unique_ptr<Renderer> renderer_;
-  std::string map_key_;
+  PortraitRenderer portrait_;
   Image frame_;  ///< the last sRGB call's linear frame, its memory reused
 };
 

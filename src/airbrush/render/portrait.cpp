@@ -3,6 +3,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "airbrush/look/look_map.h"
+#include "airbrush/render/render_vector.h"
+
 namespace airbrush {
 
 Look requested_look(Look look, const PortraitRequest& request) {
@@ -32,6 +35,68 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
   }
   frame.camera = frame_camera(cp, sphere, request.width, request.height);
   return frame;
+}
+
+PortraitRenderer::PortraitRenderer() = default;
+
+PortraitRenderer::~PortraitRenderer() {
+  if (gl_ && renderer_) gl_->make_current();
+  renderer_.reset();  // in its context
+}
+
+const HeadlessGl& PortraitRenderer::gl() {
+  if (!gl_) gl_ = HeadlessGl::create();
+  return *gl_;
+}
+
+FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                                        const PortraitRequest& request, const SphereMap* map) {
+  gl().make_current();
+  if (!renderer_ || mesh != mesh_) {
+    renderer_.reset();
+    mesh_.reset();
+    renderer_ = std::make_unique<Renderer>(mesh);
+    mesh_ = mesh;
+    map_key_.clear();
+  }
+  const Look drawn = requested_look(look, request);
+  if (map) {
+    renderer_->set_map(*map);
+    map_key_.clear();
+  } else {
+    // The map depends on the shading settings and the light only (not on lines or background).
+    const nlohmann::json j = to_json(drawn);
+    std::string key = j["shading"].dump() + j["light"].dump();
+    if (request.light) key += nlohmann::json({request.light->x, request.light->y, request.light->z}).dump();
+    if (key != map_key_) {
+      map_key_.clear();
+      renderer_->set_map(build_map(drawn, request.light));
+      map_key_ = key;
+      ++maps_built_;
+    }
+  }
+  renderer_->set_look(drawn);
+  return portrait_frame(request, renderer_->bounds(), look);
+}
+
+void PortraitRenderer::render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                                   const PortraitRequest& request, Image& out, const SphereMap* map) {
+  const FrameSettings frame = prepare(mesh, look, request, map);
+  renderer_->render_into(frame, out);
+}
+
+Image PortraitRenderer::render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                               const PortraitRequest& request) {
+  Image out;
+  render_into(mesh, look, request, out);
+  return out;
+}
+
+VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshTopology>& mesh,
+                                              const Look& look, const PortraitRequest& request,
+                                              const VectorOptions& options, bool embed_shading) {
+  const FrameSettings frame = prepare(mesh, look, request);
+  return render_vector_drawing(*renderer_, frame, options, embed_shading);
 }
 
 }  // namespace airbrush

@@ -1,6 +1,8 @@
-// portrait: what a picture is asked for with, as `airbrush render` (and the Python module) take it, turned
-// into what the renderer draws: the look with a matcap or background swapped in, and the frame settings.
-// One rule, so that the CLI, batch jobs and scripts give the same picture for the same request.
+// portrait: the one way to render a picture. A PortraitRequest is what it is asked for with, as `airbrush
+// render` (and the Python module) take it; PortraitRenderer renders a mesh and a look as a request asks, in
+// a headless context of its own, keeping the mesh's GPU copy and the map while consecutive calls share them.
+// The CLI, batch jobs, Python and the benchmarks render through it, so the same request gives the same
+// picture everywhere.
 #pragma once
 
 #include <optional>
@@ -10,7 +12,9 @@
 
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
+#include "airbrush/render/gl_context.h"
 #include "airbrush/render/renderer.h"
+#include "airbrush/vector/vector_drawing.h"
 
 namespace airbrush {
 
@@ -33,5 +37,42 @@ Look requested_look(Look look, const PortraitRequest& request);
 /// The frame settings of `request` for a mesh whose bounding sphere is `sphere`: the camera framed to it
 /// (turned by turntable_degrees), the request's light or else `look`'s key light, lines, blur and method.
 FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSphere& sphere, const Look& look);
+
+class PortraitRenderer {
+ public:
+  PortraitRenderer();  ///< the context is made on first use
+  ~PortraitRenderer();
+  PortraitRenderer(const PortraitRenderer&) = delete;
+  PortraitRenderer& operator=(const PortraitRenderer&) = delete;
+
+  /// Readies the renderer for `mesh`, `look` and `request` (requested_look, its map, portrait_frame) and
+  /// returns the frame to draw; the mesh is uploaded again only when it is another one, the map built again
+  /// only when what it is made from changed. `map`, if given, is the shading model instead of the look's.
+  /// The context is current on the calling thread afterwards. Throws Error.
+  FrameSettings prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                        const PortraitRequest& request, const SphereMap* map = nullptr);
+  /// prepare, then the picture into `out` (linear, straight alpha; its memory reused).
+  void render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                   const PortraitRequest& request, Image& out, const SphereMap* map = nullptr);
+  Image render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+               const PortraitRequest& request);
+  /// prepare, then the picture as a vector drawing (render_vector.h).
+  VectorDrawing render_vector(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                              const PortraitRequest& request, const VectorOptions& options,
+                              bool embed_shading);
+
+  /// The renderer of the last prepared mesh (valid after prepare).
+  Renderer& renderer() { return *renderer_; }
+  const HeadlessGl& gl();
+  /// How often a map was built (not reused).
+  int maps_built() const { return maps_built_; }
+
+ private:
+  std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
+  std::shared_ptr<const MeshTopology> mesh_;
+  std::unique_ptr<Renderer> renderer_;
+  std::string map_key_;  ///< what the renderer's map was made from; empty: unknown
+  int maps_built_ = 0;
+};
 
 }  // namespace airbrush
