@@ -241,8 +241,9 @@ TEST(VectorExport, HiddenLinesOnlyOnRequestInADashedLayer) {
   const std::string view = "builtin:torus --size 200x200 --view-dir 0,-0.5,-1";
   render(view + " -o " + q(dir / "plain.svg"));
   render(view + " --vector-hidden -o " + q(dir / "hidden.svg"));
-  for (const auto& l : svg_layers(dir / "plain.svg")["layers"])
-    EXPECT_EQ(std::string(l["label"]).find("hidden"), std::string::npos);
+  const nlohmann::json plain =
+      svg_layers(dir / "plain.svg");  // kept: a loop over a temporary's member dangles
+  for (const auto& l : plain["layers"]) EXPECT_EQ(std::string(l["label"]).find("hidden"), std::string::npos);
   const auto layers = svg_layers(dir / "hidden.svg")["layers"];
   ASSERT_FALSE(layers.empty());
   const auto& last = layers.back();
