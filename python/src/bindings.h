@@ -39,6 +39,11 @@ struct ViewKeywords {
   float fov = 30.0f;
   std::optional<float> margin;
 };
+/// The view keywords as the bindings receive them, gathered.
+ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
+                           std::optional<py::object> target, std::optional<py::object> up, bool ortho,
+                           std::optional<float> fov, std::optional<float> margin,
+                           std::optional<py::object> light);
 /// The request for a width x height picture from `view` (camera and light), checked as the CLI checks it.
 PortraitRequest portrait_request(int width, int height, const ViewKeywords& view);
 

@@ -87,6 +87,18 @@ py::array_t<float> array_of(Image&& image) {
   return py::array_t<float>({image.height, image.width, 4}, &pixels->front().x, owner);
 }
 
+ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
+                           std::optional<py::object> target, std::optional<py::object> up, bool ortho,
+                           std::optional<float> fov, std::optional<float> margin,
+                           std::optional<py::object> light) {
+  ViewKeywords v;
+  v.view_dir = view_dir, v.eye = eye, v.target = target, v.up = up, v.light = light;
+  v.ortho = ortho;
+  if (fov) v.fov = *fov;
+  v.margin = margin;
+  return v;
+}
+
 py::object json_to_python(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
@@ -257,18 +269,6 @@ py::list strokes(const PyMesh& mesh, int width, int height, const PyLook* look, 
     out.append(d);
   }
   return out;
-}
-
-ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
-                           std::optional<py::object> target, std::optional<py::object> up, bool ortho,
-                           std::optional<float> fov, std::optional<float> margin,
-                           std::optional<py::object> light) {
-  ViewKeywords v;
-  v.view_dir = view_dir, v.eye = eye, v.target = target, v.up = up, v.light = light;
-  v.ortho = ortho;
-  if (fov) v.fov = *fov;
-  v.margin = margin;
-  return v;
 }
 
 }  // namespace

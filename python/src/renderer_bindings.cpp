@@ -90,12 +90,8 @@ reusable across many frames and meshes.)")
              bool ortho, std::optional<float> fov, std::optional<float> margin,
              std::optional<py::object> light, std::optional<py::object> matcap, bool lines, bool blur,
              bool linear) {
-            ViewKeywords v;
-            v.view_dir = view_dir, v.eye = eye, v.target = target, v.up = up, v.light = light;
-            v.ortho = ortho;
-            if (fov) v.fov = *fov;
-            v.margin = margin;
-            return r.render(mesh, look, v, matcap, lines, blur, linear);
+            return r.render(mesh, look, view_keywords(view_dir, eye, target, up, ortho, fov, margin, light),
+                            matcap, lines, blur, linear);
           },
           py::arg("mesh"), py::arg("look") = nullptr, py::kw_only(), py::arg("view_dir") = py::none(),
           py::arg("eye") = py::none(), py::arg("target") = py::none(), py::arg("up") = py::none(),
