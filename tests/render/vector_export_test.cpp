@@ -273,6 +273,7 @@ TEST(VectorExport, TurntablesWriteOneFilePerFrameAndErrorsAreOneLine) {
   one_line_error("--line-method cpu -o " + q(kept), "--line-method:");
   one_line_error("--vector-strokes dotted -o " + q(kept), "--vector-strokes:");
   one_line_error("--vector-shading maybe -o " + q(kept), "--vector-shading:");
+  one_line_error("--vector-merge -1 -o " + q(kept), "--vector-merge:");
   one_line_error("-o /nonexistent-folder/x.svg", "/nonexistent-folder/x.svg:");
   one_line_error("-o " + q(dir / "x.eps"), (dir / "x.eps").string() + ":");
   std::stringstream still;
