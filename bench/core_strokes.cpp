@@ -61,12 +61,13 @@ void BM_DragonStrokes(benchmark::State& state) {
   double brute_s = 0, strokes_s = 0, contour_s = 0, chain_s = 0;
   std::vector<ContourSegment> segments;
   ContourScratch contour_scratch;
+  ChainScratch chain_scratch;
   std::vector<ContourChain> chains;
   for (auto _ : state) {
     brute_s = bench::median_seconds(5, [&] { extract_lines(t, c.line_view, params, lines, scratch); });
     contour_s =
         bench::median_seconds(5, [&] { extract_contours(t, c.line_view, segments, contour_scratch); });
-    chain_s = bench::median_seconds(5, [&] { chain_contours(segments, chains); });
+    chain_s = bench::median_seconds(5, [&] { chain_contours(segments, chains, true, &chain_scratch); });
     strokes_s = bench::median_seconds(5, [&] {
       build_view_strokes(t, c, contours, &depth, &hierarchy, nullptr, strokes, &stats, &stroke_scratch);
     });

@@ -1,6 +1,7 @@
 #include "airbrush/lines/chains.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 
 #include <glm/geometric.hpp>
@@ -163,69 +164,97 @@ void chain_undirected(std::span<const ContourSegment> segments, std::vector<Cont
 
 }  // namespace
 
-void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out, bool directed) {
-  out.clear();
+namespace {
+
+std::uint64_t edge_key(const ContourPoint& p) {
+  return std::uint64_t(p.edge.x) << 32 | p.edge.y;
+}
+
+// The directed successors: next[s] is the segment that starts on the edge where s ends (on a non-manifold
+// edge, the lowest-numbered such segment other than s), found through an open-addressing table of segment
+// numbers hashed by their start edge rather than by a sort. The table holds only the numbers (4 bytes a
+// slot, so it stays in cache); a probe compares against the segment itself, which lies near the one asking,
+// since segments come in face order and faces in spatial order.
+void directed_successors(std::span<const ContourSegment> segments, ChainScratch& sc) {
+  const std::size_t n = segments.size();
+  std::size_t slots = 16;
+  while (slots < 2 * n) slots <<= 1;
+  const int shift = 64 - std::countr_zero(slots);
+  const std::size_t mask = slots - 1;
+  auto home = [&](std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift); };
+  std::vector<std::uint32_t>& table = sc.table;
+  table.assign(slots, kNone);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    std::size_t i = home(edge_key(segments[s].from));
+    while (table[i] != kNone) i = (i + 1) & mask;
+    table[i] = s;
+  }
+  sc.next.resize(n);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    const ContourPoint& to = segments[s].to;
+    std::uint32_t best = kNone;
+    for (std::size_t i = home(edge_key(to)); table[i] != kNone; i = (i + 1) & mask) {
+      const std::uint32_t other = table[i];
+      if (other != s && other < best && segments[other].from.edge == to.edge) best = other;
+    }
+    sc.next[s] = best;
+  }
+}
+
+// The slot for the next chain of `out`, reusing an earlier call's buffers.
+ContourChain& next_chain(std::vector<ContourChain>& out, std::size_t& used) {
+  if (used == out.size()) out.emplace_back();
+  ContourChain& c = out[used++];
+  c.closed = false;
+  return c;
+}
+
+}  // namespace
+
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out, bool directed,
+                    ChainScratch* scratch) {
   if (!directed) {
+    out.clear();
     chain_undirected(segments, out);
     return;
   }
+  ChainScratch local;
+  ChainScratch& sc = scratch ? *scratch : local;
   const std::size_t n = segments.size();
-  auto key = [](const ContourPoint& p) { return std::uint64_t(p.edge.x) << 32 | p.edge.y; };
-  // The segments by the edge they start on (key, segment), sorted: a segment's successor starts where it
-  // ends.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> by_start(n);
-  for (std::uint32_t s = 0; s < n; ++s) by_start[s] = {key(segments[s].from), s};
-  parallel_sort(by_start.begin(), by_start.end());
-  std::vector<std::uint32_t> next(n, kNone);
-  std::vector<std::uint8_t> has_previous(n, 0);
-  parallel_for_ranges(std::size_t{0}, n, 1 << 12, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s) {
-      const std::uint64_t k = key(segments[s].to);
-      auto it =
-          std::lower_bound(by_start.begin(), by_start.end(), std::pair<std::uint64_t, std::uint32_t>(k, 0));
-      // On a manifold edge one other segment starts there; at a non-manifold edge the first one that is not
-      // this segment (the chain may then end at a branch that another chain takes).
-      for (; it != by_start.end() && it->first == k; ++it)
-        if (it->second != s) {
-          next[s] = it->second;
-          break;
-        }
-    }
-  });
+  directed_successors(segments, sc);
+  std::vector<std::uint32_t>& next = sc.next;
   // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
+  sc.has_previous.assign(n, 0);
   for (std::uint32_t s = 0; s < n; ++s)
     if (next[s] != kNone) {
-      if (has_previous[next[s]])
+      if (sc.has_previous[next[s]])
         next[s] = kNone;
       else
-        has_previous[next[s]] = 1;
+        sc.has_previous[next[s]] = 1;
     }
-  std::vector<std::uint8_t> taken(n, 0);
+  sc.taken.assign(n, 0);
   auto walk_from = [&](std::uint32_t start, ContourChain& chain) {
     chain.points.assign(1, segments[start].from);
     chain.segments.clear();
     chain.reversed.clear();
-    for (std::uint32_t s = start; s != kNone && !taken[s]; s = next[s]) {
-      taken[s] = 1;
+    for (std::uint32_t s = start; s != kNone && !sc.taken[s]; s = next[s]) {
+      sc.taken[s] = 1;
       chain.segments.push_back(s);
       chain.reversed.push_back(0);
       chain.points.push_back(segments[s].to);
     }
   };
-  ContourChain chain;
+  std::size_t used = 0;
   for (std::uint32_t s = 0; s < n; ++s)
-    if (!has_previous[s] && !taken[s]) {
-      walk_from(s, chain);
-      out.push_back(chain);
-    }
+    if (!sc.has_previous[s] && !sc.taken[s]) walk_from(s, next_chain(out, used));
   for (std::uint32_t s = 0; s < n; ++s)
-    if (!taken[s]) {
+    if (!sc.taken[s]) {
+      ContourChain& chain = next_chain(out, used);
       walk_from(s, chain);
       chain.points.pop_back();
       chain.closed = true;
-      out.push_back(chain);
-      chain.closed = false;
     }
+  out.resize(used);
 }
 
 }  // namespace airbrush

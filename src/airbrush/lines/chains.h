@@ -36,13 +36,20 @@ struct ContourChain {
   bool closed = false;
 };
 
+/// Buffers chain_contours reuses across calls, so that chaining a view a frame allocates nothing once warm.
+struct ChainScratch {
+  std::vector<std::uint32_t> table;  ///< open addressing: segments by their start edge
+  std::vector<std::uint32_t> next;
+  std::vector<std::uint8_t> has_previous, taken;
+};
+
 /// Joins segments whose ends lie on mesh edges into chains. Directed (smooth contours from
 /// extract_contours, oriented head to tail): a segment continues with the one that starts on the edge where
 /// it ends. Undirected (lines whose segments have no consistent orientation): with any other segment that
 /// has an end on that edge, reversed as needed. On a closed manifold mesh every contour chain is a closed
 /// loop; chains end at boundary and non-manifold edges. Every segment lies in exactly one chain.
-/// Deterministic.
+/// Deterministic. `out`'s chains are reused (their buffers kept); `scratch` may be null.
 void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out,
-                    bool directed = true);
+                    bool directed = true, ChainScratch* scratch = nullptr);
 
 }  // namespace airbrush

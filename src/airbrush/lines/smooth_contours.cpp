@@ -50,16 +50,29 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
   const glm::vec3 w = view_point(view);
   const bool ortho = view.orthographic;
   scratch.g.resize(nv);
+  // g's signs as bits besides: the face pass tests three bits of a table that stays in cache (about 1/32 of
+  // g's size) and reads g itself only at the few faces that the contour crosses.
+  const std::size_t words = (nv + 63) / 64;
+  scratch.positive.resize(words);
   float* g = scratch.g.data();
+  std::uint64_t* positive = scratch.positive.data();
   const glm::vec3* n = t.vertex_normals.data();
   const glm::vec3* p = t.positions.data();
   auto values = [=](std::size_t begin, std::size_t end) {
-    for (std::size_t v = begin; v < end; ++v) g[v] = contour_value(n[v], p[v], w, ortho);
+    for (std::size_t word = begin; word < end; ++word) {
+      std::uint64_t bits = 0;
+      const std::size_t first = 64 * word, last = std::min(nv, first + 64);
+      for (std::size_t v = first; v < last; ++v) {
+        g[v] = contour_value(n[v], p[v], w, ortho);
+        bits |= std::uint64_t(g[v] > 0.0f) << (v - first);
+      }
+      positive[word] = bits;
+    }
   };
   if (serial)
-    values(0, nv);
+    values(0, words);
   else
-    parallel_for_ranges(std::size_t{0}, nv, 1 << 15, values);
+    parallel_for_ranges(std::size_t{0}, words, 1 << 9, values);
 
   const std::size_t blocks = (nf + kFaceBlock - 1) / kFaceBlock;
   scratch.picked.resize(nf);
@@ -70,8 +83,11 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
   auto block = [=](std::size_t b) {
     const std::size_t first = b * kFaceBlock, last = std::min(nf, first + kFaceBlock);
     ContourSegment* o = picked + first;
+    auto bit = [positive](std::uint32_t v) { return (positive[v >> 6] >> (v & 63)) & 1u; };
     for (std::size_t f = first; f < last; ++f) {
       const glm::uvec3 tri = tris[f];
+      const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
+      if (signs == 0 || signs == 3) continue;
       const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
       o += contour_segment(static_cast<std::uint32_t>(f), tri, gf, *o);
     }

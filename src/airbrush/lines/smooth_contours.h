@@ -31,7 +31,8 @@ struct ContourSegment {
 
 /// Scratch buffers reused across calls.
 struct ContourScratch {
-  std::vector<float> g;  ///< per vertex
+  std::vector<float> g;                 ///< per vertex
+  std::vector<std::uint64_t> positive;  ///< per vertex, a bit: g > 0
   std::vector<std::size_t> capacity;
   std::vector<ContourSegment> picked;
   std::vector<std::uint32_t> count;

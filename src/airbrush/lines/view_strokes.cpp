@@ -65,15 +65,17 @@ class Projector {
   bool visible(const glm::vec4& p) const {
     if (!depth_) return true;
     const int px = int(std::floor(p.x)), py = int(std::floor(p.y));
-    if (px < 0 || py < 0 || px >= depth_->width || py >= depth_->height) return true;
-    float farthest = 0.0f;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = px + dx, y = py + dy;
-        if (x < 0 || y < 0 || x >= depth_->width || y >= depth_->height) return true;  // nothing there
-        farthest = std::max(farthest, depth_->at(x, y));
-      }
-    return p.z <= farthest + tolerance_;
+    const int w = depth_->width;
+    // Nothing there beside the raster's border.
+    if (px < 1 || py < 1 || px >= w - 1 || py >= depth_->height - 1) return true;
+    const float needed = p.z - tolerance_;  // visible where some neighbour's depth reaches this
+    if (needed <= 0.0f) return true;
+    const float* centre = depth_->depth.data() + std::size_t(py) * w + px;
+    // The centre first (a visible contour point usually lies on its own surface), then the rest.
+    if (centre[0] >= needed) return true;
+    for (const float* row : {centre - w, centre, centre + w})
+      if (row[-1] >= needed || row[0] >= needed || row[1] >= needed) return true;
+    return false;
   }
 
  private:
@@ -102,12 +104,17 @@ struct Piece {
 
 // Splits one projected run (no point behind the eye) into pieces of one visibility, sampling each segment
 // every kSampleSpacing pixels; a piece ends half-way between the last sample of its visibility and the next.
-void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj,
+// Hidden pieces get their samples only when `keep_hidden`.
+void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj, bool keep_hidden,
                          std::vector<Piece>& pieces) {
   const std::size_t first_piece = pieces.size();
   const std::size_t n = run.size();
   const std::size_t segments = closed ? n : n - 1;
-  Piece current{proj.visible(run[0].p), {run[0]}};
+  auto add = [keep_hidden](Piece& piece, const Sample& x) {
+    if (piece.visible || keep_hidden) piece.samples.push_back(x);
+  };
+  Piece current{proj.visible(run[0].p), {}};
+  add(current, run[0]);
   for (std::size_t i = 0; i < segments; ++i) {
     const Sample a = run[i], b = run[(i + 1) % n];
     const float len = glm::length(glm::vec2(b.p) - glm::vec2(a.p));
@@ -118,18 +125,19 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
       const bool vis = proj.visible(here.p);
       if (vis != current.visible) {
         const Sample cut = lerp(previous, here, 0.5f);
-        current.samples.push_back(cut);
+        add(current, cut);
         current.cut_end = true;
         pieces.push_back(std::move(current));
-        current = Piece{vis, {cut}};
+        current = Piece{vis, {}};
+        add(current, cut);
         current.cut_start = true;
       }
       previous = here;
     }
-    current.samples.push_back(b);
+    add(current, b);
   }
   if (closed && pieces.size() == first_piece) {
-    current.samples.pop_back();  // back at the start
+    if (!current.samples.empty()) current.samples.pop_back();  // back at the start
     current.closed = true;
     pieces.push_back(std::move(current));
     return;
@@ -137,7 +145,8 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
   if (closed && current.visible == pieces[first_piece].visible) {
     // The loop's last piece runs on into its first: one piece.
     Piece& head = pieces[first_piece];
-    current.samples.insert(current.samples.end(), head.samples.begin() + 1, head.samples.end());
+    if (!head.samples.empty())
+      current.samples.insert(current.samples.end(), head.samples.begin() + 1, head.samples.end());
     current.cut_end = head.cut_end;
     head = std::move(current);
     return;
@@ -196,7 +205,7 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   }
   std::vector<Piece> pieces;
   for (const std::vector<Sample>& run : runs)
-    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, pieces);
+    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, settings.keep_hidden, pieces);
   for (Piece& piece : pieces) {
     if (!piece.visible && !settings.keep_hidden) continue;
     Stroke s{m.kind, piece.closed, piece.visible, piece.cut_start, piece.cut_end, {}, {}};
@@ -288,11 +297,13 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     else
       extract_contours(t, camera.line_view, segments, sc.contour);
     std::vector<ContourChain>& chains = sc.contour_chains;
-    chain_contours(segments, chains);
+    chain_contours(segments, chains, true, &sc.chain);
     emit_chains(
         chains.size(), StrokeKind::contour, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
           const ContourChain& c = chains[i];
           m.closed = c.closed;
+          m.positions.reserve(c.points.size());
+          m.warm.reserve(c.points.size());
           for (const ContourPoint& p : c.points) {
             const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
             const float len = glm::length(n);

@@ -73,6 +73,7 @@ struct ViewStrokeScratch {
   FeatureLines feature_lines;
   std::vector<ContourSegment> segments;
   std::vector<ContourChain> contour_chains;
+  ChainScratch chain;
   std::vector<EdgeChain> edge_chains;
   std::vector<FadedSegment> faded;
 };
