@@ -33,7 +33,7 @@ void add_look_command(CLI::App& app) {
       std::cerr << "airbrush: wrote " << opt->out << "\n";
       return;
     }
-    print_json(to_json(look));
+    std::cout << look_text(look);
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/json_text.h"
 
 namespace airbrush::studio {
 
@@ -82,7 +83,7 @@ void save_document_look(const StudioDocument& doc, const std::string& look_path)
     spec.parameterization = look.parameterization;
     spec.regions = doc.regions;
     const std::string spec_path = look_path + ".regions.json";
-    write_file_atomically(spec_path, airbrush::to_json(spec).dump(2) + "\n");
+    write_file_atomically(spec_path, dump_in_order(airbrush::to_json(spec), {}, 2) + "\n");
     look.regions_path = fs::absolute(spec_path).string();
   }
   save_look(look, look_path);
@@ -90,7 +91,7 @@ void save_document_look(const StudioDocument& doc, const std::string& look_path)
 
 void write_recovery(const StudioDocument& doc, const std::string& path) {
   fs::create_directories(fs::path(path).parent_path());
-  write_file_atomically(path, doc.to_json().dump(1) + "\n");
+  write_file_atomically(path, dump_in_order(doc.to_json(), {}, 1) + "\n");
 }
 
 std::optional<StudioDocument> read_recovery(const std::string& path) {

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <regex>
+
+#include <glm/geometric.hpp>
+
 #include "../test_support.h"
 #include "airbrush/core/error.h"
 #include "airbrush/look/look.h"
@@ -26,6 +30,34 @@ TEST(Look, DefaultRoundTripsThroughJson) {
   EXPECT_EQ(back.palette.stops.size(), 3u);
   EXPECT_EQ(j["version"], 2);
   EXPECT_TRUE(back.strokes.smooth_contours);
+}
+
+TEST(Look, FilesAreWrittenAsPeopleWriteThem) {
+  Look look = default_look();
+  look.lines[0].width = 2.7182817f;  // a float with no short decimal: still read back exactly
+  look.light = glm::normalize(glm::vec3(-0.3f, 0.7f, 0.5f));
+  const std::string text = look_text(look);
+  EXPECT_NE(text.find("\"blur_pixels\": 0.8,"), std::string::npos) << text.substr(0, 400);
+  // No number carries more digits than a float needs (9 significant digits).
+  const std::regex long_number("[0-9]\\.[0-9]{10,}");
+  EXPECT_FALSE(std::regex_search(text, long_number)) << text;
+  // Reading order: version first, the light next, shading before lines; a style's fields as documented.
+  auto at = [&](const char* key) { return text.find(std::string("\"") + key + "\""); };
+  EXPECT_EQ(at("version"), 4u);
+  EXPECT_LT(at("version"), at("light"));
+  EXPECT_LT(at("light"), at("shading"));
+  EXPECT_LT(at("shading"), at("lines"));
+  const std::size_t ridge = at("ridge");
+  const std::size_t enabled = text.find("\"enabled\"", ridge), color = text.find("\"color\"", ridge),
+                    width = text.find("\"width\"", ridge), opacity = text.find("\"opacity\"", ridge),
+                    softness = text.find("\"softness\"", ridge);
+  EXPECT_TRUE(enabled < color && color < width && width < opacity && opacity < softness);
+  // And it reads back to the same look, float for float.
+  const Look back = parse_look(nlohmann::json::parse(text), "look.json", "");
+  EXPECT_EQ(back.lines[0].width, look.lines[0].width);
+  EXPECT_EQ(back.light, look.light);
+  EXPECT_EQ(to_json(back), to_json(look));
+  EXPECT_EQ(look_text(back), text);
 }
 
 TEST(Look, AVersion1LookKeepsItsMeaningAndVersion2AddsStrokes) {

@@ -10,6 +10,7 @@
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
 #include "airbrush/core/json_object.h"
+#include "airbrush/core/json_text.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/image/color.h"
 
@@ -363,17 +364,37 @@ nlohmann::json to_json(const Look& look) {
   lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;
   lines["curvature_threshold"] = look.strokes.curvature_threshold;
   lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
-  return {{"version", Look::kVersion},
-          {"light", vec3_json(look.light)},
-          {"shading", shading},
-          {"lines", lines},
-          {"blur_pixels", look.blur_pixels},
-          {"background",
-           look.background ? nlohmann::json(to_hex_color(*look.background)) : nlohmann::json("transparent")}};
+  nlohmann::json j = {{"version", Look::kVersion},
+                      {"light", vec3_json(look.light)},
+                      {"shading", shading},
+                      {"lines", lines},
+                      {"blur_pixels", look.blur_pixels},
+                      {"background", look.background ? nlohmann::json(to_hex_color(*look.background))
+                                                     : nlohmann::json("transparent")}};
+  write_floats_as_written(j);
+  return j;
+}
+
+std::string look_text(const Look& look) {
+  // The order a person reads a look in: what it is, its light and backdrop, the shading, then the lines
+  // (their shared settings, then one style per kind, in draw order).
+  static constexpr std::string_view order[] = {
+      "version", "light", "background", "blur_pixels", "shading", "source", "size", "parameterization",
+      "palette", "stops", "highlight", "image", "path", "circle", "regions", "spec", "rim", "blur_degrees",
+      "rotate_degrees", "recolor", "lines", "contours", "contour_profile", "crease_degrees",
+      "crease_low_degrees", "min_length_pixels", "taper_pixels", "warm_blend", "width_by_depth",
+      "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
+      "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "silhouette_cool",
+      "silhouette_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge",
+      // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
+      // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
+      "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",
+      "warm", "cool"};
+  return dump_in_order(to_json(look), order, 2) + "\n";
 }
 
 void save_look(const Look& look, const std::string& path) {
-  write_file_atomically(path, to_json(look).dump(2) + "\n");
+  write_file_atomically(path, look_text(look));
 }
 
 }  // namespace airbrush

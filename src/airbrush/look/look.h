@@ -90,8 +90,12 @@ Look default_look();
 Look parse_look(const nlohmann::json& json, const std::string& where, const std::string& base_dir);
 /// Reads a look file.
 Look load_look(const std::string& path);
-/// The look as JSON (every key written), which parse_look reads back to the same look.
+/// The look as JSON (every key written, floats as float_as_written gives them), which parse_look reads
+/// back to the same look.
 nlohmann::json to_json(const Look& look);
+/// The look as a file holds it: to_json's value, indented, with keys in reading order (version, light,
+/// shading, lines; a style's fields as the docs list them). load_look reads it back to an equal look.
+std::string look_text(const Look& look);
 /// Writes the look atomically.
 void save_look(const Look& look, const std::string& path);
 
