@@ -5,7 +5,7 @@ blow-ups, wrong messages, garbage that used to be accepted), and MANIFEST.tsv, o
     FILE <tab> COMMAND <tab> EXIT <tab> MESSAGE
 
 COMMAND is an airbrush command line in which {} stands for the file; EXIT is the exit code expected and
-MESSAGE a piece of the one-line error expected. tests/geometry/bad_input_corpus_test.cpp runs every row.
+MESSAGE a piece of the one-line error expected. tests/cli/bad_input_corpus_test.cpp runs every row.
 Regenerate on purpose: python3 scripts/make_bad_inputs.py (the files are small and committed).
 """
 import gzip

@@ -20,7 +20,10 @@ function(airbrush_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${label})
 endfunction()
 
-file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS core/*.cpp geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp)
+# Each module's tests sit in its own folder; the CLI's, as a user runs it, in cli/ (cli/gl/ for the commands
+# that render, which run with the renderer's tests).
+file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS core/*.cpp geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp
+  cli/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
 
 # The vector exporters' own tests (no GL).
@@ -30,7 +33,7 @@ airbrush_add_test_suite(airbrush_vector_tests SOURCES ${AIRBRUSH_VECTOR_TESTS} L
 # The renderer's tests: headless (EGL), labelled gl. scripts/test runs every test with DISPLAY unset, and
 # under ASan runs the gl ones with leak checking off: Mesa's llvmpipe leaves allocations from its JIT-compiled
 # code at exit, which LSan cannot attribute to a library to suppress. Address and UB checks stay on.
-file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
+file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp cli/gl/*.cpp)
 airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render airbrush_vector
   TIMEOUT 600 LABEL gl)
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace airbrush::test {
@@ -65,6 +66,29 @@ CliResult run_cli(const std::string& args, int timeout_s) {
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void expect_save_replaces(const std::filesystem::path& path, const std::function<void()>& save) {
+  namespace fs = std::filesystem;
+  const fs::path witness = path.parent_path() / (".witness_" + path.filename().string());
+  fs::remove(path), fs::remove(witness);
+  write_file(path, "old bytes");
+  fs::create_hard_link(path, witness);
+  save();
+  EXPECT_EQ(read_file(witness), "old bytes") << path << " was written in place, not replaced";
+  const std::string now = read_file(path);
+  EXPECT_FALSE(now.empty()) << path;
+  EXPECT_NE(now, "old bytes") << path << " was not saved";
+  for (const auto& e : fs::directory_iterator(path.parent_path())) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find("tmp"), std::string::npos) << "a temporary file is left: " << e.path();
+  }
+  fs::remove(witness);
 }
 
 }  // namespace airbrush::test

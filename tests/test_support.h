@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ CliResult run_cli(const std::string& args, int timeout_s = 0);
 
 /// Writes `text` to `path` (binary), creating folders.
 void write_file(const std::filesystem::path& path, const std::string& text);
+/// The bytes of the file at `path` ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
+
+/// Checks that `save` replaces the file at `path` as a whole rather than writing into it: an old file is put
+/// there with a hard link beside it, and after the save the link still reads the old bytes (a save that
+/// truncated and rewrote the file in place would have changed them, and a crash midway would have lost
+/// them), the path holds new bytes, and no temporary file is left in the folder.
+void expect_save_replaces(const std::filesystem::path& path, const std::function<void()>& save);
 
 }  // namespace airbrush::test
 

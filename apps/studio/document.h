@@ -18,7 +18,8 @@ struct StudioDocument {
   std::string art_path;
   std::vector<Region> regions;
 
-  bool operator==(const StudioDocument& other) const { return to_json() == other.to_json(); }
+  /// Field by field, so that an edit to a field the JSON forgot still counts as a change.
+  bool operator==(const StudioDocument&) const = default;
   /// The whole document as JSON (the recovery file's format) and back; from_json throws Error naming `where`.
   nlohmann::json to_json() const;
   static StudioDocument from_json(const nlohmann::json& j, const std::string& where);

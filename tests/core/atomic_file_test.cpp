@@ -18,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::read_file;
 
 int temp_files_in(const fs::path& dir) {
   int n = 0;
@@ -58,10 +53,10 @@ TEST(AtomicFile, AFailedWriterLeavesTheOldFileAndNoTemporary) {
                                          throw Error(temp, "disk full");
                                        }),
                Error);
-  EXPECT_EQ(contents(dir / "look.json"), "old");
+  EXPECT_EQ(read_file(dir / "look.json"), "old");
   EXPECT_EQ(temp_files_in(dir), 0);
   write_file_atomically((dir / "look.json").string(), "new");
-  EXPECT_EQ(contents(dir / "look.json"), "new");
+  EXPECT_EQ(read_file(dir / "look.json"), "new");
   EXPECT_EQ(temp_files_in(dir), 0);
 }
 
@@ -70,7 +65,7 @@ TEST(AtomicFile, InterruptedSavesRemoveTheirTemporary) {
   write_file_atomically((dir / "map.png").string(), "old");
   for (const int sig : {SIGTERM, SIGINT}) {
     EXPECT_EQ(save_killed_by(dir / "map.png", sig), sig) << "the signal still ends the process";
-    EXPECT_EQ(contents(dir / "map.png"), "old");
+    EXPECT_EQ(read_file(dir / "map.png"), "old");
     EXPECT_EQ(temp_files_in(dir), 0) << "signal " << sig;
   }
 }
@@ -79,10 +74,10 @@ TEST(AtomicFile, KilledSavesLeaveAtMostOneTemporaryThatTheNextSaveReplaces) {
   const fs::path dir = test::output_dir("atomic_kill");
   write_file_atomically((dir / "portrait.png").string(), "old");
   for (int i = 0; i < 3; ++i) EXPECT_EQ(save_killed_by(dir / "portrait.png", SIGKILL), SIGKILL);
-  EXPECT_EQ(contents(dir / "portrait.png"), "old");
+  EXPECT_EQ(read_file(dir / "portrait.png"), "old");
   EXPECT_LE(temp_files_in(dir), 1) << "no pile of temporaries";
   write_file_atomically((dir / "portrait.png").string(), "new");
-  EXPECT_EQ(contents(dir / "portrait.png"), "new");
+  EXPECT_EQ(read_file(dir / "portrait.png"), "new");
   EXPECT_EQ(temp_files_in(dir), 0);
 }
 

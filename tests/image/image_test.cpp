@@ -54,6 +54,13 @@ TEST(ImageIo, PngAndExrRoundTrip) {
   EXPECT_EQ(files, 2);
 }
 
+TEST(ImageIo, SavesReplaceTheOldFileRatherThanWritingIntoIt) {
+  const auto dir = test::output_dir("image_io_replace");
+  const Image img(4, 4, glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
+  for (const char* name : {"a.png", "a.exr"})
+    test::expect_save_replaces(dir / name, [&] { write_image(img, (dir / name).string()); });
+}
+
 TEST(ImageIo, SixteenBitGrayAndPalettePngs) {
   const auto dir = test::output_dir("image_png_kinds");
   Image img(8, 8);

@@ -78,6 +78,35 @@ TEST(ExtractLines, WarmAndCoolSwapWhenTheLightFlips) {
   EXPECT_EQ(a[LineKind::silhouette_cool], b[LineKind::silhouette_warm]);
 }
 
+TEST(ExtractLines, WarmSilhouetteEdgesFaceTheLight) {
+  // On a unit sphere a point's position is its normal: every warm edge lies on the lit half, every cool one
+  // on the other, for lights all round the contour (so a warm/cool swap fails here, not only on a GPU).
+  const MeshTopology t = build_topology(make_sphere(64));
+  const View v = View::ortho({0, 0, -1});
+  for (const glm::vec3 light : {glm::vec3(1, 0.3f, 0), glm::vec3(-0.2f, 1, 0.4f), glm::vec3(-1, -1, -0.5f)}) {
+    const glm::vec3 l = glm::normalize(light);
+    const FeatureLines lines = lines_of(t, v, 60.0f, l);
+    ASSERT_GT(lines.count(LineKind::silhouette_warm), 20u);
+    ASSERT_GT(lines.count(LineKind::silhouette_cool), 20u);
+    for (const LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+      for (const glm::uvec2& e : lines[kind]) {
+        const float facing = glm::dot(glm::normalize(t.positions[e.x] + t.positions[e.y]), l);
+        if (kind == LineKind::silhouette_warm)
+          EXPECT_GT(facing, -0.05f) << "a warm edge faces away from the light";
+        else
+          EXPECT_LT(facing, 0.05f) << "a cool edge faces the light";
+      }
+    // And the edges well inside the lit half are all warm.
+    std::size_t lit = 0, lit_warm = 0;
+    for (const LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+      for (const glm::uvec2& e : lines[kind])
+        if (glm::dot(glm::normalize(t.positions[e.x] + t.positions[e.y]), l) > 0.2f)
+          ++lit, lit_warm += kind == LineKind::silhouette_warm;
+    EXPECT_GT(lit, 10u);
+    EXPECT_EQ(lit_warm, lit);
+  }
+}
+
 TEST(ExtractLines, TorusInnerRingGivesValleys) {
   const MeshTopology t = build_topology(make_torus(1.0f, 0.35f, 24, 12));
   // From above, with a threshold below the angle between neighbouring faces.

@@ -151,6 +151,12 @@ TEST(Look, SaveIsAtomicAndLoadResolvesPaths) {
   }
 }
 
+TEST(Look, SaveReplacesTheOldFileRatherThanWritingIntoIt) {
+  const auto dir = test::output_dir("look_replace");
+  test::expect_save_replaces(dir / "look.json",
+                             [&] { save_look(default_look(), (dir / "look.json").string()); });
+}
+
 TEST(Look, BuildsItsMapFromEverySource) {
   Look look = default_look();
   look.map_size = 64;

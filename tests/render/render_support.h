@@ -35,10 +35,13 @@ inline std::vector<std::uint8_t> difference_mask(const Image& a, const Image& b,
   return mask;
 }
 
+/// Intersection over union of two masks of one size; 0 when both are empty, so that two methods that draw
+/// nothing never pass as agreeing.
 inline double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  if (a.size() != b.size()) return 0.0;
   std::size_t inter = 0, uni = 0;
   for (std::size_t i = 0; i < a.size(); ++i) inter += a[i] && b[i], uni += a[i] || b[i];
-  return uni ? static_cast<double>(inter) / static_cast<double>(uni) : 1.0;
+  return uni ? static_cast<double>(inter) / static_cast<double>(uni) : 0.0;
 }
 
 }  // namespace airbrush::test

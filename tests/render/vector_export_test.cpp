@@ -15,6 +15,7 @@
 #include "../test_support.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
+#include "render_support.h"
 
 namespace airbrush {
 namespace {
@@ -50,21 +51,14 @@ nlohmann::json svg_layers(const fs::path& svg) {
 }
 
 // Pixels where `a` differs from `base` by more than a tenth in some sRGB channel: the lines.
-std::vector<bool> line_mask(const Image& a, const Image& base) {
-  std::vector<bool> mask(a.pixels.size());
+std::vector<std::uint8_t> line_mask(const Image& a, const Image& base) {
+  std::vector<std::uint8_t> mask(a.pixels.size());
   for (std::size_t i = 0; i < mask.size(); ++i) {
     const glm::vec3 d =
         glm::abs(linear_to_srgb(glm::vec3(a.pixels[i])) - linear_to_srgb(glm::vec3(base.pixels[i])));
     mask[i] = std::max({d.x, d.y, d.z}) > 0.1f;
   }
   return mask;
-}
-
-// Intersection over union; a mask pair with nothing in it fails rather than passes.
-double iou(const std::vector<bool>& a, const std::vector<bool>& b) {
-  std::size_t both = 0, either = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) both += a[i] && b[i], either += a[i] || b[i];
-  return either == 0 ? 0.0 : double(both) / double(either);
 }
 
 double mean_difference(const Image& a, const Image& b) {
@@ -103,7 +97,7 @@ TEST(VectorExport, TheDrawingsLinesMatchTheRasterRendersLines) {
     ASSERT_EQ(drawing.width, raster.width);
     ASSERT_EQ(drawing.height, raster.height);
     const auto raster_lines = line_mask(raster, surface), drawing_lines = line_mask(drawing, surface);
-    const double score = iou(raster_lines, drawing_lines);
+    const double score = test::iou(raster_lines, drawing_lines);
     EXPECT_GE(score, 0.9) << name << ": the SVG's lines, rasterized by librsvg, against the PNG's";
     std::cout << "[ iou ] " << name << " " << score << "\n";
     EXPECT_LT(mean_difference(drawing, raster), 0.01) << name << ": the SVG alone reproduces the render";

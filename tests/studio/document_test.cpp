@@ -40,6 +40,26 @@ TEST(UndoHistory, EveryCommittedEditUndoesAndRedoes) {
   EXPECT_EQ(h.undo(), b);
 }
 
+TEST(StudioDocument, EqualityIsFieldByField) {
+  const StudioDocument a = with_triangle();
+  EXPECT_EQ(a, a);
+  // Every kind of field counts: a nested float, an optional, a capture vertex, a path.
+  StudioDocument b = a;
+  b.look.strokes.hidden_dash_pixels = 3.0f;
+  EXPECT_NE(a, b);
+  b = a;
+  b.look.post.rim.reset();
+  EXPECT_NE(a, b);
+  b = a;
+  b.regions[0].source[1].x += 1e-3f;
+  EXPECT_NE(a, b);
+  b = a;
+  b.art_path += "x";
+  EXPECT_NE(a, b);
+  // And a round trip through the recovery file's JSON gives back an equal document.
+  EXPECT_EQ(StudioDocument::from_json(a.to_json(), "test"), a);
+}
+
 TEST(StudioDocument, RoundTripsThroughJsonWithItsCapture) {
   const StudioDocument d = with_triangle();
   const StudioDocument back = StudioDocument::from_json(d.to_json(), "test");
@@ -66,6 +86,17 @@ TEST(StudioDocument, RecoveryFileAndLookSaving) {
   StudioDocument empty;
   empty.look.source = ShadingSource::regions;
   EXPECT_THROW(save_document_look(empty, (dir / "empty.json").string()), Error);
+}
+
+TEST(StudioDocument, SavesReplaceTheOldFileRatherThanWritingIntoIt) {
+  const auto dir = test::output_dir("studio_replace");
+  const StudioDocument d = with_triangle();
+  test::expect_save_replaces(dir / "recovery.json",
+                             [&] { write_recovery(d, (dir / "recovery.json").string()); });
+  test::expect_save_replaces(dir / "look.json", [&] { save_document_look(d, (dir / "look.json").string()); });
+  // The capture saved beside the look, too.
+  test::expect_save_replaces(dir / "look.json.regions.json",
+                             [&] { save_document_look(d, (dir / "look.json").string()); });
 }
 
 }  // namespace

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../test_support.h"
 #include "airbrush/image/color.h"
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/vector/pdf_writer.h"
 #include "airbrush/vector/svg_writer.h"
+#include "airbrush/vector/vector_file.h"
 
 namespace airbrush {
 namespace {
@@ -157,6 +159,14 @@ TEST(VectorDrawing, SvgAndPdfBytes) {
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   EXPECT_NE(pdf.find("/MediaBox [ 0 0 240 100 ]"), std::string::npos);
   EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
+}
+
+TEST(VectorDrawing, FilesReplaceTheOldFileRatherThanWritingIntoIt) {
+  const auto dir = test::output_dir("vector_replace");
+  const VectorDrawing d =
+      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {}, nullptr, true);
+  for (const char* name : {"a.svg", "a.pdf"})
+    test::expect_save_replaces(dir / name, [&] { write_vector_file(d, (dir / name).string()); });
 }
 
 TEST(VectorDrawing, StrokeStylesParse) {

@@ -24,6 +24,8 @@ struct LineStyle {
   float width = 2.0f;     ///< pixels
   float opacity = 0.8f;   ///< 0..1 at the centre of the line
   float softness = 0.6f;  ///< 0: a hard edge (antialiased) .. 1: fades from the centre out
+
+  bool operator==(const LineStyle&) const = default;
 };
 
 /// How lines become strokes (look version 2; a version 1 look reads as polygonal silhouettes, no hysteresis,
@@ -54,6 +56,8 @@ struct StrokeLook {
   float hidden_dash_pixels = 0.0f;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
+
+  bool operator==(const StrokeLook&) const = default;
 };
 
 struct Look {
@@ -80,6 +84,8 @@ struct Look {
 
   LineStyle& line(LineKind k) { return lines[static_cast<std::size_t>(k)]; }
   const LineStyle& line(LineKind k) const { return lines[static_cast<std::size_t>(k)]; }
+
+  bool operator==(const Look&) const = default;
 };
 
 /// The default look: a warm air-brushed skin palette with a soft warm/cool rim, and soft warm/cool lines.

@@ -12,6 +12,8 @@ namespace airbrush {
 /// A circle in pixel coordinates of an image (origin top-left, x right, y down; pixel centres at +0.5).
 struct Circle {
   float cx = 0, cy = 0, r = 0;
+
+  bool operator==(const Circle&) const = default;
 };
 
 /// Finds the painted sphere: the background is the median color of the image border, flooded in from the

@@ -14,12 +14,16 @@ namespace airbrush {
 struct ColorStop {
   glm::vec3 color;  ///< linear RGB
   float t = 0.0f;   ///< position on t = (1 + l.n) / 2: 0 faces away from the light, 1 faces it
+
+  bool operator==(const ColorStop&) const = default;
 };
 
 struct Highlight {
   glm::vec3 color{1.0f};  ///< linear RGB
   float shininess = 40.0f;
   float strength = 0.6f;  ///< 0..1: how far the peak moves towards the highlight color
+
+  bool operator==(const Highlight&) const = default;
 };
 
 struct PaletteParams {
@@ -29,6 +33,8 @@ struct PaletteParams {
   /// Direction towards the light in eye space (normalised internally).
   glm::vec3 light{-0.45f, 0.55f, 0.70f};
   std::optional<Highlight> highlight;
+
+  bool operator==(const PaletteParams&) const = default;
 };
 
 /// The palette's color for eye-space normal `n`: the stops at t = (1 + l.n) / 2, then a Blinn highlight for

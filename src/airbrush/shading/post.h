@@ -19,6 +19,8 @@ struct RimParams {
   glm::vec3 warm{0.30f, 0.12f, 0.05f};    ///< linear; the rim on the side facing the light
   glm::vec3 cool{0.10f, 0.06f, 0.16f};    ///< linear; the rim on the side away from it
   glm::vec3 light{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space
+
+  bool operator==(const RimParams&) const = default;
 };
 
 /// The rim presets of the CLI's --rim and the Python envmap functions: "soft" (the defaults above) or
@@ -48,6 +50,8 @@ struct PostParams {
   float rotate_degrees = 0.0f;
   std::optional<RimParams> rim;
   float blur_degrees = 0.0f;
+
+  bool operator==(const PostParams&) const = default;
 };
 
 /// recolor, then rotate, then rim, then blur on the sphere (so the blur softens the rim too).

@@ -36,6 +36,8 @@ struct Region {
   bool flip = false;  ///< ... taken in reverse order when flip
   /// The target vertex that source vertex i corresponds to.
   int target_of(int i) const { return flip ? ((3 - i) % 3 + rotate) % 3 : (i + rotate) % 3; }
+
+  bool operator==(const Region&) const = default;
 };
 
 struct RegionsSpec {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../test_support.h"
+#include "../../test_support.h"
 
 namespace airbrush {
 namespace {

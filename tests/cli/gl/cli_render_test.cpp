@@ -4,7 +4,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "../test_support.h"
+#include "../../test_support.h"
 #include "airbrush/image/image_io.h"
 
 namespace airbrush {
@@ -46,15 +46,19 @@ TEST(CliRender, TurntableWritesNumberedFrames) {
 
 TEST(CliRender, EveryOptionWorksHeadless) {
   const auto dir = test::output_dir("cli_render_options");
+  int run = 0;
   for (const std::string& args :
        std::vector<std::string>{"builtin:torus --ortho --margin 0 --no-lines --no-blur",
                                 "builtin:sphere --fov 90 --eye 1,1,3 --target 0,0,0",
                                 "builtin:cube --line-method stencil --background transparent",
                                 "builtin:torus --line-method geometry --light -1,1,1",
                                 "builtin:sphere --view-dir 1,0,0 --up 0,0,1"}) {
-    const auto out = (dir / "x.exr").string();
+    // An output of its own, absent before, so a run that writes nothing cannot pass on an earlier file.
+    const auto out = (dir / ("x" + std::to_string(run++) + ".exr")).string();
+    std::filesystem::remove(out);
     const auto r = run_cli("render " + args + " --size 64x64 -o '" + out + "'");
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    ASSERT_TRUE(std::filesystem::exists(out)) << args;
     EXPECT_EQ(read_image(out).width, 64) << args;
   }
   if (!test::shared_data().empty()) {

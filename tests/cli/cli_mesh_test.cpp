@@ -1,6 +1,11 @@
 // The info and lines subcommands, as a user runs them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "../test_support.h"
@@ -21,6 +26,34 @@ TEST(CliInfo, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["vertices"], 8);
   EXPECT_EQ(j["edges"], 18);
   EXPECT_EQ(j["bounds"]["min"][0], -1.0);
+}
+
+TEST(CliInfo, ExactCountsOnOpenAndNonManifoldMeshes) {
+  const auto dir = test::output_dir("cli_info_counts");
+  // A square of two triangles: open, 5 edges of which 4 on the boundary.
+  test::write_file(dir / "square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
+  // Three triangles on one edge (a fin) and a separate triangle: 1 non-manifold edge, 9 boundary edges.
+  test::write_file(dir / "fin.obj",
+                   "v 0 0 0\nv 0 0 1\nv 1 0 0\nv -1 0 0\nv 0 1 0\n"
+                   "v 5 0 0\nv 6 0 0\nv 5 1 0\n"
+                   "f 1 2 3\nf 1 2 4\nf 1 2 5\nf 6 7 8\n");
+  struct Expected {
+    const char* file;
+    int triangles, vertices, edges, boundary, nonmanifold, components;
+  };
+  for (const Expected& e :
+       {Expected{"square.obj", 2, 4, 5, 4, 0, 1}, Expected{"fin.obj", 4, 8, 10, 9, 1, 2}}) {
+    const auto r = run_cli("info '" + (dir / e.file).string() + "' --json");
+    ASSERT_EQ(r.exit_code, 0) << e.file << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["triangles"], e.triangles) << e.file;
+    EXPECT_EQ(j["vertices"], e.vertices) << e.file;
+    EXPECT_EQ(j["edges"], e.edges) << e.file;
+    EXPECT_EQ(j["boundary_edges"], e.boundary) << e.file;
+    EXPECT_EQ(j["nonmanifold_edges"], e.nonmanifold) << e.file;
+    EXPECT_EQ(j["components"], e.components) << e.file;
+    EXPECT_EQ(j["dropped_faces"], 0) << e.file;
+  }
 }
 
 TEST(CliLines, CubeFromACornerAsJsonWithEdges) {
@@ -84,10 +117,29 @@ TEST(CliErrors, BadInputIsOneLineExitTwo) {
 }
 
 TEST(CliHelp, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "info --help", "lines --help"}) {
-    const auto r = run_cli(cmd);
-    EXPECT_EQ(r.exit_code, 0) << cmd;
-    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  // Every subcommand the top-level help lists, so a new command is covered as soon as it exists.
+  const auto top = run_cli("--help");
+  ASSERT_EQ(top.exit_code, 0);
+  const std::size_t section = top.out.find("Subcommands:");
+  ASSERT_NE(section, std::string::npos) << top.out;
+  std::vector<std::string> commands;
+  std::istringstream lines(top.out.substr(section));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (line.rfind("  ", 0) == 0 && words >> name) commands.push_back(name);
+  }
+  for (const char* expected : {"info", "lines", "envmap", "look", "render", "batch"})
+    EXPECT_NE(std::find(commands.begin(), commands.end(), expected), commands.end()) << expected;
+  for (const std::string& command : commands) {
+    const auto r = run_cli(command + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
+    EXPECT_NE(r.out.find(command), std::string::npos) << command;
+    EXPECT_NE(r.out.find("Options:"), std::string::npos) << command << "\n" << r.out;
+    EXPECT_TRUE(r.err.empty()) << command << ": " << r.err;
   }
 }
 
