@@ -30,9 +30,9 @@ bool edit_color(const char* label, glm::vec3& linear) {
   return true;
 }
 
-const char* kParams[] = {"orthographic", "equal-angle", "equal-area"};
-const char* kSources[] = {"palette", "image", "regions"};
-const char* kMethods[] = {"cpu", "stencil", "geometry", "strokes"};  // in LineMethod order
+constexpr auto kParams = kParameterizationNames.c_names();
+constexpr auto kSources = kShadingSourceNames.c_names();
+constexpr auto kMethods = kLineMethodNames.c_names();
 
 }  // namespace
 
@@ -93,9 +93,10 @@ void StudioApp::draw_shading_panel() {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   Look& look = doc_.look;
   int source = static_cast<int>(look.source);
-  if (ImGui::Combo("source", &source, kSources, 3)) look.source = static_cast<ShadingSource>(source);
+  if (ImGui::Combo("source", &source, kSources.data(), int(kSources.size())))
+    look.source = static_cast<ShadingSource>(source);
   int param = static_cast<int>(look.parameterization);
-  if (ImGui::Combo("parameterization", &param, kParams, 3))
+  if (ImGui::Combo("parameterization", &param, kParams.data(), int(kParams.size())))
     look.parameterization = static_cast<Parameterization>(param);
   if (look.source == ShadingSource::palette) {
     static int preset = 5;
@@ -213,7 +214,8 @@ void StudioApp::draw_lines_panel() {
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   int method = static_cast<int>(line_method_);
-  if (ImGui::Combo("method", &method, kMethods, 4)) line_method_ = static_cast<LineMethod>(method);
+  if (ImGui::Combo("method", &method, kMethods.data(), int(kMethods.size())))
+    line_method_ = static_cast<LineMethod>(method);
   ImGui::SliderFloat("crease", &doc_.look.crease_degrees, 0.0f, 180.0f, "%.0f deg");
   StrokeLook& st = doc_.look.strokes;
   if (ImGui::TreeNode("strokes")) {

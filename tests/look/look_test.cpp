@@ -119,7 +119,7 @@ TEST(Look, StrictValidationNamesTheJsonPath) {
   EXPECT_EQ(error_of(R"({"lines": {"ridge": {"opacity": 3}}})"),
             "look.json: lines.ridge.opacity: must be from 0.0000 to 1.0000");
   EXPECT_EQ(error_of(R"({"shading": {"source": "photo"}})"),
-            "look.json: shading.source: must be \"palette\", \"image\" or \"regions\"");
+            "look.json: shading.source: unknown shading source 'photo' (use palette, image or regions)");
   EXPECT_EQ(error_of(R"({"shading": {"source": "image"}})"),
             "look.json: shading.image.path: missing (the source is \"image\")");
   EXPECT_EQ(error_of(R"({"shading": {"palette": {"stops": [{"color": "#fff"}]}}})"),

@@ -26,12 +26,6 @@ float crease_cosine(float crease_degrees) {
   return static_cast<float>(std::cos(crease_degrees * std::numbers::pi / 180.0));
 }
 
-std::string_view line_kind_name(LineKind kind) {
-  static constexpr std::string_view names[] = {"silhouette_warm", "silhouette_cool", "boundary",
-                                               "nonmanifold",     "ridge",           "valley"};
-  return names[static_cast<std::size_t>(kind)];
-}
-
 std::size_t FeatureLines::total() const {
   std::size_t n = 0;
   for (const auto& e : edges) n += e.size();

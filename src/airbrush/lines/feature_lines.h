@@ -8,13 +8,20 @@
 
 #include <glm/vec2.hpp>
 
+#include "airbrush/core/enum_names.h"
+
 namespace airbrush {
 
 enum class LineKind : std::uint8_t { silhouette_warm, silhouette_cool, boundary, nonmanifold, ridge, valley };
 inline constexpr std::size_t kLineKindCount = 6;
 
+/// The JSON and CLI names of the kinds.
+inline constexpr EnumNames<LineKind, kLineKindCount> kLineKindNames{
+    "line kind", {"silhouette_warm", "silhouette_cool", "boundary", "nonmanifold", "ridge", "valley"}};
 /// The JSON and CLI name of a kind: "silhouette_warm", ..., "valley".
-std::string_view line_kind_name(LineKind kind);
+inline std::string_view line_kind_name(LineKind kind) {
+  return kLineKindNames.name(kind);
+}
 
 struct FeatureLines {
   /// edges[kind]: (low, high) welded vertex indices of each edge of that kind, in increasing edge order.

@@ -9,6 +9,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "airbrush/core/enum_names.h"
+
 namespace airbrush {
 
 enum class StrokeKind : std::uint8_t {
@@ -24,11 +26,19 @@ enum class StrokeKind : std::uint8_t {
 };
 inline constexpr std::size_t kStrokeKindCount = 9;
 
-/// The JSON and CLI name of a kind: "contour", "silhouette", "boundary", "nonmanifold", "ridge", "valley",
-/// "suggestive", "curvature_ridge", "curvature_valley".
-std::string_view stroke_kind_name(StrokeKind kind);
+/// The JSON and CLI names of the kinds.
+inline constexpr EnumNames<StrokeKind, kStrokeKindCount> kStrokeKindNames{
+    "stroke kind",
+    {"contour", "silhouette", "boundary", "nonmanifold", "ridge", "valley", "suggestive", "curvature_ridge",
+     "curvature_valley"}};
+/// The JSON and CLI name of a kind: "contour", "silhouette", ..., "curvature_valley".
+inline std::string_view stroke_kind_name(StrokeKind kind) {
+  return kStrokeKindNames.name(kind);
+}
 /// The kind named `name`, if any.
-std::optional<StrokeKind> parse_stroke_kind(std::string_view name);
+inline std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
+  return kStrokeKindNames.find(name);
+}
 
 struct Stroke {
   StrokeKind kind = StrokeKind::contour;

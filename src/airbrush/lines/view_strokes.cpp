@@ -266,19 +266,6 @@ float Stroke::screen_length() const {
   return len;
 }
 
-std::string_view stroke_kind_name(StrokeKind kind) {
-  static constexpr std::string_view names[] = {"contour",     "silhouette",      "boundary",
-                                               "nonmanifold", "ridge",           "valley",
-                                               "suggestive",  "curvature_ridge", "curvature_valley"};
-  return names[static_cast<std::size_t>(kind)];
-}
-
-std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
-  for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-    if (stroke_kind_name(static_cast<StrokeKind>(k)) == name) return static_cast<StrokeKind>(k);
-  return std::nullopt;
-}
-
 void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const StrokeSettings& settings,
                         const DepthRaster* depth, const LineHierarchy* hierarchy,
                         const MeshCurvature* curvature, std::vector<Stroke>& out, StrokeStats* stats,

@@ -19,18 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* source_name(ShadingSource s) {
-  switch (s) {
-    case ShadingSource::palette:
-      return "palette";
-    case ShadingSource::image:
-      return "image";
-    case ShadingSource::regions:
-      return "regions";
-  }
-  return "palette";
-}
-
 nlohmann::json vec3_json(const glm::vec3& v) {
   return {v.x, v.y, v.z};
 }
@@ -141,15 +129,9 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
   }
 
   if (auto s = root.optional_object("shading")) {
-    const std::string source = s->optional_string("source", source_name(look.source));
-    if (source == "palette")
-      look.source = ShadingSource::palette;
-    else if (source == "image")
-      look.source = ShadingSource::image;
-    else if (source == "regions")
-      look.source = ShadingSource::regions;
-    else
-      throw Error(where, "shading.source: must be \"palette\", \"image\" or \"regions\"");
+    look.source = kShadingSourceNames.parse(
+        s->optional_string("source", std::string(kShadingSourceNames.name(look.source))),
+        where + ": shading.source");
     look.map_size = s->optional_int("size", look.map_size);
     if (look.map_size < 16 || look.map_size > 4096)
       throw Error(where, "shading.size: must be from 16 to 4096");
@@ -324,7 +306,7 @@ nlohmann::json to_json(const Look& look) {
                                               {"shininess", look.palette.highlight->shininess},
                                               {"strength", look.palette.highlight->strength}}
                              : nlohmann::json(nullptr);
-  nlohmann::json shading = {{"source", source_name(look.source)},
+  nlohmann::json shading = {{"source", kShadingSourceNames.name(look.source)},
                             {"size", look.map_size},
                             {"parameterization", parameterization_name(look.parameterization)},
                             {"palette", palette}};

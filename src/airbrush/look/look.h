@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "airbrush/core/enum_names.h"
 #include "airbrush/lines/feature_lines.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
@@ -17,6 +18,8 @@
 namespace airbrush {
 
 enum class ShadingSource { palette, image, regions };
+inline constexpr EnumNames<ShadingSource, 3> kShadingSourceNames{"shading source",
+                                                                 {"palette", "image", "regions"}};
 
 struct LineStyle {
   bool enabled = true;

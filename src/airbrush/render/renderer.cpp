@@ -32,29 +32,6 @@
 
 namespace airbrush {
 
-const char* line_method_name(LineMethod m) {
-  switch (m) {
-    case LineMethod::cpu:
-      return "cpu";
-    case LineMethod::stencil:
-      return "stencil";
-    case LineMethod::geometry:
-      return "geometry";
-    case LineMethod::strokes:
-      return "strokes";
-  }
-  return "cpu";
-}
-
-LineMethod parse_line_method(const std::string& name, const std::string& where) {
-  if (name == "cpu") return LineMethod::cpu;
-  if (name == "stencil") return LineMethod::stencil;
-  if (name == "geometry") return LineMethod::geometry;
-  if (name == "strokes") return LineMethod::strokes;
-  throw Error(where, "unknown line method '" + printable_line(name, 40) +
-                         "' (use strokes, cpu, stencil or geometry)");
-}
-
 Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
     : topology_(std::move(topology)), bounds_(bounding_sphere(topology_->positions)), look_(default_look()) {
   const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "airbrush/core/enum_names.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/extract_lines.h"
@@ -34,9 +35,15 @@ enum class LineMethod {
   strokes,   ///< lines chained into tapered strokes on the CPU (smooth contours, crease hysteresis),
              ///< visibility sampled against the surface's depth, each stroke one soft strip: the default
 };
+inline constexpr EnumNames<LineMethod, 4> kLineMethodNames{"line method",
+                                                           {"cpu", "stencil", "geometry", "strokes"}};
 /// "cpu", "stencil", "geometry", "strokes"; parse throws Error naming `where`.
-const char* line_method_name(LineMethod m);
-LineMethod parse_line_method(const std::string& name, const std::string& where);
+inline const char* line_method_name(LineMethod m) {
+  return kLineMethodNames.c_name(m);
+}
+inline LineMethod parse_line_method(const std::string& name, const std::string& where) {
+  return kLineMethodNames.parse(name, where);
+}
 
 struct FrameSettings {
   Camera camera;

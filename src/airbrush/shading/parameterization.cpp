@@ -15,25 +15,6 @@ constexpr float kHalfPi = std::numbers::pi_v<float> / 2;
 constexpr float kSqrt2 = std::numbers::sqrt2_v<float>;
 }  // namespace
 
-std::string parameterization_name(Parameterization p) {
-  switch (p) {
-    case Parameterization::orthographic:
-      return "orthographic";
-    case Parameterization::equal_angle:
-      return "equal-angle";
-    case Parameterization::equal_area:
-      return "equal-area";
-  }
-  return "orthographic";
-}
-
-Parameterization parse_parameterization(const std::string& name, const std::string& where) {
-  if (name == "orthographic") return Parameterization::orthographic;
-  if (name == "equal-angle") return Parameterization::equal_angle;
-  if (name == "equal-area") return Parameterization::equal_area;
-  throw Error(where, "unknown parameterization '" + name + "' (use orthographic, equal-angle or equal-area)");
-}
-
 glm::vec2 normal_to_disk(Parameterization p, const glm::vec3& n) {
   if (p == Parameterization::orthographic && n.z >= 0.0f) return {n.x, n.y};  // the hot path, no trigonometry
   const float s = std::sqrt((n.x) * (n.x) + (n.y) * (n.y));                   // sin(theta)

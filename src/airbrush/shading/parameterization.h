@@ -15,14 +15,22 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/enum_names.h"
+
 namespace airbrush {
 
 enum class Parameterization { orthographic, equal_angle, equal_area };
 
+inline constexpr EnumNames<Parameterization, 3> kParameterizationNames{
+    "parameterization", {"orthographic", "equal-angle", "equal-area"}};
 /// "orthographic", "equal-angle", "equal-area".
-std::string parameterization_name(Parameterization p);
+inline std::string parameterization_name(Parameterization p) {
+  return std::string(kParameterizationNames.name(p));
+}
 /// Parses a name as above; throws Error naming `where` for anything else.
-Parameterization parse_parameterization(const std::string& name, const std::string& where);
+inline Parameterization parse_parameterization(const std::string& name, const std::string& where) {
+  return kParameterizationNames.parse(name, where);
+}
 
 /// The map coordinates of a unit normal with n.z >= 0 (normals below the horizon go to the rim).
 glm::vec2 to_uv(Parameterization p, const glm::vec3& normal);

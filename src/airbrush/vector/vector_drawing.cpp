@@ -214,16 +214,6 @@ void add_centerlines(const Stroke& stroke, const Look& look, const LayerIndex& i
 
 }  // namespace
 
-const char* vector_strokes_name(VectorStrokes s) {
-  return s == VectorStrokes::centerline ? "centerline" : "outline";
-}
-
-VectorStrokes parse_vector_strokes(const std::string& name, const std::string& where) {
-  if (name == "outline") return VectorStrokes::outline;
-  if (name == "centerline") return VectorStrokes::centerline;
-  throw Error(where, "unknown stroke style '" + name + "' (use outline or centerline)");
-}
-
 VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const Look& look, float depth_reference,
                                   int width, int height, const VectorOptions& options, const Image* picture,
                                   bool embed) {

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/enum_names.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/look/look.h"
@@ -26,9 +27,14 @@ enum class VectorStrokes {
   /// layer chosen to keep pen-up travel short: for pen plotters.
   centerline,
 };
+inline constexpr EnumNames<VectorStrokes, 2> kVectorStrokesNames{"stroke style", {"outline", "centerline"}};
 /// "outline", "centerline"; parse throws Error naming `where` otherwise.
-const char* vector_strokes_name(VectorStrokes s);
-VectorStrokes parse_vector_strokes(const std::string& name, const std::string& where);
+inline const char* vector_strokes_name(VectorStrokes s) {
+  return kVectorStrokesNames.c_name(s);
+}
+inline VectorStrokes parse_vector_strokes(const std::string& name, const std::string& where) {
+  return kVectorStrokesNames.parse(name, where);
+}
 
 /// One path: a filled outline, or a stroked polyline.
 struct VectorPath {
