@@ -4,11 +4,13 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
+#include "airbrush/core/read_file.h"
 #include "airbrush/look/look.h"
 
 namespace airbrush::cli {
@@ -16,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uintmax_t kMaxJobsFileBytes = std::uintmax_t{64} << 20;
+constexpr std::size_t kMaxJobsFileBytes = std::size_t{64} << 20;
 
 /// Keys naming files, resolved against the jobs file's folder when relative.
 bool is_path_key(const std::string& key) {
@@ -57,13 +59,7 @@ std::string relative_to(const fs::path& to, const fs::path& from_dir) {
 }  // namespace
 
 std::vector<JobLine> read_job_lines(const std::string& path) {
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw Error(path, "no such file");
-  if (!fs::is_regular_file(status)) throw Error(path, "not a regular file");
-  if (fs::file_size(path, ec) > kMaxJobsFileBytes) throw Error(path, "larger than 64 MiB; split the jobs");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open for reading");
+  std::istringstream in(read_file_bytes(path, "a jobs file (JSON lines)", kMaxJobsFileBytes));
   std::vector<JobLine> jobs;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
@@ -71,7 +67,6 @@ std::vector<JobLine> read_job_lines(const std::string& path) {
     if (text.find_first_not_of(" \t") == std::string::npos) continue;
     jobs.push_back({line, static_cast<int>(jobs.size()), text});
   }
-  if (in.bad()) throw Error(path, "read failed");
   return jobs;
 }
 

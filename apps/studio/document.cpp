@@ -6,7 +6,9 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/json_object.h"
 #include "airbrush/core/json_text.h"
+#include "airbrush/core/user_folders.h"
 
 namespace airbrush::studio {
 
@@ -95,20 +97,16 @@ void write_recovery(const StudioDocument& doc, const std::string& path) {
 }
 
 std::optional<StudioDocument> read_recovery(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+  if (!fs::exists(path)) return std::nullopt;
   try {
-    return StudioDocument::from_json(nlohmann::json::parse(in), path);
+    return StudioDocument::from_json(read_json_file(path, "a recovery file"), path);
   } catch (const std::exception&) {
-    return std::nullopt;
+    return std::nullopt;  // a damaged recovery file offers nothing to recover
   }
 }
 
 std::string default_recovery_path() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-    return std::string(xdg) + "/airbrush/recovery.json";
-  const char* home = std::getenv("HOME");
-  return std::string(home && *home ? home : "/tmp") + "/.cache/airbrush/recovery.json";
+  return user_cache_dir() + "/recovery.json";
 }
 
 }  // namespace airbrush::studio

@@ -18,7 +18,9 @@
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
+#include "airbrush/core/json_object.h"
 #include "airbrush/core/limits.h"
+#include "airbrush/core/user_folders.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
@@ -33,10 +35,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string recent_path() {
-  const char* xdg = std::getenv("XDG_CONFIG_HOME");
-  const char* home = std::getenv("HOME");
-  return (xdg && *xdg ? std::string(xdg) : std::string(home && *home ? home : "/tmp") + "/.config") +
-         "/airbrush/recent.json";
+  return user_config_dir() + "/recent.json";
 }
 
 constexpr int kLeftPanel = 346, kRightPanel = 246;
@@ -77,10 +76,12 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
-  if (std::ifstream in(recent_path()); in) {
+  if (fs::exists(recent_path())) {
     try {
-      for (const auto& p : nlohmann::json::parse(in)) recent_.push_back(p.get<std::string>());
+      for (const auto& p : read_json_file(recent_path(), "the recent files"))
+        recent_.push_back(p.get<std::string>());
     } catch (const std::exception&) {
+      // A damaged list of recent files is no reason not to start: it is rewritten on the next open.
     }
   }
   if (!options.look.empty()) open_look(options.look);
