@@ -1,4 +1,5 @@
 // The renderer against analytic expectations, headless.
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <cmath>

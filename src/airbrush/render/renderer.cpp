@@ -1,5 +1,6 @@
 #include "airbrush/render/renderer.h"
 #include "airbrush/core/parallel.h"
+#include "airbrush/render/renderer_gl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,48 +34,51 @@
 namespace airbrush {
 
 Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
-    : topology_(std::move(topology)), bounds_(bounding_sphere(topology_->positions)), look_(default_look()) {
+    : topology_(std::move(topology)),
+      bounds_(bounding_sphere(topology_->positions)),
+      look_(default_look()),
+      gl_(std::make_unique<Gl>()) {
   const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
   const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
-  surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
-  bare_ = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
-  lines_ = GlProgram("lines", line_vs.c_str(), k_line_fs_glsl);
-  gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
-  stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
-  present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
-  shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
-  composite_ = GlProgram("composite", k_present_vs_glsl, k_composite_fs_glsl);
-  stroke_program_ = GlProgram("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl);
-  stroke_composite_ = GlProgram("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl);
-  glGenVertexArrays(1, &present_vao_);
+  gl_->surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
+  gl_->bare_ = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
+  gl_->lines_ = GlProgram("lines", line_vs.c_str(), k_line_fs_glsl);
+  gl_->gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
+  gl_->stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
+  gl_->present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
+  gl_->shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
+  gl_->composite_ = GlProgram("composite", k_present_vs_glsl, k_composite_fs_glsl);
+  gl_->stroke_program_ = GlProgram("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl);
+  gl_->stroke_composite_ = GlProgram("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl);
+  gl_->present_vao_ = GlVertexArray::make();
 
   const MeshTopology& t = *topology_;
-  glGenVertexArrays(1, &vao_);
-  glBindVertexArray(vao_);
-  const auto upload_attribute = [](GLuint location, GLuint& buffer, const std::vector<glm::vec3>& data) {
-    glGenBuffers(1, &buffer);
+  gl_->vao_ = GlVertexArray::make();
+  glBindVertexArray(gl_->vao_);
+  const auto upload_attribute = [](GLuint location, GlBuffer& buffer, const std::vector<glm::vec3>& data) {
+    buffer = GlBuffer::make();
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(glm::vec3), data.data(), GL_STATIC_DRAW);
     glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(location);
   };
-  upload_attribute(0, positions_, t.positions);
-  upload_attribute(1, normals_, t.vertex_normals);
-  glGenBuffers(1, &indices_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
+  upload_attribute(0, gl_->positions_, t.positions);
+  upload_attribute(1, gl_->normals_, t.vertex_normals);
+  gl_->indices_ = GlBuffer::make();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl_->indices_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
                GL_STATIC_DRAW);
 
   // CPU lines: no vertex attributes (a core context still needs a vertex array bound); the endpoints go to
   // a buffer texture.
-  glGenVertexArrays(1, &line_vao_);
-  glGenBuffers(1, &line_endpoints_);
-  glGenTextures(1, &line_endpoints_texture_);
+  gl_->line_vao_ = GlVertexArray::make();
+  gl_->line_endpoints_ = GlBuffer::make();
+  gl_->line_endpoints_texture_ = GlTexture::make();
   // Strokes: strips of StripVertex.
-  glGenVertexArrays(1, &stroke_vao_);
-  glBindVertexArray(stroke_vao_);
-  glGenBuffers(1, &stroke_vertices_);
-  glBindBuffer(GL_ARRAY_BUFFER, stroke_vertices_);
+  gl_->stroke_vao_ = GlVertexArray::make();
+  glBindVertexArray(gl_->stroke_vao_);
+  gl_->stroke_vertices_ = GlBuffer::make();
+  glBindBuffer(GL_ARRAY_BUFFER, gl_->stroke_vertices_);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex), nullptr);
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
                         reinterpret_cast<const void*>(offsetof(StripVertex, across)));
@@ -87,35 +91,18 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
   glBindVertexArray(0);
 
-  glGenTextures(1, &map_texture_);
+  gl_->map_texture_ = GlTexture::make();
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ =
       std::clamp(max_samples, 1, std::getenv("AIRBRUSH_MSAA") ? std::atoi(std::getenv("AIRBRUSH_MSAA")) : 4);
 }
 
-Renderer::~Renderer() {
-  const GLuint buffers[] = {positions_,         normals_,        indices_,
-                            adjacency_indices_, line_endpoints_, stroke_vertices_};
-  glDeleteBuffers(6, buffers);
-  glDeleteTextures(1, &line_endpoints_texture_);
-  const GLuint arrays[] = {vao_, adjacency_vao_, line_vao_, present_vao_, stroke_vao_};
-  glDeleteVertexArrays(5, arrays);
-  glDeleteTextures(1, &map_texture_);
-  glDeleteFramebuffers(1, &msaa_fbo_);
-  glDeleteFramebuffers(1, &resolve_fbo_);
-  glDeleteRenderbuffers(1, &msaa_color_);
-  glDeleteRenderbuffers(1, &msaa_depth_);
-  glDeleteTextures(1, &resolve_color_);
-  glDeleteFramebuffers(1, &depth_fbo_);
-  glDeleteTextures(1, &depth_texture_);
-  glDeleteFramebuffers(1, &normals_fbo_);
-  glDeleteTextures(1, &normals_texture_);
-}
+Renderer::~Renderer() = default;  // the handles delete their GL objects
 
 void Renderer::set_map(const SphereMap& map) {
   parameterization_ = map.parameterization;
-  glBindTexture(GL_TEXTURE_2D, map_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->map_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, map.image.width, map.image.height, 0, GL_RGBA, GL_FLOAT,
                map.image.pixels.data());
@@ -155,7 +142,7 @@ void attach_new_texture(GLuint fbo, GLenum attachment, GLuint texture, GLenum fo
 }  // namespace
 
 void Renderer::ensure_framebuffers(int width, int height) {
-  if (width == fb_width_ && height == fb_height_ && msaa_fbo_) return;
+  if (width == fb_width_ && height == fb_height_ && gl_->msaa_fbo_) return;
   // What this context can make, asked before allocating anything (the CLI's own limit is lower still).
   GLint max_texture = 0, max_renderbuffer = 0, max_viewport[2] = {0, 0};
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
@@ -166,31 +153,31 @@ void Renderer::ensure_framebuffers(int width, int height) {
     throw Error("render size", std::to_string(width) + "x" + std::to_string(height) +
                                    " is more than this OpenGL can make (" + std::to_string(max_side) +
                                    " a side)");
-  if (!msaa_fbo_) {
-    glGenFramebuffers(1, &msaa_fbo_);
-    glGenFramebuffers(1, &resolve_fbo_);
-    glGenRenderbuffers(1, &msaa_color_);
-    glGenRenderbuffers(1, &msaa_depth_);
-    glGenTextures(1, &resolve_color_);
-    glGenFramebuffers(1, &depth_fbo_);
-    glGenTextures(1, &depth_texture_);
-    glGenFramebuffers(1, &normals_fbo_);
-    glGenTextures(1, &normals_texture_);
+  if (!gl_->msaa_fbo_) {
+    gl_->msaa_fbo_ = GlFramebuffer::make();
+    gl_->resolve_fbo_ = GlFramebuffer::make();
+    gl_->msaa_color_ = GlRenderbuffer::make();
+    gl_->msaa_depth_ = GlRenderbuffer::make();
+    gl_->resolve_color_ = GlTexture::make();
+    gl_->depth_fbo_ = GlFramebuffer::make();
+    gl_->depth_texture_ = GlTexture::make();
+    gl_->normals_fbo_ = GlFramebuffer::make();
+    gl_->normals_texture_ = GlTexture::make();
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_color_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA16F, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth_);
   check_framebuffer("multisampled");
-  attach_new_texture(resolve_fbo_, GL_COLOR_ATTACHMENT0, resolve_color_, GL_RGBA16F, width, height, GL_LINEAR,
-                     "resolve");
-  attach_new_texture(depth_fbo_, GL_DEPTH_STENCIL_ATTACHMENT, depth_texture_, GL_DEPTH24_STENCIL8, width,
-                     height, GL_NEAREST, "depth");
-  attach_new_texture(normals_fbo_, GL_COLOR_ATTACHMENT0, normals_texture_, GL_RGBA16F, width, height,
-                     GL_NEAREST, "normals");
+  attach_new_texture(gl_->resolve_fbo_, GL_COLOR_ATTACHMENT0, gl_->resolve_color_, GL_RGBA16F, width, height,
+                     GL_LINEAR, "resolve");
+  attach_new_texture(gl_->depth_fbo_, GL_DEPTH_STENCIL_ATTACHMENT, gl_->depth_texture_, GL_DEPTH24_STENCIL8,
+                     width, height, GL_NEAREST, "depth");
+  attach_new_texture(gl_->normals_fbo_, GL_COLOR_ATTACHMENT0, gl_->normals_texture_, GL_RGBA16F, width,
+                     height, GL_NEAREST, "normals");
   fb_width_ = width;
   fb_height_ = height;
 }
@@ -208,7 +195,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   stats_ = {};
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo_);
   glViewport(0, 0, w, h);
   const glm::vec4 clear = frame.bare ? background : glm::vec4(0.0f);
   glClearColor(clear.x, clear.y, clear.z, clear.w);
@@ -222,18 +209,18 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
   draw_surface(frame);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo_);
   if (frame.bare) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo_);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     return;
   }
   // Resolve the normals (averaged over each pixel's samples) and the depth (for hidden lines).
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, normals_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->normals_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo_);
   glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
   shade_surface(frame, background);
 
@@ -287,32 +274,33 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   if (p1.x <= p0.x || p1.y <= p0.y) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
-  shade_.use();
+  gl_->shade_.use();
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, normals_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->normals_texture_);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, map_texture_);
-  glUniform1i(shade_.uniform("u_normals"), 1);
-  glUniform1i(shade_.uniform("u_map"), 0);
-  glUniform1i(shade_.uniform("u_parameterization"), static_cast<int>(parameterization_));
-  glUniform1i(shade_.uniform("u_orthographic"), cam.orthographic);
+  glBindTexture(GL_TEXTURE_2D, gl_->map_texture_);
+  glUniform1i(gl_->shade_.uniform("u_normals"), 1);
+  glUniform1i(gl_->shade_.uniform("u_map"), 0);
+  glUniform1i(gl_->shade_.uniform("u_parameterization"), static_cast<int>(parameterization_));
+  glUniform1i(gl_->shade_.uniform("u_orthographic"), cam.orthographic);
   const glm::mat4 inverse_projection = glm::inverse(cam.projection);
-  glUniformMatrix4fv(shade_.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
-  glUniform2f(shade_.uniform("u_viewport"), float(cam.width), float(cam.height));
-  glUniform4f(shade_.uniform("u_background"), background.x, background.y, background.z, background.w);
+  glUniformMatrix4fv(gl_->shade_.uniform("u_inverse_projection"), 1, GL_FALSE,
+                     glm::value_ptr(inverse_projection));
+  glUniform2f(gl_->shade_.uniform("u_viewport"), float(cam.width), float(cam.height));
+  glUniform4f(gl_->shade_.uniform("u_background"), background.x, background.y, background.z, background.w);
   draw_full_screen();
   glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_full_screen() const {
-  glBindVertexArray(present_vao_);
+  glBindVertexArray(gl_->present_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
-  const GlProgram& program = frame.bare ? bare_ : surface_;
+  const GlProgram& program = frame.bare ? gl_->bare_ : gl_->surface_;
   program.use();
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(cam.view));
   glUniformMatrix4fv(program.uniform("u_model_view"), 1, GL_FALSE, glm::value_ptr(cam.view));
@@ -326,7 +314,7 @@ void Renderer::draw_surface(const FrameSettings& frame) {
     glPolygonOffset(1.0f, 2.0f);
   }
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glBindVertexArray(vao_);
+  glBindVertexArray(gl_->vao_);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -341,7 +329,7 @@ Image Renderer::render(const FrameSettings& frame) {
 void Renderer::render_into(const FrameSettings& frame, Image& out) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo_);
   Image& raw = readback_;  // kept between frames: fresh pages cost more than the copy on some machines
   raw.width = w, raw.height = h;
   raw.pixels.resize(std::size_t(w) * h);
@@ -370,11 +358,11 @@ void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y
   glViewport(x, y, w, h);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  present_.use();
+  gl_->present_.use();
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, resolve_color_);
-  glUniform1i(present_.uniform("u_frame"), 0);
-  glUniform3f(present_.uniform("u_background"), background.x, background.y, background.z);
+  glBindTexture(GL_TEXTURE_2D, gl_->resolve_color_);
+  glUniform1i(gl_->present_.uniform("u_frame"), 0);
+  glUniform3f(gl_->present_.uniform("u_background"), background.x, background.y, background.z);
   draw_full_screen();
 }
 

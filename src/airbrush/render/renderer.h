@@ -7,8 +7,6 @@
 // surface, so hidden lines are removed), then the image-space blur.
 #pragma once
 
-#include <epoxy/gl.h>
-
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,10 +21,11 @@
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/camera.h"
-#include "airbrush/render/gl_program.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
+
+class GlProgram;
 
 enum class LineMethod {
   cpu,       ///< feature edges found on the CPU, drawn edge by edge as soft screen-space quads
@@ -91,7 +90,7 @@ class Renderer {
   /// Renders into the internal framebuffer and draws the result, sRGB-encoded over `background`, into the
   /// rectangle (x, y, width, height) of framebuffer `target` (0: the window), for the studio. No read back,
   /// no blur.
-  void render_to(const FrameSettings& frame, GLuint target, int x, int y, const glm::vec3& background);
+  void render_to(const FrameSettings& frame, unsigned int target, int x, int y, const glm::vec3& background);
 
   const FrameStats& stats() const { return stats_; }
   /// The strokes of the last frame drawn with the strokes method (screen space, that frame's camera).
@@ -123,18 +122,8 @@ class Renderer {
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  GlProgram surface_, bare_, shade_, composite_, lines_, gpu_lines_, stencil_, present_, stroke_program_,
-      stroke_composite_;
-  GLuint present_vao_ = 0;
-  GLuint vao_ = 0, positions_ = 0, normals_ = 0, indices_ = 0;
-  GLuint adjacency_vao_ = 0, adjacency_indices_ = 0;
-  GLuint line_vao_ = 0, line_endpoints_ = 0, line_endpoints_texture_ = 0;
-  GLuint stroke_vao_ = 0, stroke_vertices_ = 0;
-  GLuint map_texture_ = 0;
-  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, resolve_fbo_ = 0, resolve_color_ = 0;
-  GLuint depth_fbo_ = 0, depth_texture_ = 0;  ///< the surface's depth, resolved, for hidden-line removal
-  /// The surface's normals, averaged over each pixel's samples (later, the stencil method's resolved lines).
-  GLuint normals_fbo_ = 0, normals_texture_ = 0;
+  struct Gl;  ///< the OpenGL objects, all owning handles (renderer_gl.h)
+  std::unique_ptr<Gl> gl_;
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
 
   FeatureLines lines_cache_;

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "airbrush/render/renderer.h"
+#include "airbrush/render/renderer_gl.h"
 
 namespace airbrush {
 namespace {
@@ -68,7 +69,7 @@ void Renderer::set_line_uniforms(const GlProgram& program, const FrameSettings& 
   glUniform1fv(program.uniform("u_softness"), kLineKindCount, softness);
   const Camera& cam = frame.camera;
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, depth_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->depth_texture_);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(program.uniform("u_depth"), 1);
   glUniform2f(program.uniform("u_near_far"), cam.near_plane, cam.far_plane);
@@ -111,21 +112,21 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
     stats_.segments_drawn += count[k];
   }
   if (segment_endpoints_.empty()) return;
-  glBindBuffer(GL_TEXTURE_BUFFER, line_endpoints_);
+  glBindBuffer(GL_TEXTURE_BUFFER, gl_->line_endpoints_);
   glBufferData(GL_TEXTURE_BUFFER, segment_endpoints_.size() * sizeof(glm::vec4), segment_endpoints_.data(),
                GL_STREAM_DRAW);
-  set_line_uniforms(lines_, frame, mvp);
+  set_line_uniforms(gl_->lines_, frame, mvp);
   glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_BUFFER, line_endpoints_texture_);
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, line_endpoints_);
+  glBindTexture(GL_TEXTURE_BUFFER, gl_->line_endpoints_texture_);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, gl_->line_endpoints_);
   glActiveTexture(GL_TEXTURE0);
-  glUniform1i(lines_.uniform("u_endpoints"), 2);
-  glBindVertexArray(line_vao_);
+  glUniform1i(gl_->lines_.uniform("u_endpoints"), 2);
+  glBindVertexArray(gl_->line_vao_);
   for (LineKind kind : kDrawOrder) {
     const auto k = static_cast<std::size_t>(kind);
     if (count[k] == 0) continue;
-    glUniform1i(lines_.uniform("u_kind"), static_cast<int>(k));
-    glUniform1i(lines_.uniform("u_first"), static_cast<int>(first[k]));
+    glUniform1i(gl_->lines_.uniform("u_kind"), static_cast<int>(k));
+    glUniform1i(gl_->lines_.uniform("u_first"), static_cast<int>(first[k]));
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * count[k]));
   }
   glBindVertexArray(0);
@@ -133,25 +134,25 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
 
 void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp) {
   const MeshTopology& t = *topology_;
-  if (!adjacency_vao_) {
+  if (!gl_->adjacency_vao_) {
     const std::vector<std::uint32_t> adj = adjacency_indices(t);
-    glGenVertexArrays(1, &adjacency_vao_);
-    glBindVertexArray(adjacency_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, positions_);
+    gl_->adjacency_vao_ = GlVertexArray::make();
+    glBindVertexArray(gl_->adjacency_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, gl_->positions_);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(0);
-    glGenBuffers(1, &adjacency_indices_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, adjacency_indices_);
+    gl_->adjacency_indices_ = GlBuffer::make();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl_->adjacency_indices_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, adj.size() * sizeof(std::uint32_t), adj.data(), GL_STATIC_DRAW);
   }
-  set_line_uniforms(gpu_lines_, frame, mvp);
+  set_line_uniforms(gl_->gpu_lines_, frame, mvp);
   const Camera& cam = frame.camera;
-  glUniform3fv(gpu_lines_.uniform("u_eye"), 1, glm::value_ptr(cam.eye));
-  glUniform3fv(gpu_lines_.uniform("u_forward"), 1, glm::value_ptr(cam.forward));
+  glUniform3fv(gl_->gpu_lines_.uniform("u_eye"), 1, glm::value_ptr(cam.eye));
+  glUniform3fv(gl_->gpu_lines_.uniform("u_forward"), 1, glm::value_ptr(cam.forward));
   const glm::vec3 light = cam.eye_to_mesh(frame.light_eye);
-  glUniform3fv(gpu_lines_.uniform("u_light"), 1, glm::value_ptr(light));
-  glUniform1f(gpu_lines_.uniform("u_crease_cos"), std::cos(look_.crease_degrees * 3.14159265f / 180.0f));
-  glBindVertexArray(adjacency_vao_);
+  glUniform3fv(gl_->gpu_lines_.uniform("u_light"), 1, glm::value_ptr(light));
+  glUniform1f(gl_->gpu_lines_.uniform("u_crease_cos"), std::cos(look_.crease_degrees * 3.14159265f / 180.0f));
+  glBindVertexArray(gl_->adjacency_vao_);
   // Three passes keep the draw order: valleys, then ridges, then silhouettes and boundaries.
   auto bit = [](LineKind k) { return 1 << static_cast<int>(k); };
   const int passes[] = {
@@ -162,7 +163,7 @@ void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& 
     for (std::size_t k = 0; k < kLineKindCount; ++k)
       if ((kinds >> k) & 1 && look_.lines[k].enabled && look_.lines[k].opacity > 0.0f) enabled |= 1 << k;
     if (!enabled) continue;
-    glUniform1i(gpu_lines_.uniform("u_kinds"), enabled);
+    glUniform1i(gl_->gpu_lines_.uniform("u_kinds"), enabled);
     glDrawElements(GL_TRIANGLES_ADJACENCY, static_cast<GLsizei>(6 * t.face_count()), GL_UNSIGNED_INT,
                    nullptr);
   }
@@ -178,15 +179,15 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   if ((!warm.enabled || warm.opacity <= 0) && (!cool.enabled || cool.opacity <= 0)) return;
   // Multisampled, against the surface's own depth: the lines go into the multisampled color (its normals are
   // resolved and used by now), cleared to transparent, and are then resolved and laid over the frame.
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo_);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glStencilMask(0xFF);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  set_line_uniforms(stencil_, frame, mvp);
+  set_line_uniforms(gl_->stencil_, frame, mvp);
   const glm::vec3 light = frame.camera.eye_to_mesh(frame.light_eye);
-  glUniform3fv(stencil_.uniform("u_light"), 1, glm::value_ptr(light));
+  glUniform3fv(gl_->stencil_.uniform("u_light"), 1, glm::value_ptr(light));
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
   glLineWidth(std::clamp(0.5f * (warm.width + cool.width), 1.0f, range[1]));
@@ -201,7 +202,7 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_EQUAL, 0, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-  glBindVertexArray(vao_);
+  glBindVertexArray(gl_->vao_);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -211,16 +212,16 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glDisable(GL_DEPTH_TEST);
   glLineWidth(1.0f);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, normals_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->normals_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo_);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  composite_.use();
+  gl_->composite_.use();
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, normals_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->normals_texture_);
   glActiveTexture(GL_TEXTURE0);
-  glUniform1i(composite_.uniform("u_overlay"), 1);
+  glUniform1i(gl_->composite_.uniform("u_overlay"), 1);
   draw_full_screen();
 }
 

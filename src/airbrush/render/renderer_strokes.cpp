@@ -8,13 +8,14 @@
 
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/render/renderer.h"
+#include "airbrush/render/renderer_gl.h"
 
 namespace airbrush {
 
 void Renderer::read_depth(const Camera& cam, DepthRaster& out) {
   const int w = cam.width, h = cam.height;
   depth_readback_.resize(std::size_t(w) * h);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, depth_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->depth_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_readback_.data());
   out.width = w, out.height = h;
@@ -80,7 +81,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   kind_begin[order] = counts.size();
   if (strip_vertices_.empty()) return;
 
-  glBindBuffer(GL_ARRAY_BUFFER, stroke_vertices_);
+  glBindBuffer(GL_ARRAY_BUFFER, gl_->stroke_vertices_);
   glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
                GL_STREAM_DRAW);
   const int w = cam.width, h = cam.height;
@@ -100,30 +101,30 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     if (x1 <= x0 || y1 <= y0) continue;
     glScissor(x0, y0, x1 - x0, y1 - y0);
     // The kind's layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
-    glBindFramebuffer(GL_FRAMEBUFFER, normals_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->normals_fbo_);
     glViewport(0, 0, w, h);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glBlendEquation(GL_MAX);
     glBlendFunc(GL_ONE, GL_ONE);
-    stroke_program_.use();
-    glUniform2f(stroke_program_.uniform("u_viewport"), float(w), float(h));
-    glBindVertexArray(stroke_vao_);
+    gl_->stroke_program_.use();
+    glUniform2f(gl_->stroke_program_.uniform("u_viewport"), float(w), float(h));
+    glBindVertexArray(gl_->stroke_vao_);
     glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts.data() + begin, counts.data() + begin,
                       static_cast<GLsizei>(end - begin));
     glBindVertexArray(0);
     // Over the frame, premultiplied.
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo_);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    stroke_composite_.use();
+    gl_->stroke_composite_.use();
     const auto [cool, warm] = stroke_line_styles(look_, kStrokeDrawOrder[o]);
-    glUniform3fv(stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
-    glUniform3fv(stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
+    glUniform3fv(gl_->stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
+    glUniform3fv(gl_->stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, normals_texture_);
+    glBindTexture(GL_TEXTURE_2D, gl_->normals_texture_);
     glActiveTexture(GL_TEXTURE0);
-    glUniform1i(stroke_composite_.uniform("u_layer"), 1);
+    glUniform1i(gl_->stroke_composite_.uniform("u_layer"), 1);
     draw_full_screen();
   }
   glDisable(GL_SCISSOR_TEST);
