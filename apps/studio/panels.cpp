@@ -309,8 +309,11 @@ void StudioApp::draw_status_bar(double frame_ms) {
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), 26), ImGuiCond_Always);
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  const FrameStats& s = renderer_->stats();
-  if (line_method_ == LineMethod::strokes)
+  const FrameStats& s = (drew_preview_ ? preview_renderer_ : renderer_)->stats();
+  if (drew_preview_)
+    ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms, preview_faces_,
+                mesh_->face_count(), doc_.mesh.c_str());
+  else if (line_method_ == LineMethod::strokes)
     ImGui::Text(
         "%.1f ms | %zu triangles | strokes: %zu (contour %zu, ridge %zu, valley %zu, boundary %zu) | %s",
         frame_ms, mesh_->face_count(), s.strokes_drawn, s.strokes_per_kind[0], s.strokes_per_kind[4],

@@ -22,6 +22,7 @@
 #include "airbrush/core/limits.h"
 #include "airbrush/core/user_folders.h"
 #include "airbrush/geometry/load_mesh.h"
+#include "airbrush/geometry/simplify.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
@@ -39,6 +40,9 @@ std::string recent_path() {
 }
 
 constexpr int kLeftPanel = 346, kRightPanel = 246;
+// Meshes over this many faces get a stand-in of kPreviewFaces for drags: on llvmpipe a frame costs about
+// 0.8 ms per thousand faces, so the dragon's 871k take 0.7 s and its stand-in under 0.1 s.
+constexpr std::size_t kPreviewAboveFaces = 200000, kPreviewFaces = 60000;
 
 StudioApp* app_of(GLFWwindow* w) {
   return static_cast<StudioApp*>(glfwGetWindowUserPointer(w));
@@ -140,6 +144,14 @@ void StudioApp::open_mesh(const std::string& path) {
     mesh_ = topology;
     mesh_sphere_ = bounding_sphere(mesh_->positions);
     renderer_ = std::make_unique<Renderer>(mesh_);
+    preview_renderer_.reset();
+    preview_faces_ = 0;
+    if (mesh_->face_count() > kPreviewAboveFaces) {
+      auto stand_in =
+          std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh_, kPreviewFaces)));
+      preview_faces_ = stand_in->face_count();
+      preview_renderer_ = std::make_unique<Renderer>(std::move(stand_in));
+    }
     map_key_.clear();
     doc_.mesh = path;
     rotation_ = glm::quat(1, 0, 0, 0);
@@ -289,6 +301,7 @@ void StudioApp::rebuild_map_if_needed() {
         make_sphere_map(64, Parameterization::orthographic, [](const glm::vec3&) { return glm::vec3(0.5f); });
   }
   renderer_->set_map(map_);
+  if (preview_renderer_) preview_renderer_->set_map(map_);
   upload_preview(map_preview_, map_.image);
 }
 
@@ -380,15 +393,17 @@ void StudioApp::frame() {
   ImGui::NewFrame();
 
   rebuild_map_if_needed();
-  renderer_->set_look(doc_.look);
+  // While a button is held, the stand-in (if the mesh has one); the full mesh on the frame after.
+  drew_preview_ = preview_renderer_ && (ImGui::IsAnyMouseDown() || drag_region_ >= 0);
+  Renderer& drawn = drew_preview_ ? *preview_renderer_ : *renderer_;
+  drawn.set_look(doc_.look);
   int w = 1, h = 1;
   glfwGetFramebufferSize(window_, &w, &h);
   // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.
   glClearColor(0.93f, 0.91f, 0.88f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   const int vx = kLeftPanel, vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - 20 - 26, 16);
-  renderer_->render_to(frame_settings(vw, vh), 0, vx, 26,
-                       doc_.look.background.value_or(viewport_background_));
+  drawn.render_to(frame_settings(vw, vh), 0, vx, 26, doc_.look.background.value_or(viewport_background_));
 
   draw_menu();
   draw_shading_panel();

@@ -92,6 +92,12 @@ class StudioApp {
   std::shared_ptr<const MeshTopology> mesh_;
   BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
   std::unique_ptr<Renderer> renderer_;
+  /// For meshes over kPreviewAboveFaces: a renderer of a simplified stand-in, drawn while a mouse button is
+  /// down (turning the view, dragging a capture triangle or a slider), so the viewport keeps up; the full
+  /// mesh is drawn again on the first frame after the drag.
+  std::unique_ptr<Renderer> preview_renderer_;
+  std::size_t preview_faces_ = 0;
+  bool drew_preview_ = false;  ///< the last frame showed the stand-in
   SphereMap map_;
   RegionsBuilder
       regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
