@@ -2,7 +2,8 @@
 //
 // Left, the painting: click three points to add a triangle; drag a corner to move it, or shift-drag to move
 // the whole triangle. Right, the hemisphere as an orthographic disk over the current map: the same on the
-// spherical triangles. The map is rebuilt while you drag.
+// spherical triangles. A new triangle is placed by its brightness under the key light (region_placement.h).
+// The map is rebuilt while you drag.
 #include <imgui.h>
 
 #include <cmath>
@@ -26,24 +27,15 @@ glm::vec2 normal_to_point(const glm::vec3& n) {
   return normal_to_disk(Parameterization::orthographic, n);
 }
 
-// A default place for a new triangle on the disk, different for each new one.
-std::array<glm::vec3, 3> default_target(std::size_t index) {
-  const float a = 2.39996f * static_cast<float>(index);  // golden angle
-  const glm::vec2 c = index == 0 ? glm::vec2(0.0f) : 0.55f * glm::vec2(std::cos(a), std::sin(a));
-  std::array<glm::vec3, 3> t;
-  for (int k = 0; k < 3; ++k) {
-    const float b = 2.0944f * k + 1.5708f;
-    t[k] = disk_point_to_normal(c + 0.22f * glm::vec2(std::cos(b), std::sin(b)));
-  }
-  return t;
-}
-
 }  // namespace
 
 void StudioApp::add_region(const std::array<glm::vec2, 3>& source) {
   Region r;
   r.source = source;
-  r.target = default_target(doc_.regions.size());
+  // Where its brightness belongs under the key light, so a first capture already reads as lit.
+  const float relative =
+      (triangle_lightness(art_, source) - art_lightness_.dark) / (art_lightness_.light - art_lightness_.dark);
+  r.target = place_by_lightness(relative, doc_.look.light, doc_.regions.size());
   doc_.regions.push_back(r);
   selected_region_ = static_cast<int>(doc_.regions.size()) - 1;
   doc_.look.source = ShadingSource::regions;

@@ -27,6 +27,7 @@
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
 #include "airbrush/render/render_vector.h"
+#include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
 #include "airbrush/vector/vector_file.h"
 
@@ -196,6 +197,7 @@ void StudioApp::open_painting(const std::string& path) {
   try {
     art_ = read_image(path);
     art_loaded_ = path;
+    art_lightness_ = lightness_range(art_);
     doc_.art_path = path;
     upload_preview(art_preview_, art_);
     if (doc_.look.source == ShadingSource::image) doc_.look.image_path = path;

@@ -20,6 +20,7 @@
 #include "airbrush/image/image.h"
 #include "airbrush/render/renderer.h"
 #include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
 #include "document.h"
 
@@ -104,6 +105,7 @@ class StudioApp {
   std::string map_key_;
   Image art_;
   std::string art_loaded_, capture_opened_for_ = "-";
+  LightnessRange art_lightness_;  ///< of art_, for placing new capture triangles
   GLuint map_preview_ = 0, art_preview_ = 0;
   Circle found_circle_;
   std::string found_circle_for_;
