@@ -4,6 +4,9 @@
 // the whole triangle. Right, the hemisphere as an orthographic disk over the current map: the same on the
 // spherical triangles. A new triangle is placed by its brightness under the key light (region_placement.h).
 // The map is rebuilt while you drag.
+#include <epoxy/gl.h>
+// after epoxy, which must come before any GL header
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <cmath>
@@ -42,12 +45,21 @@ void StudioApp::add_region(const std::array<glm::vec2, 3>& source) {
 }
 
 void StudioApp::draw_capture_editor() {
-  ImGui::SetNextWindowPos(ImVec2(350, 470), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(700, 420), ImGuiCond_FirstUseEver);
+  // Docked under the viewport, between the panels: its bottom edge on the status bar, its width the
+  // viewport's; the user sets its height by its top edge, and the viewport takes the rest.
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  const float width = static_cast<float>(std::max(w - kLeftPanel - kRightPanel, 16));
+  const float tallest = std::max(140.0f, 0.75f * static_cast<float>(h - kMenuBar - kStatusBar));
+  ImGui::SetNextWindowPos(ImVec2(float(kLeftPanel), float(h - kStatusBar)), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, tallest));
+  ImGui::SetNextWindowSize(ImVec2(width, std::min(capture_open_height_, tallest)), ImGuiCond_Appearing);
   // Folded away until there is a painting to capture from.
   if (art_loaded_ != capture_opened_for_) ImGui::SetNextWindowCollapsed(art_.empty(), ImGuiCond_Always);
   capture_opened_for_ = art_loaded_;
-  ImGui::Begin("Capture");
+  ImGui::Begin("Capture", nullptr, ImGuiWindowFlags_NoMove);
+  capture_height_ = static_cast<int>(ImGui::GetWindowSize().y);
+  if (!ImGui::IsWindowCollapsed()) capture_open_height_ = ImGui::GetWindowSize().y;
   if (art_.empty()) {
     ImGui::TextWrapped(
         "Open a painting (File > Open painting, or drop it on the window) to capture a shading model.");

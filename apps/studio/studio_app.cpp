@@ -39,8 +39,10 @@ namespace fs = std::filesystem;
 std::string recent_path() {
   return user_config_dir() + "/recent.json";
 }
+std::string layout_path() {
+  return user_config_dir() + "/studio_layout.json";
+}
 
-constexpr int kLeftPanel = 346, kRightPanel = 246;
 // Meshes over this many faces get a stand-in of kPreviewFaces for drags: on llvmpipe a frame costs about
 // 0.8 ms per thousand faces, so the dragon's 871k take 0.7 s and its stand-in under 0.1 s.
 constexpr std::size_t kPreviewAboveFaces = 200000, kPreviewFaces = 60000;
@@ -89,6 +91,8 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
       // A damaged list of recent files is no reason not to start: it is rewritten on the next open.
     }
   }
+  remember_layout_ = options.script.empty() && options.screenshot.empty();
+  if (remember_layout_) load_layout();
   if (!options.look.empty()) open_look(options.look);
   open_mesh(options.mesh);
   saved_ = doc_;
@@ -135,6 +139,29 @@ void StudioApp::remember_recent(const std::string& path) {
                           nlohmann::json(std::vector<std::string>(recent_.begin(), recent_.end())).dump(1));
   } catch (const std::exception&) {
     // Recent files are a convenience; failing to store them is not worth a message.
+  }
+}
+
+void StudioApp::load_layout() {
+  if (!fs::exists(layout_path())) return;
+  try {
+    JsonObject o(read_json_file(layout_path(), "the studio's layout"), layout_path(), "");
+    capture_open_height_ = saved_capture_height_ =
+        std::clamp(o.optional_float("capture_height", capture_open_height_), 120.0f, 2000.0f);
+  } catch (const std::exception&) {
+    // A damaged layout file: the default layout, and the next change rewrites it.
+  }
+}
+
+void StudioApp::save_layout_if_changed() {
+  if (!remember_layout_ || capture_open_height_ == saved_capture_height_ || ImGui::IsAnyMouseDown()) return;
+  saved_capture_height_ = capture_open_height_;
+  try {
+    fs::create_directories(user_config_dir());
+    write_file_atomically(layout_path(),
+                          nlohmann::json({{"capture_height", capture_open_height_}}).dump(1) + "\n");
+  } catch (const std::exception&) {
+    // The layout is a convenience; failing to store it is not worth a message.
   }
 }
 
@@ -404,8 +431,9 @@ void StudioApp::frame() {
   // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.
   glClearColor(0.93f, 0.91f, 0.88f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const int vx = kLeftPanel, vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - 20 - 26, 16);
-  drawn.render_to(frame_settings(vw, vh), 0, vx, 26, doc_.look.background.value_or(viewport_background_));
+  const int vx = kLeftPanel, vy = kStatusBar + capture_height_,
+            vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - kMenuBar - vy, 16);
+  drawn.render_to(frame_settings(vw, vh), 0, vx, vy, doc_.look.background.value_or(viewport_background_));
 
   draw_menu();
   draw_shading_panel();
@@ -422,6 +450,7 @@ void StudioApp::frame() {
   glViewport(0, 0, w, h);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   commit_if_idle();
+  save_layout_if_changed();
   autosave_if_due();
   last_frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

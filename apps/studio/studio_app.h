@@ -92,6 +92,15 @@ class StudioApp {
   std::string look_path_;
   std::shared_ptr<const MeshTopology> mesh_;
   BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
+  /// The layout: panels left and right, the menu bar above, the status bar below and the capture editor
+  /// docked under the viewport, which fills what they leave, so the model always stays in view.
+  static constexpr int kLeftPanel = 346, kRightPanel = 246, kMenuBar = 20, kStatusBar = 26;
+  int capture_height_ = 0;              ///< the docked capture editor's height last frame (folded: its title)
+  float capture_open_height_ = 380.0f;  ///< its height when open: the user's, kept in the config folder
+  float saved_capture_height_ = 380.0f;
+  bool remember_layout_ = true;  ///< not for scripted sessions, which see the same layout every time
+  void load_layout();
+  void save_layout_if_changed();
   std::unique_ptr<Renderer> renderer_;
   /// For meshes over kPreviewAboveFaces: a renderer of a simplified stand-in, drawn while a mouse button is
   /// down (turning the view, dragging a capture triangle or a slider), so the viewport keeps up; the full
