@@ -57,7 +57,7 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
     mesh_.reset();
     renderer_ = std::make_unique<Renderer>(mesh);
     mesh_ = mesh;
-    map_key_.clear();
+    if (!map_key_.empty()) renderer_->set_map(map_);  // the map does not depend on the mesh
   }
   const Look drawn = requested_look(look, request);
   if (map) {
@@ -70,7 +70,8 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
     if (request.light) key += nlohmann::json({request.light->x, request.light->y, request.light->z}).dump();
     if (key != map_key_) {
       map_key_.clear();
-      renderer_->set_map(build_map(drawn, request.light));
+      map_ = build_map(drawn, request.light);
+      renderer_->set_map(map_);
       map_key_ = key;
       ++maps_built_;
     }

@@ -47,7 +47,7 @@ class PortraitRenderer {
 
   /// Readies the renderer for `mesh`, `look` and `request` (requested_look, its map, portrait_frame) and
   /// returns the frame to draw; the mesh is uploaded again only when it is another one, the map built again
-  /// only when what it is made from changed. `map`, if given, is the shading model instead of the look's.
+  /// only when what it is made from changed (another mesh keeps it). `map`, if given, is the shading model instead of the look's.
   /// The context is current on the calling thread afterwards. Throws Error.
   FrameSettings prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
                         const PortraitRequest& request, const SphereMap* map = nullptr);
@@ -71,7 +71,8 @@ class PortraitRenderer {
   std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
   std::shared_ptr<const MeshTopology> mesh_;
   std::unique_ptr<Renderer> renderer_;
-  std::string map_key_;  ///< what the renderer's map was made from; empty: unknown
+  SphereMap map_;        ///< the last map built, kept for the next mesh
+  std::string map_key_;  ///< what map_ (the renderer's map) was made from; empty: unknown
   int maps_built_ = 0;
 };
 
