@@ -343,10 +343,7 @@ void StudioApp::draw_modals() {
   if (ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("The studio did not close cleanly last time. Restore that session?");
     if (ImGui::Button("Restore")) {
-      const StudioDocument r = *recovered_;
-      if (r.mesh != doc_.mesh) open_mesh(r.mesh);
-      doc_ = r;
-      if (!doc_.art_path.empty()) open_painting(doc_.art_path);
+      apply_document(*recovered_);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();

@@ -193,12 +193,14 @@ void StudioApp::open_mesh(const std::string& path) {
 
 void StudioApp::open_look(const std::string& path) {
   try {
-    doc_.look = load_look(path);
-    if (doc_.look.source == ShadingSource::regions) {
-      const RegionsSpec spec = load_regions_spec(doc_.look.regions_path);
-      doc_.regions = spec.regions;
-      open_painting(spec.art_path);
+    StudioDocument opened = doc_;
+    opened.look = load_look(path);
+    if (opened.look.source == ShadingSource::regions) {
+      const RegionsSpec spec = load_regions_spec(opened.look.regions_path);
+      opened.regions = spec.regions;
+      opened.art_path = spec.art_path;
     }
+    apply_document(opened);
     look_path_ = path;
     history_.reset(doc_);
     saved_ = doc_;
@@ -272,14 +274,23 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
   }
 }
 
+void StudioApp::apply_document(const StudioDocument& doc) {
+  const std::string loaded_mesh = doc_.mesh;  // open_mesh sets doc_.mesh only once a mesh has loaded
+  doc_ = doc;
+  if (doc_.mesh != loaded_mesh) {
+    const std::string wanted = doc_.mesh;
+    doc_.mesh = loaded_mesh;
+    open_mesh(wanted);  // on failure the error is shown and the loaded mesh stays the document's
+  }
+  if (!doc_.art_path.empty() && doc_.art_path != art_loaded_) open_painting(doc_.art_path);
+}
+
 void StudioApp::undo() {
-  doc_ = history_.undo();
-  if (doc_.art_path != art_loaded_ && !doc_.art_path.empty()) open_painting(doc_.art_path);
+  apply_document(history_.undo());
 }
 
 void StudioApp::redo() {
-  doc_ = history_.redo();
-  if (doc_.art_path != art_loaded_ && !doc_.art_path.empty()) open_painting(doc_.art_path);
+  apply_document(history_.redo());
 }
 
 void StudioApp::upload_preview(GLuint& texture, const Image& image) {
@@ -431,6 +442,8 @@ void StudioApp::frame() {
   // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.
   glClearColor(0.93f, 0.91f, 0.88f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  // Before the capture editor's first frame, its folded height: its title bar.
+  if (capture_height_ == 0) capture_height_ = static_cast<int>(ImGui::GetFrameHeight());
   const int vx = kLeftPanel, vy = kStatusBar + capture_height_,
             vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - kMenuBar - vy, 16);
   drawn.render_to(frame_settings(vw, vh), 0, vx, vy, doc_.look.background.value_or(viewport_background_));

@@ -54,6 +54,9 @@ class StudioApp {
   void save_look_to(const std::string& path);
   void save_map_to(const std::string& path);
   void export_render(const std::string& path, int width, int height);
+  /// Makes `doc` the document and brings what it names into the studio: its mesh loaded if it is another
+  /// one, its painting if another. The one way a whole document arrives: open, undo, redo and recovery.
+  void apply_document(const StudioDocument& doc);
   void undo();
   void redo();
   /// Adds a capture triangle with these corners on the painting, placed at a fresh spot on the disk.

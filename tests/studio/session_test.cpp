@@ -38,6 +38,37 @@ double mean_difference(const Image& a, const Image& b) {
   return d / static_cast<double>(a.pixels.size());
 }
 
+// The mean difference over the viewport's middle (away from the panels and the status bar's timings).
+double viewport_difference(const Image& a, const Image& b) {
+  double d = 0;
+  int n = 0;
+  for (int y = 80; y < 700; ++y)
+    for (int x = 420; x < 1080; ++x, ++n) d += glm::length(glm::vec3(a.at(x, y)) - glm::vec3(b.at(x, y)));
+  return d / n;
+}
+
+TEST(StudioSession, UndoAndRedoBringTheMeshBack) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_undo_mesh");
+  std::ofstream(dir / "session.txt") << "screenshot sphere.png\n"
+                                     << "open_mesh builtin:torus\n"
+                                     << "screenshot torus.png\n"
+                                     << "undo\n"
+                                     << "screenshot undone.png\n"
+                                     << "redo\n"
+                                     << "screenshot redone.png\n"
+                                     << "quit\n";
+  ASSERT_EQ(run_studio("builtin:sphere --script session.txt", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  const Image sphere = read_image((dir / "sphere.png").string()),
+              torus = read_image((dir / "torus.png").string()),
+              undone = read_image((dir / "undone.png").string()),
+              redone = read_image((dir / "redone.png").string());
+  EXPECT_GT(viewport_difference(sphere, torus), 0.02) << "the torus replaced the sphere";
+  EXPECT_LT(viewport_difference(sphere, undone), 1e-3) << "undo brought the sphere back";
+  EXPECT_LT(viewport_difference(torus, redone), 1e-3) << "redo brought the torus back";
+}
+
 TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
