@@ -10,7 +10,7 @@
 
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/view_strokes.h"
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 
 namespace airbrush {
 class LineHierarchy;

@@ -13,7 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/look/look.h"
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/render/render_vector.h"

@@ -1,6 +1,6 @@
 // The renderer's public headers bring no OpenGL header with them: a user of the library (the CLI, Python,
 // a host application with its own GL loader) includes them without GL's names or macros.
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/render/render_vector.h"

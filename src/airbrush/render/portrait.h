@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/look/look.h"
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/renderer.h"
 #include "airbrush/vector/vector_drawing.h"

@@ -20,7 +20,7 @@
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look.h"
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {

@@ -1,4 +1,4 @@
-#include "airbrush/render/camera.h"
+#include "airbrush/lines/camera.h"
 
 #include <algorithm>
 #include <cmath>

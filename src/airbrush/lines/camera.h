@@ -1,4 +1,5 @@
-// Camera: perspective or orthographic, framed to a mesh's bounding sphere. No OpenGL here.
+// Camera: perspective or orthographic, framed to a mesh's bounding sphere. No OpenGL: the CLI's `lines`, the
+// vector exporters and the Python module frame views exactly as the renderer does without it.
 #pragma once
 
 #include <optional>
