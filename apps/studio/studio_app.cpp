@@ -97,7 +97,7 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
   open_mesh(options.mesh);
   saved_ = doc_;
   history_.reset(doc_);
-  autosaved_json_ = doc_.to_json().dump();
+  autosaved_ = doc_;
   if (options.script.empty() && options.screenshot.empty()) {
     recovered_ = read_recovery(options.recovery);
     offer_recovery_ = recovered_.has_value() && !(*recovered_ == doc_);
@@ -180,7 +180,7 @@ void StudioApp::open_mesh(const std::string& path) {
       preview_faces_ = stand_in->face_count();
       preview_renderer_ = std::make_unique<Renderer>(std::move(stand_in));
     }
-    map_key_.clear();
+    map_made_from_.reset();
     doc_.mesh = path;
     rotation_ = glm::quat(1, 0, 0, 0);
     zoom_ = 1.0f;
@@ -309,12 +309,12 @@ void StudioApp::upload_preview(GLuint& texture, const Image& image) {
 }
 
 void StudioApp::rebuild_map_if_needed() {
-  nlohmann::json key = doc_.to_json();
-  key.erase("mesh");
-  key["look"].erase("lines");
-  const std::string k = key.dump();
-  if (k == map_key_) return;
-  map_key_ = k;
+  // Compared field by field, not serialized: this runs every frame.
+  StudioDocument inputs = doc_;
+  inputs.mesh.clear();
+  inputs.look = map_inputs(doc_.look);
+  if (map_made_from_ == inputs) return;
+  map_made_from_ = std::move(inputs);
   // Switching to the image source uses the painting already open; with none yet, a neutral map waits for one.
   if (doc_.look.source == ShadingSource::image && doc_.look.image_path.empty() && !art_loaded_.empty())
     doc_.look.image_path = art_loaded_;
@@ -370,11 +370,10 @@ void StudioApp::autosave_if_due() {
   const auto now = std::chrono::steady_clock::now();
   if (now - last_autosave_ < std::chrono::seconds(5)) return;
   last_autosave_ = now;
-  const std::string json = doc_.to_json().dump();
-  if (json == autosaved_json_) return;
+  if (doc_ == autosaved_) return;
   try {
     write_recovery(doc_, options_.recovery);
-    autosaved_json_ = json;
+    autosaved_ = doc_;
   } catch (const std::exception&) {
     // A failed autosave must not interrupt the user; the next one tries again.
   }

@@ -114,7 +114,8 @@ class StudioApp {
   SphereMap map_;
   RegionsBuilder
       regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
-  std::string map_key_;
+  /// What the shown map was made from (the document less its mesh and its lines); none: build it anew.
+  std::optional<StudioDocument> map_made_from_;
   Image art_;
   std::string art_loaded_, capture_opened_for_ = "-";
   LightnessRange art_lightness_;  ///< of art_, for placing new capture triangles
@@ -145,7 +146,7 @@ class StudioApp {
   std::function<void(const std::string&)> dialog_action_;
   int export_size_[2] = {1600, 2000};
   std::chrono::steady_clock::time_point last_autosave_ = std::chrono::steady_clock::now();
-  std::string autosaved_json_;
+  StudioDocument autosaved_;  ///< the document as last written to the recovery file
   std::vector<std::string> script_;
   std::size_t script_pos_ = 0;
   int frames_ = 0;

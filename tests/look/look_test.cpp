@@ -60,6 +60,20 @@ TEST(Look, FilesAreWrittenAsPeopleWriteThem) {
   EXPECT_EQ(look_text(back), text);
 }
 
+TEST(Look, MapInputsLeaveOutWhatTheMapIsNotMadeFrom) {
+  const Look a = default_look();
+  Look b = a;
+  b.line(LineKind::ridge).width += 1.0f, b.strokes.taper_pixels += 2.0f, b.blur_pixels += 1.0f;
+  b.background.reset();
+  EXPECT_EQ(map_inputs(a), map_inputs(b)) << "lines, blur and background do not make the map";
+  for (auto change : {+[](Look& l) { l.light.x += 0.1f; }, +[](Look& l) { l.palette.stops[0].t += 0.05f; },
+                      +[](Look& l) { l.map_size = 256; }, +[](Look& l) { l.post.rim.reset(); }}) {
+    Look c = a;
+    change(c);
+    EXPECT_NE(map_inputs(a), map_inputs(c));
+  }
+}
+
 TEST(Look, AVersion1LookKeepsItsMeaningAndVersion2AddsStrokes) {
   // Version 1 drew polygonal silhouettes edge by edge: no hysteresis, no taper, no minimum length.
   Look v1 = parse_look(nlohmann::json::parse(R"({"version": 1, "lines": {"crease_degrees": 40}})"), "v1", "");

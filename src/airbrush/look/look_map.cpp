@@ -7,6 +7,17 @@
 
 namespace airbrush {
 
+Look map_inputs(const Look& look) {
+  Look inputs = look;
+  const Look plain;
+  inputs.lines = plain.lines;
+  inputs.strokes = plain.strokes;
+  inputs.crease_degrees = plain.crease_degrees;
+  inputs.blur_pixels = plain.blur_pixels;
+  inputs.background = plain.background;
+  return inputs;
+}
+
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
   SphereMap map;
   PostParams post = look.post;

@@ -11,6 +11,11 @@
 
 namespace airbrush {
 
+/// `look` with everything that does not go into its map (the lines, the image blur, the background) at
+/// their defaults: two looks whose map_inputs are equal build the same map, so a caller can tell whether a
+/// map must be built again by comparing these, field by field.
+Look map_inputs(const Look& look);
+
 /// Builds the look's map: the palette, the lit-sphere image, or the regions spec; then its post-processing.
 /// The palette's shading and highlight and the rim follow `light` when given, else the look's key light.
 /// Reads image and spec files; throws Error naming them on bad input.

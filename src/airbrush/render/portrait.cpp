@@ -57,22 +57,20 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
     mesh_.reset();
     renderer_ = std::make_unique<Renderer>(mesh);
     mesh_ = mesh;
-    if (!map_key_.empty()) renderer_->set_map(map_);  // the map does not depend on the mesh
+    if (map_key_) renderer_->set_map(map_);  // the map does not depend on the mesh
   }
   const Look drawn = requested_look(look, request);
   if (map) {
     renderer_->set_map(*map);
-    map_key_.clear();
+    map_key_.reset();
   } else {
     // The map depends on the shading settings and the light only (not on lines or background).
-    const nlohmann::json j = to_json(drawn);
-    std::string key = j["shading"].dump() + j["light"].dump();
-    if (request.light) key += nlohmann::json({request.light->x, request.light->y, request.light->z}).dump();
-    if (key != map_key_) {
-      map_key_.clear();
+    MapKey key{map_inputs(drawn), request.light};
+    if (!(map_key_ && *map_key_ == key)) {
+      map_key_.reset();
       map_ = build_map(drawn, request.light);
       renderer_->set_map(map_);
-      map_key_ = key;
+      map_key_ = std::move(key);
       ++maps_built_;
     }
   }

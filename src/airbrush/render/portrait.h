@@ -10,8 +10,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "airbrush/look/look.h"
 #include "airbrush/lines/camera.h"
+#include "airbrush/look/look.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/renderer.h"
 #include "airbrush/vector/vector_drawing.h"
@@ -47,8 +47,8 @@ class PortraitRenderer {
 
   /// Readies the renderer for `mesh`, `look` and `request` (requested_look, its map, portrait_frame) and
   /// returns the frame to draw; the mesh is uploaded again only when it is another one, the map built again
-  /// only when what it is made from changed (another mesh keeps it). `map`, if given, is the shading model instead of the look's.
-  /// The context is current on the calling thread afterwards. Throws Error.
+  /// only when what it is made from changed (another mesh keeps it). `map`, if given, is the shading model
+  /// instead of the look's. The context is current on the calling thread afterwards. Throws Error.
   FrameSettings prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
                         const PortraitRequest& request, const SphereMap* map = nullptr);
   /// prepare, then the picture into `out` (linear, straight alpha; its memory reused).
@@ -71,8 +71,13 @@ class PortraitRenderer {
   std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
   std::shared_ptr<const MeshTopology> mesh_;
   std::unique_ptr<Renderer> renderer_;
-  SphereMap map_;        ///< the last map built, kept for the next mesh
-  std::string map_key_;  ///< what map_ (the renderer's map) was made from; empty: unknown
+  SphereMap map_;  ///< the last map built, kept for the next mesh
+  struct MapKey {
+    Look inputs;                     ///< map_inputs of the look drawn
+    std::optional<glm::vec3> light;  ///< the request's light
+    bool operator==(const MapKey&) const = default;
+  };
+  std::optional<MapKey> map_key_;  ///< what map_ (the renderer's map) was made from; none: unknown
   int maps_built_ = 0;
 };
 
