@@ -172,13 +172,20 @@ void drop_repeats(MeshStroke& m) {
 }
 
 // The side of the stroke on screen where the surface lies: +1 left, -1 right (seen along it, y down), by a
-// vote over its points of which side's depth, two pixels out, is nearer; 0 without a depth raster.
+// vote along it of which side's depth, two pixels out, is nearer; 0 without a depth raster.
 int inside_side(const Stroke& s, const Projector& proj) {
+  // A vote every kVoteSpacing pixels along the stroke (each costs two scattered depth reads): dense meshes
+  // put several points in a pixel, and one vote a few pixels decides the side as surely.
+  constexpr float kVoteSpacing = 3.0f;
   int votes = 0;
+  float since_vote = kVoteSpacing;  // the first segment votes
   for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
     const glm::vec2 a(s.points[i]), b(s.points[i + 1]);
     const float len = glm::length(b - a);
     if (!(len > 0.0f)) continue;
+    since_vote += len;
+    if (since_vote < kVoteSpacing) continue;
+    since_vote = 0.0f;
     const glm::vec2 mid = 0.5f * (a + b), left = glm::vec2((b - a).y, -(b - a).x) / len;  // y down
     const float dl = proj.depth_at(mid + 2.0f * left), dr = proj.depth_at(mid - 2.0f * left);
     if (std::isnan(dl)) return 0;
