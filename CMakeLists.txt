@@ -59,8 +59,7 @@ find_package(PNG REQUIRED)
 find_package(meshoptimizer REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(NOT AIRBRUSH_FUZZ)
-  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)  # GL and EGL, both through libepoxy
 endif()
 
 add_subdirectory(src)

@@ -1,7 +1,3 @@
 file(GLOB AIRBRUSH_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(airbrush ${AIRBRUSH_CLI_SOURCES})
-target_link_libraries(airbrush PRIVATE airbrush_core CLI11::CLI11)
-if(TARGET airbrush_render)
-  target_link_libraries(airbrush PRIVATE airbrush_render airbrush_vector)
-  target_compile_definitions(airbrush PRIVATE AIRBRUSH_HAVE_RENDER=1)
-endif()
+target_link_libraries(airbrush PRIVATE airbrush_core airbrush_render airbrush_vector CLI11::CLI11)
