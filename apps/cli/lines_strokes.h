@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "airbrush/geometry/topology.h"
-#include "airbrush/lines/view_strokes.h"
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/view_strokes.h"
 
 namespace airbrush {
 class LineHierarchy;

@@ -12,8 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
-#include "airbrush/look/look.h"
 #include "airbrush/lines/camera.h"
+#include "airbrush/look/look.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/render/render_vector.h"

@@ -53,13 +53,13 @@ void StudioApp::draw_capture_editor() {
   const float tallest = std::max(140.0f, 0.75f * static_cast<float>(h - kMenuBar - kStatusBar));
   ImGui::SetNextWindowPos(ImVec2(float(kLeftPanel), float(h - kStatusBar)), ImGuiCond_Always, ImVec2(0, 1));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, tallest));
-  ImGui::SetNextWindowSize(ImVec2(width, std::min(capture_open_height_, tallest)), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(width, std::min(layout_.capture_height, tallest)), ImGuiCond_Appearing);
   // Folded away until there is a painting to capture from.
   if (art_loaded_ != capture_opened_for_) ImGui::SetNextWindowCollapsed(art_.empty(), ImGuiCond_Always);
   capture_opened_for_ = art_loaded_;
   ImGui::Begin("Capture", nullptr, ImGuiWindowFlags_NoMove);
   capture_height_ = static_cast<int>(ImGui::GetWindowSize().y);
-  if (!ImGui::IsWindowCollapsed()) capture_open_height_ = ImGui::GetWindowSize().y;
+  if (!ImGui::IsWindowCollapsed()) layout_.capture_height = ImGui::GetWindowSize().y;
   if (art_.empty()) {
     ImGui::TextWrapped(
         "Open a painting (File > Open painting, or drop it on the window) to capture a shading model.");

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,25 @@ std::optional<StudioDocument> read_recovery(const std::string& path) {
   } catch (const std::exception&) {
     return std::nullopt;  // a damaged recovery file offers nothing to recover
   }
+}
+
+StudioLayout read_layout(const std::string& path) {
+  StudioLayout layout;
+  if (!fs::exists(path)) return layout;
+  try {
+    const nlohmann::json j = read_json_file(path, "the studio's layout");  // JsonObject keeps a reference
+    JsonObject o(j, path, "");
+    layout.capture_height = std::clamp(o.optional_float("capture_height", layout.capture_height),
+                                       StudioLayout::kMinCaptureHeight, StudioLayout::kMaxCaptureHeight);
+  } catch (const std::exception&) {
+    return StudioLayout{};  // a damaged layout: the default one, and the next change rewrites it
+  }
+  return layout;
+}
+
+void write_layout(const StudioLayout& layout, const std::string& path) {
+  fs::create_directories(fs::path(path).parent_path());
+  write_file_atomically(path, dump_in_order({{"capture_height", layout.capture_height}}, {}, 1) + "\n");
 }
 
 std::string default_recovery_path() {

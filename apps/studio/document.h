@@ -56,4 +56,16 @@ std::optional<StudioDocument> read_recovery(const std::string& path);
 /// The recovery file's path: $XDG_CACHE_HOME/airbrush/recovery.json or ~/.cache/airbrush/recovery.json.
 std::string default_recovery_path();
 
+/// The studio's layout as it is remembered between sessions (studio_layout.json in the config folder).
+struct StudioLayout {
+  static constexpr float kMinCaptureHeight = 120.0f, kMaxCaptureHeight = 2000.0f;
+  float capture_height = 380.0f;  ///< the docked capture editor's height when open, pixels
+  bool operator==(const StudioLayout&) const = default;
+};
+/// The layout in `path`: the default where the file is absent, damaged or holds a value of the wrong type,
+/// and a height out of range brought to the nearest allowed one. Never throws.
+StudioLayout read_layout(const std::string& path);
+/// Writes the layout atomically, creating the folder. Throws Error.
+void write_layout(const StudioLayout& layout, const std::string& path);
+
 }  // namespace airbrush::studio

@@ -92,7 +92,7 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
     }
   }
   remember_layout_ = options.script.empty() && options.screenshot.empty();
-  if (remember_layout_) load_layout();
+  if (remember_layout_) layout_ = saved_layout_ = read_layout(layout_path());
   if (!options.look.empty()) open_look(options.look);
   open_mesh(options.mesh);
   saved_ = doc_;
@@ -142,24 +142,15 @@ void StudioApp::remember_recent(const std::string& path) {
   }
 }
 
-void StudioApp::load_layout() {
-  if (!fs::exists(layout_path())) return;
-  try {
-    JsonObject o(read_json_file(layout_path(), "the studio's layout"), layout_path(), "");
-    capture_open_height_ = saved_capture_height_ =
-        std::clamp(o.optional_float("capture_height", capture_open_height_), 120.0f, 2000.0f);
-  } catch (const std::exception&) {
-    // A damaged layout file: the default layout, and the next change rewrites it.
-  }
+bool StudioApp::dragging() const {
+  return ImGui::IsAnyMouseDown() || drag_region_ >= 0;
 }
 
 void StudioApp::save_layout_if_changed() {
-  if (!remember_layout_ || capture_open_height_ == saved_capture_height_ || ImGui::IsAnyMouseDown()) return;
-  saved_capture_height_ = capture_open_height_;
+  if (!remember_layout_ || layout_ == saved_layout_ || dragging()) return;
+  saved_layout_ = layout_;
   try {
-    fs::create_directories(user_config_dir());
-    write_file_atomically(layout_path(),
-                          nlohmann::json({{"capture_height", capture_open_height_}}).dump(1) + "\n");
+    write_layout(layout_, layout_path());
   } catch (const std::exception&) {
     // The layout is a convenience; failing to store it is not worth a message.
   }
@@ -362,7 +353,7 @@ FrameSettings StudioApp::frame_settings(int width, int height) const {
 }
 
 void StudioApp::commit_if_idle() {
-  if (ImGui::IsAnyMouseDown() || drag_region_ >= 0) return;
+  if (dragging()) return;
   history_.commit(doc_);
 }
 
@@ -433,7 +424,7 @@ void StudioApp::frame() {
 
   rebuild_map_if_needed();
   // While a button is held, the stand-in (if the mesh has one); the full mesh on the frame after.
-  drew_preview_ = preview_renderer_ && (ImGui::IsAnyMouseDown() || drag_region_ >= 0);
+  drew_preview_ = preview_renderer_ && dragging();
   Renderer& drawn = drew_preview_ ? *preview_renderer_ : *renderer_;
   drawn.set_look(doc_.look);
   int w = 1, h = 1;

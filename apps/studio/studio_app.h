@@ -99,10 +99,10 @@ class StudioApp {
   /// docked under the viewport, which fills what they leave, so the model always stays in view.
   static constexpr int kLeftPanel = 346, kRightPanel = 246, kMenuBar = 20, kStatusBar = 26;
   int capture_height_ = 0;              ///< the docked capture editor's height last frame (folded: its title)
-  float capture_open_height_ = 380.0f;  ///< its height when open: the user's, kept in the config folder
-  float saved_capture_height_ = 380.0f;
-  bool remember_layout_ = true;  ///< not for scripted sessions, which see the same layout every time
-  void load_layout();
+  StudioLayout layout_, saved_layout_;  ///< the user's (the capture editor's open height), and as last stored
+  bool remember_layout_ = true;         ///< not for scripted sessions, which see the same layout every time
+  /// A mouse button is held, or a capture corner is being dragged: edits are still under way.
+  bool dragging() const;
   void save_layout_if_changed();
   std::unique_ptr<Renderer> renderer_;
   /// For meshes over kPreviewAboveFaces: a renderer of a simplified stand-in, drawn while a mouse button is

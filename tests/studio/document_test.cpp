@@ -88,9 +88,32 @@ TEST(StudioDocument, RecoveryFileAndLookSaving) {
   EXPECT_THROW(save_document_look(empty, (dir / "empty.json").string()), Error);
 }
 
+TEST(StudioLayout, RoundTripsAndBadValuesGiveTheDefaultOrTheNearestHeight) {
+  const auto dir = test::output_dir("studio_layout");
+  const StudioLayout defaults;
+  EXPECT_EQ(read_layout((dir / "missing.json").string()), defaults);
+  StudioLayout tall;
+  tall.capture_height = 512.5f;
+  write_layout(tall, (dir / "config/layout.json").string());
+  EXPECT_EQ(read_layout((dir / "config/layout.json").string()), tall);
+  struct Case {
+    const char* text;
+    float height;
+  };
+  for (const Case& c : {Case{"{{{", defaults.capture_height}, Case{"[1, 2]", defaults.capture_height},
+                        Case{R"({"capture_height": "tall"})", defaults.capture_height},
+                        Case{R"({"capture_height": 5})", StudioLayout::kMinCaptureHeight},
+                        Case{R"({"capture_height": 1e30})", StudioLayout::kMaxCaptureHeight},
+                        Case{R"({"capture_height": 1e400})", defaults.capture_height}}) {
+    test::write_file(dir / "bad.json", c.text);
+    EXPECT_EQ(read_layout((dir / "bad.json").string()).capture_height, c.height) << c.text;
+  }
+}
+
 TEST(StudioDocument, SavesReplaceTheOldFileRatherThanWritingIntoIt) {
   const auto dir = test::output_dir("studio_replace");
   const StudioDocument d = with_triangle();
+  test::expect_save_replaces(dir / "layout.json", [&] { write_layout({}, (dir / "layout.json").string()); });
   test::expect_save_replaces(dir / "recovery.json",
                              [&] { write_recovery(d, (dir / "recovery.json").string()); });
   test::expect_save_replaces(dir / "look.json", [&] { save_document_look(d, (dir / "look.json").string()); });

@@ -9,12 +9,13 @@ namespace airbrush {
 Mesh simplified_mesh(const MeshTopology& t, std::size_t target_faces) {
   Mesh out;
   out.source = "simplified";
-  const std::size_t faces = t.face_count();
-  if (faces <= target_faces || faces == 0) {
+  auto unchanged = [&] {
     out.positions = t.positions;
     out.triangles = t.triangles;
     return out;
-  }
+  };
+  const std::size_t faces = t.face_count();
+  if (faces <= target_faces || faces == 0) return unchanged();
   const unsigned* indices = &t.triangles[0].x;
   const float* xyz = &t.positions[0].x;
   const std::size_t target_indices = 3 * std::max<std::size_t>(target_faces, 1);
@@ -25,11 +26,7 @@ Mesh simplified_mesh(const MeshTopology& t, std::size_t target_faces) {
   if (count > target_indices + target_indices / 2)
     count = meshopt_simplifySloppy(kept.data(), indices, 3 * faces, xyz, t.vertex_count(), sizeof(glm::vec3),
                                    target_indices, 0.05f, nullptr);
-  if (count == 0) {  // nothing left at that size: keep the mesh rather than draw nothing
-    out.positions = t.positions;
-    out.triangles = t.triangles;
-    return out;
-  }
+  if (count == 0) return unchanged();  // nothing left at that size: keep the mesh rather than draw nothing
   kept.resize(count);
   // Only the vertices the kept triangles use, in order of first use.
   std::vector<unsigned> remap(t.vertex_count(), ~0u);

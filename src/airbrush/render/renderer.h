@@ -14,13 +14,13 @@
 #include "airbrush/core/enum_names.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/line_strokes.h"
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look.h"
-#include "airbrush/lines/camera.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
