@@ -146,8 +146,10 @@ TEST(LineHierarchy, UsesBruteForceWhereItWouldSkipLittle) {
   auto_smooth.extract_contours(smooth, view, contour, scratch, false, &stats);
   EXPECT_FALSE(stats.brute_force || stats.contour_brute_force);
   EXPECT_LT(stats.faces_visited, 0.2);
-  // Forced, the hierarchy still gives brute force's lines on the rough sphere.
+  // Forced, the hierarchy still gives brute force's lines on the rough sphere; and so does it unforced, where
+  // the contour's g is found at every vertex first and the tree spares only the face pass.
   expect_same_as_brute_force(rough, LineHierarchy(rough, true), views_of(rough, 4, 2));
+  expect_same_as_brute_force(rough, auto_rough, views_of(rough, 4, 2));
 }
 
 TEST(LineHierarchy, SameOnEveryThreadCount) {

@@ -174,14 +174,15 @@ std::uint64_t edge_key(const ContourPoint& p) {
 // edge, the lowest-numbered such segment other than s), found through an open-addressing table of segment
 // numbers hashed by their start edge rather than by a sort. The table holds only the numbers (4 bytes a
 // slot, so it stays in cache); a probe compares against the segment itself, which lies near the one asking,
-// since segments come in face order and faces in spatial order.
+// since segments come in face order and faces in spatial order. Filled serially (atomic inserts from two
+// cores fight over cache lines and cost more than they save), looked up in parallel.
 void directed_successors(std::span<const ContourSegment> segments, ChainScratch& sc) {
   const std::size_t n = segments.size();
   std::size_t slots = 16;
   while (slots < 2 * n) slots <<= 1;
   const int shift = 64 - std::countr_zero(slots);
   const std::size_t mask = slots - 1;
-  auto home = [&](std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift); };
+  auto home = [shift](std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift); };
   std::vector<std::uint32_t>& table = sc.table;
   table.assign(slots, kNone);
   for (std::uint32_t s = 0; s < n; ++s) {
@@ -190,23 +191,26 @@ void directed_successors(std::span<const ContourSegment> segments, ChainScratch&
     table[i] = s;
   }
   sc.next.resize(n);
-  for (std::uint32_t s = 0; s < n; ++s) {
-    const ContourPoint& to = segments[s].to;
-    std::uint32_t best = kNone;
-    for (std::size_t i = home(edge_key(to)); table[i] != kNone; i = (i + 1) & mask) {
-      const std::uint32_t other = table[i];
-      if (other != s && other < best && segments[other].from.edge == to.edge) best = other;
+  parallel_for_ranges(std::size_t{0}, n, std::size_t{1} << 12, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) {
+      const ContourPoint& to = segments[s].to;
+      std::uint32_t best = kNone;
+      for (std::size_t i = home(edge_key(to)); table[i] != kNone; i = (i + 1) & mask) {
+        const std::uint32_t other = table[i];
+        if (other != s && other < best && segments[other].from.edge == to.edge) best = other;
+      }
+      sc.next[s] = best;
     }
-    sc.next[s] = best;
-  }
-}
-
-// The slot for the next chain of `out`, reusing an earlier call's buffers.
-ContourChain& next_chain(std::vector<ContourChain>& out, std::size_t& used) {
-  if (used == out.size()) out.emplace_back();
-  ContourChain& c = out[used++];
-  c.closed = false;
-  return c;
+  });
+  // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
+  sc.previous.assign(n, kNone);
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (sc.next[s] != kNone) {
+      if (sc.previous[sc.next[s]] != kNone)
+        sc.next[s] = kNone;
+      else
+        sc.previous[sc.next[s]] = s;
+    }
 }
 
 }  // namespace
@@ -222,39 +226,44 @@ void chain_contours(std::span<const ContourSegment> segments, std::vector<Contou
   ChainScratch& sc = scratch ? *scratch : local;
   const std::size_t n = segments.size();
   directed_successors(segments, sc);
-  std::vector<std::uint32_t>& next = sc.next;
-  // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
-  sc.has_previous.assign(n, 0);
-  for (std::uint32_t s = 0; s < n; ++s)
-    if (next[s] != kNone) {
-      if (sc.has_previous[next[s]])
-        next[s] = kNone;
-      else
-        sc.has_previous[next[s]] = 1;
-    }
-  sc.taken.assign(n, 0);
-  auto walk_from = [&](std::uint32_t start, ContourChain& chain) {
-    chain.points.assign(1, segments[start].from);
-    chain.segments.clear();
-    chain.reversed.clear();
-    for (std::uint32_t s = start; s != kNone && !sc.taken[s]; s = next[s]) {
-      sc.taken[s] = 1;
-      chain.segments.push_back(s);
-      chain.reversed.push_back(0);
-      chain.points.push_back(segments[s].to);
+  const std::vector<std::uint32_t>& next = sc.next;
+  // One serial walk over the successors (4 bytes a step) puts the segments in chain order: open chains from
+  // their first segment, in segment order, then the closed loops from their lowest segment. The chains'
+  // points are then filled in parallel.
+  std::vector<std::uint32_t>& order = sc.order;
+  std::vector<std::uint8_t>& taken = sc.taken;
+  order.resize(n);
+  taken.assign(n, 0);
+  sc.chain_first.clear();
+  sc.chain_closed.clear();
+  std::size_t placed = 0;
+  auto walk_from = [&](std::uint32_t start, bool closed) {
+    sc.chain_first.push_back(std::uint32_t(placed));
+    sc.chain_closed.push_back(closed);
+    for (std::uint32_t s = start; s != kNone && !taken[s]; s = next[s]) {
+      taken[s] = 1;
+      order[placed++] = s;
     }
   };
-  std::size_t used = 0;
   for (std::uint32_t s = 0; s < n; ++s)
-    if (!sc.has_previous[s] && !sc.taken[s]) walk_from(s, next_chain(out, used));
+    if (sc.previous[s] == kNone && !taken[s]) walk_from(s, false);
   for (std::uint32_t s = 0; s < n; ++s)
-    if (!sc.taken[s]) {
-      ContourChain& chain = next_chain(out, used);
-      walk_from(s, chain);
-      chain.points.pop_back();
-      chain.closed = true;
-    }
-  out.resize(used);
+    if (!taken[s]) walk_from(s, true);
+  const std::size_t chains = sc.chain_first.size();
+  sc.chain_first.push_back(std::uint32_t(placed));
+  // Reuse the chains' buffers from an earlier call.
+  if (out.size() > chains) out.resize(chains);
+  while (out.size() < chains) out.emplace_back();
+  parallel_for(std::size_t{0}, chains, [&](std::size_t c) {
+    ContourChain& chain = out[c];
+    const std::uint32_t first = sc.chain_first[c], last = sc.chain_first[c + 1];
+    chain.closed = sc.chain_closed[c];
+    chain.points.resize(last - first + (chain.closed ? 0 : 1));
+    chain.segments.assign(order.begin() + first, order.begin() + last);
+    chain.reversed.assign(last - first, 0);
+    for (std::uint32_t k = first; k < last; ++k) chain.points[k - first] = segments[order[k]].from;
+    if (!chain.closed) chain.points.back() = segments[order[last - 1]].to;
+  });
 }
 
 }  // namespace airbrush

@@ -38,9 +38,12 @@ struct ContourChain {
 
 /// Buffers chain_contours reuses across calls, so that chaining a view a frame allocates nothing once warm.
 struct ChainScratch {
-  std::vector<std::uint32_t> table;  ///< open addressing: segments by their start edge
-  std::vector<std::uint32_t> next;
-  std::vector<std::uint8_t> has_previous, taken;
+  std::vector<std::uint32_t> table;        ///< open addressing: segments by their start edge
+  std::vector<std::uint32_t> next;         ///< each segment's successor
+  std::vector<std::uint32_t> previous;     ///< and its predecessor
+  std::vector<std::uint32_t> order;        ///< the segments in chain order
+  std::vector<std::uint32_t> chain_first;  ///< where each chain starts in `order`, and its end
+  std::vector<std::uint8_t> chain_closed, taken;
 };
 
 /// Joins segments whose ends lie on mesh edges into chains. Directed (smooth contours from

@@ -376,11 +376,13 @@ void LineHierarchy::extract(const MeshTopology& t, const View& view, const LineP
 void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
                                      std::vector<ContourSegment>& out, HierarchyScratch& scratch, bool serial,
                                      SearchStats* stats) const {
-  if (!always_ && probe_faces_ > kWorthwhile) {
-    airbrush::extract_contours(t, view, out, scratch.brute_contour, serial);
-    if (stats) stats->contour_faces_visited = 1.0, stats->contour_brute_force = true;
-    return;
-  }
+  // Where the tree visits much of the mesh (noisy scans), g at every vertex costs less than three times a
+  // face in each visited leaf: then g and its signs are found first, by brute force, and the tree only
+  // spares the face pass the faces of leaves it skips.
+  const bool values_first = !always_ && probe_faces_ > kWorthwhile;
+  if (values_first) contour_values(t, view, scratch.brute_contour, serial);
+  const std::uint64_t* positive = scratch.brute_contour.positive.data();
+  const float* g = scratch.brute_contour.g.data();
   const glm::vec3 w = view_point(view);
   const bool ortho = view.orthographic;
   const std::size_t tasks = faces_.top_blocks(), faces_per_task = RunTree::items_per_top_block();
@@ -400,6 +402,11 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
     std::uint32_t seen = 0;
     tree->visit(k, w, ortho, [&](std::size_t f_first, std::size_t f_last, std::size_t) {
       seen += static_cast<std::uint32_t>(f_last - f_first);
+      if (values_first) {
+        for (std::size_t f = f_first; f < f_last; ++f)
+          o += contour_segment_by_signs(static_cast<std::uint32_t>(f), tris[f], positive, g, *o);
+        return;
+      }
       for (std::size_t f = f_first; f < f_last; ++f) {
         const glm::uvec3 tri = tris[f];
         const float g3[3] = {contour_value(vn[tri.x], p[tri.x], w, ortho),
@@ -418,7 +425,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
   if (stats) {
     std::size_t seen = 0;
     for (const std::uint32_t v : scratch.visited) seen += v;
-    stats->contour_brute_force = false;
+    stats->contour_brute_force = values_first;
     stats->contour_faces_visited = face_count_ ? static_cast<double>(seen) / face_count_ : 0.0;
   }
 }

@@ -50,7 +50,7 @@ struct SearchStats {
   double faces_visited = 0.0;          ///< polygonal lines: the fraction of the faces whose facing was tested
   double contour_faces_visited = 0.0;  ///< smooth contours: the fraction of the faces tested for a crossing
   bool brute_force = false;            ///< the polygonal lines were found by brute force (see LineHierarchy)
-  bool contour_brute_force = false;    ///< and the contour
+  bool contour_brute_force = false;    ///< g was found at every vertex first (see LineHierarchy)
 };
 
 /// Scratch buffers reused across calls, so repeated extraction allocates nothing once warm.
@@ -130,7 +130,9 @@ class LineHierarchy {
   /// Builds both trees over `topology`, which must outlive every call that passes it back. Then six probe
   /// views (along the axes, 2.5 radii out) measure how much each tree skips: where a tree would still visit
   /// more than kWorthwhile of the faces (noisy scans, whose normals vary too much within any small patch),
-  /// extraction uses brute force instead, with the same results, unless `always` is set.
+  /// extraction uses brute force instead, with the same results, unless `always` is set. For the contour,
+  /// brute force there means g at every vertex first (cheaper than at three vertices of every face the tree
+  /// visits), with the tree still sparing the face pass the faces of the leaves it skips.
   explicit LineHierarchy(const MeshTopology& topology, bool always = false);
 
   /// The most of the faces a tree may visit in the probe views to be used (else brute force is faster).

@@ -44,9 +44,8 @@ glm::vec3 contour_position(const MeshTopology& t, const ContourPoint& p) {
   return glm::mix(t.positions[p.edge.x], t.positions[p.edge.y], p.t);
 }
 
-void extract_contours(const MeshTopology& t, const View& view, std::vector<ContourSegment>& out,
-                      ContourScratch& scratch, bool serial) {
-  const std::size_t nv = t.vertex_count(), nf = t.face_count();
+void contour_values(const MeshTopology& t, const View& view, ContourScratch& scratch, bool serial) {
+  const std::size_t nv = t.vertex_count();
   const glm::vec3 w = view_point(view);
   const bool ortho = view.orthographic;
   scratch.g.resize(nv);
@@ -73,24 +72,25 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
     values(0, words);
   else
     parallel_for_ranges(std::size_t{0}, words, 1 << 9, values);
+}
 
+void extract_contours(const MeshTopology& t, const View& view, std::vector<ContourSegment>& out,
+                      ContourScratch& scratch, bool serial) {
+  contour_values(t, view, scratch, serial);
+  const std::size_t nf = t.face_count();
   const std::size_t blocks = (nf + kFaceBlock - 1) / kFaceBlock;
   scratch.picked.resize(nf);
   scratch.count.resize(blocks);
   ContourSegment* picked = scratch.picked.data();
   std::uint32_t* count = scratch.count.data();
   const glm::uvec3* tris = t.triangles.data();
+  const std::uint64_t* positive = scratch.positive.data();
+  const float* g = scratch.g.data();
   auto block = [=](std::size_t b) {
     const std::size_t first = b * kFaceBlock, last = std::min(nf, first + kFaceBlock);
     ContourSegment* o = picked + first;
-    auto bit = [positive](std::uint32_t v) { return (positive[v >> 6] >> (v & 63)) & 1u; };
-    for (std::size_t f = first; f < last; ++f) {
-      const glm::uvec3 tri = tris[f];
-      const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
-      if (signs == 0 || signs == 3) continue;
-      const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
-      o += contour_segment(static_cast<std::uint32_t>(f), tri, gf, *o);
-    }
+    for (std::size_t f = first; f < last; ++f)
+      o += contour_segment_by_signs(static_cast<std::uint32_t>(f), tris[f], positive, g, *o);
     count[b] = static_cast<std::uint32_t>(o - (picked + first));
   };
   for_each_task(blocks, serial, block);

@@ -43,11 +43,27 @@ struct ContourScratch {
 void extract_contours(const MeshTopology& topology, const View& view, std::vector<ContourSegment>& out,
                       ContourScratch& scratch, bool serial = false);
 
+/// g at every vertex of `topology` for `view` into scratch.g, and its signs, a bit each (set where g > 0),
+/// into scratch.positive. Parallel unless `serial`.
+void contour_values(const MeshTopology& topology, const View& view, ContourScratch& scratch,
+                    bool serial = false);
+
 /// The point `p` stands for.
 glm::vec3 contour_position(const MeshTopology& topology, const ContourPoint& p);
 
 /// The segment of a face whose vertices `tri` have contour values g[0..2], if g changes sign across it.
 /// Shared by every search, so all of them place each point with the same float operations.
 bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3], ContourSegment& out);
+
+/// Face `face`'s segment, if the signs in `positive` (from contour_values) differ across its vertices `tri`.
+/// The face pass of every brute-force search: three bits a face, and g itself only where they differ.
+inline bool contour_segment_by_signs(std::uint32_t face, const glm::uvec3& tri, const std::uint64_t* positive,
+                                     const float* g, ContourSegment& out) {
+  auto bit = [positive](std::uint32_t v) { return (positive[v >> 6] >> (v & 63)) & 1u; };
+  const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
+  if (signs == 0 || signs == 3) return false;
+  const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
+  return contour_segment(face, tri, gf, out);
+}
 
 }  // namespace airbrush
