@@ -77,8 +77,27 @@ TEST(LineStrokes, AStraightRunBecomesOneSegmentAndCornersStay) {
   EXPECT_EQ(s.segment_count(), 1u);
 }
 
-TEST(LineStrokes, ChainsEndAtJunctionsAndDepthKinksAndBehindTheEye) {
-  // Three straight arms of three edges from one vertex: three segments, none through the junction.
+TEST(LineStrokes, ChainsGoStraightThroughJunctionsAndBreakAtDepthKinksAndBehindTheEye) {
+  // Two straight lines of six edges crossing at a vertex: a chain goes straight through the junction, as a
+  // stroke's does, so each line is one segment.
+  {
+    std::vector<glm::vec3> cross{{0, 0, 0}};
+    FeatureLines c;
+    for (glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(-1, 0, 0), glm::vec3(0, -1, 0)}) {
+      std::uint32_t prev = 0;
+      for (int i = 1; i <= 3; ++i) {
+        cross.push_back(dir * float(i));
+        c[LineKind::ridge].push_back({prev, static_cast<std::uint32_t>(cross.size() - 1)});
+        prev = static_cast<std::uint32_t>(cross.size() - 1);
+      }
+    }
+    Strokes s;
+    StrokeScratch scratch;
+    build_strokes(c, cross, top_view(), s, scratch);
+    EXPECT_EQ(s.segment_count(), 2u);
+  }
+  // Three straight arms of three edges from one vertex, none straight on from another: three segments,
+  // none through the junction.
   std::vector<glm::vec3> positions{{0, 0, 0}};
   FeatureLines l;
   for (glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(-1, -1, 0)}) {

@@ -1,5 +1,6 @@
 #include "airbrush/lines/line_strokes.h"
 #include "airbrush/core/parallel.h"
+#include "airbrush/lines/chains.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,44 +9,6 @@ namespace airbrush {
 namespace {
 
 constexpr std::size_t kMaxEdgesPerSegment = 32;  // bounds the cost of checking a segment's dropped vertices
-
-// Links every edge end to the one other edge of the kind that meets it there, if exactly one does.
-void link_ends(const std::vector<glm::uvec2>& edges, StrokeScratch::Kind& k) {
-  const std::size_t n = edges.size();
-  k.ends.resize(2 * n);
-  for (std::size_t e = 0; e < n; ++e) {
-    k.ends[2 * e] = std::uint64_t(edges[e].x) << 32 | e;
-    k.ends[2 * e + 1] = std::uint64_t(edges[e].y) << 32 | e;
-  }
-  std::sort(k.ends.begin(), k.ends.end());
-  k.next.assign(2 * n, -1);
-  for (std::size_t i = 0; i < k.ends.size();) {
-    std::size_t j = i + 1;
-    while (j < k.ends.size() && k.ends[j] >> 32 == k.ends[i] >> 32) ++j;
-    if (j - i == 2) {
-      const auto v = static_cast<std::uint32_t>(k.ends[i] >> 32);
-      const auto a = static_cast<std::uint32_t>(k.ends[i]), b = static_cast<std::uint32_t>(k.ends[i + 1]);
-      k.next[2 * a + (edges[a].x == v ? 0 : 1)] = static_cast<std::int32_t>(b);
-      k.next[2 * b + (edges[b].x == v ? 0 : 1)] = static_cast<std::int32_t>(a);
-    }
-    i = j;
-  }
-}
-
-// Collects the chain that leaves vertex `start` along edge `first` into k.chain (its vertices in order).
-void walk_chain(const std::vector<glm::uvec2>& edges, std::uint32_t start, std::uint32_t first,
-                StrokeScratch::Kind& k) {
-  k.chain.assign(1, start);
-  std::uint32_t v = start;
-  for (std::int32_t e = static_cast<std::int32_t>(first); e >= 0 && !k.taken[e];) {
-    k.taken[e] = 1;
-    const glm::uvec2 edge = edges[e];
-    const int far_side = edge.x == v ? 1 : 0;
-    v = far_side ? edge.y : edge.x;
-    k.chain.push_back(v);
-    e = k.next[2 * e + far_side];
-  }
-}
 
 // Appends the chain's segments: from each kept vertex, as far along as the dropped vertices allow.
 void simplify_chain(const std::vector<glm::vec3>& positions, const StrokeParams& p, const glm::mat4& mvp,
@@ -106,20 +69,13 @@ void build_strokes(const FeatureLines& lines, const std::vector<glm::vec3>& posi
     std::vector<glm::vec4>& segments = out.segments[kind];
     segments.clear();
     if (edges.empty()) return;
-    link_ends(edges, k);
-    k.taken.assign(edges.size(), 0);
-    // Open chains from their ends (a vertex that does not join exactly two edges), then closed loops.
-    for (std::size_t e = 0; e < edges.size(); ++e)
-      for (int side = 0; side < 2; ++side)
-        if (!k.taken[e] && k.next[2 * e + side] < 0) {
-          walk_chain(edges, side ? edges[e].y : edges[e].x, static_cast<std::uint32_t>(e), k);
-          simplify_chain(positions, params, mvp, orthographic, k, segments);
-        }
-    for (std::size_t e = 0; e < edges.size(); ++e)
-      if (!k.taken[e]) {
-        walk_chain(edges, edges[e].x, static_cast<std::uint32_t>(e), k);
-        simplify_chain(positions, params, mvp, orthographic, k, segments);
-      }
+    // The same chains as the strokes': through junctions along the straightest branch.
+    chain_edges(edges, positions, k.chains);
+    for (const EdgeChain& c : k.chains) {
+      k.chain.assign(c.vertices.begin(), c.vertices.end());
+      if (c.closed) k.chain.push_back(c.vertices.front());  // the closing edge
+      simplify_chain(positions, params, mvp, orthographic, k, segments);
+    }
   });
 }
 

@@ -1,6 +1,7 @@
-// line_strokes: feature lines made ready to draw. Each kind's edges are joined into chains, through the
-// vertices that exactly two edges of the kind share, and every run of edges that looks straight from the
-// camera becomes one segment. On a dense mesh, where edges are a pixel or two long on screen, that is a
+// line_strokes: feature lines made ready to draw. Each kind's edges are joined into chains by chain_edges
+// (as the strokes' are: through the vertices that exactly two edges of the kind share, and at a junction
+// along the straightest branch), and every run of edges that looks straight from the camera becomes one
+// segment. On a dense mesh, where edges are a pixel or two long on screen, that is a
 // third as many segments to draw, and no overlapping ends along a straight stretch.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "airbrush/lines/chains.h"
 #include "airbrush/lines/feature_lines.h"
 
 namespace airbrush {
@@ -36,10 +38,8 @@ struct Strokes {
 /// Scratch buffers reused across calls, one set per kind.
 struct StrokeScratch {
   struct Kind {
-    std::vector<std::uint64_t> ends;  ///< (vertex << 32 | edge) for both ends of every edge, sorted
-    std::vector<std::int32_t> next;  ///< per edge end (2e + side): the edge continuing the chain there, or -1
-    std::vector<std::uint8_t> taken;   ///< per edge: already in a chain
-    std::vector<std::uint32_t> chain;  ///< the vertices of the chain being simplified
+    std::vector<EdgeChain> chains;     ///< the kind's chains
+    std::vector<std::uint32_t> chain;  ///< the vertices of the chain being simplified (a loop closed)
     std::vector<glm::vec4> clip;       ///< their clip positions
     std::vector<glm::vec3> screen;     ///< their pixel positions (x, y) and eye depth
   };
