@@ -77,30 +77,11 @@ TEST(LineStrokes, AStraightRunBecomesOneSegmentAndCornersStay) {
   EXPECT_EQ(s.segment_count(), 1u);
 }
 
-TEST(LineStrokes, ChainsGoStraightThroughJunctionsAndBreakAtDepthKinksAndBehindTheEye) {
-  // Two straight lines of six edges crossing at a vertex: a chain goes straight through the junction, as a
-  // stroke's does, so each line is one segment.
-  {
-    std::vector<glm::vec3> cross{{0, 0, 0}};
-    FeatureLines c;
-    for (glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(-1, 0, 0), glm::vec3(0, -1, 0)}) {
-      std::uint32_t prev = 0;
-      for (int i = 1; i <= 3; ++i) {
-        cross.push_back(dir * float(i));
-        c[LineKind::ridge].push_back({prev, static_cast<std::uint32_t>(cross.size() - 1)});
-        prev = static_cast<std::uint32_t>(cross.size() - 1);
-      }
-    }
-    Strokes s;
-    StrokeScratch scratch;
-    build_strokes(c, cross, top_view(), s, scratch);
-    EXPECT_EQ(s.segment_count(), 2u);
-  }
-  // Three straight arms of three edges from one vertex, none straight on from another: three segments,
-  // none through the junction.
-  std::vector<glm::vec3> positions{{0, 0, 0}};
+// Arms of three unit edges (ridges) from a vertex at the origin, one along each of `dirs`.
+FeatureLines arms(std::vector<glm::vec3>& positions, std::initializer_list<glm::vec3> dirs) {
+  positions.assign(1, glm::vec3(0.0f));
   FeatureLines l;
-  for (glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(-1, -1, 0)}) {
+  for (glm::vec3 dir : dirs) {
     std::uint32_t prev = 0;
     for (int i = 1; i <= 3; ++i) {
       positions.push_back(dir * float(i));
@@ -108,8 +89,21 @@ TEST(LineStrokes, ChainsGoStraightThroughJunctionsAndBreakAtDepthKinksAndBehindT
       prev = static_cast<std::uint32_t>(positions.size() - 1);
     }
   }
+  return l;
+}
+
+TEST(LineStrokes, ChainsGoStraightThroughJunctionsAndBreakAtDepthKinksAndBehindTheEye) {
+  // Two straight lines of six edges crossing at a vertex: a chain goes straight through the junction, as a
+  // stroke's does, so each line is one segment.
+  std::vector<glm::vec3> positions;
   Strokes s;
   StrokeScratch scratch;
+  FeatureLines l = arms(positions, {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}});
+  build_strokes(l, positions, top_view(), s, scratch);
+  EXPECT_EQ(s.segment_count(), 2u);
+  // Three straight arms from one vertex, none straight on from another: three segments, none through the
+  // junction.
+  l = arms(positions, {{1, 0, 0}, {0, 1, 0}, {-1, -1, 0}});
   build_strokes(l, positions, top_view(), s, scratch);
   EXPECT_EQ(s.segment_count(), 3u);
 
