@@ -35,7 +35,7 @@ Scene* dragon_scene() {
     s->renderer = std::make_unique<Renderer>(s->mesh);
     const Look look = default_look();
     s->renderer->set_map(build_map(look));
-    s->renderer->set_look(look);
+    s->renderer->set_style(look);
     s->frame.camera = frame_camera(CameraParams{}, bounding_sphere(s->mesh->positions), 1920, 1080);
     return s;
   }();

@@ -30,7 +30,7 @@ void BM_DragonPreviewWhileDragging(benchmark::State& state) {
   const Look look = default_look();
   const SphereMap map = build_map(look);
   Renderer full(mesh), preview(stand_in);
-  for (Renderer* r : {&full, &preview}) r->set_map(map), r->set_look(look);
+  for (Renderer* r : {&full, &preview}) r->set_map(map), r->set_style(look);
   FrameSettings frame;
   frame.camera = frame_camera(CameraParams{}, bounding_sphere(mesh->positions), 700, 750);
   Image out;

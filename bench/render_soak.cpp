@@ -31,7 +31,7 @@ void BM_TenThousandFramesFlatMemory(benchmark::State& state) {
   Renderer renderer(mesh);
   const Look look = default_look();
   renderer.set_map(build_map(look));
-  renderer.set_look(look);
+  renderer.set_style(look);
   const BoundingSphere sphere = bounding_sphere(mesh->positions);
   constexpr int kFrames = 10000, kWarmUp = 500, kEvery = 500;
   double warm = 0, last = 0, most = 0;

@@ -426,7 +426,7 @@ void StudioApp::frame() {
   // While a button is held, the stand-in (if the mesh has one); the full mesh on the frame after.
   drew_preview_ = preview_renderer_ && dragging();
   Renderer& drawn = drew_preview_ ? *preview_renderer_ : *renderer_;
-  drawn.set_look(doc_.look);
+  drawn.set_style(doc_.look);
   int w = 1, h = 1;
   glfwGetFramebufferSize(window_, &w, &h);
   // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.

@@ -66,6 +66,10 @@ TEST(Look, MapInputsLeaveOutWhatTheMapIsNotMadeFrom) {
   b.line(LineKind::ridge).width += 1.0f, b.strokes.taper_pixels += 2.0f, b.blur_pixels += 1.0f;
   b.background.reset();
   EXPECT_EQ(map_inputs(a), map_inputs(b)) << "lines, blur and background do not make the map";
+  // A look is its map's inputs and its DrawStyle, which is what the renderer is given.
+  Look whole = map_inputs(b);
+  static_cast<DrawStyle&>(whole) = b;
+  EXPECT_EQ(whole, b);
   for (auto change : {+[](Look& l) { l.light.x += 0.1f; }, +[](Look& l) { l.palette.stops[0].t += 0.05f; },
                       +[](Look& l) { l.map_size = 256; }, +[](Look& l) { l.post.rim.reset(); }}) {
     Look c = a;

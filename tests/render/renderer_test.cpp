@@ -42,7 +42,7 @@ Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const Sphe
                      const CameraParams& cp, int size) {
   Renderer r(mesh);
   r.set_map(map);
-  r.set_look(plain_look());
+  r.set_style(plain_look());
   FrameSettings f;
   f.lines = false;
   f.blur = false;
@@ -123,7 +123,7 @@ TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
   auto sphere = topology_of("builtin:sphere:48");
   Renderer r(sphere);
   r.set_map(test_map(256));
-  r.set_look(plain_look());
+  r.set_style(plain_look());
   const Image with = render_sphere_lines(r, *sphere, LineMethod::cpu, true);
   const Image without = render_sphere_lines(r, *sphere, LineMethod::cpu, false);
   const auto mask = test::difference_mask(with, without);
@@ -160,7 +160,7 @@ TEST(Renderer, HiddenLinesAreRemoved) {
   auto t = std::make_shared<const MeshTopology>(build_topology(a));
   Renderer r(t);
   r.set_map(test_map(256));
-  r.set_look(plain_look());
+  r.set_style(plain_look());
   FrameSettings f;
   f.blur = false;
   CameraParams cp;
@@ -192,7 +192,7 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
     r.set_map(test_map(256));
     Look look = plain_look();
     look.crease_degrees = 25.0f;
-    r.set_look(look);
+    r.set_style(look);
     const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
     const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none);
     const auto geometry =
@@ -211,7 +211,7 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   // Wide, hard lines: a sub-pixel difference in where two methods centre a line then costs little overlap.
   for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
     look.line(k).softness = 0.0f, look.line(k).opacity = 1.0f, look.line(k).width = 8.0f;
-  r.set_look(look);
+  r.set_style(look);
   const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
   // Hardware wide lines are aliased: compare the lines' cores, not their faint antialiased fringes.
   const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none, 0.2f);
@@ -229,7 +229,7 @@ TEST(Renderer, TransparentBackgroundAndBareFloor) {
   r.set_map(test_map(128));
   Look look = plain_look();
   look.background.reset();
-  r.set_look(look);
+  r.set_style(look);
   FrameSettings f;
   f.camera = frame_camera(CameraParams{}, bounding_sphere(*t), 64, 64);
   const Image img = r.render(f);
@@ -250,7 +250,7 @@ TEST(Renderer, OneLookupPerPixelMatchesTheSurfaceWhereverTheCameraIs) {
   r.set_map(map);
   Look look = plain_look();
   look.background = glm::vec3(0.2f, 0.3f, 0.4f);
-  r.set_look(look);
+  r.set_style(look);
   for (const glm::vec3 eye :
        {glm::vec3(0.6f, 0.3f, 3.0f), glm::vec3(0.2f, 0.1f, 1.2f), glm::vec3(5.0f, 0.0f, 1.0f)}) {
     CameraParams cp;
@@ -289,7 +289,7 @@ TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
     auto t = topology_of((data / name).string());
     Renderer r(t);
     r.set_map(build_map(default_look()));
-    r.set_look(default_look());
+    r.set_style(default_look());
     for (LineMethod m : {LineMethod::cpu, LineMethod::geometry}) {
       FrameSettings f;
       f.method = m;

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/geometry/procedural.h"
+#include "airbrush/look/look.h"
 #include "airbrush/shading/sphere_map.h"
 #include "render_support.h"
 
@@ -59,7 +60,7 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   auto sphere = topology_of("builtin:sphere:128");
   Renderer r(sphere);
   r.set_map(flat_map());
-  r.set_look(flat_look());
+  r.set_style(flat_look());
   CameraParams cp;
   cp.orthographic = true;
   const int size = 512;
@@ -100,7 +101,7 @@ TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
   // half the width inside when one-sided.
   auto offset = [&](bool one_sided) {
     look.strokes.one_sided_contours = one_sided;
-    r.set_look(look);
+    r.set_style(look);
     const std::vector<float> d =
         darkness(render(r, *sphere, cp, size, true), render(r, *sphere, cp, size, false));
     double sum = 0.0, weight = 0.0;
@@ -146,7 +147,7 @@ TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
     look.line(k).enabled = false;
   look.crease_degrees = 30.0f;
   look.strokes.taper_pixels = 20.0f;
-  r.set_look(look);
+  r.set_style(look);
   CameraParams cp;
   cp.orthographic = true;
   const int size = 400;
@@ -181,7 +182,7 @@ TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
     look.strokes.smooth_contours = false;
     look.strokes.crease_low_degrees = look.crease_degrees;
     look.strokes.taper_pixels = look.strokes.min_length_pixels = 0.0f;
-    r.set_look(look);
+    r.set_style(look);
     CameraParams cp;
     cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
     const Image none = render(r, *t, cp, 384, false);
@@ -211,7 +212,7 @@ TEST(StrokeRender, HiddenLinesAreDrawnFaintOrDashedOnRequest) {
     Look look = flat_look();
     look.strokes.hidden_opacity = hidden_opacity;
     look.strokes.hidden_dash_pixels = dash;
-    r.set_look(look);
+    r.set_style(look);
     const std::vector<float> d =
         darkness(render(r, *torus, cp, 256, true), render(r, *torus, cp, 256, false));
     double sum = 0;

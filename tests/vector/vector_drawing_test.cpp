@@ -1,5 +1,6 @@
 // Strokes as a layered vector drawing: layers, outlines, centerlines, opacity matching, SVG and PDF bytes.
 #include "airbrush/vector/vector_drawing.h"
+#include "airbrush/look/look.h"
 
 #include <gtest/gtest.h>
 

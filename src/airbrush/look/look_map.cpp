@@ -9,12 +9,7 @@ namespace airbrush {
 
 Look map_inputs(const Look& look) {
   Look inputs = look;
-  const Look plain;
-  inputs.lines = plain.lines;
-  inputs.strokes = plain.strokes;
-  inputs.crease_degrees = plain.crease_degrees;
-  inputs.blur_pixels = plain.blur_pixels;
-  inputs.background = plain.background;
+  static_cast<DrawStyle&>(inputs) = DrawStyle{};
   return inputs;
 }
 

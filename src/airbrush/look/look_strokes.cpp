@@ -4,49 +4,49 @@
 
 namespace airbrush {
 
-std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const Look& look, StrokeKind k) {
+std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const DrawStyle& draw, StrokeKind k) {
   auto one = [](const LineStyle& s) { return std::pair<const LineStyle&, const LineStyle&>(s, s); };
   switch (k) {
     case StrokeKind::contour:
     case StrokeKind::silhouette:
-      return {look.line(LineKind::silhouette_cool), look.line(LineKind::silhouette_warm)};
+      return {draw.line(LineKind::silhouette_cool), draw.line(LineKind::silhouette_warm)};
     case StrokeKind::boundary:
-      return one(look.line(LineKind::boundary));
+      return one(draw.line(LineKind::boundary));
     case StrokeKind::nonmanifold:
-      return one(look.line(LineKind::nonmanifold));
+      return one(draw.line(LineKind::nonmanifold));
     case StrokeKind::ridge:
-      return one(look.line(LineKind::ridge));
+      return one(draw.line(LineKind::ridge));
     case StrokeKind::valley:
-      return one(look.line(LineKind::valley));
+      return one(draw.line(LineKind::valley));
     case StrokeKind::suggestive:
-      return one(look.strokes.suggestive);
+      return one(draw.strokes.suggestive);
     case StrokeKind::curvature_ridge:
-      return one(look.strokes.curvature_ridge);
+      return one(draw.strokes.curvature_ridge);
     case StrokeKind::curvature_valley:
-      return one(look.strokes.curvature_valley);
+      return one(draw.strokes.curvature_valley);
   }
-  return one(look.line(LineKind::boundary));
+  return one(draw.line(LineKind::boundary));
 }
 
 bool line_style_drawn(const LineStyle& s) {
   return s.enabled && s.opacity > 0.0f && s.width > 0.0f;
 }
 
-bool look_draws_kind(const Look& look, StrokeKind k) {
-  const auto [cool, warm] = stroke_line_styles(look, k);
+bool look_draws_kind(const DrawStyle& draw, StrokeKind k) {
+  const auto [cool, warm] = stroke_line_styles(draw, k);
   if (!line_style_drawn(cool) && !line_style_drawn(warm)) return false;
-  if (k == StrokeKind::contour) return look.strokes.smooth_contours;
-  if (k == StrokeKind::silhouette) return !look.strokes.smooth_contours;
+  if (k == StrokeKind::contour) return draw.strokes.smooth_contours;
+  if (k == StrokeKind::silhouette) return !draw.strokes.smooth_contours;
   return true;
 }
 
-StrokeSettings stroke_settings(const Look& look) {
-  const StrokeLook& sl = look.strokes;
+StrokeSettings stroke_settings(const DrawStyle& draw) {
+  const StrokeLook& sl = draw.strokes;
   StrokeSettings settings;
   for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-    settings.kinds[k] = look_draws_kind(look, static_cast<StrokeKind>(k));
-  settings.crease_degrees = look.crease_degrees;
-  settings.crease_low_degrees = std::min(sl.crease_low_degrees, look.crease_degrees);
+    settings.kinds[k] = look_draws_kind(draw, static_cast<StrokeKind>(k));
+  settings.crease_degrees = draw.crease_degrees;
+  settings.crease_low_degrees = std::min(sl.crease_low_degrees, draw.crease_degrees);
   settings.min_length_pixels = sl.min_length_pixels;
   settings.suggestive_threshold = sl.suggestive_threshold;
   settings.curvature_threshold = sl.curvature_threshold;
@@ -56,9 +56,9 @@ StrokeSettings stroke_settings(const Look& look) {
   return settings;
 }
 
-StrokeStyle stroke_style(const Look& look, StrokeKind k, float depth_reference) {
-  const StrokeLook& sl = look.strokes;
-  const auto [cool, warm] = stroke_line_styles(look, k);
+StrokeStyle stroke_style(const DrawStyle& draw, StrokeKind k, float depth_reference) {
+  const StrokeLook& sl = draw.strokes;
+  const auto [cool, warm] = stroke_line_styles(draw, k);
   StrokeStyle style;
   style.cool_width = cool.width, style.warm_width = warm.width;
   style.cool_opacity = line_style_drawn(cool) ? cool.opacity : 0.0f;

@@ -74,7 +74,7 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
       ++maps_built_;
     }
   }
-  renderer_->set_look(drawn);
+  renderer_->set_style(drawn);
   return portrait_frame(request, renderer_->bounds(), look);
 }
 

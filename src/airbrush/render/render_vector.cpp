@@ -10,8 +10,8 @@ VectorDrawing render_vector_drawing(Renderer& renderer, FrameSettings frame, con
   const Image picture = renderer.render(frame);
   const Camera& cam = frame.camera;
   const float depth_reference = -(cam.view * glm::vec4(renderer.bounds().center, 1.0f)).z;
-  return make_vector_drawing(renderer.view_strokes(), renderer.look(), depth_reference, cam.width, cam.height,
-                             options, &picture, embed_shading);
+  return make_vector_drawing(renderer.view_strokes(), renderer.style(), depth_reference, cam.width,
+                             cam.height, options, &picture, embed_shading);
 }
 
 }  // namespace airbrush

@@ -13,6 +13,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/image/blur.h"
+#include "airbrush/look/look.h"
 #include "airbrush/shaders/bare_fs_glsl.h"
 #include "airbrush/shaders/composite_fs_glsl.h"
 #include "airbrush/shaders/gpu_lines_gs_glsl.h"
@@ -36,7 +37,7 @@ namespace airbrush {
 Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
     : topology_(std::move(topology)),
       bounds_(bounding_sphere(topology_->positions)),
-      look_(default_look()),
+      style_(default_look()),
       gl_(std::make_unique<Gl>()) {
   const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
   const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
@@ -112,8 +113,8 @@ void Renderer::set_map(const SphereMap& map) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
-void Renderer::set_look(const Look& look) {
-  look_ = look;
+void Renderer::set_style(const DrawStyle& style) {
+  style_ = style;
 }
 
 namespace {
@@ -190,8 +191,8 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const int w = cam.width, h = cam.height;
   ensure_framebuffers(w, h);
   // The framebuffers hold premultiplied color, so a transparent background composites correctly.
-  const glm::vec3 bg = look_.background.value_or(glm::vec3(0.0f));
-  const glm::vec4 background(bg, look_.background ? 1.0f : 0.0f);
+  const glm::vec3 bg = style_.background.value_or(glm::vec3(0.0f));
+  const glm::vec4 background(bg, style_.background ? 1.0f : 0.0f);
   stats_ = {};
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
@@ -336,8 +337,8 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
-  if (frame.blur && !frame.bare && look_.blur_pixels > 0.0f)
-    gaussian_blur_premultiplied(raw, look_.blur_pixels);
+  if (frame.blur && !frame.bare && style_.blur_pixels > 0.0f)
+    gaussian_blur_premultiplied(raw, style_.blur_pixels);
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);
   parallel_for(0, h, [&](int y) {

@@ -20,7 +20,7 @@
 #include "airbrush/lines/line_strokes.h"
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/lines/view_strokes.h"
-#include "airbrush/look/look.h"
+#include "airbrush/look/draw_style.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
@@ -79,8 +79,9 @@ class Renderer {
 
   /// Uses `map` for the surface from the next frame on.
   void set_map(const SphereMap& map);
-  /// Line styles, crease threshold, blur amount and background from `look` (not its shading source).
-  void set_look(const Look& look);
+  /// Draws with `style` (a look's line and stroke styles, crease threshold, blur and background) from the
+  /// next frame on; the map comes by set_map.
+  void set_style(const DrawStyle& style);
 
   /// Renders a frame into the internal framebuffer (resized to the camera's size) and reads it back as
   /// straight-alpha linear RGBA, top row first.
@@ -96,7 +97,7 @@ class Renderer {
   /// The strokes of the last frame drawn with the strokes method (screen space, that frame's camera).
   const std::vector<Stroke>& view_strokes() const { return view_strokes_; }
   const MeshTopology& topology() const { return *topology_; }
-  const Look& look() const { return look_; }
+  const DrawStyle& style() const { return style_; }
   /// The mesh's bounding sphere, as frames are framed to it.
   const BoundingSphere& bounds() const { return bounds_; }
 
@@ -118,7 +119,7 @@ class Renderer {
 
   std::shared_ptr<const MeshTopology> topology_;
   BoundingSphere bounds_;  ///< of the mesh: the surface's pixels lie in its box's screen rectangle
-  Look look_;
+  DrawStyle style_;
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 

@@ -55,7 +55,7 @@ void Renderer::set_line_uniforms(const GlProgram& program, const FrameSettings& 
   program.use();
   float color[3 * kLineKindCount], width[kLineKindCount], opacity[kLineKindCount], softness[kLineKindCount];
   for (std::size_t k = 0; k < kLineKindCount; ++k) {
-    const LineStyle& s = look_.lines[k];
+    const LineStyle& s = style_.lines[k];
     color[3 * k] = s.color.x, color[3 * k + 1] = s.color.y, color[3 * k + 2] = s.color.z;
     width[k] = s.width;
     opacity[k] = s.enabled ? s.opacity : 0.0f;
@@ -81,7 +81,7 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
   const MeshTopology& t = *topology_;
   LineParams params;
   params.light = frame.camera.eye_to_mesh(frame.light_eye);
-  params.crease_degrees = look_.crease_degrees;
+  params.crease_degrees = style_.crease_degrees;
   // The hierarchy is built on the first frame that needs it (the GPU methods never do).
   if (!hierarchy_) hierarchy_.emplace(t);
   hierarchy_->extract(t, frame.camera.line_view(), params, lines_cache_, hierarchy_scratch_);
@@ -95,7 +95,7 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
   stroke.viewport = glm::vec2(cam.width, cam.height);
   stroke.depth_tolerance = 0.25f * kLineDepthTolerance * cam.radius;
   for (std::size_t k = 0; k < kLineKindCount; ++k)
-    if (!look_.lines[k].enabled || look_.lines[k].opacity <= 0.0f) lines_cache_.edges[k].clear();
+    if (!style_.lines[k].enabled || style_.lines[k].opacity <= 0.0f) lines_cache_.edges[k].clear();
   build_strokes(lines_cache_, t.positions, stroke, strokes_, stroke_scratch_);
 
   // One buffer of clip-space endpoints, kinds one after another in draw order.
@@ -151,7 +151,8 @@ void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& 
   glUniform3fv(gl_->gpu_lines_.uniform("u_forward"), 1, glm::value_ptr(cam.forward));
   const glm::vec3 light = cam.eye_to_mesh(frame.light_eye);
   glUniform3fv(gl_->gpu_lines_.uniform("u_light"), 1, glm::value_ptr(light));
-  glUniform1f(gl_->gpu_lines_.uniform("u_crease_cos"), std::cos(look_.crease_degrees * 3.14159265f / 180.0f));
+  glUniform1f(gl_->gpu_lines_.uniform("u_crease_cos"),
+              std::cos(style_.crease_degrees * 3.14159265f / 180.0f));
   glBindVertexArray(gl_->adjacency_vao_);
   // Three passes keep the draw order: valleys, then ridges, then silhouettes and boundaries.
   auto bit = [](LineKind k) { return 1 << static_cast<int>(k); };
@@ -161,7 +162,7 @@ void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& 
   for (int kinds : passes) {
     int enabled = 0;
     for (std::size_t k = 0; k < kLineKindCount; ++k)
-      if ((kinds >> k) & 1 && look_.lines[k].enabled && look_.lines[k].opacity > 0.0f) enabled |= 1 << k;
+      if ((kinds >> k) & 1 && style_.lines[k].enabled && style_.lines[k].opacity > 0.0f) enabled |= 1 << k;
     if (!enabled) continue;
     glUniform1i(gl_->gpu_lines_.uniform("u_kinds"), enabled);
     glDrawElements(GL_TRIANGLES_ADJACENCY, static_cast<GLsizei>(6 * t.face_count()), GL_UNSIGNED_INT,
@@ -174,8 +175,8 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   // Gooch et al. 1999 / Raskar and Cohen 1999: over the surface (already pushed back by polygon offset), the
   // back faces are drawn as wide lines; only where they peek out at the silhouette do they pass the depth
   // test. The stencil lets each pixel take the line color once, however many back-face edges cover it.
-  const LineStyle& warm = look_.line(LineKind::silhouette_warm);
-  const LineStyle& cool = look_.line(LineKind::silhouette_cool);
+  const LineStyle& warm = style_.line(LineKind::silhouette_warm);
+  const LineStyle& cool = style_.line(LineKind::silhouette_cool);
   if ((!warm.enabled || warm.opacity <= 0) && (!cool.enabled || cool.opacity <= 0)) return;
   // Multisampled, against the surface's own depth: the lines go into the multisampled color (its normals are
   // resolved and used by now), cleared to transparent, and are then resolved and laid over the frame.

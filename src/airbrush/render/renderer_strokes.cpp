@@ -38,8 +38,8 @@ void Renderer::read_depth(const Camera& cam, DepthRaster& out) {
 void Renderer::draw_strokes(const FrameSettings& frame) {
   const MeshTopology& t = *topology_;
   const Camera& cam = frame.camera;
-  const StrokeLook& sl = look_.strokes;
-  StrokeSettings settings = stroke_settings(look_);
+  const StrokeLook& sl = style_.strokes;
+  StrokeSettings settings = stroke_settings(style_);
   settings.keep_hidden = settings.keep_hidden || frame.keep_hidden_strokes;
   const StrokeCamera sc = stroke_camera(cam, frame.light_eye);
 
@@ -60,7 +60,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   std::size_t kind_begin[kStrokeKindCount + 1] = {};
   std::size_t order = 0;
   for (StrokeKind k : kStrokeDrawOrder) {
-    const StrokeStyle style = stroke_style(look_, k, -(cam.view * glm::vec4(bounds_.center, 1.0f)).z);
+    const StrokeStyle style = stroke_style(style_, k, -(cam.view * glm::vec4(bounds_.center, 1.0f)).z);
     kind_begin[order] = counts.size();
     StrokeStyle hidden = style;  // hidden parts, when drawn: faint
     hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
@@ -118,7 +118,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl_->stroke_composite_.use();
-    const auto [cool, warm] = stroke_line_styles(look_, kStrokeDrawOrder[o]);
+    const auto [cool, warm] = stroke_line_styles(style_, kStrokeDrawOrder[o]);
     glUniform3fv(gl_->stroke_composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
     glUniform3fv(gl_->stroke_composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
     glActiveTexture(GL_TEXTURE1);

@@ -81,7 +81,7 @@ struct LayerIndex {
   int hidden = kNone;
 };
 
-LayerIndex make_layers(const Look& look, bool hidden, std::vector<VectorLayer>& layers) {
+LayerIndex make_layers(const DrawStyle& draw, bool hidden, std::vector<VectorLayer>& layers) {
   LayerIndex index;
   for (auto& sides : index.of) sides = {LayerIndex::kNone, LayerIndex::kNone};
   auto add = [&](std::string label, std::string name) {
@@ -89,11 +89,11 @@ LayerIndex make_layers(const Look& look, bool hidden, std::vector<VectorLayer>& 
     return static_cast<int>(layers.size()) - 1;
   };
   for (StrokeKind k : kStrokeDrawOrder) {
-    if (!look_draws_kind(look, k)) continue;
+    if (!look_draws_kind(draw, k)) continue;
     const std::string kind(stroke_kind_name(k));
     auto& sides = index.of[static_cast<std::size_t>(k)];
     if (two_styles(k)) {
-      const auto [cool, warm] = stroke_line_styles(look, k);
+      const auto [cool, warm] = stroke_line_styles(draw, k);
       if (line_style_drawn(cool)) sides[0] = add(kind + " cool", kind + "-cool");
       if (line_style_drawn(warm)) sides[1] = add(kind + " warm", kind + "-warm");
       if (sides[0] == LayerIndex::kNone) sides[0] = sides[1];
@@ -111,12 +111,13 @@ LayerIndex make_layers(const Look& look, bool hidden, std::vector<VectorLayer>& 
 
 // A stroke's outlines: its strip cut into pieces of one color and opacity step, each piece three nested
 // outlines, into the layers of its warm side.
-void add_outlines(const Stroke& stroke, const StrokeStyle& style, const Look& look, const LayerIndex& index,
-                  const Image* picture, std::vector<StripVertex>& strip, std::vector<VectorLayer>& layers) {
+void add_outlines(const Stroke& stroke, const StrokeStyle& style, const DrawStyle& draw,
+                  const LayerIndex& index, const Image* picture, std::vector<StripVertex>& strip,
+                  std::vector<VectorLayer>& layers) {
   strip.clear();
   const std::size_t n = append_stroke_strip(stroke, style, strip) / 2;
   if (n < 2) return;
-  const auto [cool, warm] = stroke_line_styles(look, stroke.kind);
+  const auto [cool, warm] = stroke_line_styles(draw, stroke.kind);
   auto step_of = [&](std::size_t quad) {  // (warm step, opacity step) of the quad from pair quad to quad+1
     const StripVertex &a = strip[2 * quad], &b = strip[2 * quad + 2];
     return std::pair<int, int>(static_cast<int>(std::lround(0.5f * (a.warm + b.warm) * kWarmSteps)),
@@ -161,9 +162,9 @@ void add_outlines(const Stroke& stroke, const StrokeStyle& style, const Look& lo
 }
 
 // A stroke's centerline, cut where it crosses from cool to warm when its kind has a layer for each.
-void add_centerlines(const Stroke& stroke, const Look& look, const LayerIndex& index, const Image* picture,
-                     std::vector<VectorLayer>& layers) {
-  const auto [cool, warm] = stroke_line_styles(look, stroke.kind);
+void add_centerlines(const Stroke& stroke, const DrawStyle& draw, const LayerIndex& index,
+                     const Image* picture, std::vector<VectorLayer>& layers) {
+  const auto [cool, warm] = stroke_line_styles(draw, stroke.kind);
   const auto& sides = index.of[static_cast<std::size_t>(stroke.kind)];
   auto emit = [&](std::vector<glm::vec2> points, bool closed, int side) {
     if (points.size() < 2) return;
@@ -214,22 +215,22 @@ void add_centerlines(const Stroke& stroke, const Look& look, const LayerIndex& i
 
 }  // namespace
 
-VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const Look& look, float depth_reference,
-                                  int width, int height, const VectorOptions& options, const Image* picture,
-                                  bool embed) {
+VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const DrawStyle& draw,
+                                  float depth_reference, int width, int height, const VectorOptions& options,
+                                  const Image* picture, bool embed) {
   VectorDrawing drawing;
   drawing.width = width, drawing.height = height;
   if (picture && embed) drawing.shading = *picture;
-  const LayerIndex index = make_layers(look, options.hidden, drawing.layers);
+  const LayerIndex index = make_layers(draw, options.hidden, drawing.layers);
   std::array<StrokeStyle, kStrokeKindCount> styles;
   for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-    styles[k] = stroke_style(look, static_cast<StrokeKind>(k), depth_reference);
+    styles[k] = stroke_style(draw, static_cast<StrokeKind>(k), depth_reference);
   std::vector<StripVertex> strip;
   for (const Stroke& s : strokes) {
     if (s.points.size() < 2) continue;
     if (!s.visible) {
       if (index.hidden == LayerIndex::kNone) continue;
-      const LineStyle& cool = stroke_line_styles(look, s.kind).first;
+      const LineStyle& cool = stroke_line_styles(draw, s.kind).first;
       VectorPath path;
       for (const glm::vec4& q : s.points) path.points.emplace_back(q);
       path.closed = s.closed;
@@ -241,9 +242,9 @@ VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const Look
     }
     if (index.of[static_cast<std::size_t>(s.kind)][0] == LayerIndex::kNone) continue;
     if (options.strokes == VectorStrokes::outline)
-      add_outlines(s, styles[static_cast<std::size_t>(s.kind)], look, index, picture, strip, drawing.layers);
+      add_outlines(s, styles[static_cast<std::size_t>(s.kind)], draw, index, picture, strip, drawing.layers);
     else
-      add_centerlines(s, look, index, picture, drawing.layers);
+      add_centerlines(s, draw, index, picture, drawing.layers);
   }
   for (VectorLayer& layer : drawing.layers) {
     if (options.strokes != VectorStrokes::centerline && !layer.dashed) continue;

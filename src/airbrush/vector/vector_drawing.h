@@ -14,7 +14,7 @@
 #include "airbrush/core/enum_names.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/stroke.h"
-#include "airbrush/look/look.h"
+#include "airbrush/look/draw_style.h"
 
 namespace airbrush {
 
@@ -64,8 +64,8 @@ struct VectorOptions {
   float merge_pixels = 1.5f;  ///< centerline: ends closer than this join into one path
 };
 
-/// The drawing of `strokes` (one view's, in its pixels) as `look` styles them, with `depth_reference` the
-/// eye-space depth that width by depth is relative to (as the renderer's). Every kind the look draws gets
+/// The drawing of `strokes` (one view's, in its pixels) as `draw` styles them, with `depth_reference` the
+/// eye-space depth that width by depth is relative to (as the renderer's). Every kind it draws gets
 /// its layer, empty or not, so that the frames of a turntable share their layers. Hidden strokes are only
 /// used with options.hidden.
 ///
@@ -73,8 +73,8 @@ struct VectorOptions {
 /// `embed`, and in any case what each path's opacity is matched against. The renderer blends lines in
 /// linear light, SVG and PDF viewers in sRGB, where the same opacity looks heavier; each path's opacity is
 /// chosen so that over the picture's color where it lies it gives the renderer's result.
-VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const Look& look, float depth_reference,
-                                  int width, int height, const VectorOptions& options,
+VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const DrawStyle& draw,
+                                  float depth_reference, int width, int height, const VectorOptions& options,
                                   const Image* picture = nullptr, bool embed = false);
 
 /// Pen travel over a drawing, layer by layer in path order, each layer from the origin (the pen's home).
