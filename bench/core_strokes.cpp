@@ -1,6 +1,7 @@
 // Strokes on the 871k-triangle dragon, one view at 1920x1080, each figure against a floor measured in the
 // same run:
-//   strokes_vs_brute   = (smooth contours + chaining + visibility) / brute-force polygonal extraction
+//   strokes_vs_brute   = (smooth contours + chaining + visibility) / brute-force polygonal extraction, the
+//                        median over 21 runs of the two, one after the other
 //                        (the visibility against a depth raster made beforehand, as the renderer reads its
 //                        depth back from OpenGL; the CPU raster the CLI makes is reported on its own)
 //   curvature_vs_topology = curvature tensors and their derivatives / the topology build
@@ -58,19 +59,22 @@ void BM_DragonStrokes(benchmark::State& state) {
   std::vector<Stroke> strokes;
   StrokeStats stats;
   ViewStrokeScratch stroke_scratch;
-  double brute_s = 0, strokes_s = 0, contour_s = 0, chain_s = 0;
+  double brute_s = 0, strokes_s = 0, contour_s = 0, chain_s = 0, ratio = 0;
   std::vector<ContourSegment> segments;
-  ContourScratch contour_scratch;
+  HierarchyScratch hierarchy_scratch;
   ChainScratch chain_scratch;
   std::vector<ContourChain> chains;
   for (auto _ : state) {
-    brute_s = bench::median_seconds(5, [&] { extract_lines(t, c.line_view, params, lines, scratch); });
-    contour_s =
-        bench::median_seconds(5, [&] { extract_contours(t, c.line_view, segments, contour_scratch); });
+    contour_s = bench::median_seconds(
+        5, [&] { hierarchy.extract_contours(t, c.line_view, segments, hierarchy_scratch); });
     chain_s = bench::median_seconds(5, [&] { chain_contours(segments, chains, true, &chain_scratch); });
-    strokes_s = bench::median_seconds(5, [&] {
-      build_view_strokes(t, c, contours, &depth, &hierarchy, nullptr, strokes, &stats, &stroke_scratch);
-    });
+    const std::array<double, 3> r = bench::median_ratio(
+        21,
+        [&] {
+          build_view_strokes(t, c, contours, &depth, &hierarchy, nullptr, strokes, &stats, &stroke_scratch);
+        },
+        [&] { extract_lines(t, c.line_view, params, lines, scratch); });
+    ratio = r[0], strokes_s = r[1], brute_s = r[2];
   }
   std::size_t short_strokes = 0;
   for (const Stroke& s : strokes) short_strokes += s.screen_length() < 6.0f;
@@ -78,7 +82,7 @@ void BM_DragonStrokes(benchmark::State& state) {
   state.counters["strokes_ms"] = 1e3 * strokes_s;
   state.counters["of_which_contour_ms"] = 1e3 * contour_s;
   state.counters["of_which_chain_ms"] = 1e3 * chain_s;
-  state.counters["strokes_vs_brute"] = strokes_s / brute_s;
+  state.counters["strokes_vs_brute"] = ratio;
   state.counters["cpu_depth_raster_ms"] = 1e3 * raster_s;
   state.counters["topology_ms"] = 1e3 * topology_s;
   state.counters["curvature_ms"] = 1e3 * curvature_s;

@@ -193,6 +193,7 @@ void directed_successors(std::span<const ContourSegment> segments, ChainScratch&
   sc.next.resize(n);
   parallel_for_ranges(std::size_t{0}, n, std::size_t{1} << 12, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t s = lo; s < hi; ++s) {
+      if (s + 16 < hi) __builtin_prefetch(&table[home(edge_key(segments[s + 16].to))]);
       const ContourPoint& to = segments[s].to;
       std::uint32_t best = kNone;
       for (std::size_t i = home(edge_key(to)); table[i] != kNone; i = (i + 1) & mask) {
