@@ -403,8 +403,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
     tree->visit(k, w, ortho, [&](std::size_t f_first, std::size_t f_last, std::size_t) {
       seen += static_cast<std::uint32_t>(f_last - f_first);
       if (values_first) {
-        for (std::size_t f = f_first; f < f_last; ++f)
-          o += contour_segment_by_signs(static_cast<std::uint32_t>(f), tris[f], positive, g, *o);
+        o = contour_crossed_faces(tris, f_first, f_last, positive, o);
         return;
       }
       for (std::size_t f = f_first; f < f_last; ++f) {
@@ -415,6 +414,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
         o += contour_segment(static_cast<std::uint32_t>(f), tri, g3, *o);
       }
     });
+    if (values_first) o = contour_segments_of_crossed(tris, g, first, o);
     count[k] = static_cast<std::uint32_t>(o - first);
     visited[k] = seen;
   };

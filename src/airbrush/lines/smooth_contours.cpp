@@ -88,10 +88,10 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
   const float* g = scratch.g.data();
   auto block = [=](std::size_t b) {
     const std::size_t first = b * kFaceBlock, last = std::min(nf, first + kFaceBlock);
-    ContourSegment* o = picked + first;
-    for (std::size_t f = first; f < last; ++f)
-      o += contour_segment_by_signs(static_cast<std::uint32_t>(f), tris[f], positive, g, *o);
-    count[b] = static_cast<std::uint32_t>(o - (picked + first));
+    ContourSegment* const start = picked + first;
+    ContourSegment* o = contour_crossed_faces(tris, first, last, positive, start);
+    o = contour_segments_of_crossed(tris, g, start, o);
+    count[b] = static_cast<std::uint32_t>(o - start);
   };
   for_each_task(blocks, serial, block);
   out.clear();

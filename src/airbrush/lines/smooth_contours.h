@@ -3,6 +3,7 @@
 // changes sign, its ends on the face's edges, so segments of neighbouring faces meet exactly.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -55,15 +56,38 @@ glm::vec3 contour_position(const MeshTopology& topology, const ContourPoint& p);
 /// Shared by every search, so all of them place each point with the same float operations.
 bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3], ContourSegment& out);
 
-/// Face `face`'s segment, if the signs in `positive` (from contour_values) differ across its vertices `tri`.
-/// The face pass of every brute-force search: three bits a face, and g itself only where they differ.
-inline bool contour_segment_by_signs(std::uint32_t face, const glm::uvec3& tri, const std::uint64_t* positive,
-                                     const float* g, ContourSegment& out) {
+/// The face pass of every brute-force search, in two steps. First the faces of [first, last) whose vertices'
+/// signs in `positive` (from contour_values) differ, three bits a face: their numbers go into the `face`
+/// of `out`, `out + 1`, ...; returns the end of what was written.
+inline ContourSegment* contour_crossed_faces(const glm::uvec3* triangles, std::size_t first, std::size_t last,
+                                             const std::uint64_t* positive, ContourSegment* out) {
   auto bit = [positive](std::uint32_t v) { return (positive[v >> 6] >> (v & 63)) & 1u; };
-  const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
-  if (signs == 0 || signs == 3) return false;
-  const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
-  return contour_segment(face, tri, gf, out);
+  for (std::size_t f = first; f < last; ++f) {
+    const glm::uvec3 tri = triangles[f];
+    const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
+    if (signs == 0 || signs == 3) continue;
+    (out++)->face = static_cast<std::uint32_t>(f);
+  }
+  return out;
+}
+
+/// Then their segments, in place over [begin, end) from contour_crossed_faces, reading g (from
+/// contour_values) where each was crossed, a few faces ahead of its use; returns the end of the segments.
+inline ContourSegment* contour_segments_of_crossed(const glm::uvec3* triangles, const float* g,
+                                                   ContourSegment* begin, ContourSegment* end) {
+  constexpr std::ptrdiff_t kAhead = 8;
+  ContourSegment* out = begin;
+  for (ContourSegment* s = begin; s < end; ++s) {
+    if (end - s > kAhead)
+      for (std::uint32_t v :
+           {triangles[s[kAhead].face].x, triangles[s[kAhead].face].y, triangles[s[kAhead].face].z})
+        __builtin_prefetch(g + v);
+    const std::uint32_t face = s->face;
+    const glm::uvec3 tri = triangles[face];
+    const float gf[3] = {g[tri.x], g[tri.y], g[tri.z]};
+    out += contour_segment(face, tri, gf, *out);
+  }
+  return out;
 }
 
 }  // namespace airbrush
