@@ -1,4 +1,4 @@
-// The studio's menus, panels, status bar and modal dialogs: one function a panel.
+// The studio's menus, panels, status bar and modal dialogs: one function a panel (see panels.h).
 #include <epoxy/gl.h>
 // epoxy provides the GL declarations; GLFW must not include its own.
 #define GLFW_INCLUDE_NONE
@@ -208,20 +208,20 @@ void StudioApp::draw_circle_editor() {
   }
 }
 
-void StudioApp::draw_lines_panel() {
+void lines_panel(DrawStyle& style, LineMethod& line_method) {
   ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(330, 440), ImGuiCond_Always);
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  int method = static_cast<int>(line_method_);
+  int method = static_cast<int>(line_method);
   if (ImGui::Combo("method", &method, kMethods.data(), int(kMethods.size())))
-    line_method_ = static_cast<LineMethod>(method);
-  ImGui::SliderFloat("crease", &doc_.look.crease_degrees, 0.0f, 180.0f, "%.0f deg");
-  StrokeLook& st = doc_.look.strokes;
+    line_method = static_cast<LineMethod>(method);
+  ImGui::SliderFloat("crease", &style.crease_degrees, 0.0f, 180.0f, "%.0f deg");
+  StrokeLook& st = style.strokes;
   if (ImGui::TreeNode("strokes")) {
     ImGui::Checkbox("smooth contours", &st.smooth_contours);
     ImGui::Checkbox("one-sided contours", &st.one_sided_contours);
-    ImGui::SliderFloat("crease low", &st.crease_low_degrees, 0.0f, doc_.look.crease_degrees, "%.0f deg");
+    ImGui::SliderFloat("crease low", &st.crease_low_degrees, 0.0f, style.crease_degrees, "%.0f deg");
     ImGui::SliderFloat("taper", &st.taper_pixels, 0.0f, 64.0f, "%.0f px");
     ImGui::SliderFloat("min length", &st.min_length_pixels, 0.0f, 32.0f, "%.0f px");
     ImGui::SliderFloat("warm blend", &st.warm_blend, 0.0f, 1.0f);
@@ -229,25 +229,25 @@ void StudioApp::draw_lines_panel() {
     ImGui::SliderFloat("width by curvature", &st.width_by_curvature, 0.0f, 4.0f);
     ImGui::TreePop();
   }
-  st.crease_low_degrees = std::min(st.crease_low_degrees, doc_.look.crease_degrees);
+  st.crease_low_degrees = std::min(st.crease_low_degrees, style.crease_degrees);
   // Every kind's style: the feature-line kinds, then the strokes' own (suggestive contours, curvature lines).
-  auto edit_style = [&](int id, const char* name, LineStyle& style) {
+  auto edit_style = [&](int id, const char* name, LineStyle& line) {
     ImGui::PushID(id);
-    ImGui::Checkbox("##on", &style.enabled);
+    ImGui::Checkbox("##on", &line.enabled);
     ImGui::SameLine();
-    edit_color("##color", style.color);
+    edit_color("##color", line.color);
     ImGui::SameLine();
     if (ImGui::TreeNode(name)) {
-      ImGui::SliderFloat("width", &style.width, 0.0f, 16.0f, "%.1f px");
-      ImGui::SliderFloat("opacity", &style.opacity, 0.0f, 1.0f);
-      ImGui::SliderFloat("softness", &style.softness, 0.0f, 1.0f);
+      ImGui::SliderFloat("width", &line.width, 0.0f, 16.0f, "%.1f px");
+      ImGui::SliderFloat("opacity", &line.opacity, 0.0f, 1.0f);
+      ImGui::SliderFloat("softness", &line.softness, 0.0f, 1.0f);
       ImGui::TreePop();
     }
     ImGui::PopID();
   };
   for (std::size_t k = 0; k < kLineKindCount; ++k)
     edit_style(static_cast<int>(k), std::string(line_kind_name(static_cast<LineKind>(k))).c_str(),
-               doc_.look.lines[k]);
+               style.lines[k]);
   edit_style(100, "suggestive", st.suggestive);
   edit_style(101, "curvature_ridge", st.curvature_ridge);
   edit_style(102, "curvature_valley", st.curvature_valley);
@@ -264,23 +264,22 @@ void StudioApp::draw_lines_panel() {
   if (st.hidden_opacity > 0.0f)
     ImGui::SliderFloat("hidden dashes", &st.hidden_dash_pixels, 0.0f, 40.0f,
                        st.hidden_dash_pixels > 0.0f ? "%.0f px" : "solid");
-  ImGui::SliderFloat("image blur", &doc_.look.blur_pixels, 0.0f, 8.0f, "%.1f px");
+  ImGui::SliderFloat("image blur", &style.blur_pixels, 0.0f, 8.0f, "%.1f px");
   ImGui::End();
 }
 
-void StudioApp::draw_view_panel() {
-  int w = 1, h = 1;
-  glfwGetFramebufferSize(window_, &w, &h);
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(w) - 238, 28), ImGuiCond_Always);
+void view_panel(Look& look, ViewState& view, const glm::vec3& viewport_background, float window_width) {
+  ImGui::SetNextWindowPos(ImVec2(window_width - 238, 28), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(230, 300), ImGuiCond_Always);
   ImGui::Begin("View", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  ImGui::Checkbox("orthographic", &orthographic_);
-  if (ImGui::Button("frame all (F)")) rotation_ = glm::quat(1, 0, 0, 0), zoom_ = 1.0f, pan_ = glm::vec2(0.0f);
-  bool transparent = !doc_.look.background.has_value();
+  ImGui::Checkbox("orthographic", &view.orthographic);
+  if (ImGui::Button("frame all (F)"))
+    view.rotation = glm::quat(1, 0, 0, 0), view.zoom = 1.0f, view.pan = glm::vec2(0.0f);
+  bool transparent = !look.background.has_value();
   if (ImGui::Checkbox("transparent background", &transparent))
-    doc_.look.background = transparent ? std::nullopt : std::optional<glm::vec3>(viewport_background_);
-  if (doc_.look.background) edit_color("background", *doc_.look.background);
+    look.background = transparent ? std::nullopt : std::optional<glm::vec3>(viewport_background);
+  if (look.background) edit_color("background", *look.background);
   // The light gizmo: drag on the disk; its centre points at the viewer.
   ImGui::Text("light (drag)");
   const float radius = 70.0f;
@@ -291,12 +290,12 @@ void StudioApp::draw_view_panel() {
     const ImVec2 m = ImGui::GetIO().MousePos;
     glm::vec2 d((m.x - centre.x) / radius, -(m.y - centre.y) / radius);
     if (glm::length(d) > 0.98f) d *= 0.98f / glm::length(d);
-    doc_.look.light = glm::vec3(d, std::sqrt(1.0f - glm::dot(d, d)));
+    look.light = glm::vec3(d, std::sqrt(1.0f - glm::dot(d, d)));
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddCircleFilled(centre, radius, IM_COL32(235, 220, 205, 255), 48);
   dl->AddCircle(centre, radius, IM_COL32(120, 90, 80, 255), 48);
-  const glm::vec3 l = glm::normalize(doc_.look.light);
+  const glm::vec3 l = glm::normalize(look.light);
   dl->AddCircleFilled(ImVec2(centre.x + l.x * radius, centre.y - l.y * radius), 6.0f,
                       IM_COL32(255, 190, 60, 255));
   ImGui::End();
@@ -313,7 +312,7 @@ void StudioApp::draw_status_bar(double frame_ms) {
   if (drew_preview_)
     ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms, preview_faces_,
                 mesh_->face_count(), doc_.mesh.c_str());
-  else if (line_method_ == LineMethod::strokes)
+  else if (view_.line_method == LineMethod::strokes)
     ImGui::Text(
         "%.1f ms | %zu triangles | strokes: %zu (contour %zu, ridge %zu, valley %zu, boundary %zu) | %s",
         frame_ms, mesh_->face_count(), s.strokes_drawn, s.strokes_per_kind[0], s.strokes_per_kind[4],

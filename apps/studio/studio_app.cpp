@@ -173,9 +173,9 @@ void StudioApp::open_mesh(const std::string& path) {
     }
     map_made_from_.reset();
     doc_.mesh = path;
-    rotation_ = glm::quat(1, 0, 0, 0);
-    zoom_ = 1.0f;
-    pan_ = glm::vec2(0.0f);
+    view_.rotation = glm::quat(1, 0, 0, 0);
+    view_.zoom = 1.0f;
+    view_.pan = glm::vec2(0.0f);
     if (path.rfind("builtin:", 0) != 0) remember_recent(path);
   } catch (const Error& e) {
     set_error(e.what());
@@ -339,16 +339,16 @@ void StudioApp::rebuild_map_if_needed() {
 FrameSettings StudioApp::frame_settings(int width, int height) const {
   const BoundingSphere& sphere = mesh_sphere_;
   CameraParams cp;
-  cp.orthographic = orthographic_;
-  cp.view_dir = rotation_ * glm::vec3(0, 0, -1);
-  cp.up = rotation_ * glm::vec3(0, 1, 0);
-  cp.margin = 0.15f / zoom_ + (1.0f / zoom_ - 1.0f);
-  const glm::vec3 right = rotation_ * glm::vec3(1, 0, 0);
-  cp.target = sphere.center + sphere.radius * (pan_.x * right + pan_.y * cp.up);
+  cp.orthographic = view_.orthographic;
+  cp.view_dir = view_.rotation * glm::vec3(0, 0, -1);
+  cp.up = view_.rotation * glm::vec3(0, 1, 0);
+  cp.margin = 0.15f / view_.zoom + (1.0f / view_.zoom - 1.0f);
+  const glm::vec3 right = view_.rotation * glm::vec3(1, 0, 0);
+  cp.target = sphere.center + sphere.radius * (view_.pan.x * right + view_.pan.y * cp.up);
   FrameSettings f;
   f.camera = frame_camera(cp, sphere, std::max(width, 1), std::max(height, 1));
   f.light_eye = glm::normalize(doc_.look.light);
-  f.method = line_method_;
+  f.method = view_.line_method;
   return f;
 }
 
@@ -377,7 +377,7 @@ void StudioApp::handle_shortcuts() {
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false) && !look_path_.empty()) save_look_to(look_path_);
   if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F, false))
-    rotation_ = glm::quat(1, 0, 0, 0), zoom_ = 1, pan_ = {};
+    view_.rotation = glm::quat(1, 0, 0, 0), view_.zoom = 1, view_.pan = {};
 }
 
 void StudioApp::handle_viewport_input() {
@@ -390,11 +390,11 @@ void StudioApp::handle_viewport_input() {
     // Trackball: turn about the screen axis perpendicular to the drag.
     const float angle = glm::length(delta) / static_cast<float>(std::min(w, h)) * 3.14159f;
     const glm::vec3 axis = glm::normalize(glm::vec3(-delta.y, -delta.x, 0.0f));
-    rotation_ = glm::normalize(rotation_ * glm::angleAxis(angle, axis));
+    view_.rotation = glm::normalize(view_.rotation * glm::angleAxis(angle, axis));
   }
   if (ImGui::IsMouseDown(ImGuiMouseButton_Right))
-    pan_ += glm::vec2(-delta.x, delta.y) * (2.0f / std::min(w, h)) / zoom_;
-  if (io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.1f, 20.0f);
+    view_.pan += glm::vec2(-delta.x, delta.y) * (2.0f / std::min(w, h)) / view_.zoom;
+  if (io.MouseWheel != 0.0f) view_.zoom = std::clamp(view_.zoom * std::pow(1.1f, io.MouseWheel), 0.1f, 20.0f);
 }
 
 void StudioApp::take_screenshot(const std::string& path) {
@@ -440,8 +440,12 @@ void StudioApp::frame() {
 
   draw_menu();
   draw_shading_panel();
-  draw_lines_panel();
-  draw_view_panel();
+  lines_panel(doc_.look, view_.line_method);
+  {
+    int w = 1, h = 1;
+    glfwGetFramebufferSize(window_, &w, &h);
+    view_panel(doc_.look, view_, viewport_background_, static_cast<float>(w));
+  }
   draw_capture_editor();
   draw_status_bar(last_frame_ms_);
   draw_modals();

@@ -23,6 +23,7 @@
 #include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
 #include "document.h"
+#include "panels.h"
 
 struct GLFWwindow;
 
@@ -71,8 +72,6 @@ class StudioApp {
   void draw_menu();
   void draw_shading_panel();
   void draw_circle_editor();
-  void draw_lines_panel();
-  void draw_view_panel();
   void draw_capture_editor();
   void draw_status_bar(double frame_ms);
   void draw_modals();
@@ -123,11 +122,7 @@ class StudioApp {
   Circle found_circle_;
   std::string found_circle_for_;
 
-  glm::quat rotation_{1, 0, 0, 0};
-  float zoom_ = 1.0f;
-  glm::vec2 pan_{0.0f};
-  bool orthographic_ = false;
-  LineMethod line_method_ = LineMethod::strokes;
+  ViewState view_;
   glm::vec3 viewport_background_{0.956f, 0.933f, 0.902f};
 
   // The capture editor's interaction state.
