@@ -441,11 +441,7 @@ void StudioApp::frame() {
   draw_menu();
   draw_shading_panel();
   lines_panel(doc_.look, view_.line_method);
-  {
-    int w = 1, h = 1;
-    glfwGetFramebufferSize(window_, &w, &h);
-    view_panel(doc_.look, view_, viewport_background_, static_cast<float>(w));
-  }
+  view_panel(doc_.look, view_, viewport_background_, static_cast<float>(w));
   draw_capture_editor();
   draw_status_bar(last_frame_ms_);
   draw_modals();
