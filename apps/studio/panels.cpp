@@ -34,6 +34,44 @@ constexpr auto kParams = kParameterizationNames.c_names();
 constexpr auto kSources = kShadingSourceNames.c_names();
 constexpr auto kMethods = kLineMethodNames.c_names();
 
+// The image source's disk editor: the painting with the sphere's disk over it; drag inside to move the disk,
+// drag with Shift to size it.
+void circle_editor(Look& look, ShadingPanelState& ui, const PaintingView& painting) {
+  const Image& art = *painting.art;
+  if (!look.image_circle && ui.found_circle_for != painting.path) {
+    try {
+      ui.found_circle = find_disk(art, painting.path);
+    } catch (const Error&) {
+      ui.found_circle = Circle{art.width * 0.5f, art.height * 0.5f, std::min(art.width, art.height) * 0.45f};
+    }
+    ui.found_circle_for = painting.path;
+  }
+  const Circle c = look.image_circle.value_or(ui.found_circle);
+  const float scale = 300.0f / static_cast<float>(std::max(art.width, art.height));
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(painting.art_texture)),
+               ImVec2(art.width * scale, art.height * scale));
+  ImGui::GetWindowDrawList()->AddCircle(ImVec2(o.x + c.cx * scale, o.y + c.cy * scale), c.r * scale,
+                                        IM_COL32(255, 60, 30, 255), 64, 2.0f);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+    const ImGuiIO& io = ImGui::GetIO();
+    Circle moved = c;
+    if (io.KeyShift) {
+      moved.r = std::max(
+          4.0f, std::hypot((io.MousePos.x - o.x) / scale - c.cx, (io.MousePos.y - o.y) / scale - c.cy));
+    } else {
+      moved.cx += io.MouseDelta.x / scale;
+      moved.cy += io.MouseDelta.y / scale;
+    }
+    look.image_circle = moved;
+  }
+  ImGui::TextDisabled(look.image_circle ? "circle set by hand" : "circle found automatically");
+  if (look.image_circle) {
+    ImGui::DragFloat3("cx, cy, r", &look.image_circle->cx, 0.5f, 0.0f, 16384.0f);
+    if (ImGui::SmallButton("find it again")) look.image_circle.reset();
+  }
+}
+
 }  // namespace
 
 void StudioApp::draw_menu() {
@@ -86,12 +124,12 @@ void StudioApp::draw_menu() {
   ImGui::EndMainMenuBar();
 }
 
-void StudioApp::draw_shading_panel() {
+void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const PaintingView& painting) {
   ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(330, 520), ImGuiCond_Always);
   ImGui::Begin("Shading", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  Look& look = doc_.look;
+  Look& look = doc.look;
   int source = static_cast<int>(look.source);
   if (ImGui::Combo("source", &source, kSources.data(), int(kSources.size())))
     look.source = static_cast<ShadingSource>(source);
@@ -99,12 +137,11 @@ void StudioApp::draw_shading_panel() {
   if (ImGui::Combo("parameterization", &param, kParams.data(), int(kParams.size())))
     look.parameterization = static_cast<Parameterization>(param);
   if (look.source == ShadingSource::palette) {
-    static int preset = 5;
     ImGui::SetNextItemWidth(150);
-    ImGui::SliderInt("Monk preset", &preset, 1, 10);
+    ImGui::SliderInt("Monk preset", &ui.monk_preset, 1, 10);
     ImGui::SameLine();
     if (ImGui::SmallButton("apply")) {
-      look.palette = preset_palette("monk-" + std::to_string(preset), "preset");
+      look.palette = preset_palette("monk-" + std::to_string(ui.monk_preset), "preset");
     }
     auto& stops = look.palette.stops;
     for (std::size_t i = 0; i < stops.size(); ++i) {
@@ -138,10 +175,11 @@ void StudioApp::draw_shading_panel() {
   } else if (look.source == ShadingSource::image) {
     ImGui::TextWrapped("lit sphere: %s",
                        look.image_path.empty() ? "(File > Open painting)" : look.image_path.c_str());
-    if (!art_.empty() && art_loaded_ == look.image_path) draw_circle_editor();
+    if (painting.art && !painting.art->empty() && painting.path == look.image_path)
+      circle_editor(look, ui, painting);
   } else {
-    ImGui::TextWrapped("capture: %zu triangles on %s", doc_.regions.size(),
-                       doc_.art_path.empty() ? "(no painting)" : doc_.art_path.c_str());
+    ImGui::TextWrapped("capture: %zu triangles on %s", doc.regions.size(),
+                       doc.art_path.empty() ? "(no painting)" : doc.art_path.c_str());
   }
   ImGui::Separator();
   bool rim = look.post.rim.has_value();
@@ -165,47 +203,10 @@ void StudioApp::draw_shading_panel() {
     ImGui::SameLine();
     edit_color("tone", *look.post.recolor);
   }
-  if (map_preview_)
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(map_preview_)), ImVec2(150, 150));
+  if (painting.map_texture)
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(painting.map_texture)),
+                 ImVec2(150, 150));
   ImGui::End();
-}
-
-void StudioApp::draw_circle_editor() {
-  // The painting with the sphere's disk over it: drag inside to move the disk, drag with Shift to size it.
-  Look& look = doc_.look;
-  if (!look.image_circle && found_circle_for_ != art_loaded_) {
-    try {
-      found_circle_ = find_disk(art_, art_loaded_);
-    } catch (const Error&) {
-      found_circle_ =
-          Circle{art_.width * 0.5f, art_.height * 0.5f, std::min(art_.width, art_.height) * 0.45f};
-    }
-    found_circle_for_ = art_loaded_;
-  }
-  const Circle c = look.image_circle.value_or(found_circle_);
-  const float scale = 300.0f / static_cast<float>(std::max(art_.width, art_.height));
-  const ImVec2 o = ImGui::GetCursorScreenPos();
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(art_preview_)),
-               ImVec2(art_.width * scale, art_.height * scale));
-  ImGui::GetWindowDrawList()->AddCircle(ImVec2(o.x + c.cx * scale, o.y + c.cy * scale), c.r * scale,
-                                        IM_COL32(255, 60, 30, 255), 64, 2.0f);
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
-    const ImGuiIO& io = ImGui::GetIO();
-    Circle moved = c;
-    if (io.KeyShift) {
-      moved.r = std::max(
-          4.0f, std::hypot((io.MousePos.x - o.x) / scale - c.cx, (io.MousePos.y - o.y) / scale - c.cy));
-    } else {
-      moved.cx += io.MouseDelta.x / scale;
-      moved.cy += io.MouseDelta.y / scale;
-    }
-    look.image_circle = moved;
-  }
-  ImGui::TextDisabled(look.image_circle ? "circle set by hand" : "circle found automatically");
-  if (look.image_circle) {
-    ImGui::DragFloat3("cx, cy, r", &look.image_circle->cx, 0.5f, 0.0f, 16384.0f);
-    if (ImGui::SmallButton("find it again")) look.image_circle.reset();
-  }
 }
 
 void lines_panel(DrawStyle& style, LineMethod& line_method) {

@@ -1,14 +1,19 @@
 // The studio's panels that are functions of what they edit: each draws its Dear ImGui window over the part of
-// the document it edits and a small view state, and changes nothing else. (The Shading panel and the capture
-// editor, which show the painting's textures, are StudioApp's own.)
+// the document it edits and a small state of its own, and changes nothing else. (The capture editor, which
+// edits the capture with the app's selection and drag state, is StudioApp's own.)
 #pragma once
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <string>
+
+#include "airbrush/image/image.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/renderer.h"
+#include "airbrush/shading/lit_sphere.h"
+#include "document.h"
 
 namespace airbrush::studio {
 
@@ -20,6 +25,24 @@ struct ViewState {
   bool orthographic = false;
   LineMethod line_method = LineMethod::strokes;
 };
+
+/// What the Shading panel keeps between frames that is not the document.
+struct ShadingPanelState {
+  int monk_preset = 5;           ///< the Monk skin-tone preset the "apply" button sets
+  Circle found_circle;           ///< the disk found on ...
+  std::string found_circle_for;  ///< ... this painting
+};
+
+/// The painting open in the studio and the textures that show it and the map, for the Shading panel.
+struct PaintingView {
+  const Image* art = nullptr;  ///< null or empty: none open
+  std::string path;            ///< where it was opened from
+  unsigned int art_texture = 0, map_texture = 0;
+};
+
+/// The Shading panel: the look's source and its settings (the palette's stops, the image source's disk on
+/// the painting, the capture's count), the rim and the post-processing, and the map's preview.
+void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const PaintingView& painting);
 
 /// The Lines panel: the line method the viewport draws with, and every line and stroke setting of `style`.
 void lines_panel(DrawStyle& style, LineMethod& method);

@@ -439,7 +439,7 @@ void StudioApp::frame() {
   drawn.render_to(frame_settings(vw, vh), 0, vx, vy, doc_.look.background.value_or(viewport_background_));
 
   draw_menu();
-  draw_shading_panel();
+  shading_panel(doc_, shading_panel_, {&art_, art_loaded_, art_preview_, map_preview_});
   lines_panel(doc_.look, view_.line_method);
   view_panel(doc_.look, view_, viewport_background_, static_cast<float>(w));
   draw_capture_editor();

@@ -70,8 +70,6 @@ class StudioApp {
  private:
   void frame();
   void draw_menu();
-  void draw_shading_panel();
-  void draw_circle_editor();
   void draw_capture_editor();
   void draw_status_bar(double frame_ms);
   void draw_modals();
@@ -119,8 +117,7 @@ class StudioApp {
   std::string art_loaded_, capture_opened_for_ = "-";
   LightnessRange art_lightness_;  ///< of art_, for placing new capture triangles
   GLuint map_preview_ = 0, art_preview_ = 0;
-  Circle found_circle_;
-  std::string found_circle_for_;
+  ShadingPanelState shading_panel_;
 
   ViewState view_;
   glm::vec3 viewport_background_{0.956f, 0.933f, 0.902f};
