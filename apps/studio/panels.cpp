@@ -275,8 +275,7 @@ void view_panel(Look& look, ViewState& view, const glm::vec3& viewport_backgroun
   ImGui::Begin("View", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::Checkbox("orthographic", &view.orthographic);
-  if (ImGui::Button("frame all (F)"))
-    view.rotation = glm::quat(1, 0, 0, 0), view.zoom = 1.0f, view.pan = glm::vec2(0.0f);
+  if (ImGui::Button("frame all (F)")) view.frame_all();
   bool transparent = !look.background.has_value();
   if (ImGui::Checkbox("transparent background", &transparent))
     look.background = transparent ? std::nullopt : std::optional<glm::vec3>(viewport_background);

@@ -24,6 +24,9 @@ struct ViewState {
   glm::vec2 pan{0.0f};
   bool orthographic = false;
   LineMethod line_method = LineMethod::strokes;
+
+  /// Frames the whole model again: no turn, zoom or pan (the projection and line method stay).
+  void frame_all() { rotation = glm::quat(1, 0, 0, 0), zoom = 1.0f, pan = glm::vec2(0.0f); }
 };
 
 /// What the Shading panel keeps between frames that is not the document.

@@ -173,9 +173,7 @@ void StudioApp::open_mesh(const std::string& path) {
     }
     map_made_from_.reset();
     doc_.mesh = path;
-    view_.rotation = glm::quat(1, 0, 0, 0);
-    view_.zoom = 1.0f;
-    view_.pan = glm::vec2(0.0f);
+    view_.frame_all();
     if (path.rfind("builtin:", 0) != 0) remember_recent(path);
   } catch (const Error& e) {
     set_error(e.what());
@@ -376,8 +374,7 @@ void StudioApp::handle_shortcuts() {
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) io.KeyShift ? redo() : undo();
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false) && !look_path_.empty()) save_look_to(look_path_);
-  if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F, false))
-    view_.rotation = glm::quat(1, 0, 0, 0), view_.zoom = 1, view_.pan = {};
+  if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F, false)) view_.frame_all();
 }
 
 void StudioApp::handle_viewport_input() {
