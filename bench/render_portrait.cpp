@@ -10,19 +10,17 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/geometry/load_mesh.h"
-#include "airbrush/look/look_map.h"
-#include "airbrush/render/gl_context.h"
-#include "airbrush/render/renderer.h"
+#include "airbrush/render/portrait.h"
 #include "bench_support.h"
 
 namespace airbrush {
 namespace {
 
 struct Scene {
-  std::unique_ptr<HeadlessGl> gl;
+  PortraitRenderer portrait;
   std::shared_ptr<const MeshTopology> mesh;
-  std::unique_ptr<Renderer> renderer;
-  FrameSettings frame;
+  Look look = default_look();
+  PortraitRequest request;
 };
 
 Scene* dragon_scene() {
@@ -30,13 +28,8 @@ Scene* dragon_scene() {
     const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
     if (path.empty()) return static_cast<Scene*>(nullptr);
     auto* s = new Scene;
-    s->gl = HeadlessGl::create();
     s->mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
-    s->renderer = std::make_unique<Renderer>(s->mesh);
-    const Look look = default_look();
-    s->renderer->set_map(build_map(look));
-    s->renderer->set_style(look);
-    s->frame.camera = frame_camera(CameraParams{}, bounding_sphere(s->mesh->positions), 1920, 1080);
+    s->request.width = 1920, s->request.height = 1080;
     return s;
   }();
   return scene;
@@ -45,15 +38,18 @@ Scene* dragon_scene() {
 void BM_DragonFullLookVsBare(benchmark::State& state) {
   Scene* s = dragon_scene();
   if (!s) return state.SkipWithError("../shared/data is absent");
-  s->gl->make_current();
-  FrameSettings full = s->frame, bare = s->frame;
+  PortraitRequest full = s->request, bare = s->request;
   bare.bare = true;
-  s->renderer->render(full);  // warm-up: shader compilation
-  s->renderer->render(bare);
+  Image image;
+  const auto render = [&](const PortraitRequest& request) {
+    s->portrait.render_into(s->mesh, s->look, request, image);
+  };
+  render(full);  // warm-up: the upload, the map, shader compilation
+  render(bare);
   std::vector<double> t_full, t_bare;
   for (auto _ : state) {
-    t_bare.push_back(bench::median_seconds(1, [&] { s->renderer->render(bare); }));
-    t_full.push_back(bench::median_seconds(1, [&] { s->renderer->render(full); }));
+    t_bare.push_back(bench::median_seconds(1, [&] { render(bare); }));
+    t_full.push_back(bench::median_seconds(1, [&] { render(full); }));
   }
   std::sort(t_full.begin(), t_full.end());
   std::sort(t_bare.begin(), t_bare.end());
@@ -61,8 +57,9 @@ void BM_DragonFullLookVsBare(benchmark::State& state) {
   state.counters["full_ms"] = f * 1e3;
   state.counters["bare_ms"] = b * 1e3;
   state.counters["ratio_to_bare"] = f / b;
-  state.counters["lines"] = static_cast<double>(s->renderer->stats().lines_drawn);
-  state.counters["line_segments"] = static_cast<double>(s->renderer->stats().segments_drawn);
+  render(full);
+  state.counters["strokes"] = static_cast<double>(s->portrait.renderer().stats().strokes_drawn);
+  state.counters["stroke_points"] = static_cast<double>(s->portrait.renderer().stats().stroke_points);
 }
 BENCHMARK(BM_DragonFullLookVsBare)->Iterations(5)->Unit(benchmark::kMillisecond);
 

@@ -9,8 +9,7 @@
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/geometry/simplify.h"
 #include "airbrush/look/look_map.h"
-#include "airbrush/render/gl_context.h"
-#include "airbrush/render/renderer.h"
+#include "airbrush/render/portrait.h"
 #include "bench_support.h"
 
 namespace airbrush {
@@ -21,25 +20,27 @@ constexpr std::size_t kStandInFaces = 60000;  // as the studio (apps/studio/stud
 void BM_DragonPreviewWhileDragging(benchmark::State& state) {
   const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
   if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  const auto gl = HeadlessGl::create();
   const auto mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
   std::shared_ptr<const MeshTopology> stand_in;
   const double stand_in_s = bench::median_seconds(1, [&] {
     stand_in = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh, kStandInFaces)));
   });
   const Look look = default_look();
-  const SphereMap map = build_map(look);
-  Renderer full(mesh), preview(stand_in);
-  for (Renderer* r : {&full, &preview}) r->set_map(map), r->set_style(look);
-  FrameSettings frame;
-  frame.camera = frame_camera(CameraParams{}, bounding_sphere(mesh->positions), 700, 750);
+  const SphereMap map = build_map(look);  // as the studio gives its map: built once, uploaded once
+  PortraitRenderer full, preview;
+  PortraitRequest request;
+  request.width = 700, request.height = 750;
+  request.framed_to = bounding_sphere(mesh->positions);  // the stand-in framed as the dragon
   Image out;
-  full.render_into(frame, out);  // warm-up: shader compilation, the stroke scratch
-  preview.render_into(frame, out);
+  const auto draw = [&](PortraitRenderer& portrait, const std::shared_ptr<const MeshTopology>& drawn) {
+    portrait.render_into(drawn, look, request, out, {map, 1});
+  };
+  draw(full, mesh);  // warm-up: the upload, shader compilation, the stroke scratch
+  draw(preview, stand_in);
   double full_s = 0, preview_s = 0;
   for (auto _ : state) {
-    preview_s = bench::median_seconds(9, [&] { preview.render_into(frame, out); });
-    full_s = bench::median_seconds(3, [&] { full.render_into(frame, out); });
+    preview_s = bench::median_seconds(9, [&] { draw(preview, stand_in); });
+    full_s = bench::median_seconds(3, [&] { draw(full, mesh); });
   }
   state.counters["preview_fps"] = 1.0 / preview_s;
   state.counters["preview_ms"] = 1e3 * preview_s;

@@ -308,10 +308,10 @@ void StudioApp::draw_status_bar(double frame_ms) {
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), 26), ImGuiCond_Always);
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  const FrameStats& s = (drew_preview_ ? preview_renderer_ : renderer_)->stats();
+  const FrameStats& s = (drew_preview_ ? stand_in_portrait_ : portrait_)->renderer().stats();
   if (drew_preview_)
-    ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms, preview_faces_,
-                mesh_->face_count(), doc_.mesh.c_str());
+    ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms,
+                stand_in_->face_count(), mesh_->face_count(), doc_.mesh.c_str());
   else if (view_.line_method == LineMethod::strokes)
     ImGui::Text(
         "%.1f ms | %zu triangles | strokes: %zu (contour %zu, ridge %zu, valley %zu, boundary %zu) | %s",

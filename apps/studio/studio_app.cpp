@@ -26,7 +26,6 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
-#include "airbrush/render/render_vector.h"
 #include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
 #include "airbrush/vector/vector_file.h"
@@ -93,8 +92,9 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
   }
   remember_layout_ = options.script.empty() && options.screenshot.empty();
   if (remember_layout_) layout_ = saved_layout_ = read_layout(layout_path());
-  if (!options.look.empty()) open_look(options.look);
-  open_mesh(options.mesh);
+  // What the command line names must open: a bad one is an error, as the CLI's are, not an empty studio.
+  if (!options.look.empty()) load_look_file(options.look);
+  load_mesh_file(options.mesh);
   saved_ = doc_;
   history_.reset(doc_);
   autosaved_ = doc_;
@@ -111,7 +111,8 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options), history_
 }
 
 StudioApp::~StudioApp() {
-  renderer_.reset();
+  portrait_.reset();  // in the window's context
+  stand_in_portrait_.reset();
   glDeleteTextures(1, &map_preview_);
   glDeleteTextures(1, &art_preview_);
   ImGui_ImplOpenGL3_Shutdown();
@@ -158,45 +159,47 @@ void StudioApp::save_layout_if_changed() {
 
 void StudioApp::open_mesh(const std::string& path) {
   try {
-    auto topology = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
-    if (topology->face_count() == 0) throw Error(path, "every face is degenerate");
-    mesh_ = topology;
-    mesh_sphere_ = bounding_sphere(mesh_->positions);
-    renderer_ = std::make_unique<Renderer>(mesh_);
-    preview_renderer_.reset();
-    preview_faces_ = 0;
-    if (mesh_->face_count() > kPreviewAboveFaces) {
-      auto stand_in =
-          std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh_, kPreviewFaces)));
-      preview_faces_ = stand_in->face_count();
-      preview_renderer_ = std::make_unique<Renderer>(std::move(stand_in));
-    }
-    map_made_from_.reset();
-    doc_.mesh = path;
-    view_.frame_all();
-    if (path.rfind("builtin:", 0) != 0) remember_recent(path);
+    load_mesh_file(path);
   } catch (const Error& e) {
     set_error(e.what());
   }
 }
 
+void StudioApp::load_mesh_file(const std::string& path) {
+  auto topology = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
+  if (topology->face_count() == 0) throw Error(path, "every face is degenerate");
+  mesh_ = topology;
+  mesh_sphere_ = bounding_sphere(mesh_->positions);
+  stand_in_.reset();
+  if (mesh_->face_count() > kPreviewAboveFaces)
+    stand_in_ = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh_, kPreviewFaces)));
+  map_made_from_.reset();
+  doc_.mesh = path;
+  view_.frame_all();
+  if (path.rfind("builtin:", 0) != 0) remember_recent(path);
+}
+
 void StudioApp::open_look(const std::string& path) {
   try {
-    StudioDocument opened = doc_;
-    opened.look = load_look(path);
-    if (opened.look.source == ShadingSource::regions) {
-      const RegionsSpec spec = load_regions_spec(opened.look.regions_path);
-      opened.regions = spec.regions;
-      opened.art_path = spec.art_path;
-    }
-    apply_document(opened);
-    look_path_ = path;
-    history_.reset(doc_);
-    saved_ = doc_;
-    remember_recent(path);
+    load_look_file(path);
   } catch (const Error& e) {
     set_error(e.what());
   }
+}
+
+void StudioApp::load_look_file(const std::string& path) {
+  StudioDocument opened = doc_;
+  opened.look = load_look(path);
+  if (opened.look.source == ShadingSource::regions) {
+    const RegionsSpec spec = load_regions_spec(opened.look.regions_path);
+    opened.regions = spec.regions;
+    opened.art_path = spec.art_path;
+  }
+  apply_document(opened);
+  look_path_ = path;
+  history_.reset(doc_);
+  saved_ = doc_;
+  remember_recent(path);
 }
 
 void StudioApp::open_any(const std::string& path) {
@@ -252,12 +255,12 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
       throw Error(path, "the size must be 1.." + std::to_string(kMaxRenderSide) + " a side and at most " +
                             std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
     if (is_vector_path(path)) {  // the strokes as paths over the shaded picture, as `render -o X.svg` does
-      write_vector_file(
-          render_vector_drawing(*renderer_, frame_settings(width, height), VectorOptions{}, true), path);
+      write_vector_file(portrait_->render_vector(mesh_, doc_.look, view_request(width, height),
+                                                 VectorOptions{}, true, {map_, map_version_}),
+                        path);
       return;
     }
-    Image img = renderer_->render(frame_settings(width, height));
-    write_image(img, path);
+    write_image(portrait_->render(mesh_, doc_.look, view_request(width, height), {map_, map_version_}), path);
   } catch (const Error& e) {
     set_error(e.what());
   }
@@ -329,25 +332,24 @@ void StudioApp::rebuild_map_if_needed() {
     map_ =
         make_sphere_map(64, Parameterization::orthographic, [](const glm::vec3&) { return glm::vec3(0.5f); });
   }
-  renderer_->set_map(map_);
-  if (preview_renderer_) preview_renderer_->set_map(map_);
+  ++map_version_;
   upload_preview(map_preview_, map_.image);
 }
 
-FrameSettings StudioApp::frame_settings(int width, int height) const {
+PortraitRequest StudioApp::view_request(int width, int height) const {
   const BoundingSphere& sphere = mesh_sphere_;
-  CameraParams cp;
+  PortraitRequest request;
+  request.width = std::max(width, 1), request.height = std::max(height, 1);
+  CameraParams& cp = request.camera;
   cp.orthographic = view_.orthographic;
   cp.view_dir = view_.rotation * glm::vec3(0, 0, -1);
   cp.up = view_.rotation * glm::vec3(0, 1, 0);
   cp.margin = 0.15f / view_.zoom + (1.0f / view_.zoom - 1.0f);
   const glm::vec3 right = view_.rotation * glm::vec3(1, 0, 0);
   cp.target = sphere.center + sphere.radius * (view_.pan.x * right + view_.pan.y * cp.up);
-  FrameSettings f;
-  f.camera = frame_camera(cp, sphere, std::max(width, 1), std::max(height, 1));
-  f.light_eye = glm::normalize(doc_.look.light);
-  f.method = view_.line_method;
-  return f;
+  request.framed_to = sphere;  // the stand-in as its mesh
+  request.method = view_.line_method;
+  return request;
 }
 
 void StudioApp::commit_if_idle() {
@@ -421,9 +423,7 @@ void StudioApp::frame() {
 
   rebuild_map_if_needed();
   // While a button is held, the stand-in (if the mesh has one); the full mesh on the frame after.
-  drew_preview_ = preview_renderer_ && dragging();
-  Renderer& drawn = drew_preview_ ? *preview_renderer_ : *renderer_;
-  drawn.set_style(doc_.look);
+  drew_preview_ = stand_in_ && dragging();
   int w = 1, h = 1;
   glfwGetFramebufferSize(window_, &w, &h);
   // The viewport: between the left panels and the view panel, under the menu bar, over the status bar.
@@ -433,7 +433,9 @@ void StudioApp::frame() {
   if (capture_height_ == 0) capture_height_ = static_cast<int>(ImGui::GetFrameHeight());
   const int vx = kLeftPanel, vy = kStatusBar + capture_height_,
             vw = std::max(w - kLeftPanel - kRightPanel, 16), vh = std::max(h - kMenuBar - vy, 16);
-  drawn.render_to(frame_settings(vw, vh), 0, vx, vy, doc_.look.background.value_or(viewport_background_));
+  (drew_preview_ ? *stand_in_portrait_ : *portrait_)
+      .render_to(drew_preview_ ? stand_in_ : mesh_, doc_.look, view_request(vw, vh), 0, vx, vy,
+                 viewport_background_, {map_, map_version_});
 
   draw_menu();
   shading_panel(doc_, shading_panel_, {&art_, art_loaded_, art_preview_, map_preview_});

@@ -18,7 +18,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "airbrush/image/image.h"
-#include "airbrush/render/renderer.h"
+#include "airbrush/render/portrait.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
@@ -68,6 +68,9 @@ class StudioApp {
   void request_quit() { quit_requested_ = true; }
 
  private:
+  /// open_mesh and open_look less the reporting: they throw Error.
+  void load_mesh_file(const std::string& path);
+  void load_look_file(const std::string& path);
   void frame();
   void draw_menu();
   void draw_capture_editor();
@@ -77,7 +80,8 @@ class StudioApp {
   void handle_shortcuts();
   void rebuild_map_if_needed();
   void upload_preview(GLuint& texture, const Image& image);
-  FrameSettings frame_settings(int width, int height) const;
+  /// The view as a request for a picture of this size: the camera of view_, the look's light.
+  PortraitRequest view_request(int width, int height) const;
   void commit_if_idle();
   void autosave_if_due();
   void remember_recent(const std::string& path);
@@ -101,14 +105,17 @@ class StudioApp {
   /// A mouse button is held, or a capture corner is being dragged: edits are still under way.
   bool dragging() const;
   void save_layout_if_changed();
-  std::unique_ptr<Renderer> renderer_;
-  /// For meshes over kPreviewAboveFaces: a renderer of a simplified stand-in, drawn while a mouse button is
-  /// down (turning the view, dragging a capture triangle or a slider), so the viewport keeps up; the full
-  /// mesh is drawn again on the first frame after the drag.
-  std::unique_ptr<Renderer> preview_renderer_;
-  std::size_t preview_faces_ = 0;
-  bool drew_preview_ = false;  ///< the last frame showed the stand-in
+  /// The mesh's portraits, in the window's context (destroyed before it). For meshes over
+  /// kPreviewAboveFaces, a simplified stand-in is drawn by a second one while a mouse button is down
+  /// (turning the view, dragging a capture triangle or a slider), so the viewport keeps up; the full mesh
+  /// is drawn again on the first frame after the drag.
+  std::unique_ptr<PortraitRenderer> portrait_ = std::make_unique<PortraitRenderer>(PortraitContext::caller),
+                                    stand_in_portrait_ =
+                                        std::make_unique<PortraitRenderer>(PortraitContext::caller);
+  std::shared_ptr<const MeshTopology> stand_in_;  ///< none: the mesh is small enough to drag as it is
+  bool drew_preview_ = false;                     ///< the last frame showed the stand-in
   SphereMap map_;
+  std::uint64_t map_version_ = 0;  ///< counts the rebuilds of map_, so the portraits upload it once each
   RegionsBuilder
       regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
   /// What the shown map was made from (the document less its mesh and its lines); none: build it anew.

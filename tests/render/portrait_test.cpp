@@ -1,11 +1,14 @@
-// PortraitRenderer, the one way to render a picture: the CLI draws exactly what it draws, and it keeps the
-// mesh's GPU copy and the map while consecutive frames share them.
+// PortraitRenderer, the one way to render a picture: the CLI draws exactly what it draws, it keeps the
+// mesh's GPU copy and the map while consecutive frames share them, and it draws into the caller's context
+// (the studio's window) what it renders in its own.
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "../test_support.h"
+#include "airbrush/geometry/simplify.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/render/portrait.h"
@@ -64,6 +67,102 @@ TEST(PortraitRenderer, KeepsTheMeshAndTheMapWhileFramesShareThem) {
   portrait.render_into(cube, look, request, frame);
   EXPECT_EQ(portrait.renderer().topology().face_count(), cube->face_count()) << "another mesh, uploaded";
   EXPECT_EQ(portrait.maps_built(), 2) << "with the same map";
+}
+
+TEST(PortraitRenderer, DrawsIntoTheCallersFramebufferWhatItRendersInItsOwnContext) {
+  const auto torus = test::topology_of("builtin:torus");
+  PortraitRequest request;
+  request.width = 64, request.height = 48;
+  request.camera.eye = glm::vec3(0.5f, 2.0f, 3.0f);
+  request.blur = false;                             // a window's picture is not blurred
+  request.background = std::optional<glm::vec3>();  // transparent: the window's background shows
+  const Image own = PortraitRenderer().render(torus, default_look(), request);
+
+  test::gl();  // the caller's context, with a framebuffer larger than the picture
+  constexpr int kW = 80, kH = 60, kX = 9, kY = 5;
+  GLuint texture = 0, framebuffer = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kW, kH, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  glViewport(0, 0, kW, kH);
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const glm::vec3 background(0.2f, 0.4f, 0.1f);
+  std::vector<std::uint8_t> px(std::size_t(kW) * kH * 4);
+  {
+    PortraitRenderer caller(PortraitContext::caller);
+    EXPECT_THROW(caller.gl(), Error) << "it has no context of its own";
+    caller.render_to(torus, default_look(), request, framebuffer, kX, kY, background);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  }  // destroyed in the caller's context
+  glDeleteFramebuffers(1, &framebuffer);
+  glDeleteTextures(1, &texture);
+
+  float worst = 0.0f;
+  std::size_t outside_untouched = 0, outside = 0, lit = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const std::uint8_t* p = &px[(std::size_t(y) * kW + x) * 4];
+      const int ix = x - kX, iy = request.height - 1 - (y - kY);  // the picture's rows run top down
+      if (ix < 0 || ix >= request.width || iy < 0 || iy >= request.height) {
+        ++outside;
+        outside_untouched += p[0] == 255 && p[1] == 0 && p[2] == 0;
+        continue;
+      }
+      const glm::vec4 c = own.at(ix, iy);  // straight alpha, over the background as the window shows it
+      lit += c.w > 0.5f;
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(linear_to_srgb(c[k] * c.w + (1.0f - c.w) * background[k]) -
+                                         static_cast<float>(p[k]) / 255.0f));
+    }
+  EXPECT_LE(worst, 2.5f / 255.0f) << "the same picture, to 8-bit rounding";
+  EXPECT_EQ(outside_untouched, outside) << "and nothing drawn outside its rectangle";
+  EXPECT_GT(lit, std::size_t(request.width * request.height / 10)) << "the torus is in the picture";
+}
+
+TEST(PortraitRenderer, UploadsAGivenMapAgainOnlyWhenItsVersionChanges) {
+  const auto sphere = test::topology_of("builtin:sphere");
+  PortraitRequest request;
+  request.width = request.height = 32;
+  request.lines = false;
+  const auto gray = [](float v) {
+    return make_sphere_map(16, Parameterization::orthographic,
+                           [v](const glm::vec3&) { return glm::vec3(v); });
+  };
+  const auto centre = [&](const Image& image) { return image.at(16, 16).x; };
+  PortraitRenderer portrait;
+  SphereMap map = gray(0.2f);
+  const float dark = centre(portrait.render(sphere, default_look(), request, {map, 1}));
+  map = gray(0.8f);
+  EXPECT_EQ(centre(portrait.render(sphere, default_look(), request, {map, 1})), dark)
+      << "the same version: the map the renderer has";
+  const float light = centre(portrait.render(sphere, default_look(), request, {map, 2}));
+  EXPECT_GT(light, dark + 0.2f) << "a new version: the new map";
+  map = gray(0.2f);
+  EXPECT_LT(centre(portrait.render(sphere, default_look(), request, &map)), light - 0.2f)
+      << "without a version: uploaded on every call";
+  EXPECT_EQ(portrait.maps_built(), 0) << "and no map built from the look";
+}
+
+TEST(PortraitRenderer, FramesAStandInAsTheMeshItStandsFor) {
+  const auto head = test::topology_of("builtin:head");
+  const auto stand_in = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*head, 3000)));
+  PortraitRequest request;
+  request.width = 64, request.height = 80;
+  request.turntable_degrees = 40.0f;
+  PortraitRenderer full, proxy;
+  const Camera expected = full.prepare(head, default_look(), request).camera;
+  const Camera own_framing = proxy.prepare(stand_in, default_look(), request).camera;
+  request.framed_to = test::bounding_sphere(*head);
+  const Camera framed = proxy.prepare(stand_in, default_look(), request).camera;
+  EXPECT_EQ(framed.view, expected.view);
+  EXPECT_EQ(framed.projection, expected.projection);
+  EXPECT_NE(own_framing.view, expected.view) << "the stand-in's own sphere is another one";
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/render/portrait.h"
 #include "airbrush/shading/palette.h"
 #include "render_support.h"
 
@@ -279,30 +280,29 @@ TEST(Renderer, OneLookupPerPixelMatchesTheSurfaceWhereverTheCameraIs) {
 
 TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
-  test::gl();
   const auto data = test::shared_data() / "meshes";
+  PortraitRenderer portrait;  // as users render them: one facade, one mesh after another
+  const Look look = default_look();
   for (const char* name :
        {"human/leeperrysmith_head.glb", "human/cgal_head.off", "human/makehuman_base_hm08.obj",
         "classic/spot.obj", "awkward/cgal_elephant-with-holes.off", "awkward/cgal_boeing.off",
         "awkward/stanford_dragon_vrip_res4.ply.gz", "awkward/assimp_spider/spider.obj",
         "awkward/cgal_degtri_sliding.off"}) {
     auto t = topology_of((data / name).string());
-    Renderer r(t);
-    r.set_map(build_map(default_look()));
-    r.set_style(default_look());
-    for (LineMethod m : {LineMethod::cpu, LineMethod::geometry}) {
-      FrameSettings f;
-      f.method = m;
-      f.camera = frame_camera(CameraParams{}, bounding_sphere(*t), 160, 160);
-      const Image img = r.render(f);
+    for (LineMethod m : {LineMethod::cpu, LineMethod::geometry, LineMethod::strokes}) {
+      PortraitRequest request;
+      request.width = request.height = 160;
+      request.method = m;
+      const Image img = portrait.render(t, look, request);
       int covered = 0;
       for (const glm::vec4& p : img.pixels) {
         ASSERT_TRUE(std::isfinite(p.x + p.y + p.z + p.w)) << name;
-        covered += glm::length(glm::vec3(p) - *default_look().background) > 0.05f;
+        covered += glm::length(glm::vec3(p) - *look.background) > 0.05f;
       }
       EXPECT_GT(covered, 100) << name << " " << line_method_name(m);
     }
   }
+  EXPECT_EQ(portrait.maps_built(), 1) << "one map for every mesh";
 }
 
 }  // namespace

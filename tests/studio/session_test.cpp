@@ -2,6 +2,7 @@
 // each is checked through the files the studio saves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -139,6 +140,18 @@ TEST(StudioSession, ScreenshotShowsThePortraitAndBadFilesAreNotACrash) {
   std::stringstream log;
   log << std::ifstream(dir / "studio.log").rdbuf();
   EXPECT_NE(log.str().find("/nonexistent/mesh.obj: no such file"), std::string::npos) << log.str();
+  // A missing mesh or a broken look on the command line is a one-line error and exit 2, as the CLI's are.
+  test::write_file(dir / "broken.json", "{");
+  for (const std::string args : {"/nonexistent/mesh.obj --screenshot none.png",
+                                 "builtin:sphere --look broken.json --screenshot none.png"}) {
+    EXPECT_EQ(run_studio(args, dir), 2) << args;
+    std::stringstream err;
+    err << std::ifstream(dir / "studio.log").rdbuf();
+    const std::string text = err.str();
+    EXPECT_EQ(text.rfind("airbrush-studio: ", 0), 0u) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_FALSE(fs::exists(dir / "none.png"));
+  }
 }
 
 TEST(StudioSession, XdotoolDragTurnsTheView) {

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "airbrush/core/error.h"
 #include "airbrush/look/look_map.h"
 #include "airbrush/render/render_vector.h"
 
@@ -31,13 +32,14 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
         glm::rotate(glm::mat4(1.0f), glm::radians(request.turntable_degrees), glm::normalize(cp.up));
     cp.view_dir = glm::vec3(rot * glm::vec4(request.camera.view_dir, 0.0f));
     if (cp.eye)
-      cp.eye = sphere.center + glm::vec3(rot * glm::vec4(*request.camera.eye - sphere.center, 0.0f));
+      cp.eye = request.framed_to.value_or(sphere).center +
+               glm::vec3(rot * glm::vec4(*request.camera.eye - sphere.center, 0.0f));
   }
-  frame.camera = frame_camera(cp, sphere, request.width, request.height);
+  frame.camera = frame_camera(cp, request.framed_to.value_or(sphere), request.width, request.height);
   return frame;
 }
 
-PortraitRenderer::PortraitRenderer() = default;
+PortraitRenderer::PortraitRenderer(PortraitContext context) : context_(context) {}
 
 PortraitRenderer::~PortraitRenderer() {
   if (gl_ && renderer_) gl_->make_current();
@@ -45,25 +47,32 @@ PortraitRenderer::~PortraitRenderer() {
 }
 
 const HeadlessGl& PortraitRenderer::gl() {
+  if (context_ == PortraitContext::caller)
+    throw Error("renderer", "it draws in the caller's context and has none of its own");
   if (!gl_) gl_ = HeadlessGl::create();
   return *gl_;
 }
 
 FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-                                        const PortraitRequest& request, const SphereMap* map) {
-  gl().make_current();
+                                        const PortraitRequest& request, GivenMap map) {
+  if (context_ == PortraitContext::own_headless) gl().make_current();
   if (!renderer_ || mesh != mesh_) {
     renderer_.reset();
     mesh_.reset();
     renderer_ = std::make_unique<Renderer>(mesh);
     mesh_ = mesh;
+    given_version_.reset();
     if (map_key_) renderer_->set_map(map_);  // the map does not depend on the mesh
   }
   const Look drawn = requested_look(look, request);
-  if (map) {
-    renderer_->set_map(*map);
+  if (map.map) {
     map_key_.reset();
+    if (!(map.version && given_version_ == map.version)) {
+      renderer_->set_map(*map.map);
+      given_version_ = map.version;
+    }
   } else {
+    given_version_.reset();
     // The map depends on the shading settings and the light only (not on lines or background).
     MapKey key{map_inputs(drawn), request.light};
     if (!(map_key_ && *map_key_ == key)) {
@@ -79,22 +88,30 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
 }
 
 void PortraitRenderer::render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-                                   const PortraitRequest& request, Image& out, const SphereMap* map) {
+                                   const PortraitRequest& request, Image& out, GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
   renderer_->render_into(frame, out);
 }
 
 Image PortraitRenderer::render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-                               const PortraitRequest& request) {
+                               const PortraitRequest& request, GivenMap map) {
   Image out;
-  render_into(mesh, look, request, out);
+  render_into(mesh, look, request, out, map);
   return out;
+}
+
+void PortraitRenderer::render_to(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                                 const PortraitRequest& request, unsigned int target, int x, int y,
+                                 const glm::vec3& background, GivenMap map) {
+  const FrameSettings frame = prepare(mesh, look, request, map);
+  renderer_->render_to(frame, target, x, y, renderer_->style().background.value_or(background));
 }
 
 VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshTopology>& mesh,
                                               const Look& look, const PortraitRequest& request,
-                                              const VectorOptions& options, bool embed_shading) {
-  const FrameSettings frame = prepare(mesh, look, request);
+                                              const VectorOptions& options, bool embed_shading,
+                                              GivenMap map) {
+  const FrameSettings frame = prepare(mesh, look, request, map);
   return render_vector_drawing(*renderer_, frame, options, embed_shading);
 }
 

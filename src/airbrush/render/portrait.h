@@ -1,10 +1,11 @@
 // portrait: the one way to render a picture. A PortraitRequest is what it is asked for with, as `airbrush
 // render` (and the Python module) take it; PortraitRenderer renders a mesh and a look as a request asks, in
-// a headless context of its own, keeping the mesh's GPU copy and the map while consecutive calls share them.
-// The CLI, batch jobs, Python and the benchmarks render through it, so the same request gives the same
-// picture everywhere.
+// a headless context of its own or in the caller's (a window's), keeping the mesh's GPU copy and the map
+// while consecutive calls share them. The CLI, batch jobs, Python, the studio and the benchmarks render
+// through it, so the same request gives the same picture everywhere.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -28,19 +29,39 @@ struct PortraitRequest {
   bool lines = true, blur = true, bare = false;
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
+  /// Frame the camera to this sphere instead of the mesh's bounding sphere: a simplified stand-in framed as
+  /// the mesh it stands in for, so the view does not jump when one replaces the other.
+  std::optional<BoundingSphere> framed_to;
+};
+
+/// Where a PortraitRenderer draws: in a headless context of its own, made on first use, or in whatever
+/// context is current on the calling thread (a window's); that one must be current at every call and when
+/// the renderer is destroyed.
+enum class PortraitContext { own_headless, caller };
+
+/// A shading model made by the caller instead of from the look. With a version, it is uploaded only when the
+/// version differs from the one uploaded last (a studio rebuilding its map as the user edits it); without
+/// one, on every call.
+struct GivenMap {
+  const SphereMap* map = nullptr;
+  std::optional<std::uint64_t> version;
+  GivenMap() = default;
+  GivenMap(const SphereMap* map) : map(map) {}  // NOLINT(google-explicit-constructor): uploaded every call
+  GivenMap(const SphereMap& map, std::uint64_t version) : map(&map), version(version) {}
 };
 
 /// `look` as `request` draws it: with request.matcap, that image (orthographic, its disk found) as the
 /// shading source; with request.background, that background.
 Look requested_look(Look look, const PortraitRequest& request);
 
-/// The frame settings of `request` for a mesh whose bounding sphere is `sphere`: the camera framed to it
-/// (turned by turntable_degrees), the request's light or else `look`'s key light, lines, blur and method.
+/// The frame settings of `request` for a mesh whose bounding sphere is `sphere`: the camera framed to it,
+/// or to request.framed_to (turned by turntable_degrees), the request's light or else `look`'s key light,
+/// lines, blur and method.
 FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSphere& sphere, const Look& look);
 
 class PortraitRenderer {
  public:
-  PortraitRenderer();  ///< the context is made on first use
+  explicit PortraitRenderer(PortraitContext context = PortraitContext::own_headless);
   ~PortraitRenderer();
   PortraitRenderer(const PortraitRenderer&) = delete;
   PortraitRenderer& operator=(const PortraitRenderer&) = delete;
@@ -48,26 +69,34 @@ class PortraitRenderer {
   /// Readies the renderer for `mesh`, `look` and `request` (requested_look, its map, portrait_frame) and
   /// returns the frame to draw; the mesh is uploaded again only when it is another one, the map built again
   /// only when what it is made from changed (another mesh keeps it). `map`, if given, is the shading model
-  /// instead of the look's. The context is current on the calling thread afterwards. Throws Error.
+  /// instead of the look's. The renderer's context is current on the calling thread afterwards. Throws Error.
   FrameSettings prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-                        const PortraitRequest& request, const SphereMap* map = nullptr);
+                        const PortraitRequest& request, GivenMap map = {});
   /// prepare, then the picture into `out` (linear, straight alpha; its memory reused).
   void render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-                   const PortraitRequest& request, Image& out, const SphereMap* map = nullptr);
+                   const PortraitRequest& request, Image& out, GivenMap map = {});
   Image render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-               const PortraitRequest& request);
+               const PortraitRequest& request, GivenMap map = {});
+  /// prepare, then the picture drawn into the rectangle (x, y, request.width, request.height) of framebuffer
+  /// `target` (0: the window), sRGB-encoded over the look's background or else over `background`, without
+  /// the blur and with no read back (Renderer::render_to): the studio's viewport.
+  void render_to(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+                 const PortraitRequest& request, unsigned int target, int x, int y,
+                 const glm::vec3& background, GivenMap map = {});
   /// prepare, then the picture as a vector drawing (render_vector.h).
   VectorDrawing render_vector(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
                               const PortraitRequest& request, const VectorOptions& options,
-                              bool embed_shading);
+                              bool embed_shading, GivenMap map = {});
 
   /// The renderer of the last prepared mesh (valid after prepare).
   Renderer& renderer() { return *renderer_; }
+  /// The renderer's own context, made if it is not yet (PortraitContext::own_headless only; else Error).
   const HeadlessGl& gl();
   /// How often a map was built (not reused).
   int maps_built() const { return maps_built_; }
 
  private:
+  PortraitContext context_;
   std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
   std::shared_ptr<const MeshTopology> mesh_;
   std::unique_ptr<Renderer> renderer_;
@@ -78,6 +107,7 @@ class PortraitRenderer {
     bool operator==(const MapKey&) const = default;
   };
   std::optional<MapKey> map_key_;  ///< what map_ (the renderer's map) was made from; none: unknown
+  std::optional<std::uint64_t> given_version_;  ///< the version of the given map the renderer has
   int maps_built_ = 0;
 };
 
