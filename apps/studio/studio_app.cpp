@@ -122,6 +122,14 @@ StudioApp::~StudioApp() {
   glfwTerminate();
 }
 
+void StudioApp::reporting_errors(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const Error& e) {
+    set_error(e.what());
+  }
+}
+
 void StudioApp::set_error(const std::string& message) {
   error_ = message;
   show_error_ = true;
@@ -158,11 +166,7 @@ void StudioApp::save_layout_if_changed() {
 }
 
 void StudioApp::open_mesh(const std::string& path) {
-  try {
-    load_mesh_file(path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  reporting_errors([&] { load_mesh_file(path); });
 }
 
 void StudioApp::load_mesh_file(const std::string& path) {
@@ -180,11 +184,7 @@ void StudioApp::load_mesh_file(const std::string& path) {
 }
 
 void StudioApp::open_look(const std::string& path) {
-  try {
-    load_look_file(path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  reporting_errors([&] { load_look_file(path); });
 }
 
 void StudioApp::load_look_file(const std::string& path) {
@@ -215,7 +215,7 @@ void StudioApp::open_any(const std::string& path) {
 }
 
 void StudioApp::open_painting(const std::string& path) {
-  try {
+  reporting_errors([&] {
     art_ = read_image(path);
     art_loaded_ = path;
     art_lightness_ = lightness_range(art_);
@@ -223,33 +223,27 @@ void StudioApp::open_painting(const std::string& path) {
     upload_preview(art_preview_, art_);
     if (doc_.look.source == ShadingSource::image) doc_.look.image_path = path;
     remember_recent(path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  });
 }
 
 void StudioApp::save_look_to(const std::string& path) {
-  try {
+  reporting_errors([&] {
     save_document_look(doc_, path);
     look_path_ = path;
     saved_ = doc_;
     remember_recent(path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  });
 }
 
 void StudioApp::save_map_to(const std::string& path) {
-  try {
+  reporting_errors([&] {
     rebuild_map_if_needed();
     write_image(map_.image, path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  });
 }
 
 void StudioApp::export_render(const std::string& path, int width, int height) {
-  try {
+  reporting_errors([&] {
     if (width < 1 || height < 1 || width > kMaxRenderSide || height > kMaxRenderSide ||
         static_cast<long long>(width) * height > kMaxRenderPixels)
       throw Error(path, "the size must be 1.." + std::to_string(kMaxRenderSide) + " a side and at most " +
@@ -261,9 +255,7 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
       return;
     }
     write_image(portrait_->render(mesh_, doc_.look, view_request(width, height), {map_, map_version_}), path);
-  } catch (const Error& e) {
-    set_error(e.what());
-  }
+  });
 }
 
 void StudioApp::apply_document(const StudioDocument& doc) {

@@ -65,6 +65,8 @@ class StudioApp {
   StudioDocument& document() { return doc_; }
   const std::string& error() const { return error_; }
   void set_error(const std::string& message);
+  /// Runs `action`, showing an Error it throws in the UI (and on stderr) instead.
+  void reporting_errors(const std::function<void()>& action);
   void request_quit() { quit_requested_ = true; }
 
  private:

@@ -125,6 +125,34 @@ TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
   EXPECT_FALSE(fs::exists(dir / "recovery.json")) << "a clean exit leaves no recovery file";
 }
 
+// The studio renders through the same facade as the CLI: its export of the view it opens with is the CLI's
+// render of that mesh with the default look, pixel for pixel, and its SVG the CLI's SVG.
+TEST(StudioSession, AnExportOfTheOpeningViewIsWhatTheCliRenders) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_export_is_cli");
+  test::write_file(dir / "export.txt", "export studio.png 240x300\nexport studio.svg 240x300\nquit\n");
+  ASSERT_EQ(run_studio("builtin:head --script export.txt", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  for (const char* ext : {"png", "svg"}) {
+    const auto r =
+        test::run_cli("render builtin:head --size 240x300 -o '" + (dir / "cli.").string() + ext + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const Image studio = read_image((dir / "studio.png").string()),
+              cli = read_image((dir / "cli.png").string());
+  ASSERT_EQ(studio.pixels.size(), cli.pixels.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < cli.pixels.size(); ++i)
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(studio.pixels[i][k] - cli.pixels[i][k]));
+  EXPECT_LE(worst, 1e-6f) << "the same picture";
+  EXPECT_GT(mean_difference(studio, Image(240, 300)), 0.1) << "and not an empty one";
+  std::stringstream a, b;
+  a << std::ifstream(dir / "studio.svg").rdbuf();
+  b << std::ifstream(dir / "cli.svg").rdbuf();
+  EXPECT_GT(a.str().size(), 1000u);
+  EXPECT_EQ(a.str(), b.str()) << "the same drawing";
+}
+
 TEST(StudioSession, ScreenshotShowsThePortraitAndBadFilesAreNotACrash) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const auto dir = test::output_dir("studio_screenshot");
