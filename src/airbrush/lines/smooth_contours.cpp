@@ -10,33 +10,32 @@ namespace {
 
 constexpr std::size_t kFaceBlock = 1 << 14;  // faces a task; fixed, so the split never depends on threads
 
+// Selects rather than branches throughout: which way an edge runs, and which vertex of a crossed face lies
+// alone on its side, are as good as random face to face, and mispredicted branches cost more than the work.
 ContourPoint crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
   // Always from the low vertex to the high one, so both faces of the edge compute the same point.
-  if (a > b) {
-    std::swap(a, b);
-    std::swap(ga, gb);
-  }
-  return {{a, b}, ga / (ga - gb)};
+  const bool swap = a > b;
+  const std::uint32_t lo = swap ? b : a, hi = swap ? a : b;
+  const float g_lo = swap ? gb : ga, g_hi = swap ? ga : gb;
+  return {{lo, hi}, g_lo / (g_lo - g_hi)};
 }
 
 }  // namespace
 
 bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3], ContourSegment& out) {
-  const bool pos[3] = {g[0] > 0.0f, g[1] > 0.0f, g[2] > 0.0f};
-  if (pos[0] == pos[1] && pos[1] == pos[2]) return false;
+  const unsigned positive = unsigned(g[0] > 0.0f) | unsigned(g[1] > 0.0f) << 1 | unsigned(g[2] > 0.0f) << 2;
+  if (positive == 0 || positive == 7) return false;
+  // The contour crosses the two edges beside the vertex that lies alone on its side. Around the face
+  // (counter-clockwise about its normal) it leaves the positive region where + turns to -, and comes back
+  // where - turns to +; from the second to the first keeps the positive side on the left.
+  static constexpr int kAlone[8] = {0, 0, 1, 2, 2, 1, 0, 0}, kNext[3] = {1, 2, 0}, kPrevious[3] = {2, 0, 1};
+  const int i = kAlone[positive], next = kNext[i], previous = kPrevious[i];
+  const ContourPoint crossings[2] = {crossing(tri[i], tri[next], g[i], g[next]),
+                                     crossing(tri[previous], tri[i], g[previous], g[i])};
+  const unsigned alone_positive = (positive >> i) & 1u;
   out.face = face;
-  // Around the face (counter-clockwise about its normal): the contour leaves the positive region at the
-  // edge where + turns to -, and comes back where - turns to +. From the first to the second keeps the
-  // positive side on the left.
-  for (int k = 0; k < 3; ++k) {
-    const int l = (k + 1) % 3;
-    if (pos[k] == pos[l]) continue;
-    const ContourPoint p = crossing(tri[k], tri[l], g[k], g[l]);
-    if (pos[k])
-      out.to = p;
-    else
-      out.from = p;
-  }
+  out.to = crossings[1u - alone_positive];
+  out.from = crossings[alone_positive];
   return true;
 }
 

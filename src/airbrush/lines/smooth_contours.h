@@ -58,15 +58,18 @@ bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3]
 
 /// The face pass of every brute-force search, in two steps. First the faces of [first, last) whose vertices'
 /// signs in `positive` (from contour_values) differ, three bits a face: their numbers go into the `face`
-/// of `out`, `out + 1`, ...; returns the end of what was written.
+/// of `out`, `out + 1`, ...; returns the end of what was kept. `out` must have room for last - first.
 inline ContourSegment* contour_crossed_faces(const glm::uvec3* triangles, std::size_t first, std::size_t last,
                                              const std::uint64_t* positive, ContourSegment* out) {
   auto bit = [positive](std::uint32_t v) { return (positive[v >> 6] >> (v & 63)) & 1u; };
+  // Written at every face and kept at the crossed ones, without a branch: one face in several is crossed,
+  // as good as at random, and a mispredicted branch costs more than the store (which stays inside what
+  // the faces before it may fill).
   for (std::size_t f = first; f < last; ++f) {
     const glm::uvec3 tri = triangles[f];
     const std::uint64_t signs = bit(tri.x) + bit(tri.y) + bit(tri.z);
-    if (signs == 0 || signs == 3) continue;
-    (out++)->face = static_cast<std::uint32_t>(f);
+    out->face = static_cast<std::uint32_t>(f);
+    out += signs - 1 < 2;  // 1 or 2 of the 3 positive
   }
   return out;
 }

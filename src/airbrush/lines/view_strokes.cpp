@@ -92,11 +92,12 @@ class Projector {
     const float needed = p.z - tolerance_;  // visible where some neighbour's depth reaches this
     if (needed <= 0.0f) return true;
     const float* centre = depth_->depth.data() + std::size_t(py) * w + px;
-    // The centre first (a visible contour point usually lies on its own surface), then the rest.
-    if (centre[0] >= needed) return true;
+    // The farthest of the nine, without branches: which of them reaches is as good as random, and
+    // mispredicted early exits cost more than the reads.
+    float farthest = centre[-w - 1];
     for (const float* row : {centre - w, centre, centre + w})
-      if (row[-1] >= needed || row[0] >= needed || row[1] >= needed) return true;
-    return false;
+      farthest = std::max({farthest, row[-1], row[0], row[1]});
+    return farthest >= needed;
   }
 
  private:
