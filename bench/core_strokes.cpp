@@ -67,7 +67,9 @@ void BM_DragonStrokes(benchmark::State& state) {
   for (auto _ : state) {
     contour_s = bench::median_seconds(
         5, [&] { hierarchy.extract_contours(t, c.line_view, segments, hierarchy_scratch); });
-    chain_s = bench::median_seconds(5, [&] { chain_contours(segments, chains, true, &chain_scratch); });
+    chain_s = bench::median_seconds(5, [&] {
+      chain_contours(segments, ContourSurface{t, hierarchy.face_adjacency()}, chains, &chain_scratch);
+    });
     const std::array<double, 3> r = bench::median_ratio(
         21,
         [&] {

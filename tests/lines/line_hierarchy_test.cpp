@@ -114,7 +114,9 @@ TEST(LineHierarchy, SkipsMostOfASmoothMesh) {
       EXPECT_GT(lines.count(LineKind::silhouette_warm) + lines.count(LineKind::silhouette_cool), 0u);
       EXPECT_GT(contour.size(), 0u);
     }
-    EXPECT_LE(h.memory_bytes(), 16 * t.face_count()) << "at most 16 bytes per face";
+    // The trees at most 16 bytes a face; the faces' adjacency, for chaining the contour, 12 more.
+    EXPECT_LE(h.memory_bytes() - h.face_adjacency().memory_bytes(), 16 * t.face_count());
+    EXPECT_EQ(h.face_adjacency().memory_bytes(), 12 * t.face_count());
   }
 }
 
@@ -225,7 +227,7 @@ TEST(LineHierarchy, EqualsBruteForceOnEverySharedMesh) {
     const MeshTopology t = build_topology(mesh);
     if (t.face_count() == 0) continue;
     const LineHierarchy h(t, true);
-    EXPECT_LE(h.memory_bytes(), 16 * t.face_count() + 4096);
+    EXPECT_LE(h.memory_bytes() - h.face_adjacency().memory_bytes(), 16 * t.face_count() + 4096);
     const bool large = t.face_count() > 200000;
     expect_same_as_brute_force(t, h, views_of(t, large ? 3 : 6, 5), 30.0f);
   }

@@ -125,6 +125,60 @@ TEST(ChainContours, ASpheresContourIsOneClosedLoop) {
   EXPECT_EQ(chains[0].points.size(), segments.size());
 }
 
+// Chaining by stepping across faces gives exactly the chains of the table of start edges, on closed,
+// open, non-manifold and badly oriented meshes alike.
+TEST(ChainContours, AcrossFacesGivesTheChainsOfTheTableOnEveryMesh) {
+  std::vector<std::pair<std::string, Mesh>> meshes = {{"sphere", make_sphere(40)},
+                                                      {"head", load_mesh("builtin:head")},
+                                                      {"torus", load_mesh("builtin:torus")}};
+  // Three sheets on one edge, a fan of unequal pages: a non-manifold edge the contour ends on.
+  Mesh book;
+  book.positions = {{0, -1, 0}, {0, 1, 0}, {1, 0, 0.3f}, {-1, 0, 0.2f}, {0.2f, 0, -1}};
+  book.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  meshes.emplace_back("book", book);
+  if (!test::shared_data().empty())
+    for (const auto& path : test::shared_meshes()) {
+      try {
+        Mesh mesh = load_mesh(path.string());
+        if (mesh.triangles.size() < 300000) meshes.emplace_back(path.filename().string(), std::move(mesh));
+      } catch (const Error&) {
+        // the awkward set has files that are meant to fail
+      }
+    }
+  std::size_t ending_on_nonmanifold = 0;
+  for (const auto& [name, mesh] : meshes) {
+    const MeshTopology t = build_topology(mesh);
+    if (t.face_count() == 0) continue;
+    const FaceAdjacency adjacency = face_adjacency(t);
+    const Bounds b = compute_bounds(t.positions);
+    const float size = glm::length(b.max - b.min);
+    for (const glm::vec3 d :
+         {glm::vec3(0.3f, 0.2f, 1.0f), glm::vec3(-1.0f, 0.4f, 0.1f), glm::vec3(0, -1, 0.3f)}) {
+      std::vector<ContourSegment> segments;
+      ContourScratch scratch;
+      extract_contours(t, View::perspective(b.center() + 3.0f * size * d), segments, scratch);
+      std::vector<ContourChain> by_table, across;
+      chain_contours(segments, by_table);
+      ChainScratch reused;
+      for (int twice = 0; twice < 2; ++twice)  // the face map is left clean for the next call
+        chain_contours(segments, ContourSurface{t, adjacency}, across, &reused);
+      ASSERT_EQ(across.size(), by_table.size()) << name;
+      for (std::size_t c = 0; c < by_table.size(); ++c) {
+        EXPECT_EQ(across[c].points, by_table[c].points) << name << " chain " << c;
+        EXPECT_EQ(across[c].segments, by_table[c].segments) << name << " chain " << c;
+        EXPECT_EQ(across[c].closed, by_table[c].closed) << name << " chain " << c;
+      }
+      for (const ContourSegment& s : segments) {
+        const int k = edge_of_triangle(t.triangles[s.face], s.to.edge);
+        ASSERT_LT(k, 3);
+        const std::uint32_t a = adjacency.across[3 * std::size_t(s.face) + k];
+        ending_on_nonmanifold += a != kBoundaryEdge && (a & FaceAdjacency::kNonmanifoldBit);
+      }
+    }
+  }
+  EXPECT_GT(ending_on_nonmanifold, 0u) << "the non-manifold case was met";
+}
+
 TEST(DepthRaster, ASpheresDepthAtTheCentreAndOutside) {
   const MeshTopology t = build_topology(make_sphere(64));
   for (bool ortho : {false, true}) {

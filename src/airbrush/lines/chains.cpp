@@ -203,7 +203,10 @@ void directed_successors(std::span<const ContourSegment> segments, ChainScratch&
       sc.next[s] = best;
     }
   });
-  // A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
+}
+
+// A non-manifold edge can give two segments one successor: only the first (in segment order) keeps it.
+void keep_first_predecessors(std::size_t n, ChainScratch& sc) {
   sc.previous.assign(n, kNone);
   for (std::uint32_t s = 0; s < n; ++s)
     if (sc.next[s] != kNone) {
@@ -214,19 +217,53 @@ void directed_successors(std::span<const ContourSegment> segments, ChainScratch&
     }
 }
 
-}  // namespace
-
-void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out, bool directed,
-                    ChainScratch* scratch) {
-  if (!directed) {
-    out.clear();
-    chain_undirected(segments, out);
-    return;
-  }
-  ChainScratch local;
-  ChainScratch& sc = scratch ? *scratch : local;
+// The same successors as directed_successors, for segments on a surface, at most one a face: the only
+// segments that can start on the edge where s ends lie in that edge's faces, so s looks in the face across
+// it (or, at a non-manifold edge, in each of its faces) through a map from faces to their segments.
+void adjacent_successors(std::span<const ContourSegment> segments, const ContourSurface& surface,
+                         ChainScratch& sc) {
+  const MeshTopology& t = surface.topology;
+  const std::uint32_t* across = surface.adjacency.across.data();
   const std::size_t n = segments.size();
-  directed_successors(segments, sc);
+  constexpr std::size_t kGrain = std::size_t{1} << 12;
+  std::vector<std::uint32_t>& of_face = sc.segment_of_face;
+  if (of_face.size() < t.face_count()) of_face.resize(t.face_count(), kNone);
+  parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) of_face[segments[s].face] = static_cast<std::uint32_t>(s);
+  });
+  sc.next.resize(n);
+  parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) {
+      const ContourSegment& segment = segments[s];
+      const glm::uvec2 edge = segment.to.edge;
+      std::uint32_t best = kNone;
+      auto consider = [&](std::uint32_t face) {
+        const std::uint32_t other = of_face[face];
+        if (other != kNone && other != s && other < best && segments[other].from.edge == edge) best = other;
+      };
+      const int k = edge_of_triangle(t.triangles[segment.face], edge);
+      const std::uint32_t neighbour = k < 3 ? across[3 * std::size_t(segment.face) + k] : kBoundaryEdge;
+      if (neighbour == kBoundaryEdge) {
+        // no face across
+      } else if (neighbour & FaceAdjacency::kNonmanifoldBit) {
+        const std::uint32_t e = neighbour & ~FaceAdjacency::kNonmanifoldBit;
+        for (std::uint32_t i = t.incident_offsets[e]; i < t.incident_offsets[e + 1]; ++i)
+          consider(t.incident_faces[i]);
+      } else {
+        consider(neighbour);
+      }
+      sc.next[s] = best;
+    }
+  });
+  parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) of_face[segments[s].face] = kNone;
+  });
+}
+
+// The directed chains from sc.next and sc.previous.
+void walk_successors(std::span<const ContourSegment> segments, std::vector<ContourChain>& out,
+                     ChainScratch& sc) {
+  const std::size_t n = segments.size();
   const std::vector<std::uint32_t>& next = sc.next;
   // One serial walk over the successors (4 bytes a step) puts the segments in chain order: open chains from
   // their first segment, in segment order, then the closed loops from their lowest segment. The chains'
@@ -265,6 +302,31 @@ void chain_contours(std::span<const ContourSegment> segments, std::vector<Contou
     for (std::uint32_t k = first; k < last; ++k) chain.points[k - first] = segments[order[k]].from;
     if (!chain.closed) chain.points.back() = segments[order[last - 1]].to;
   });
+}
+
+}  // namespace
+
+void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out, bool directed,
+                    ChainScratch* scratch) {
+  if (!directed) {
+    out.clear();
+    chain_undirected(segments, out);
+    return;
+  }
+  ChainScratch local;
+  ChainScratch& sc = scratch ? *scratch : local;
+  directed_successors(segments, sc);
+  keep_first_predecessors(segments.size(), sc);
+  walk_successors(segments, out, sc);
+}
+
+void chain_contours(std::span<const ContourSegment> segments, const ContourSurface& surface,
+                    std::vector<ContourChain>& out, ChainScratch* scratch) {
+  ChainScratch local;
+  ChainScratch& sc = scratch ? *scratch : local;
+  adjacent_successors(segments, surface, sc);
+  keep_first_predecessors(segments.size(), sc);
+  walk_successors(segments, out, sc);
 }
 
 }  // namespace airbrush

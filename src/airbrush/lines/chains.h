@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/geometry/face_adjacency.h"
 #include "airbrush/lines/smooth_contours.h"
 
 namespace airbrush {
@@ -44,6 +45,7 @@ struct ChainScratch {
   std::vector<std::uint32_t> order;        ///< the segments in chain order
   std::vector<std::uint32_t> chain_first;  ///< where each chain starts in `order`, and its end
   std::vector<std::uint8_t> chain_closed, taken;
+  std::vector<std::uint32_t> segment_of_face;  ///< per face, none between calls: its segment, while chaining
 };
 
 /// Joins segments whose ends lie on mesh edges into chains. Directed (smooth contours from
@@ -54,5 +56,17 @@ struct ChainScratch {
 /// Deterministic. `out`'s chains are reused (their buffers kept); `scratch` may be null.
 void chain_contours(std::span<const ContourSegment> segments, std::vector<ContourChain>& out,
                     bool directed = true, ChainScratch* scratch = nullptr);
+
+/// The surface that contour segments lie on, with its faces' adjacency.
+struct ContourSurface {
+  const MeshTopology& topology;
+  const FaceAdjacency& adjacency;  ///< face_adjacency(topology)
+};
+
+/// The directed chain_contours of segments that lie on `surface`, at most one a face (as extract_contours
+/// and LineHierarchy give them): the same chains, each segment's successor found in the face across the
+/// edge where it ends, all in parallel, rather than through a table filled segment by segment.
+void chain_contours(std::span<const ContourSegment> segments, const ContourSurface& surface,
+                    std::vector<ContourChain>& out, ChainScratch* scratch = nullptr);
 
 }  // namespace airbrush

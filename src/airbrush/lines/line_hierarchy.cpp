@@ -222,7 +222,10 @@ std::size_t RunTree::memory_bytes() const {
 }
 
 LineHierarchy::LineHierarchy(const MeshTopology& t, bool always)
-    : edge_count_(t.edge_count()), face_count_(t.face_count()), always_(always) {
+    : edge_count_(t.edge_count()),
+      face_count_(t.face_count()),
+      always_(always),
+      adjacency_(airbrush::face_adjacency(t)) {
   for (std::size_t e = 0; e < edge_count_; ++e) {
     if (t.edge_faces[e].y == kBoundaryEdge) boundary_.push_back(t.edge_vertices[e]);
     if (t.edge_faces[e].y == kNonmanifoldEdge) nonmanifold_.push_back(t.edge_vertices[e]);
@@ -288,7 +291,7 @@ void LineHierarchy::probe(const MeshTopology& t) {
 std::size_t LineHierarchy::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return sizeof(*this) + edges_.memory_bytes() + faces_.memory_bytes() + bytes(edge_leaf_faces_) +
-         bytes(boundary_) + bytes(nonmanifold_);
+         bytes(boundary_) + bytes(nonmanifold_) + adjacency_.memory_bytes();
 }
 
 void LineHierarchy::extract(const MeshTopology& t, const View& view, const LineParams& params,
@@ -419,9 +422,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
     visited[k] = seen;
   };
   for_each_task(tasks, serial, task);
-  out.clear();
-  for (std::size_t k = 0; k < tasks; ++k)
-    out.insert(out.end(), picked + k * faces_per_task, picked + k * faces_per_task + count[k]);
+  gather_segments(picked, faces_per_task, count, tasks, serial, out);
   if (stats) {
     std::size_t seen = 0;
     for (const std::uint32_t v : scratch.visited) seen += v;

@@ -30,6 +30,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/geometry/face_adjacency.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/smooth_contours.h"
@@ -154,6 +155,9 @@ class LineHierarchy {
   void extract_contours(const MeshTopology& topology, const View& view, std::vector<ContourSegment>& out,
                         HierarchyScratch& scratch, bool serial = false, SearchStats* stats = nullptr) const;
 
+  /// Each face's neighbours across its edges (face_adjacency), for chaining the contour it extracts.
+  const FaceAdjacency& face_adjacency() const { return adjacency_; }
+
   /// Bytes held by the hierarchy.
   std::size_t memory_bytes() const;
   std::size_t cluster_count() const { return edges_.leaf_count() + faces_.leaf_count(); }
@@ -172,6 +176,7 @@ class LineHierarchy {
   std::vector<std::uint16_t> edge_leaf_faces_;  ///< per silhouette leaf: its distinct faces, for SearchStats
   std::size_t edge_leaf_faces_total_ = 0;
   std::vector<glm::uvec2> boundary_, nonmanifold_;  ///< view-independent, in edge order
+  FaceAdjacency adjacency_;
 };
 
 }  // namespace airbrush

@@ -1,6 +1,8 @@
 #include "airbrush/lines/smooth_contours.h"
 #include "airbrush/core/parallel.h"
 
+#include <algorithm>
+
 #include <glm/common.hpp>
 
 #include "airbrush/lines/facing.h"
@@ -93,9 +95,17 @@ void extract_contours(const MeshTopology& t, const View& view, std::vector<Conto
     count[b] = static_cast<std::uint32_t>(o - start);
   };
   for_each_task(blocks, serial, block);
-  out.clear();
-  for (std::size_t b = 0; b < blocks; ++b)
-    out.insert(out.end(), picked + b * kFaceBlock, picked + b * kFaceBlock + count[b]);
+  gather_segments(picked, kFaceBlock, count, blocks, serial, out);
+}
+
+void gather_segments(const ContourSegment* picked, std::size_t stride, const std::uint32_t* count,
+                     std::size_t tasks, bool serial, std::vector<ContourSegment>& out) {
+  std::vector<std::size_t> offsets(tasks + 1, 0);
+  for (std::size_t k = 0; k < tasks; ++k) offsets[k + 1] = offsets[k] + count[k];
+  out.resize(offsets[tasks]);
+  ContourSegment* const to = out.data();
+  for_each_task(tasks, serial,
+                [&](std::size_t k) { std::copy_n(picked + k * stride, count[k], to + offsets[k]); });
 }
 
 }  // namespace airbrush

@@ -49,6 +49,11 @@ void extract_contours(const MeshTopology& topology, const View& view, std::vecto
 void contour_values(const MeshTopology& topology, const View& view, ContourScratch& scratch,
                     bool serial = false);
 
+/// Gathers what `tasks` tasks of a face pass left in `picked` (task k: count[k] segments from
+/// picked + k * stride) into `out`, in task order; the copies run in parallel unless `serial`.
+void gather_segments(const ContourSegment* picked, std::size_t stride, const std::uint32_t* count,
+                     std::size_t tasks, bool serial, std::vector<ContourSegment>& out);
+
 /// The point `p` stands for.
 glm::vec3 contour_position(const MeshTopology& topology, const ContourPoint& p);
 

@@ -314,7 +314,10 @@ void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const
     else
       extract_contours(t, camera.line_view, segments, sc.contour);
     std::vector<ContourChain>& chains = sc.contour_chains;
-    chain_contours(segments, chains, true, &sc.chain);
+    if (hierarchy)
+      chain_contours(segments, ContourSurface{t, hierarchy->face_adjacency()}, chains, &sc.chain);
+    else
+      chain_contours(segments, chains, true, &sc.chain);
     emit_chains(
         chains.size(), StrokeKind::contour, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
           const ContourChain& c = chains[i];
