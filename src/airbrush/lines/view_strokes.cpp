@@ -223,6 +223,7 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   if (m.closed && m.positions.size() < 3) m.closed = false;
   // Runs of points in front of the eye; a closed chain stays closed only if every point is.
   std::vector<std::vector<Sample>> runs(1);
+  runs.back().reserve(m.positions.size());
   bool all = true;
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     glm::vec4 p;
@@ -239,12 +240,15 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   for (Piece& piece : pieces) {
     if (!piece.visible && !settings.keep_hidden) continue;
     Stroke s{m.kind, piece.closed, piece.visible, piece.cut_start, piece.cut_end, {}, {}};
+    s.points.reserve(piece.samples.size());
     for (const Sample& x : piece.samples) s.points.push_back(x.p);
-    if (!m.fade.empty())
-      for (const Sample& x : piece.samples) s.fade.push_back(x.fade);
     if (s.screen_length() < settings.min_length_pixels) {
       if (s.visible && stats) ++stats->dropped_short;
       continue;
+    }
+    if (!m.fade.empty()) {
+      s.fade.reserve(piece.samples.size());
+      for (const Sample& x : piece.samples) s.fade.push_back(x.fade);
     }
     if (s.visible && stats) ++stats->strokes[static_cast<std::size_t>(m.kind)];
     if (m.kind == StrokeKind::contour || m.kind == StrokeKind::silhouette) s.inside = inside_side(s, proj);
