@@ -156,13 +156,17 @@ TEST(PortraitRenderer, FramesAStandInAsTheMeshItStandsFor) {
   request.width = 64, request.height = 80;
   request.turntable_degrees = 40.0f;
   PortraitRenderer full, proxy;
-  const Camera expected = full.prepare(head, default_look(), request).camera;
-  const Camera own_framing = proxy.prepare(stand_in, default_look(), request).camera;
-  request.framed_to = test::bounding_sphere(*head);
-  const Camera framed = proxy.prepare(stand_in, default_look(), request).camera;
-  EXPECT_EQ(framed.view, expected.view);
-  EXPECT_EQ(framed.projection, expected.projection);
-  EXPECT_NE(own_framing.view, expected.view) << "the stand-in's own sphere is another one";
+  for (const bool eye : {false, true}) {  // turned about the sphere's centre, from a view direction or an eye
+    request.framed_to.reset();
+    if (eye) request.camera.eye = glm::vec3(0.4f, 0.3f, 2.5f);
+    const Camera expected = full.prepare(head, default_look(), request).camera;
+    const Camera own_framing = proxy.prepare(stand_in, default_look(), request).camera;
+    request.framed_to = test::bounding_sphere(*head);
+    const Camera framed = proxy.prepare(stand_in, default_look(), request).camera;
+    EXPECT_EQ(framed.view, expected.view) << eye;
+    EXPECT_EQ(framed.projection, expected.projection) << eye;
+    EXPECT_NE(own_framing.view, expected.view) << "the stand-in's own sphere is another one";
+  }
 }
 
 }  // namespace

@@ -26,16 +26,16 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
   frame.blur = request.blur;
   frame.bare = request.bare;
   frame.method = request.method;
+  const BoundingSphere framed = request.framed_to.value_or(sphere);
   CameraParams cp = request.camera;
   if (request.turntable_degrees != 0.0f) {
     const glm::mat4 rot =
         glm::rotate(glm::mat4(1.0f), glm::radians(request.turntable_degrees), glm::normalize(cp.up));
     cp.view_dir = glm::vec3(rot * glm::vec4(request.camera.view_dir, 0.0f));
     if (cp.eye)
-      cp.eye = request.framed_to.value_or(sphere).center +
-               glm::vec3(rot * glm::vec4(*request.camera.eye - sphere.center, 0.0f));
+      cp.eye = framed.center + glm::vec3(rot * glm::vec4(*request.camera.eye - framed.center, 0.0f));
   }
-  frame.camera = frame_camera(cp, request.framed_to.value_or(sphere), request.width, request.height);
+  frame.camera = frame_camera(cp, framed, request.width, request.height);
   return frame;
 }
 
