@@ -3,7 +3,6 @@
 // changes sign, its ends on the face's edges, so segments of neighbouring faces meet exactly.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
