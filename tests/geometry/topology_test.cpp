@@ -1,8 +1,10 @@
-// MeshTopology on constructed meshes: welding, dropping, edge kinds, components and orientation.
+// MeshTopology on constructed meshes: welding, dropping, edge kinds, components and orientation; and the
+// faces' adjacency built from it.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
+#include "airbrush/geometry/face_adjacency.h"
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/geometry/topology.h"
 
@@ -130,6 +132,36 @@ TEST(Topology, MobiusStripIsNonOrientable) {
   const MeshTopology t = build_topology(m);
   EXPECT_EQ(t.nonorientable_components, 1u);
   EXPECT_EQ(t.component_count, 1u);
+}
+
+TEST(FaceAdjacency, EdgeOfTriangleFindsEitherOrderAndTheFirstOfRepeats) {
+  const glm::uvec3 tri(7, 3, 9);
+  EXPECT_EQ(edge_of_triangle(tri, {7, 3}), 0);
+  EXPECT_EQ(edge_of_triangle(tri, {3, 7}), 0);
+  EXPECT_EQ(edge_of_triangle(tri, {3, 9}), 1);
+  EXPECT_EQ(edge_of_triangle(tri, {9, 3}), 1);
+  EXPECT_EQ(edge_of_triangle(tri, {9, 7}), 2);
+  EXPECT_EQ(edge_of_triangle(tri, {7, 9}), 2);
+  EXPECT_EQ(edge_of_triangle(tri, {7, 8}), 3);
+  EXPECT_EQ(edge_of_triangle(tri, {7, 7}), 3);
+  EXPECT_EQ(edge_of_triangle(glm::uvec3(4, 4, 5), {4, 5}),
+            1);  // a repeated corner: the first edge that joins
+  EXPECT_EQ(edge_of_triangle(glm::uvec3(4, 5, 4), {4, 5}), 0);
+}
+
+TEST(FaceAdjacency, EachFaceIsItsNeighboursNeighbourAcrossTheSameEdge) {
+  const MeshTopology t = build_topology(make_torus(1.0f, 0.4f, 24, 12));
+  const FaceAdjacency a = face_adjacency(t);
+  ASSERT_EQ(a.across.size(), 3 * t.face_count());
+  for (std::uint32_t f = 0; f < t.face_count(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t g = a.across[3 * f + k];
+      ASSERT_LT(g, t.face_count());  // a closed manifold torus: every edge has a face across
+      const glm::uvec2 edge(t.triangles[f][k], t.triangles[f][(k + 1) % 3]);
+      const int back = edge_of_triangle(t.triangles[g], edge);
+      ASSERT_LT(back, 3);
+      EXPECT_EQ(a.across[3 * g + back], f);
+    }
 }
 
 }  // namespace

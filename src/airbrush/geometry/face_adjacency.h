@@ -2,6 +2,7 @@
 // face to face (chaining contour segments) without looking edges up.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -27,11 +28,13 @@ FaceAdjacency face_adjacency(const MeshTopology& topology);
 /// Which edge of `triangle` (k: from vertex k to vertex (k + 1) % 3) joins the vertices of `edge`, in either
 /// order; 3 if none does.
 inline int edge_of_triangle(const glm::uvec3& triangle, const glm::uvec2& edge) {
-  for (int k = 0; k < 3; ++k) {
-    const std::uint32_t a = triangle[k], b = triangle[(k + 1) % 3];
-    if ((a == edge.x && b == edge.y) || (a == edge.y && b == edge.x)) return k;
-  }
-  return 3;
+  // Without branches: which edge it is, is as good as random from one call to the next.
+  const auto joins = [&edge](std::uint32_t a, std::uint32_t b) {
+    return unsigned((a == edge.x) & (b == edge.y)) | unsigned((a == edge.y) & (b == edge.x));
+  };
+  const unsigned found =
+      joins(triangle.x, triangle.y) | joins(triangle.y, triangle.z) << 1 | joins(triangle.z, triangle.x) << 2;
+  return std::countr_zero(found | 8u);  // the first that does, 3 for none
 }
 
 }  // namespace airbrush

@@ -231,18 +231,34 @@ void adjacent_successors(std::span<const ContourSegment> segments, const Contour
   parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t s = lo; s < hi; ++s) of_face[segments[s].face] = static_cast<std::uint32_t>(s);
   });
+  // Two steps a range: first the face across each segment's end, then that face's segment. Each step asks
+  // for what it reads kAhead segments on before it needs it: a few faces in a hundred are crossed, so each
+  // face's triangle and adjacency lie on a line of their own, and neighbouring faces can lie far apart in
+  // the face order (a scan's slices); waiting on those reads was most of the chaining's time.
+  constexpr std::size_t kAhead = 16;
   sc.next.resize(n);
   parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {
+    std::uint32_t* across_end = sc.next.data();  // the face across, until it is replaced by the successor
     for (std::size_t s = lo; s < hi; ++s) {
+      if (s + kAhead < hi) {
+        const std::size_t ahead = segments[s + kAhead].face;
+        __builtin_prefetch(&t.triangles[ahead]);
+        __builtin_prefetch(&across[3 * ahead]);
+      }
       const ContourSegment& segment = segments[s];
-      const glm::uvec2 edge = segment.to.edge;
+      const int k = edge_of_triangle(t.triangles[segment.face], segment.to.edge);
+      across_end[s] = k < 3 ? across[3 * std::size_t(segment.face) + k] : kBoundaryEdge;
+    }
+    for (std::size_t s = lo; s < hi; ++s) {
+      if (s + kAhead < hi && !(across_end[s + kAhead] & FaceAdjacency::kNonmanifoldBit))
+        __builtin_prefetch(&of_face[across_end[s + kAhead]]);
+      const glm::uvec2 edge = segments[s].to.edge;
       std::uint32_t best = kNone;
       auto consider = [&](std::uint32_t face) {
         const std::uint32_t other = of_face[face];
         if (other != kNone && other != s && other < best && segments[other].from.edge == edge) best = other;
       };
-      const int k = edge_of_triangle(t.triangles[segment.face], edge);
-      const std::uint32_t neighbour = k < 3 ? across[3 * std::size_t(segment.face) + k] : kBoundaryEdge;
+      const std::uint32_t neighbour = across_end[s];
       if (neighbour == kBoundaryEdge) {
         // no face across
       } else if (neighbour & FaceAdjacency::kNonmanifoldBit) {
@@ -252,7 +268,7 @@ void adjacent_successors(std::span<const ContourSegment> segments, const Contour
       } else {
         consider(neighbour);
       }
-      sc.next[s] = best;
+      across_end[s] = best;
     }
   });
   parallel_for_ranges(std::size_t{0}, n, kGrain, [&](std::size_t lo, std::size_t hi) {

@@ -399,15 +399,34 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
   const glm::uvec3* tris = t.triangles.data();
   const glm::vec3* vn = t.vertex_normals.data();
   const glm::vec3* p = t.positions.data();
-  auto task = [=](std::size_t k) {
+  auto task = [=, this](std::size_t k) {
     ContourSegment* const first = picked + k * faces_per_task;
     ContourSegment* o = first;
     std::uint32_t seen = 0;
-    tree->visit(k, w, ortho, [&](std::size_t f_first, std::size_t f_last, std::size_t) {
+    // The leaves to visit first, then their faces, each leaf's triangles asked for kLeavesAhead leaves
+    // before they are read: the visited leaves are runs too short for the hardware to see them coming,
+    // and the face pass waited on them most of its time.
+    constexpr std::size_t kLeavesAhead = 8;
+    std::uint32_t leaves[RunTree::items_per_top_block() / RunTree::kLeaf];
+    std::size_t n = 0;
+    tree->visit(k, w, ortho,
+                [&](std::size_t, std::size_t, std::size_t leaf) { leaves[n++] = std::uint32_t(leaf); });
+    auto faces_of = [this](std::size_t leaf) {
+      return std::pair(leaf * RunTree::kLeaf, std::min(face_count_, (leaf + 1) * RunTree::kLeaf));
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + kLeavesAhead < n) {
+        const auto [ahead_first, ahead_last] = faces_of(leaves[i + kLeavesAhead]);
+        const char* const begin = reinterpret_cast<const char*>(tris + ahead_first);
+        const char* const end = reinterpret_cast<const char*>(tris + ahead_last);
+        for (const char* line = begin; line < end; line += 64) __builtin_prefetch(line);
+        __builtin_prefetch(end - 1);
+      }
+      const auto [f_first, f_last] = faces_of(leaves[i]);
       seen += static_cast<std::uint32_t>(f_last - f_first);
       if (values_first) {
         o = contour_crossed_faces(tris, f_first, f_last, positive, o);
-        return;
+        continue;
       }
       for (std::size_t f = f_first; f < f_last; ++f) {
         const glm::uvec3 tri = tris[f];
@@ -416,7 +435,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
                              contour_value(vn[tri.z], p[tri.z], w, ortho)};
         o += contour_segment(static_cast<std::uint32_t>(f), tri, g3, *o);
       }
-    });
+    }
     if (values_first) o = contour_segments_of_crossed(tris, g, first, o);
     count[k] = static_cast<std::uint32_t>(o - first);
     visited[k] = seen;

@@ -14,12 +14,21 @@ constexpr std::size_t kFaceBlock = 1 << 14;  // faces a task; fixed, so the spli
 
 // Selects rather than branches throughout: which way an edge runs, and which vertex of a crossed face lies
 // alone on its side, are as good as random face to face, and mispredicted branches cost more than the work.
-ContourPoint crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
+// (glm's vec3 indexes through a switch, a branch, so the corners are read from a plain array; that and
+// the two crossings picked from an array on the stack took a tenth of the view's strokes' time.)
+struct Crossing {
+  std::uint32_t lo, hi;
+  float t;
+};
+Crossing crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
   // Always from the low vertex to the high one, so both faces of the edge compute the same point.
   const bool swap = a > b;
-  const std::uint32_t lo = swap ? b : a, hi = swap ? a : b;
   const float g_lo = swap ? gb : ga, g_hi = swap ? ga : gb;
-  return {{lo, hi}, g_lo / (g_lo - g_hi)};
+  return {swap ? b : a, swap ? a : b, g_lo / (g_lo - g_hi)};
+}
+
+ContourPoint pick(bool first, const Crossing& a, const Crossing& b) {
+  return {{first ? a.lo : b.lo, first ? a.hi : b.hi}, first ? a.t : b.t};
 }
 
 }  // namespace
@@ -31,13 +40,14 @@ bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3]
   // (counter-clockwise about its normal) it leaves the positive region where + turns to -, and comes back
   // where - turns to +; from the second to the first keeps the positive side on the left.
   static constexpr int kAlone[8] = {0, 0, 1, 2, 2, 1, 0, 0}, kNext[3] = {1, 2, 0}, kPrevious[3] = {2, 0, 1};
+  const std::uint32_t v[3] = {tri.x, tri.y, tri.z};
   const int i = kAlone[positive], next = kNext[i], previous = kPrevious[i];
-  const ContourPoint crossings[2] = {crossing(tri[i], tri[next], g[i], g[next]),
-                                     crossing(tri[previous], tri[i], g[previous], g[i])};
-  const unsigned alone_positive = (positive >> i) & 1u;
+  const Crossing leaving = crossing(v[i], v[next], g[i], g[next]),
+                 returning = crossing(v[previous], v[i], g[previous], g[i]);
+  const bool alone_positive = (positive >> i) & 1u;
   out.face = face;
-  out.to = crossings[1u - alone_positive];
-  out.from = crossings[alone_positive];
+  out.to = pick(alone_positive, leaving, returning);
+  out.from = pick(alone_positive, returning, leaving);
   return true;
 }
 
