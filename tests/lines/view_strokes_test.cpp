@@ -5,6 +5,7 @@
 #include <random>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../test_support.h"
@@ -356,6 +357,44 @@ TEST(ViewStrokes, SuggestiveContoursAndCurvatureLinesBecomeFadedStrokes) {
   const MeshTopology sphere = build_topology(make_sphere(96));
   c.radius = 1.0f;
   EXPECT_TRUE(strokes_of(sphere, c, only({StrokeKind::suggestive})).empty());
+}
+
+TEST(ViewStrokes, VisibilityIsCutWithinHalfAPixelOfWhereItChanges) {
+  // A fine sphere's contour, a circle of 40 px about (50, 50) with a few points a pixel, behind an occluder
+  // over the rows above 50. A point is visible where some pixel of the 3x3 around it shows what is behind
+  // it, so from y = 49 on; the contour crosses that row upright, so each cut, half-way between two samples
+  // a pixel apart along the stroke, lies within half a pixel of it, and the points past it move over.
+  const MeshTopology t = build_topology(make_sphere(256));
+  const StrokeCamera c = z_camera(true, 100, 4.0f, 40.0f, 1.25f);
+  DepthRaster depth;
+  rasterize_depth(t.positions, t.triangles, c.view, c.projection, c.width, c.height, depth);
+  for (int y = 0; y < 50; ++y)
+    for (int x = 0; x < c.width; ++x) depth.depth[std::size_t(y) * c.width + x] = 0.01f;
+  StrokeSettings s = only({StrokeKind::contour});
+  s.keep_hidden = true;
+  std::vector<Stroke> strokes;
+  build_view_strokes(t, c, s, &depth, nullptr, nullptr, strokes);
+  ASSERT_EQ(strokes.size(), 2u);
+  const Stroke& seen = strokes[0].visible ? strokes[0] : strokes[1];
+  const Stroke& hidden = strokes[0].visible ? strokes[1] : strokes[0];
+  ASSERT_TRUE(seen.visible);
+  ASSERT_FALSE(hidden.visible);
+  EXPECT_FALSE(seen.closed);
+  const float circle = 2.0f * glm::pi<float>() * 40.0f;
+  EXPECT_GT(float(seen.points.size() + hidden.points.size()),
+            2.0f * circle);  // points closer than the samples
+  for (const glm::vec4& p : {seen.points.front(), seen.points.back()}) EXPECT_NEAR(p.y, 49.0f, 0.5f);
+  for (const glm::vec4& p : seen.points) EXPECT_GE(p.y, 48.5f);
+  for (const glm::vec4& p : hidden.points) EXPECT_LE(p.y, 49.5f);
+  // The two pieces meet at the cuts, and together are the whole circle: its every point once, and the two
+  // cuts in both.
+  std::vector<Stroke> whole;
+  build_view_strokes(t, c, s, nullptr, nullptr, nullptr, whole);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(seen.points.size() + hidden.points.size(), whole[0].points.size() + 4);
+  EXPECT_EQ(glm::vec2(seen.points.front()), glm::vec2(hidden.points.back()));
+  EXPECT_EQ(glm::vec2(seen.points.back()), glm::vec2(hidden.points.front()));
+  EXPECT_NEAR(seen.screen_length() + hidden.screen_length(), circle, 0.5f);
 }
 
 }  // namespace

@@ -406,7 +406,8 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
     // The leaves to visit first, then their faces, each leaf's triangles asked for kLeavesAhead leaves
     // before they are read: the visited leaves are runs too short for the hardware to see them coming,
     // and the face pass waited on them most of its time.
-    constexpr std::size_t kLeavesAhead = 8;
+    constexpr std::size_t kLeavesAhead = 8, kLeavesPerBatch = 32;
+    ContourSegment* batch = first;
     std::uint32_t leaves[RunTree::items_per_top_block() / RunTree::kLeaf];
     std::size_t n = 0;
     tree->visit(k, w, ortho,
@@ -426,6 +427,11 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
       seen += static_cast<std::uint32_t>(f_last - f_first);
       if (values_first) {
         o = contour_crossed_faces(tris, f_first, f_last, positive, o);
+        // The segments of the crossed faces every kLeavesPerBatch leaves, while their triangles are in cache.
+        if ((i + 1) % kLeavesPerBatch == 0 || i + 1 == n) {
+          o = contour_segments_of_crossed(tris, g, batch, o);
+          batch = o;
+        }
         continue;
       }
       for (std::size_t f = f_first; f < f_last; ++f) {
@@ -436,7 +442,6 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
         o += contour_segment(static_cast<std::uint32_t>(f), tri, g3, *o);
       }
     }
-    if (values_first) o = contour_segments_of_crossed(tris, g, first, o);
     count[k] = static_cast<std::uint32_t>(o - first);
     visited[k] = seen;
   };

@@ -124,38 +124,63 @@ struct Piece {
   bool cut_start = false, cut_end = false;
 };
 
-// Splits one projected run (no point behind the eye) into pieces of one visibility, sampling each segment
-// every kSampleSpacing pixels; a piece ends half-way between the last sample of its visibility and the next.
-// Hidden pieces get their samples only when `keep_hidden`.
+// Splits one projected run (no point behind the eye) into pieces of one visibility. Visibility is sampled
+// every kSampleSpacing pixels of the run's length on screen, from its start, and at its end; a piece ends
+// half-way (in length) between the last sample of its visibility and the next. Samples by length rather
+// than at every point: a dense mesh puts a contour point every half pixel or so, and the samples are most of
+// the strokes' time. Hidden pieces get their samples only when `keep_hidden`.
 void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj, bool keep_hidden,
-                         std::vector<Piece>& pieces) {
+                         std::vector<Piece>& pieces, std::vector<float>& along) {
   const std::size_t first_piece = pieces.size();
   const std::size_t n = run.size();
   const std::size_t segments = closed ? n : n - 1;
   auto add = [keep_hidden](Piece& piece, const Sample& x) {
     if (piece.visible || keep_hidden) piece.samples.push_back(x);
   };
+  // along[i]: the length on screen from the run's start to the start of segment i (its end for i = segments).
+  along.resize(segments + 1);
+  along[0] = 0.0f;
+  for (std::size_t i = 0; i < segments; ++i)
+    along[i + 1] = along[i] + glm::length(glm::vec2(run[(i + 1) % n].p) - glm::vec2(run[i].p));
+  const float total = along[segments];
   Piece current{proj.visible(run[0].p), {}};
   add(current, run[0]);
+  float sampled = 0.0f;  // where the last sample was
+  // Where sample `at` (inside segment i, or at its end) differs from the last: the cut half-way back, which
+  // may lie in a segment before i, whose later points then move to the new piece.
+  auto cut_before = [&](std::size_t i, float at, bool visible) {
+    const float cut = 0.5f * (sampled + at);
+    std::size_t j = i;
+    while (j > 0 && along[j] > cut) --j;  // the segment that holds the cut
+    const std::size_t moved = i - j;      // points j + 1 .. i, already in `current`
+    if (current.visible || keep_hidden) current.samples.resize(current.samples.size() - moved);
+    const float len = along[j + 1] - along[j];
+    const Sample x =
+        lerp(run[j], run[(j + 1) % n], len > 0.0f ? std::clamp((cut - along[j]) / len, 0.0f, 1.0f) : 0.0f);
+    add(current, x);
+    current.cut_end = true;
+    pieces.push_back(std::move(current));
+    current = Piece{visible, {}};
+    add(current, x);
+    current.cut_start = true;
+    for (std::size_t k = j + 1; k <= i; ++k) add(current, run[k]);
+  };
+  float next = kSampleSpacing;
   for (std::size_t i = 0; i < segments; ++i) {
     if (i + kAhead < n) proj.prefetch(run[i + kAhead].p);
-    const Sample a = run[i], b = run[(i + 1) % n];
-    const float len = glm::length(glm::vec2(b.p) - glm::vec2(a.p));
-    const int steps = std::max(1, int(std::ceil(len / kSampleSpacing)));
-    Sample previous = a;
-    for (int k = 1; k <= steps; ++k) {
-      const Sample here = k == steps ? b : lerp(a, b, float(k) / float(steps));
+    const Sample& a = run[i];
+    const Sample& b = run[(i + 1) % n];
+    const float start = along[i], end = along[i + 1];
+    // The samples inside this segment; the run's end is sampled below, exactly at its last point.
+    for (; next <= end && next < total; next += kSampleSpacing) {
+      const Sample here = lerp(a, b, (next - start) / (end - start));
       const bool vis = proj.visible(here.p);
-      if (vis != current.visible) {
-        const Sample cut = lerp(previous, here, 0.5f);
-        add(current, cut);
-        current.cut_end = true;
-        pieces.push_back(std::move(current));
-        current = Piece{vis, {}};
-        add(current, cut);
-        current.cut_start = true;
-      }
-      previous = here;
+      if (vis != current.visible) cut_before(i, next, vis);
+      sampled = next;
+    }
+    if (i + 1 == segments) {
+      const bool vis = proj.visible(b.p);
+      if (vis != current.visible) cut_before(i, total, vis);
     }
     add(current, b);
   }
@@ -235,8 +260,9 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
     }
   }
   std::vector<Piece> pieces;
+  std::vector<float> along;
   for (const std::vector<Sample>& run : runs)
-    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, settings.keep_hidden, pieces);
+    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, settings.keep_hidden, pieces, along);
   for (Piece& piece : pieces) {
     if (!piece.visible && !settings.keep_hidden) continue;
     Stroke s{m.kind, piece.closed, piece.visible, piece.cut_start, piece.cut_end, {}, {}};
