@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -211,7 +212,10 @@ void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const PaintingVie
 
 void lines_panel(DrawStyle& style, LineMethod& line_method) {
   ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(330, 440), ImGuiCond_Always);
+  // Down to the status bar (26 px) at most, scrolling what does not fit: on a 900 px window the last rows
+  // (hidden dashes, image blur) fell off the screen.
+  const float room = ImGui::GetIO().DisplaySize.y - 556.0f - 26.0f - 4.0f;
+  ImGui::SetNextWindowSize(ImVec2(330, std::clamp(room, 120.0f, 440.0f)), ImGuiCond_Always);
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   int method = static_cast<int>(line_method);

@@ -13,6 +13,7 @@
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look.h"
 #include "airbrush/shading/regions.h"
+#include "document.h"
 
 namespace airbrush {
 namespace {
@@ -203,6 +204,42 @@ TEST(StudioSession, XdotoolDragTurnsTheView) {
   const Image before = read_image((dir / "before.png").string()),
               after = read_image((dir / "after.png").string());
   EXPECT_GT(mean_difference(before, after), 0.002) << "the drag turned the head";
+}
+
+TEST(StudioSession, TheLinesPanelTurnsOnSuggestiveContoursAndHiddenLinesLive) {
+  if (!have_xvfb() || std::system("command -v xdotool >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run or xdotool missing";
+  const auto dir = test::output_dir("studio_lines_panel");
+  // The Lines panel sits at a fixed place (8, 556), so its rows do too: the "hidden lines" slider (a click
+  // half-way along sets about half the opacity), then the "suggestive" kind's checkbox (which opens its
+  // threshold's row above the slider). The autosave, every
+  // 5 s, shows what the clicks changed in the document; a copy is kept before the studio is stopped (a
+  // clean exit removes it).
+  const std::string studio = AIRBRUSH_STUDIO;
+  const fs::path recovery = dir / "r.json", seen = dir / "seen.json";
+  fs::remove(recovery);
+  fs::remove(seen);
+  std::ofstream(dir / "drive.sh") << "#!/bin/sh\n"
+                                  << "HOME='" << dir.string() << "' '" << studio
+                                  << "' builtin:head --recovery '" << recovery.string() << "' &\n"
+                                  << "pid=$!\nsleep 4\n"
+                                  << "import -window root '" << (dir / "before.png").string() << "'\n"
+                                  << "xdotool mousemove 124 862 click 1\nsleep 1\n"
+                                  << "xdotool mousemove 25 793 click 1\nsleep 7\n"
+                                  << "import -window root '" << (dir / "after.png").string() << "'\n"
+                                  << "cp '" << recovery.string() << "' '" << seen.string() << "'\n"
+                                  << "kill $pid\nwait $pid 2>/dev/null\nexit 0\n";
+  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' sh '" +
+                          (dir / "drive.sh").string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(dir / "log.txt").rdbuf();
+  const std::optional<studio::StudioDocument> doc = studio::read_recovery(seen.string());
+  ASSERT_TRUE(doc.has_value()) << "no autosave after the clicks";
+  EXPECT_TRUE(doc->look.strokes.suggestive.enabled);
+  EXPECT_GT(doc->look.strokes.hidden_opacity, 0.3f);
+  EXPECT_LT(doc->look.strokes.hidden_opacity, 0.7f);
+  const Image before = read_image((dir / "before.png").string()),
+              after = read_image((dir / "after.png").string());
+  EXPECT_GT(viewport_difference(before, after), 0.001) << "the new lines show in the viewport";
 }
 
 }  // namespace
