@@ -23,6 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr float kStatusBarHeight = 26.0f;  // along the window's bottom
+constexpr float kLinesPanelTop = 556.0f;   // under the Shading panel
+
 // A color edit over a linear color, shown and picked in sRGB as painters expect.
 bool edit_color(const char* label, glm::vec3& linear) {
   glm::vec3 s = linear_to_srgb(glm::clamp(linear, 0.0f, 1.0f));
@@ -211,10 +214,10 @@ void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const PaintingVie
 }
 
 void lines_panel(DrawStyle& style, LineMethod& line_method) {
-  ImGui::SetNextWindowPos(ImVec2(8, 556), ImGuiCond_Always);
-  // Down to the status bar (26 px) at most, scrolling what does not fit: on a 900 px window the last rows
-  // (hidden dashes, image blur) fell off the screen.
-  const float room = ImGui::GetIO().DisplaySize.y - 556.0f - 26.0f - 4.0f;
+  ImGui::SetNextWindowPos(ImVec2(8, kLinesPanelTop), ImGuiCond_Always);
+  // Down to the status bar at most, scrolling what does not fit: on a 900 px window the last rows (hidden
+  // dashes, image blur) fell off the screen.
+  const float room = ImGui::GetIO().DisplaySize.y - kLinesPanelTop - kStatusBarHeight - 4.0f;
   ImGui::SetNextWindowSize(ImVec2(330, std::clamp(room, 120.0f, 440.0f)), ImGuiCond_Always);
   ImGui::Begin("Lines", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
@@ -308,8 +311,8 @@ void view_panel(Look& look, ViewState& view, const glm::vec3& viewport_backgroun
 void StudioApp::draw_status_bar(double frame_ms) {
   int w = 1, h = 1;
   glfwGetFramebufferSize(window_, &w, &h);
-  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(h) - 26), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), 26), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(h) - kStatusBarHeight), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), kStatusBarHeight), ImGuiCond_Always);
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   const FrameStats& s = (drew_preview_ ? stand_in_portrait_ : portrait_)->renderer().stats();

@@ -399,7 +399,7 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
   const glm::uvec3* tris = t.triangles.data();
   const glm::vec3* vn = t.vertex_normals.data();
   const glm::vec3* p = t.positions.data();
-  auto task = [=, this](std::size_t k) {
+  auto task = [=](std::size_t k) {
     ContourSegment* const first = picked + k * faces_per_task;
     ContourSegment* o = first;
     std::uint32_t seen = 0;
@@ -412,18 +412,15 @@ void LineHierarchy::extract_contours(const MeshTopology& t, const View& view,
     std::size_t n = 0;
     tree->visit(k, w, ortho,
                 [&](std::size_t, std::size_t, std::size_t leaf) { leaves[n++] = std::uint32_t(leaf); });
-    auto faces_of = [this](std::size_t leaf) {
-      return std::pair(leaf * RunTree::kLeaf, std::min(face_count_, (leaf + 1) * RunTree::kLeaf));
-    };
     for (std::size_t i = 0; i < n; ++i) {
       if (i + kLeavesAhead < n) {
-        const auto [ahead_first, ahead_last] = faces_of(leaves[i + kLeavesAhead]);
+        const auto [ahead_first, ahead_last] = tree->leaf_items(leaves[i + kLeavesAhead]);
         const char* const begin = reinterpret_cast<const char*>(tris + ahead_first);
         const char* const end = reinterpret_cast<const char*>(tris + ahead_last);
         for (const char* line = begin; line < end; line += 64) __builtin_prefetch(line);
         __builtin_prefetch(end - 1);
       }
-      const auto [f_first, f_last] = faces_of(leaves[i]);
+      const auto [f_first, f_last] = tree->leaf_items(leaves[i]);
       seen += static_cast<std::uint32_t>(f_last - f_first);
       if (values_first) {
         o = contour_crossed_faces(tris, f_first, f_last, positive, o);

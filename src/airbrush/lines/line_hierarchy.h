@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -94,6 +95,10 @@ class RunTree {
   std::size_t top_blocks() const { return levels_[kLevels - 1].size(); }
   static constexpr std::size_t items_per_top_block() { return kLeaf * kFanout * kFanout * kFanout * kFanout; }
   std::size_t leaf_count() const { return counts_[0]; }
+  /// The items [first, last) of leaf `leaf`.
+  std::pair<std::size_t, std::size_t> leaf_items(std::size_t leaf) const {
+    return {leaf * kLeaf, std::min(items_, (leaf + 1) * kLeaf)};
+  }
   std::size_t memory_bytes() const;
 
  private:
@@ -113,10 +118,12 @@ class RunTree {
             Leaf& leaf) const {
     for (unsigned mask = visit_mask(level, block, w, w_length, ortho); mask != 0; mask &= mask - 1) {
       const std::size_t node = block * kFanout + static_cast<std::size_t>(__builtin_ctz(mask));
-      if (level == 0)
-        leaf(node * kLeaf, std::min(items_, (node + 1) * kLeaf), node);
-      else
+      if (level == 0) {
+        const auto [first, last] = leaf_items(node);
+        leaf(first, last, node);
+      } else {
         walk(level - 1, node, w, w_length, ortho, leaf);
+      }
     }
   }
 
