@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/shading/blur_on_sphere.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/regions_builder.h"
 #include "bench_support.h"
@@ -83,7 +84,7 @@ BENCHMARK(BM_RegionsOneShot)->Arg(512)->Unit(benchmark::kMillisecond)->MinTime(1
 
 void BM_BlurOnSphere(benchmark::State& state) {
   PaletteParams pal = preset_palette("monk-5", "bench");
-  const SphereMap base = from_palette(pal, 512, Parameterization::orthographic);
+  const SphereMap base = from_palette(pal, kDefaultKeyLight, 512, Parameterization::orthographic);
   // range(1) = 1: a sigma the blur has not planned for every time (as when the user drags the slider).
   const float sigma = static_cast<float>(state.range(0));
   const bool cold = state.range(1) != 0;

@@ -9,6 +9,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/post.h"
@@ -55,7 +56,7 @@ void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
 }
 
 glm::vec3 light_of(const CommonOptions& o) {
-  if (o.light.empty()) return PaletteParams{}.light;
+  if (o.light.empty()) return glm::normalize(kDefaultKeyLight);
   const glm::vec3 l = parse_vec3(o.light, "--light");
   if (glm::length(l) == 0.0f) throw Error("--light", "must not be zero");
   return glm::normalize(l);
@@ -77,14 +78,13 @@ PostParams post_of(const CommonOptions& o) {
     if (o.rim_strength >= 0) rim.strength = o.rim_strength;
     if (!o.rim_warm.empty()) rim.warm = parse_hex_color(o.rim_warm, "--rim-warm");
     if (!o.rim_cool.empty()) rim.cool = parse_hex_color(o.rim_cool, "--rim-cool");
-    rim.light = light_of(o);
     post.rim = rim;
   }
   return post;
 }
 
 void finish(SphereMap map, const CommonOptions& o, std::chrono::steady_clock::time_point start) {
-  apply_post(map, post_of(o));
+  apply_post(map, post_of(o), light_of(o));
   write_image(map.image, o.out);
   std::cerr << "airbrush: wrote " << o.out << " (" << map.size() << "x" << map.size() << ", "
             << parameterization_name(map.parameterization) << ", " << static_cast<int>(ms_since(start))
@@ -167,8 +167,9 @@ void add_envmap_command(CLI::App& app) {
       if (!p.highlight) throw Error("--shininess", "needs a highlight (--highlight HEX)");
       p.highlight->shininess = pal->shininess;
     }
-    p.light = light_of(*pal);
-    finish(from_palette(p, pal->size, parse_parameterization(pal->param, "--param"), "palette"), *pal, start);
+    finish(
+        from_palette(p, light_of(*pal), pal->size, parse_parameterization(pal->param, "--param"), "palette"),
+        *pal, start);
   });
 
   struct SphereOptions : CommonOptions {

@@ -312,9 +312,7 @@ void StudioApp::rebuild_map_if_needed() {
             make_sphere_map(64, doc_.look.parameterization, [](const glm::vec3&) { return glm::vec3(0.5f); });
       } else {
         regions_builder_.build(art_, doc_.regions, doc_.look.map_size, doc_.look.parameterization, map_);
-        PostParams post = doc_.look.post;
-        if (post.rim) post.rim->light = glm::normalize(doc_.look.light);
-        apply_post(map_, post);
+        apply_post(map_, doc_.look.post, glm::normalize(doc_.look.light));
       }
     } else {
       map_ = build_map(doc_.look);

@@ -8,6 +8,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/post.h"
@@ -25,7 +26,7 @@ struct PostKeywords {
 };
 
 glm::vec3 light_of(const PostKeywords& k) {
-  if (!k.light) return PaletteParams{}.light;
+  if (!k.light) return glm::normalize(kDefaultKeyLight);
   const glm::vec3 l = vec3_of(*k.light, "light");
   if (glm::length(l) == 0.0f) throw Error("light", "must not be zero");
   return glm::normalize(l);
@@ -38,13 +39,11 @@ py::array_t<float> finish(SphereMap map, const PostKeywords& k) {
   if (!(k.blur >= 0.0f && k.blur <= 45.0f)) throw Error("blur", "must be 0..45 degrees");
   post.blur_degrees = k.blur;
   post.rotate_degrees = k.rotate;
-  if (k.rim != "none") {
-    post.rim = rim_preset(k.rim, "rim");
-    post.rim->light = light_of(k);
-  }
+  if (k.rim != "none") post.rim = rim_preset(k.rim, "rim");
+  const glm::vec3 light = light_of(k);
   {
     py::gil_scoped_release release;
-    apply_post(map, post);
+    apply_post(map, post, light);
   }
   return array_of(std::move(map.image));
 }
@@ -105,12 +104,12 @@ void register_envmap(py::module_& root) {
           p.highlight->shininess = *shininess;
         }
         const PostKeywords k = post_keywords(light, rim, blur, rotate, recolor);
-        p.light = light_of(k);
+        const glm::vec3 key = light_of(k);
         SphereMap map = [&] {
           const Parameterization pm = parse_parameterization(param, "param");
           const int s = checked_size(size);
           py::gil_scoped_release release;
-          return from_palette(p, s, pm, "palette");
+          return from_palette(p, key, s, pm, "palette");
         }();
         return finish(std::move(map), k);
       },

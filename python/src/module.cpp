@@ -114,26 +114,30 @@ nlohmann::json json_from_python(const py::handle& value, const std::string& wher
 
 namespace {
 
-// The one-line messages of the CLI as Python exceptions: a missing file or folder FileNotFoundError, a file
-// that cannot be written OSError, an internal failure RuntimeError, any other bad input ValueError.
+// The one-line messages of the CLI as Python exceptions, by the error's kind: a missing file or folder
+// FileNotFoundError, a file that cannot be read or written OSError, an internal failure RuntimeError, any
+// other bad input ValueError.
 void translate_errors() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-      const std::string what = e.what();
-      if (e.kind() == Error::Kind::internal)
-        PyErr_SetString(PyExc_RuntimeError, what.c_str());
-      else if (what.find("no such file") != std::string::npos ||
-               what.find("does not exist") != std::string::npos)
-        PyErr_SetString(PyExc_FileNotFoundError, what.c_str());
-      else if (what.find("cannot write") != std::string::npos ||
-               what.find("write failed") != std::string::npos ||
-               what.find("cannot replace the file") != std::string::npos ||
-               what.find("permission") != std::string::npos)
-        PyErr_SetString(PyExc_OSError, what.c_str());
-      else
-        PyErr_SetString(PyExc_ValueError, what.c_str());
+      PyObject* type = PyExc_ValueError;
+      switch (e.kind()) {
+        case Error::Kind::not_found:
+          type = PyExc_FileNotFoundError;
+          break;
+        case Error::Kind::cannot_read:
+        case Error::Kind::cannot_write:
+          type = PyExc_OSError;
+          break;
+        case Error::Kind::internal:
+          type = PyExc_RuntimeError;
+          break;
+        case Error::Kind::bad_value:
+          break;
+      }
+      PyErr_SetString(type, e.what());
     }
   });
 }

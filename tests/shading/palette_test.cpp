@@ -4,6 +4,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/palette.h"
 
 namespace airbrush {
@@ -14,34 +15,36 @@ TEST(Palette, StopsAreExactAtTheirPositions) {
   const glm::vec3 cool = parse_hex_color("#404080", "t"), mid = parse_hex_color("#c08060", "t"),
                   warm = parse_hex_color("#ffe0b0", "t");
   p.stops = {{cool, 0.0f}, {mid, 0.5f}, {warm, 1.0f}};
-  p.light = {1, 0, 0};
-  EXPECT_EQ(palette_color(p, {1, 0, 0}), warm);
-  EXPECT_EQ(palette_color(p, {0, 0, 1}), mid);
-  EXPECT_EQ(palette_color(p, {-1, 0, 0}), cool);
+  const glm::vec3 light(1, 0, 0);
+  EXPECT_EQ(palette_color(p, light, {1, 0, 0}), warm);
+  EXPECT_EQ(palette_color(p, light, {0, 0, 1}), mid);
+  EXPECT_EQ(palette_color(p, light, {-1, 0, 0}), cool);
   // Between stops, linear light.
-  const glm::vec3 quarter = palette_color(p, glm::normalize(glm::vec3(-1, 0, 1)));
+  const glm::vec3 quarter = palette_color(p, light, glm::normalize(glm::vec3(-1, 0, 1)));
   const float t = 0.5f * (1.0f - std::sqrt(0.5f));
   EXPECT_LT(glm::length(quarter - glm::mix(cool, mid, t / 0.5f)), 1e-5f);
   // And through a map: the texel facing the light.
-  const SphereMap m = from_palette(p, 256, Parameterization::orthographic);
+  const SphereMap m = from_palette(p, light, 256, Parameterization::orthographic);
   EXPECT_LT(glm::length(m.lookup({0, 0, 1}) - mid), 2e-3f);
 }
 
 TEST(Palette, HighlightBrightensTowardsTheHalfVector) {
   PaletteParams p;
   p.stops = {{{0.1f, 0.1f, 0.1f}, 0.0f}, {{0.5f, 0.3f, 0.2f}, 1.0f}};
-  p.light = {0, 0, 1};
-  const glm::vec3 plain = palette_color(p, {0, 0, 1});
+  const glm::vec3 light(0, 0, 1);
+  const glm::vec3 plain = palette_color(p, light, {0, 0, 1});
   p.highlight = Highlight{{1, 1, 1}, 20.0f, 0.5f};
-  EXPECT_GT(palette_color(p, {0, 0, 1}).x, plain.x + 0.2f);
+  EXPECT_GT(palette_color(p, light, {0, 0, 1}).x, plain.x + 0.2f);
 }
 
 TEST(Palette, BadStopsAreErrors) {
   PaletteParams p;
   p.stops = {{{1, 1, 1}, 0.0f}};
-  EXPECT_THROW(from_palette(p, 32, Parameterization::orthographic), Error);
+  EXPECT_THROW(from_palette(p, kDefaultKeyLight, 32, Parameterization::orthographic), Error);
   p.stops = {{{1, 1, 1}, 0.7f}, {{0, 0, 0}, 0.2f}};
-  EXPECT_THROW(from_palette(p, 32, Parameterization::orthographic), Error);
+  EXPECT_THROW(from_palette(p, kDefaultKeyLight, 32, Parameterization::orthographic), Error);
+  p.stops = {{{1, 1, 1}, 0.2f}, {{0, 0, 0}, 0.7f}};
+  EXPECT_THROW(from_palette(p, glm::vec3(0.0f), 32, Parameterization::orthographic), Error);
   EXPECT_THROW(parse_hex_color("#12345", "x"), Error);
   EXPECT_THROW(preset_palette("monk-11", "x"), Error);
 }

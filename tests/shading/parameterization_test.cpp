@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/parameterization.h"
 #include "airbrush/shading/sphere_map.h"
@@ -56,7 +57,7 @@ TEST(Parameterization, OrthographicIsTheStandardMatcap) {
 TEST(Parameterization, ResampleRoundTripsAndSolidAngleIntegrates) {
   PaletteParams pal;
   pal.stops = {{{0.1f, 0.05f, 0.2f}, 0.0f}, {{0.6f, 0.35f, 0.25f}, 0.5f}, {{0.95f, 0.8f, 0.6f}, 1.0f}};
-  const SphereMap ortho = from_palette(pal, 256, Parameterization::orthographic);
+  const SphereMap ortho = from_palette(pal, kDefaultKeyLight, 256, Parameterization::orthographic);
   for (Parameterization p : {Parameterization::equal_angle, Parameterization::equal_area}) {
     const SphereMap back = resample(resample(ortho, p, 256), Parameterization::orthographic, 256);
     double err = 0;
@@ -80,7 +81,7 @@ TEST(Parameterization, ResampleRoundTripsAndSolidAngleIntegrates) {
 TEST(SphereMap, OutsideIsTransparentAndPaddedWithTheRimColor) {
   PaletteParams pal;
   pal.stops = {{{1, 0, 0}, 0.0f}, {{0, 0, 1}, 1.0f}};
-  const SphereMap m = from_palette(pal, 64, Parameterization::orthographic);
+  const SphereMap m = from_palette(pal, kDefaultKeyLight, 64, Parameterization::orthographic);
   EXPECT_EQ(m.image.at(0, 0).w, 0.0f);
   EXPECT_EQ(m.image.at(32, 32).w, 1.0f);
   // A lookup right at the rim gives the rim's own color, not black.

@@ -21,8 +21,7 @@ namespace {
 SphereMap gradient_map(int size, Parameterization p) {
   PaletteParams pal;
   pal.stops = {{{0.05f, 0.03f, 0.10f}, 0.0f}, {{0.60f, 0.35f, 0.25f}, 0.5f}, {{0.95f, 0.85f, 0.70f}, 1.0f}};
-  pal.light = {-0.5f, 0.6f, 0.62f};
-  return from_palette(pal, size, p);
+  return from_palette(pal, {-0.5f, 0.6f, 0.62f}, size, p);
 }
 
 TEST(BlurOnSphere, KeepsAConstantMapExactlyInEveryParameterization) {
@@ -130,8 +129,7 @@ TEST(Rim, DarkensTheRimWarmTowardsTheLightCoolAway) {
   SphereMap m =
       make_sphere_map(256, Parameterization::orthographic, [](const glm::vec3&) { return glm::vec3(0.8f); });
   RimParams rim;
-  rim.light = {-1, 0, 0.5f};
-  add_rim(m, rim);
+  add_rim(m, rim, {-1, 0, 0.5f});
   const glm::vec3 centre = m.lookup({0, 0, 1});
   const glm::vec3 left = m.lookup(glm::normalize(glm::vec3(-1, 0, 0.05f)));
   const glm::vec3 right = m.lookup(glm::normalize(glm::vec3(1, 0, 0.05f)));

@@ -23,7 +23,8 @@ std::string temp_path_for(const std::string& path) {
   const fs::path p(path);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw Error(path, "folder " + dir.string() + " does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw Error(path, "folder " + dir.string() + " does not exist", Error::Kind::not_found);
   return (dir / ("." + p.filename().string() + ".airbrush-tmp")).string();
 }
 
@@ -100,14 +101,16 @@ void replace_file_atomically(const std::string& path, const std::function<void(c
     const std::string reason = std::strerror(errno);
     std::error_code ec;
     fs::remove(temp, ec);
-    throw Error(path, "cannot replace the file (" + reason + ")");
+    throw Error(path, "cannot replace the file (" + reason + ")", Error::Kind::cannot_write);
   }
 }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
   replace_file_atomically(path, [&](const std::string& temp) {
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw Error(path, std::string("cannot write (") + std::strerror(errno) + ")");
+    if (fd < 0)
+      throw Error(path, std::string("cannot write (") + std::strerror(errno) + ")",
+                  Error::Kind::cannot_write);
     std::size_t done = 0;
     while (done < bytes.size()) {
       const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -115,12 +118,13 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
       if (n <= 0) {
         const std::string reason = std::strerror(errno);
         ::close(fd);
-        throw Error(path, "write failed (" + reason + ")");
+        throw Error(path, "write failed (" + reason + ")", Error::Kind::cannot_write);
       }
       done += static_cast<std::size_t>(n);
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0)
-      throw Error(path, "write failed (" + std::string(std::strerror(errno)) + ")");
+      throw Error(path, "write failed (" + std::string(std::strerror(errno)) + ")",
+                  Error::Kind::cannot_write);
   });
 }
 

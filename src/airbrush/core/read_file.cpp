@@ -14,14 +14,18 @@ namespace airbrush {
 
 std::string read_file_bytes(const std::string& path, const char* what, std::size_t max_bytes) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw Error(path, errno == ENOENT || errno == ENOTDIR ? "no such file" : std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw Error(path, "no such file", Error::Kind::not_found);
+    throw Error(path, std::strerror(errno), Error::Kind::cannot_read);
+  }
   if (S_ISDIR(st.st_mode)) throw Error(path, std::string("is a directory, not ") + what);
   if (!S_ISREG(st.st_mode))
     throw Error(path, std::string("not a regular file (a pipe or a device), not ") + what);
   // O_NONBLOCK: should the path have become a FIFO since the stat, opening it does not wait for a writer.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) throw Error(path, std::string("cannot open for reading (") + std::strerror(errno) + ")");
+  if (fd < 0)
+    throw Error(path, std::string("cannot open for reading (") + std::strerror(errno) + ")",
+                Error::Kind::cannot_read);
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
@@ -48,7 +52,8 @@ std::string read_file_bytes(const std::string& path, const char* what, std::size
     }
     const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw Error(path, std::string("read failed (") + std::strerror(errno) + ")");
+    if (n < 0)
+      throw Error(path, std::string("read failed (") + std::strerror(errno) + ")", Error::Kind::cannot_read);
     if (n == 0) break;
     done += static_cast<std::size_t>(n);
   }

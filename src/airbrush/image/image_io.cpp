@@ -172,7 +172,7 @@ void write_image(const Image& image, const std::string& path) {
         file.setFrameBuffer(px.data(), 1, static_cast<std::size_t>(image.width));
         file.writePixels(image.height);
       } catch (const std::exception& e) {
-        throw Error(path, std::string("cannot write EXR (") + e.what() + ")");
+        throw Error(path, std::string("cannot write EXR (") + e.what() + ")", Error::Kind::cannot_write);
       }
     });
     return;

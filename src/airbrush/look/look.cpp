@@ -85,8 +85,6 @@ Look default_look() {
                         {parse_hex_color("#f6d5bd", "default"), 0.93f}};
   look.palette.highlight = Highlight{parse_hex_color("#fff3e8", "default"), 28.0f, 0.4f};
   RimParams rim;
-  look.light = look.palette.light;
-  rim.light = look.light;
   rim.width_degrees = 26.0f;
   rim.softness = 0.9f;
   rim.strength = 0.4f;
@@ -231,8 +229,6 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
     look.light = read_vec3(root, "light", look.light);
     if (glm::length(look.light) == 0.0f) throw Error(where, "light: must not be zero");
   }
-  look.palette.light = look.light;
-  if (look.post.rim) look.post.rim->light = look.light;
 
   if (auto l = root.optional_object("lines")) {
     look.crease_degrees = read_range(*l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);

@@ -11,6 +11,7 @@
 
 #include "airbrush/core/enum_names.h"
 #include "airbrush/look/draw_style.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/post.h"
@@ -30,8 +31,8 @@ struct Look : DrawStyle {
   /// The key light: the direction towards it in eye space. The one light of a look: the palette's shading
   /// and highlight, the rim's warm side, the warm/cool rule of the lines and the studio's gizmo all follow
   /// it.
-  glm::vec3 light{-0.45f, 0.55f, 0.70f};
-  PaletteParams palette;               ///< source palette (its own `light` is set from `light` when used)
+  glm::vec3 light = kDefaultKeyLight;
+  PaletteParams palette;               ///< source palette
   std::string image_path;              ///< source image: a painted lit sphere or matcap
   std::optional<Circle> image_circle;  ///< its disk; found automatically when absent
   std::string regions_path;            ///< source regions: a spec file (see regions.h)

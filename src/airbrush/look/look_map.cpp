@@ -15,17 +15,12 @@ Look map_inputs(const Look& look) {
 
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
   SphereMap map;
-  PostParams post = look.post;
   // The one key light: the palette's shading and highlight and the rim's warm side, for every source.
   const glm::vec3 key = glm::normalize(light.value_or(look.light));
-  if (post.rim) post.rim->light = key;
   switch (look.source) {
-    case ShadingSource::palette: {
-      PaletteParams p = look.palette;
-      p.light = key;
-      map = from_palette(p, look.map_size, look.parameterization, "look palette");
+    case ShadingSource::palette:
+      map = from_palette(look.palette, key, look.map_size, look.parameterization, "look palette");
       break;
-    }
     case ShadingSource::image: {
       const Image painting = read_image(look.image_path);
       map =
@@ -39,7 +34,7 @@ SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
       break;
     }
   }
-  apply_post(map, post);
+  apply_post(map, look.post, key);
   return map;
 }
 

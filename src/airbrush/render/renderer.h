@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include "airbrush/core/enum_names.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
@@ -21,6 +23,7 @@
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/draw_style.h"
+#include "airbrush/shading/key_light.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
@@ -46,7 +49,7 @@ inline LineMethod parse_line_method(const std::string& name, const std::string& 
 
 struct FrameSettings {
   Camera camera;
-  glm::vec3 light_eye{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space (for warm and cool lines)
+  glm::vec3 light_eye = glm::normalize(kDefaultKeyLight);  ///< towards the key light, eye space, unit
   bool lines = true;
   bool blur = true;
   bool bare = false;    ///< the floor: the same geometry, depth test, one constant color, nothing else

@@ -10,8 +10,7 @@
 
 namespace airbrush {
 
-glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& n) {
-  const glm::vec3 l = glm::normalize(palette.light);
+glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& l, const glm::vec3& n) {
   const float t = 0.5f * (1.0f + glm::dot(l, n));
   const auto& stops = palette.stops;
   glm::vec3 c = stops.front().color;
@@ -34,15 +33,17 @@ glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& n) {
   return c;
 }
 
-SphereMap from_palette(const PaletteParams& palette, int size, Parameterization p, const std::string& where) {
+SphereMap from_palette(const PaletteParams& palette, const glm::vec3& light, int size, Parameterization p,
+                       const std::string& where) {
   if (palette.stops.size() < 2) throw Error(where, "a palette needs at least two color stops");
   for (std::size_t i = 0; i < palette.stops.size(); ++i) {
     const float t = palette.stops[i].t;
     if (!(t >= 0.0f && t <= 1.0f)) throw Error(where, "stop positions must lie in [0, 1]");
     if (i > 0 && t < palette.stops[i - 1].t) throw Error(where, "stop positions must increase");
   }
-  if (glm::length(palette.light) == 0.0f) throw Error(where, "the light direction must not be zero");
-  return make_sphere_map(size, p, [&](const glm::vec3& n) { return palette_color(palette, n); });
+  if (!(glm::length(light) > 0.0f)) throw Error(where, "the light direction must not be zero");
+  const glm::vec3 l = glm::normalize(light);
+  return make_sphere_map(size, p, [&](const glm::vec3& n) { return palette_color(palette, l, n); });
 }
 
 const std::vector<std::string>& monk_swatches() {

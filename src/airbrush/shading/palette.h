@@ -30,19 +30,19 @@ struct PaletteParams {
   /// At least two stops with increasing t in [0, 1]; colors between stops interpolate in linear light and the
   /// ends extend flat.
   std::vector<ColorStop> stops;
-  /// Direction towards the light in eye space (normalised internally).
-  glm::vec3 light{-0.45f, 0.55f, 0.70f};
   std::optional<Highlight> highlight;
 
   bool operator==(const PaletteParams&) const = default;
 };
 
-/// The palette's color for eye-space normal `n`: the stops at t = (1 + l.n) / 2, then a Blinn highlight for
-/// a viewer on +z blended in by pow(max(n.h, 0), shininess) * strength.
-glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& n);
+/// The palette's color for eye-space normal `n` under the key light `light` (towards it, eye space, unit):
+/// the stops at t = (1 + l.n) / 2, then a Blinn highlight for a viewer on +z blended in by
+/// pow(max(n.h, 0), shininess) * strength.
+glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& light, const glm::vec3& n);
 
-/// A map of the palette. Throws Error naming `where` for fewer than two stops or stops out of order.
-SphereMap from_palette(const PaletteParams& palette, int size, Parameterization p,
+/// A map of the palette lit by `light` (towards the key light, eye space; normalised here). Throws Error
+/// naming `where` for fewer than two stops, stops out of order or a zero light.
+SphereMap from_palette(const PaletteParams& palette, const glm::vec3& light, int size, Parameterization p,
                        const std::string& where = "palette");
 
 /// The ten Monk Skin Tone swatches, monk-1 (lightest) to monk-10, as sRGB hex.

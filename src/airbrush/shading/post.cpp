@@ -48,8 +48,8 @@ glm::vec3 recolor_target(const std::string& text, const std::string& where) {
                                      : parse_hex_color(text, where);
 }
 
-void add_rim(SphereMap& map, const RimParams& rim) {
-  const glm::vec2 lxy(rim.light.x, rim.light.y);
+void add_rim(SphereMap& map, const RimParams& rim, const glm::vec3& light) {
+  const glm::vec2 lxy(light.x, light.y);
   const float lxy_len = glm::length(lxy);
   const float inner = rim.width_degrees * (1.0f - std::clamp(rim.softness, 0.0f, 1.0f));
   map_texels(map, [&](const glm::vec3& n, const glm::vec3& c) {
@@ -98,10 +98,10 @@ void recolor(SphereMap& map, const glm::vec3& target) {
   });
 }
 
-void apply_post(SphereMap& map, const PostParams& post) {
+void apply_post(SphereMap& map, const PostParams& post, const glm::vec3& light) {
   if (post.recolor) recolor(map, *post.recolor);
   if (post.rotate_degrees != 0.0f) rotate_about_view(map, post.rotate_degrees);
-  if (post.rim) add_rim(map, *post.rim);
+  if (post.rim) add_rim(map, *post.rim, light);
   if (post.blur_degrees > 0.0f) blur_on_sphere(map, post.blur_degrees);
 }
 

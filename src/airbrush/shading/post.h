@@ -16,9 +16,8 @@ struct RimParams {
   float width_degrees = 22.0f;  ///< angular width of the band, measured in from the silhouette
   float softness = 0.8f;  ///< 0: a hard edge at the band's inner side .. 1: a ramp across the whole band
   float strength = 0.5f;  ///< how far the silhouette itself moves towards the rim color, 0..1
-  glm::vec3 warm{0.30f, 0.12f, 0.05f};    ///< linear; the rim on the side facing the light
-  glm::vec3 cool{0.10f, 0.06f, 0.16f};    ///< linear; the rim on the side away from it
-  glm::vec3 light{-0.45f, 0.55f, 0.70f};  ///< towards the light, eye space
+  glm::vec3 warm{0.30f, 0.12f, 0.05f};  ///< linear; the rim on the side facing the light
+  glm::vec3 cool{0.10f, 0.06f, 0.16f};  ///< linear; the rim on the side away from it
 
   bool operator==(const RimParams&) const = default;
 };
@@ -31,9 +30,9 @@ RimParams rim_preset(const std::string& name, const std::string& where);
 /// `where`.
 glm::vec3 recolor_target(const std::string& text, const std::string& where);
 
-/// Darkens the map towards its rim, blending from the cool color (away from the light) to the warm one
-/// (towards it), by mix(color, rim, strength * band(angle from the silhouette)).
-void add_rim(SphereMap& map, const RimParams& rim);
+/// Darkens the map towards its rim, blending from the cool color (away from the key light `light`, eye
+/// space) to the warm one (towards it), by mix(color, rim, strength * band(angle from the silhouette)).
+void add_rim(SphereMap& map, const RimParams& rim, const glm::vec3& light);
 
 /// Turns the shading about the view axis by `degrees` (counter-clockwise as seen), to follow a light that
 /// moved around the viewer.
@@ -54,8 +53,9 @@ struct PostParams {
   bool operator==(const PostParams&) const = default;
 };
 
-/// recolor, then rotate, then rim, then blur on the sphere (so the blur softens the rim too).
-void apply_post(SphereMap& map, const PostParams& post);
+/// recolor, then rotate, then rim (its warm side towards `light`, the key light in eye space), then blur on
+/// the sphere (so the blur softens the rim too).
+void apply_post(SphereMap& map, const PostParams& post, const glm::vec3& light);
 
 /// The map's mean color over the visible hemisphere, weighted by solid angle (linear RGB).
 glm::vec3 mean_color(const SphereMap& map);

@@ -95,8 +95,10 @@ std::string pdf_bytes(const VectorDrawing& d, const std::string& where) {
     cr.reset();
     cairo_surface_finish(pdf.get());
     if (cairo_surface_status(pdf.get()) != CAIRO_STATUS_SUCCESS)
-      throw Error(where, std::string("cannot write the PDF (") +
-                             cairo_status_to_string(cairo_surface_status(pdf.get())) + ")");
+      throw Error(where,
+                  std::string("cannot write the PDF (") +
+                      cairo_status_to_string(cairo_surface_status(pdf.get())) + ")",
+                  Error::Kind::cannot_write);
   }
   return out;
 }
