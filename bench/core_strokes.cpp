@@ -73,7 +73,8 @@ void BM_DragonStrokes(benchmark::State& state) {
     const std::array<double, 3> r = bench::median_ratio(
         21,
         [&] {
-          build_view_strokes(t, c, contours, &depth, &hierarchy, nullptr, strokes, &stats, &stroke_scratch);
+          build_view_strokes(LineSearch(t, &hierarchy), c, contours, &depth, nullptr, strokes, &stats,
+                             &stroke_scratch);
         },
         [&] { extract_lines(t, c.line_view, params, lines, scratch); });
     ratio = r[0], strokes_s = r[1], brute_s = r[2];

@@ -18,7 +18,7 @@ namespace {
 
 struct Scene {
   PortraitRenderer portrait;
-  std::shared_ptr<const MeshTopology> mesh;
+  std::shared_ptr<const MeshData> mesh;
   Look look = default_look();
   PortraitRequest request;
 };
@@ -28,7 +28,7 @@ Scene* dragon_scene() {
     const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
     if (path.empty()) return static_cast<Scene*>(nullptr);
     auto* s = new Scene;
-    s->mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
+    s->mesh = make_mesh_data(build_topology(load_mesh(path)));
     s->request.width = 1920, s->request.height = 1080;
     return s;
   }();

@@ -20,19 +20,19 @@ constexpr std::size_t kStandInFaces = 60000;  // as the studio (apps/studio/stud
 void BM_DragonPreviewWhileDragging(benchmark::State& state) {
   const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
   if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  const auto mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
-  std::shared_ptr<const MeshTopology> stand_in;
+  const auto mesh = make_mesh_data(build_topology(load_mesh(path)));
+  std::shared_ptr<const MeshData> stand_in;
   const double stand_in_s = bench::median_seconds(1, [&] {
-    stand_in = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh, kStandInFaces)));
+    stand_in = make_mesh_data(build_topology(simplified_mesh(mesh->topology(), kStandInFaces)));
   });
   const Look look = default_look();
   const SphereMap map = build_map(look);  // as the studio gives its map: built once, uploaded once
   PortraitRenderer full, preview;
   PortraitRequest request;
   request.width = 700, request.height = 750;
-  request.framed_to = bounding_sphere(mesh->positions);  // the stand-in framed as the dragon
+  request.framed_to = mesh->bounds();  // the stand-in framed as the dragon
   Image out;
-  const auto draw = [&](PortraitRenderer& portrait, const std::shared_ptr<const MeshTopology>& drawn) {
+  const auto draw = [&](PortraitRenderer& portrait, const std::shared_ptr<const MeshData>& drawn) {
     portrait.render_into(drawn, look, request, out, {map, 1});
   };
   draw(full, mesh);  // warm-up: the upload, shader compilation, the stroke scratch
@@ -47,8 +47,8 @@ void BM_DragonPreviewWhileDragging(benchmark::State& state) {
   state.counters["full_ms"] = 1e3 * full_s;
   state.counters["full_vs_preview"] = full_s / preview_s;
   state.counters["stand_in_ms"] = 1e3 * stand_in_s;
-  state.counters["stand_in_faces"] = double(stand_in->face_count());
-  state.counters["full_faces"] = double(mesh->face_count());
+  state.counters["stand_in_faces"] = double(stand_in->topology().face_count());
+  state.counters["full_faces"] = double(mesh->topology().face_count());
 }
 BENCHMARK(BM_DragonPreviewWhileDragging)->Unit(benchmark::kMillisecond)->Iterations(1);
 

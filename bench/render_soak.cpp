@@ -22,7 +22,7 @@ double rss_mib() {
 }
 
 void BM_TenThousandFramesFlatMemory(benchmark::State& state) {
-  auto mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh("builtin:head")));
+  auto mesh = make_mesh_data(build_topology(load_mesh("builtin:head")));
   PortraitRenderer portrait;
   const Look look = default_look();
   PortraitRequest request;

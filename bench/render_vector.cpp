@@ -18,7 +18,7 @@ namespace {
 void dragon_vector_vs_png(benchmark::State& state, VectorStrokes strokes, const char* extension) {
   const std::string path = bench::shared_path("meshes/classic/stanford_dragon_vrip.ply.gz");
   if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  static auto mesh = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
+  static auto mesh = make_mesh_data(build_topology(load_mesh(path)));
   PortraitRenderer portrait;
   const Look look = default_look();
   PortraitRequest request;

@@ -138,7 +138,7 @@ std::vector<std::string> make_job_lines(const MakeJobsOptions& o) {
 
   if (!o.look.empty()) load_look(o.look);  // a bad look is reported now, not by every job
   RenderOptions check;
-  if (!o.size.empty()) check.size = o.size;
+  if (!o.size.empty()) check.view.size = o.size;
   check_render_job(check);
 
   const fs::path jobs_dir =

@@ -10,10 +10,11 @@
 
 namespace airbrush::cli {
 
-/// Parses "X,Y,Z" into a vector of finite floats; throws Error naming `option` otherwise.
-glm::vec3 parse_vec3(const std::string& text, const std::string& option);
+/// Parses "X,Y,Z" into a vector of finite floats; throws Error::in_field(key) otherwise.
+glm::vec3 parse_vec3(const std::string& text, const std::string& key);
 
-/// Parses --size "WxH": 1 to kMaxRenderSide a side and at most kMaxRenderPixels in all. Throws Error.
+/// Parses --size "WxH" into two whole numbers (their range is ViewRequest's rule, `checked`). Throws
+/// Error::in_field("size").
 std::pair<int, int> parse_size(const std::string& text);
 
 /// Frames first..last (inclusive) of a job: of its turntable, or the single frame 0 without one.
@@ -23,14 +24,14 @@ struct FrameRange {
 };
 
 /// Parses `--frames A:B` (or `A`, one frame) for an N-frame turntable: 0 <= A <= B < N. An empty text is
-/// every frame. Throws Error naming --frames.
+/// every frame. Throws Error::in_field("frames").
 FrameRange parse_frames(const std::string& text, int turntable);
 
 /// A shard of a batch: the jobs whose index mod count is index.
 struct Shard {
   int index = 0, count = 1;
 };
-/// Parses --shard "I/N" with 0 <= I < N. Throws Error naming --shard.
+/// Parses --shard "I/N" with 0 <= I < N. Throws Error::in_field("shard").
 Shard parse_shard(const std::string& text);
 
 }  // namespace airbrush::cli

@@ -49,9 +49,9 @@ void run_timed(const RenderJob& job) {
               {"pen_down_px", pen.pen_down_px}};
   nlohmann::json stats = {{"frame_ms_median", median(times)},
                           {"frames", n},
-                          {"width", job.width},
-                          {"height", job.height},
-                          {"triangles", session.topology().face_count()},
+                          {"width", job.view.width},
+                          {"height", job.view.height},
+                          {"triangles", session.mesh().topology().face_count()},
                           {"lines", renderer.stats().lines_drawn},
                           {"line_segments", renderer.stats().segments_drawn},
                           {"line_method", line_method_name(job.method)},
@@ -79,8 +79,8 @@ void run_render(const RenderOptions& o) {
     return;
   }
   const RenderSession::Result r = session.run(job);
-  std::cerr << "airbrush: wrote " << o.out << " (" << job.width << "x" << job.height << ", " << r.triangles
-            << " triangles, ";
+  std::cerr << "airbrush: wrote " << o.out << " (" << job.view.width << "x" << job.view.height << ", "
+            << r.triangles << " triangles, ";
   if (job.vector_output)
     std::cerr << r.pen.paths << " paths";
   else

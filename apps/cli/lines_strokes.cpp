@@ -1,27 +1,14 @@
 #include "lines_strokes.h"
 
-#include <chrono>
 #include <sstream>
-
-#include "airbrush/look/look.h"
-#include "cli_common.h"
 
 namespace airbrush::cli {
 
-nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const LineHierarchy* hierarchy) {
-  const Camera cam = frame_camera(r.camera, bounding_sphere(t.positions), r.width, r.height);
-  StrokeCamera sc = stroke_camera(cam, default_look().light);
-  if (r.light) sc.light = *r.light;
-
-  auto t0 = std::chrono::steady_clock::now();
-  DepthRaster depth;
-  rasterize_depth(t.positions, t.triangles, cam.view, cam.projection, cam.width, cam.height, depth);
-  const double depth_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
+nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
+                            const StrokeSettings& settings, SearchMethod method) {
   std::vector<Stroke> strokes;
   StrokeStats stats;
-  build_view_strokes(t, sc, r.settings, &depth, hierarchy, nullptr, strokes, &stats);
-  const double strokes_ms = ms_since(t0);
+  find_view_strokes(mesh, cam, light_eye, settings, nullptr, method, strokes, &stats);
 
   nlohmann::json j;
   j["width"] = cam.width;
@@ -50,8 +37,10 @@ nlohmann::json strokes_json(const MeshTopology& t, const StrokeRequest& r, const
   j["chain_counts"] = std::move(chains);
   j["strokes_dropped_short"] = stats.dropped_short;
   j["strokes_under_6px"] = under_6px;
-  j["depth_raster_ms"] = depth_ms;
-  j["strokes_ms"] = strokes_ms;
+  j["depth_raster_ms"] = stats.depth_raster_ms;
+  j["strokes_ms"] = stats.strokes_ms;
+  j["triangles"] = mesh.topology().face_count();
+  j["edges"] = mesh.topology().edge_count();
   return j;
 }
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   } catch (const airbrush::cli::ReportedFailure& f) {
     return f.code;
   } catch (const airbrush::Error& e) {
-    std::cerr << "airbrush: " << airbrush::printable_line(e.what()) << std::endl;
+    std::cerr << "airbrush: " << airbrush::printable_line(e.message_as_options()) << std::endl;
     return e.exit_code();
   } catch (const std::bad_alloc&) {
     std::cerr << "airbrush: out of memory" << std::endl;

@@ -24,22 +24,7 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--look", o.look, "The look (JSON; see 'airbrush look --default')");
   cmd.add_option("--matcap", o.matcap,
                  "Shade with this image as an orthographic lit sphere (overrides the look)");
-  cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
-  cmd.add_flag("--ortho", o.ortho, "Orthographic projection");
-  cmd.add_option("--fov", o.fov, "Perspective field of view across the shorter side, degrees")
-      ->check(CLI::Range(1.0f, 170.0f))
-      ->capture_default_str();
-  auto* vd =
-      cmd.add_option("--view-dir", o.view_dir, "The direction the camera looks, X,Y,Z (default 0,0,-1)");
-  auto* eye = cmd.add_option("--eye", o.eye, "The eye point X,Y,Z (looking at --target)");
-  vd->excludes(eye);
-  cmd.add_option("--target", o.target, "The point looked at (default: the centre of the bounding box)");
-  cmd.add_option("--up", o.up, "The up direction (default 0,1,0)");
-  cmd.add_option("--margin", o.margin,
-                 "Room around the bounding sphere, a fraction of its radius (default 0.15)")
-      ->check(CLI::Range(0.0f, 10.0f));
-  cmd.add_option("--light", o.light,
-                 "Direction towards the light in eye space X,Y,Z (default: upper left front)");
+  add_view_options(cmd, o.view);
   cmd.add_flag("--no-lines", o.no_lines, "Draw no lines");
   cmd.add_flag("--no-blur", o.no_blur, "Skip the image-space blur");
   cmd.add_option("--line-method", o.line_method,
@@ -95,31 +80,21 @@ std::vector<std::string> RenderJob::outputs() const {
 RenderJob check_render_job(const RenderOptions& o) {
   RenderJob job;
   job.options = o;
-  if (!o.light.empty()) {
-    const glm::vec3 light = parse_vec3(o.light, "--light");
-    if (glm::length(light) == 0.0f) throw Error("--light", "must not be zero");
-    job.light = glm::normalize(light);
-  }
+  job.view = view_request(o.view);
   if (!o.background.empty())
     job.background = o.background == "transparent"
                          ? std::nullopt
-                         : std::optional<glm::vec3>(parse_hex_color(o.background, "--background"));
-  std::tie(job.width, job.height) = parse_size(o.size);
-  job.method = parse_line_method(o.line_method, "--line-method");
+                         : std::optional<glm::vec3>(parse_field("background", [&](const std::string& key) {
+                             return parse_hex_color(o.background, key);
+                           }));
+  job.method = parse_field("line_method",
+                           [&](const std::string& key) { return parse_line_method(o.line_method, key); });
   job.frames = parse_frames(o.frames, o.turntable);
 
-  CameraParams& cp = job.camera;
-  cp.orthographic = o.ortho;
-  cp.fov_degrees = o.fov;
-  if (o.margin >= 0.0f) cp.margin = o.margin;
-  if (!o.view_dir.empty()) cp.view_dir = parse_vec3(o.view_dir, "--view-dir");
-  if (!o.eye.empty()) cp.eye = parse_vec3(o.eye, "--eye");
-  if (!o.target.empty()) cp.target = parse_vec3(o.target, "--target");
-  if (!o.up.empty()) cp.up = parse_vec3(o.up, "--up");
-
-  if (o.out.empty()) throw Error("--output", "must not be empty");
+  if (o.out.empty()) throw Error::in_field("output", "must not be empty");
   if (o.out == "-") {
-    if (!o.stats && o.repeat == 0) throw Error("--output", "'-' writes nothing; it is only for --stats");
+    if (!o.stats && o.repeat == 0)
+      throw Error::in_field("output", "'-' writes nothing; it is only for --stats");
   } else {
     const std::string ext = lower_extension(o.out);
     job.vector_output = is_vector_path(o.out);
@@ -127,25 +102,28 @@ RenderJob check_render_job(const RenderOptions& o) {
       throw Error(o.out, "unsupported output format '" + ext + "' (use .png, .exr, .svg or .pdf)");
   }
   if (o.vector_shading != "embed" && o.vector_shading != "none")
-    throw Error("--vector-shading", "must be embed or none, not '" + o.vector_shading + "'");
+    throw Error::in_field("vector_shading",
+                          "must be embed or none, not '" + printable_line(o.vector_shading) + "'");
   job.embed_shading = o.vector_shading == "embed";
-  job.vector.strokes = parse_vector_strokes(o.vector_strokes, "--vector-strokes");
+  job.vector.strokes = parse_field(
+      "vector_strokes", [&](const std::string& key) { return parse_vector_strokes(o.vector_strokes, key); });
   job.vector.hidden = o.vector_hidden;
   job.vector.merge_pixels = o.vector_merge;
   if (job.vector_output && job.method != LineMethod::strokes)
-    throw Error("--line-method", std::string("an SVG or PDF drawing is made of strokes; '") +
-                                     line_method_name(job.method) + "' draws pixels only (use strokes)");
-  if (job.vector_output && o.bare) throw Error("--bare", "is for timing PNG renders, not for SVG or PDF");
+    throw Error::in_field("line_method", std::string("an SVG or PDF drawing is made of strokes; '") +
+                                             line_method_name(job.method) +
+                                             "' draws pixels only (use strokes)");
+  if (job.vector_output && o.bare)
+    throw Error::in_field("bare", "is for timing PNG renders, not for SVG or PDF");
   return job;
 }
 
 void RenderSession::use_mesh(const RenderJob& job) {
   const std::string key = job.options.mesh + (job.options.keep_orientation ? "\n1" : "\n0");
-  if (topology_ && key == mesh_key_) return;
-  topology_.reset();
+  if (mesh_ && key == mesh_key_) return;
+  mesh_.reset();
   mesh_key_.clear();
-  LoadedMesh loaded = load_topology(job.options.mesh, {job.options.keep_orientation});
-  topology_ = std::make_shared<const MeshTopology>(std::move(loaded.topology));
+  mesh_ = load_mesh_data(job.options.mesh, {job.options.keep_orientation});
   mesh_key_ = key;
   ++meshes_loaded_;
 }
@@ -161,9 +139,7 @@ void RenderSession::load_look(const RenderJob& job) {
 
 PortraitRequest RenderJob::request(int index) const {
   PortraitRequest r;
-  r.width = width, r.height = height;
-  r.camera = camera;
-  r.light = light;
+  static_cast<ViewRequest&>(r) = view;
   r.matcap = options.matcap;
   r.background = background;
   r.lines = !options.no_lines;
@@ -178,7 +154,7 @@ PortraitRequest RenderJob::request(int index) const {
 Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings& frame) {
   load_look(job);  // first: a bad look is reported before a large mesh is loaded
   use_mesh(job);
-  frame = portrait_.prepare(topology_, look_, job.request(index));
+  frame = portrait_.prepare(mesh_, look_, job.request(index));
   return portrait_.renderer();
 }
 
@@ -191,11 +167,11 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
     if (job.vector_output) {
       const VectorDrawing drawing =
-          portrait_.render_vector(topology_, look_, job.request(i), job.vector, job.embed_shading);
+          portrait_.render_vector(mesh_, look_, job.request(i), job.vector, job.embed_shading);
       result.pen = pen_travel(drawing);
       if (!file.empty()) write_vector_file(drawing, file);
     } else {
-      portrait_.render_into(topology_, look_, job.request(i), frame_);
+      portrait_.render_into(mesh_, look_, job.request(i), frame_);
       if (!file.empty()) write_image(frame_, file);
     }
     ++result.frames;
@@ -203,7 +179,7 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     result.segments = portrait_.renderer().stats().segments_drawn;
     if (on_frame) on_frame();
   }
-  result.triangles = topology_ ? topology_->face_count() : 0;
+  result.triangles = mesh_ ? mesh_->topology().face_count() : 0;
   return result;
 }
 

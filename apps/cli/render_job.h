@@ -19,18 +19,19 @@
 #include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
 #include "cli_parse.h"
+#include "view_options.h"
 
 namespace airbrush::cli {
 
 /// render's options as given, before any checking.
 struct RenderOptions {
-  std::string mesh = "builtin:head", look, matcap, size = "1024x1280", view_dir, eye, target, up, light;
+  std::string mesh = "builtin:head", look, matcap;
+  ViewOptions view;
   std::string line_method = "strokes", background, frames, out = "portrait.png";
   std::string vector_shading = "embed", vector_strokes = "outline";
-  bool ortho = false, no_lines = false, no_blur = false, stats = false, bare = false,
-       keep_orientation = false, vector_hidden = false;
+  bool no_lines = false, no_blur = false, stats = false, bare = false, keep_orientation = false,
+       vector_hidden = false;
   float vector_merge = 1.5f;
-  float fov = 30.0f, margin = -1.0f;
   int turntable = 0, repeat = 0;
 };
 
@@ -44,11 +45,9 @@ std::string frame_path(const std::string& out, int i);
 /// A render job with every option that needs no file parsed and checked.
 struct RenderJob {
   RenderOptions options;
-  int width = 0, height = 0;
+  ViewRequest view;  ///< size, camera and light, checked
   LineMethod method = LineMethod::strokes;
-  std::optional<glm::vec3> light;                      ///< --light, normalized
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
-  CameraParams camera;
   FrameRange frames;
   bool vector_output = false;  ///< -o names an .svg or .pdf
   bool embed_shading = true;   ///< --vector-shading embed
@@ -60,8 +59,8 @@ struct RenderJob {
   std::vector<std::string> outputs() const;
 };
 
-/// Checks `o`: sizes, vectors, colors, the line method, the frame range and the output's format. Throws
-/// Error naming the option.
+/// Checks `o`: the view, colors, the line method, the frame range and the output's format. Throws
+/// Error::in_field naming the option by its key ("line_method"; the CLI prints "--line-method").
 RenderJob check_render_job(const RenderOptions& o);
 
 /// Renders jobs through one PortraitRenderer (one GL context), reusing the mesh, look and map of the
@@ -79,7 +78,7 @@ class RenderSession {
   /// Prepares the job's renderer and its frame settings for frame `index` without rendering, for timing.
   Renderer& prepare(const RenderJob& job, int index, FrameSettings& frame);
 
-  const MeshTopology& topology() const { return *topology_; }
+  const MeshData& mesh() const { return *mesh_; }
   /// How often a mesh, a look and a map were loaded or built (not reused from the previous job).
   int meshes_loaded() const { return meshes_loaded_; }
   int looks_loaded() const { return looks_loaded_; }
@@ -92,7 +91,7 @@ class RenderSession {
 
   PortraitRenderer portrait_;
   std::string mesh_key_;
-  std::shared_ptr<const MeshTopology> topology_;
+  std::shared_ptr<const MeshData> mesh_;
   bool look_loaded_ = false;
   std::string look_path_;
   Look look_;

@@ -318,16 +318,16 @@ void StudioApp::draw_status_bar(double frame_ms) {
   const FrameStats& s = (drew_preview_ ? stand_in_portrait_ : portrait_)->renderer().stats();
   if (drew_preview_)
     ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms,
-                stand_in_->face_count(), mesh_->face_count(), doc_.mesh.c_str());
+                stand_in_->topology().face_count(), mesh_->topology().face_count(), doc_.mesh.c_str());
   else if (view_.line_method == LineMethod::strokes)
     ImGui::Text(
         "%.1f ms | %zu triangles | strokes: %zu (contour %zu, ridge %zu, valley %zu, boundary %zu) | %s",
-        frame_ms, mesh_->face_count(), s.strokes_drawn, s.strokes_per_kind[0], s.strokes_per_kind[4],
-        s.strokes_per_kind[5], s.strokes_per_kind[2], doc_.mesh.c_str());
+        frame_ms, mesh_->topology().face_count(), s.strokes_drawn, s.strokes_per_kind[0],
+        s.strokes_per_kind[4], s.strokes_per_kind[5], s.strokes_per_kind[2], doc_.mesh.c_str());
   else
     ImGui::Text(
         "%.1f ms | %zu triangles | lines: %zu (silhouette %zu/%zu, ridge %zu, valley %zu, boundary %zu) | %s",
-        frame_ms, mesh_->face_count(), s.lines_drawn, s.per_kind[0], s.per_kind[1], s.per_kind[4],
+        frame_ms, mesh_->topology().face_count(), s.lines_drawn, s.per_kind[0], s.per_kind[1], s.per_kind[4],
         s.per_kind[5], s.per_kind[2], doc_.mesh.c_str());
   ImGui::End();
 }

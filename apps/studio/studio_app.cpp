@@ -170,13 +170,10 @@ void StudioApp::open_mesh(const std::string& path) {
 }
 
 void StudioApp::load_mesh_file(const std::string& path) {
-  auto topology = std::make_shared<const MeshTopology>(build_topology(load_mesh(path)));
-  if (topology->face_count() == 0) throw Error(path, "every face is degenerate");
-  mesh_ = topology;
-  mesh_sphere_ = bounding_sphere(mesh_->positions);
+  mesh_ = load_mesh_data(path);  // throws for a mesh whose every face is degenerate
   stand_in_.reset();
-  if (mesh_->face_count() > kPreviewAboveFaces)
-    stand_in_ = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*mesh_, kPreviewFaces)));
+  if (mesh_->topology().face_count() > kPreviewAboveFaces)
+    stand_in_ = make_mesh_data(build_topology(simplified_mesh(mesh_->topology(), kPreviewFaces)));
   map_made_from_.reset();
   doc_.mesh = path;
   view_.frame_all();
@@ -327,14 +324,14 @@ void StudioApp::rebuild_map_if_needed() {
 }
 
 PortraitRequest StudioApp::view_request(int width, int height) const {
-  const BoundingSphere& sphere = mesh_sphere_;
+  const BoundingSphere& sphere = mesh_->bounds();
   PortraitRequest request;
   request.width = std::max(width, 1), request.height = std::max(height, 1);
   CameraParams& cp = request.camera;
   cp.orthographic = view_.orthographic;
   cp.view_dir = view_.rotation * glm::vec3(0, 0, -1);
   cp.up = view_.rotation * glm::vec3(0, 1, 0);
-  cp.margin = 0.15f / view_.zoom + (1.0f / view_.zoom - 1.0f);
+  cp.margin = (1.0f + CameraParams{}.margin) / view_.zoom - 1.0f;
   const glm::vec3 right = view_.rotation * glm::vec3(1, 0, 0);
   cp.target = sphere.center + sphere.radius * (view_.pan.x * right + view_.pan.y * cp.up);
   request.framed_to = sphere;  // the stand-in as its mesh

@@ -96,8 +96,7 @@ class StudioApp {
   UndoHistory history_;
   StudioDocument saved_;  ///< as last saved or opened, for the unsaved-changes prompt
   std::string look_path_;
-  std::shared_ptr<const MeshTopology> mesh_;
-  BoundingSphere mesh_sphere_;  ///< framed every frame; computed once per mesh
+  std::shared_ptr<const MeshData> mesh_;
   /// The layout: panels left and right, the menu bar above, the status bar below and the capture editor
   /// docked under the viewport, which fills what they leave, so the model always stays in view.
   static constexpr int kLeftPanel = 346, kRightPanel = 246, kMenuBar = 20, kStatusBar = 26;
@@ -114,8 +113,8 @@ class StudioApp {
   std::unique_ptr<PortraitRenderer> portrait_ = std::make_unique<PortraitRenderer>(PortraitContext::caller),
                                     stand_in_portrait_ =
                                         std::make_unique<PortraitRenderer>(PortraitContext::caller);
-  std::shared_ptr<const MeshTopology> stand_in_;  ///< none: the mesh is small enough to drag as it is
-  bool drew_preview_ = false;                     ///< the last frame showed the stand-in
+  std::shared_ptr<const MeshData> stand_in_;  ///< none: the mesh is small enough to drag as it is
+  bool drew_preview_ = false;                 ///< the last frame showed the stand-in
   SphereMap map_;
   std::uint64_t map_version_ = 0;  ///< counts the rebuilds of map_, so the portraits upload it once each
   RegionsBuilder

@@ -11,6 +11,7 @@
 
 #include "airbrush/geometry/mesh_info.h"
 #include "airbrush/image/image.h"
+#include "airbrush/lines/mesh_data.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/portrait.h"
 
@@ -21,9 +22,7 @@ namespace py = pybind11;
 /// A mesh as airbrush uses it: welded, cleaned and oriented (MeshTopology), shared with every renderer
 /// that draws it.
 struct PyMesh {
-  std::shared_ptr<const MeshTopology> topology;
-  std::string name;
-  double load_ms = 0, topology_ms = 0;
+  std::shared_ptr<const MeshData> data;
 };
 
 /// A Look held by Python (copied in and out of the C++ functions that take one).
@@ -36,15 +35,17 @@ struct PyLook {
 struct ViewKeywords {
   std::optional<py::object> view_dir, eye, target, up, light;
   bool ortho = false;
-  float fov = 30.0f;
-  std::optional<float> margin;
+  std::optional<float> fov, margin;
 };
 /// The view keywords as the bindings receive them, gathered.
 ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
                            std::optional<py::object> target, std::optional<py::object> up, bool ortho,
                            std::optional<float> fov, std::optional<float> margin,
                            std::optional<py::object> light);
-/// The request for a width x height picture from `view` (camera and light), checked as the CLI checks it.
+/// The view of a width x height picture from `view` (camera and light), checked by the rules every door
+/// shares (`checked`, view_request.h); errors name the keyword.
+ViewRequest view_request(int width, int height, const ViewKeywords& view);
+/// A portrait request of that view.
 PortraitRequest portrait_request(int width, int height, const ViewKeywords& view);
 
 /// A 3-vector from a sequence of three finite numbers; throws Error(where, ...) otherwise.

@@ -10,8 +10,8 @@
 #include "airbrush/core/error.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
-#include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/extract_lines.h"
+#include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look_strokes.h"
 #include "bindings.h"
 
@@ -24,34 +24,27 @@ glm::vec3 vec3_of(const py::handle& value, const std::string& where) {
       return glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
   } catch (const py::cast_error&) {
   }
-  throw Error(where, "expected three finite numbers X, Y, Z");
+  throw Error::in_field(where, "expected three finite numbers X, Y, Z");
 }
 
-PortraitRequest portrait_request(int width, int height, const ViewKeywords& view) {
-  if (width < 1 || height < 1 || width > 8192 || height > 8192 ||
-      static_cast<long long>(width) * height > (32LL << 20))
-    throw Error("size", "must be 1..8192 pixels a side and at most 32 megapixels, not " +
-                            std::to_string(width) + "x" + std::to_string(height));
-  PortraitRequest r;
+ViewRequest view_request(int width, int height, const ViewKeywords& view) {
+  ViewRequest r;
   r.width = width, r.height = height;
   CameraParams& cp = r.camera;
-  if (view.view_dir && view.eye) throw Error("view_dir", "give view_dir or eye, not both");
-  if (!(view.fov >= 1.0f && view.fov <= 170.0f)) throw Error("fov", "must be 1..170 degrees");
   cp.orthographic = view.ortho;
-  cp.fov_degrees = view.fov;
-  if (view.margin) {
-    if (!(*view.margin >= 0.0f && *view.margin <= 10.0f)) throw Error("margin", "must be 0..10");
-    cp.margin = *view.margin;
-  }
+  if (view.fov) cp.fov_degrees = *view.fov;
+  if (view.margin) cp.margin = *view.margin;
   if (view.view_dir) cp.view_dir = vec3_of(*view.view_dir, "view_dir");
   if (view.eye) cp.eye = vec3_of(*view.eye, "eye");
   if (view.target) cp.target = vec3_of(*view.target, "target");
   if (view.up) cp.up = vec3_of(*view.up, "up");
-  if (view.light) {
-    const glm::vec3 l = vec3_of(*view.light, "light");
-    if (glm::length(l) == 0.0f) throw Error("light", "must not be zero");
-    r.light = glm::normalize(l);
-  }
+  if (view.light) r.light = vec3_of(*view.light, "light");
+  return checked(r);
+}
+
+PortraitRequest portrait_request(int width, int height, const ViewKeywords& view) {
+  PortraitRequest r;
+  static_cast<ViewRequest&>(r) = view_request(width, height, view);
   return r;
 }
 
@@ -94,7 +87,7 @@ ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py:
   ViewKeywords v;
   v.view_dir = view_dir, v.eye = eye, v.target = target, v.up = up, v.light = light;
   v.ortho = ortho;
-  if (fov) v.fov = *fov;
+  v.fov = fov;
   v.margin = margin;
   return v;
 }
@@ -182,50 +175,36 @@ PyMesh mesh_from_arrays(const py::object& V_in, const py::object& F_in) {
       mesh.triangles[i][k] = static_cast<unsigned>(index);
     }
   if (nf == 0) throw Error("F", "no faces");
-  LoadedMesh loaded;
-  {
-    py::gil_scoped_release release;
-    loaded = topology_of(mesh, "Mesh(V, F)");
-  }
-  return {std::make_shared<const MeshTopology>(std::move(loaded.topology)), "Mesh(V, F)", 0.0,
-          loaded.topology_ms};
+  py::gil_scoped_release release;
+  return {std::make_shared<const MeshData>(topology_of(mesh, "Mesh(V, F)"), "Mesh(V, F)")};
 }
 
 PyMesh load(const std::filesystem::path& file) {
   const std::string path = file.string();
-  LoadedMesh loaded;
-  {
-    py::gil_scoped_release release;
-    loaded = load_topology(path);
-  }
-  return {std::make_shared<const MeshTopology>(std::move(loaded.topology)), path, loaded.load_ms,
-          loaded.topology_ms};
+  py::gil_scoped_release release;
+  return {load_mesh_data(path)};
 }
 
-py::dict lines(const PyMesh& mesh, std::optional<py::object> eye, std::optional<py::object> view_dir,
-               std::optional<py::object> light, float crease) {
-  if (eye.has_value() == view_dir.has_value()) throw Error("lines", "give exactly one of eye or view_dir");
-  const MeshTopology& t = *mesh.topology;
-  View view;
+/// The look of a call: the one given, or the default.
+Look look_of(const PyLook* look) {
+  return look ? look->look : default_look();
+}
+
+py::dict lines(const PyMesh& mesh, int width, int height, const PyLook* look, const ViewKeywords& view,
+               std::optional<float> crease) {
+  const ViewRequest request = view_request(width, height, view);
+  const Look l = look_of(look);
   LineParams params;
-  params.crease_degrees = crease;
-  if (!(crease >= 0.0f && crease <= 180.0f)) throw Error("crease", "must be 0..180 degrees");
-  const Bounds b = compute_bounds(t.positions);
-  if (eye) {  // as `airbrush lines` sets the view and its default light
-    view = View::perspective(vec3_of(*eye, "eye"));
-    params.light = view.eye - b.center();
-  } else {
-    view = View::ortho(vec3_of(*view_dir, "view_dir"));
-    if (glm::length(view.view_dir) == 0.0f) throw Error("view_dir", "must not be zero");
-    params.light = -view.view_dir;
-  }
-  if (light) params.light = vec3_of(*light, "light");
-  if (glm::length(params.light) > 0.0f) params.light = glm::normalize(params.light);
+  params.crease_degrees = crease.value_or(l.crease_degrees);
+  if (!(params.crease_degrees >= 0.0f && params.crease_degrees <= 180.0f))
+    throw Error::in_field("crease", "must be from 0 to 180 degrees");
   FeatureLines found;
   {
     py::gil_scoped_release release;
-    LineScratch scratch;
-    extract_lines(t, view, params, found, scratch);
+    const Camera cam = frame_view(request, mesh.data->bounds());
+    params.light = cam.eye_to_mesh(request.light.value_or(glm::normalize(l.light)));
+    HierarchyScratch scratch;
+    mesh.data->search().lines(cam.line_view(), params, found, scratch);
   }
   py::dict edges, counts;
   for (std::size_t k = 0; k < kLineKindCount; ++k) {
@@ -243,23 +222,14 @@ py::dict lines(const PyMesh& mesh, std::optional<py::object> eye, std::optional<
 }
 
 py::list strokes(const PyMesh& mesh, int width, int height, const PyLook* look, const ViewKeywords& view) {
-  const PortraitRequest request = portrait_request(width, height, view);
-  const Look l = look ? look->look : default_look();
-  const MeshTopology& t = *mesh.topology;
+  const ViewRequest request = view_request(width, height, view);
+  const Look l = look_of(look);
   std::vector<Stroke> found;
   {
     py::gil_scoped_release release;
-    const Camera cam = frame_camera(request.camera, bounding_sphere(t.positions), width, height);
-    const StrokeCamera sc = stroke_camera(cam, request.light.value_or(glm::normalize(l.light)));
-    DepthRaster depth;
-    rasterize_depth(t.positions, t.triangles, cam.view, cam.projection, cam.width, cam.height, depth);
-    const StrokeSettings settings = stroke_settings(l);
-    const bool curved = settings.kinds[std::size_t(StrokeKind::suggestive)] ||
-                        settings.kinds[std::size_t(StrokeKind::curvature_ridge)] ||
-                        settings.kinds[std::size_t(StrokeKind::curvature_valley)];
-    const std::optional<MeshCurvature> curvature =
-        curved ? std::optional<MeshCurvature>(estimate_curvature(t)) : std::nullopt;
-    build_view_strokes(t, sc, settings, &depth, nullptr, curvature ? &*curvature : nullptr, found);
+    const Camera cam = frame_view(request, mesh.data->bounds());
+    find_view_strokes(*mesh.data, cam, request.light.value_or(glm::normalize(l.light)), stroke_settings(l),
+                      nullptr, SearchMethod::hierarchy, found);
   }
   py::list out;
   for (const Stroke& s : found) {
@@ -295,31 +265,44 @@ faces dropped, each component oriented consistently.)")
           "vertices",
           [](py::object self) {
             const PyMesh& m = self.cast<const PyMesh&>();
-            return view_of(&m.topology->positions[0].x, m.topology->vertex_count(), 3, self);
+            return view_of(&m.data->topology().positions[0].x, m.data->topology().vertex_count(), 3, self);
           },
           "The (#V, 3) float32 positions (read-only, no copy).")
       .def_property_readonly(
           "faces",
           [](py::object self) {
             const PyMesh& m = self.cast<const PyMesh&>();
-            return view_of(&m.topology->triangles[0].x, m.topology->face_count(), 3, self);
+            return view_of(&m.data->topology().triangles[0].x, m.data->topology().face_count(), 3, self);
           },
           "The (#F, 3) uint32 vertex indices (read-only, no copy).")
       .def(
           "info",
           [](const PyMesh& m) {
-            return json_to_python(mesh_info(*m.topology, m.name, m.load_ms, m.topology_ms));
+            return json_to_python(
+                mesh_info(m.data->topology(), m.data->name(), m.data->load_ms(), m.data->topology_ms()));
           },
           "The same keys and values as `airbrush info --json`.")
       .def("__repr__", [](const PyMesh& m) {
-        return "<airbrush.Mesh " + m.name + ": " + std::to_string(m.topology->vertex_count()) +
-               " vertices, " + std::to_string(m.topology->face_count()) + " triangles>";
+        return "<airbrush.Mesh " + m.data->name() + ": " + std::to_string(m.data->topology().vertex_count()) +
+               " vertices, " + std::to_string(m.data->topology().face_count()) + " triangles>";
       });
 
-  m.def("lines", &lines, py::arg("mesh"), py::kw_only(), py::arg("eye") = py::none(),
-        py::arg("view_dir") = py::none(), py::arg("light") = py::none(), py::arg("crease") = 50.0f,
-        R"(The feature edges of one view, as `airbrush lines --json --edges`: {"edges": {kind: (N, 2) uint32
-vertex indices}, "counts": {kind: N}}.)");
+  m.def(
+      "lines",
+      [](const PyMesh& mesh, int width, int height, const PyLook* look, std::optional<py::object> view_dir,
+         std::optional<py::object> eye, std::optional<py::object> target, std::optional<py::object> up,
+         bool ortho, std::optional<float> fov, std::optional<float> margin, std::optional<py::object> light,
+         std::optional<float> crease) {
+        return lines(mesh, width, height, look,
+                     view_keywords(view_dir, eye, target, up, ortho, fov, margin, light), crease);
+      },
+      py::arg("mesh"), py::arg("width") = ViewRequest{}.width, py::arg("height") = ViewRequest{}.height,
+      py::arg("look") = nullptr, py::kw_only(), py::arg("view_dir") = py::none(), py::arg("eye") = py::none(),
+      py::arg("target") = py::none(), py::arg("up") = py::none(), py::arg("ortho") = false,
+      py::arg("fov") = py::none(), py::arg("margin") = py::none(), py::arg("light") = py::none(),
+      py::arg("crease") = py::none(),
+      R"(The feature edges of the view render frames for the same keywords, as `airbrush lines --json --edges`:
+{"edges": {kind: (N, 2) uint32 vertex indices}, "counts": {kind: N}}. crease: degrees (default: the look's).)");
   m.def(
       "strokes",
       [](const PyMesh& mesh, int width, int height, const PyLook* look, std::optional<py::object> view_dir,
@@ -328,10 +311,10 @@ vertex indices}, "counts": {kind: N}}.)");
         return strokes(mesh, width, height, look,
                        view_keywords(view_dir, eye, target, up, ortho, fov, margin, light));
       },
-      py::arg("mesh"), py::arg("width"), py::arg("height"), py::arg("look") = nullptr, py::kw_only(),
-      py::arg("view_dir") = py::none(), py::arg("eye") = py::none(), py::arg("target") = py::none(),
-      py::arg("up") = py::none(), py::arg("ortho") = false, py::arg("fov") = py::none(),
-      py::arg("margin") = py::none(), py::arg("light") = py::none(),
+      py::arg("mesh"), py::arg("width") = ViewRequest{}.width, py::arg("height") = ViewRequest{}.height,
+      py::arg("look") = nullptr, py::kw_only(), py::arg("view_dir") = py::none(), py::arg("eye") = py::none(),
+      py::arg("target") = py::none(), py::arg("up") = py::none(), py::arg("ortho") = false,
+      py::arg("fov") = py::none(), py::arg("margin") = py::none(), py::arg("light") = py::none(),
       R"(The visible strokes of the view the look draws, framed as render frames it: a list of {"kind",
 "closed", "visible", "points": (N, 4) float32 (x, y, depth, warm)}.)");
 

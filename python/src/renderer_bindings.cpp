@@ -46,7 +46,7 @@ class PyRenderer {
       if (matcap_map) finish_disk(*matcap_map);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
-      portrait_.render_into(mesh.topology, base, request, linear ? image : frame_,
+      portrait_.render_into(mesh.data, base, request, linear ? image : frame_,
                             matcap_map ? &*matcap_map : nullptr);
       if (px)
         parallel_for_ranges(

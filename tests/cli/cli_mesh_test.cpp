@@ -108,7 +108,9 @@ TEST(CliErrors, BadInputIsOneLineExitTwo) {
                    "property float y\nproperty float z\nend_header\nabc");
   for (const std::string& args : std::vector<std::string>{
            "info /nonexistent/mesh.obj", "info " + dir.string(), "info " + (dir / "bad.ply").string(),
-           "lines builtin:cube --view-dir 1,2", "lines builtin:cube", "lines builtin:nothing --eye 1,1,1"}) {
+           "lines builtin:cube --view-dir 1,2", "lines builtin:cube --view-dir 0,0,0",
+           "lines builtin:cube --eye 1,1,1 --view-dir 0,0,-1", "lines builtin:nothing --eye 1,1,1",
+           "lines builtin:cube --fov 0", "lines builtin:cube --crease 200"}) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << args;

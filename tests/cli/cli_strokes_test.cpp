@@ -13,7 +13,7 @@ namespace {
 using test::run_cli;
 
 TEST(CliStrokes, ASpheresContourIsOneClosedWarmToCoolStrokeOnTheFramedCircle) {
-  for (const char* projection : {"--view-dir 0,0,-1", "--eye 0,0,6 --ortho"}) {
+  for (const char* projection : {"--view-dir 0,0,-1 --ortho", "--eye 0,0,6 --ortho"}) {
     const auto r = run_cli(std::string("lines builtin:sphere:128 ") + projection +
                            " --size 512x512 --margin 0 --strokes --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -62,7 +62,10 @@ TEST(CliStrokes, BadRequestsAreOneLineErrors) {
            {"--view-dir 0,0,-1 --strokes --size 0x10", "--size"},
            {"--view-dir 0,0,-1 --strokes --min-length -1", "--min-length"},
            {"--view-dir 0,0,-1 --strokes --suggestive-threshold nan", "--suggestive-threshold"},
-           {"--strokes", "lines"}}) {
+           {"--strokes --view-dir 0,0,0", "--view-dir: must not be zero"},
+           {"--strokes --fov 200", "--fov: must be from 1 to 170"},
+           {"--strokes --margin -1", "--margin: must be from 0 to 10"},
+           {"--strokes --light 0,0,0", "--light: must not be zero"}}) {
     const auto r = run_cli("lines builtin:sphere " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.err.rfind("airbrush: ", 0), 0u) << r.err;

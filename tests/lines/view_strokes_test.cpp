@@ -48,7 +48,7 @@ std::vector<Stroke> strokes_of(const MeshTopology& t, const StrokeCamera& c, con
   rasterize_depth(t.positions, t.triangles, c.view, c.projection, c.width, c.height, depth);
   std::vector<Stroke> out;
   const LineHierarchy h = hierarchy ? LineHierarchy(t, true) : LineHierarchy();
-  build_view_strokes(t, c, s, &depth, hierarchy ? &h : nullptr, nullptr, out, stats);
+  build_view_strokes(LineSearch(t, hierarchy ? &h : nullptr), c, s, &depth, nullptr, out, stats);
   return out;
 }
 
@@ -373,7 +373,7 @@ TEST(ViewStrokes, VisibilityIsCutWithinHalfAPixelOfWhereItChanges) {
   StrokeSettings s = only({StrokeKind::contour});
   s.keep_hidden = true;
   std::vector<Stroke> strokes;
-  build_view_strokes(t, c, s, &depth, nullptr, nullptr, strokes);
+  build_view_strokes(LineSearch(t, nullptr), c, s, &depth, nullptr, strokes);
   ASSERT_EQ(strokes.size(), 2u);
   const Stroke& seen = strokes[0].visible ? strokes[0] : strokes[1];
   const Stroke& hidden = strokes[0].visible ? strokes[1] : strokes[0];
@@ -389,7 +389,7 @@ TEST(ViewStrokes, VisibilityIsCutWithinHalfAPixelOfWhereItChanges) {
   // The two pieces meet at the cuts, and together are the whole circle: its every point once, and the two
   // cuts in both.
   std::vector<Stroke> whole;
-  build_view_strokes(t, c, s, nullptr, nullptr, nullptr, whole);
+  build_view_strokes(LineSearch(t, nullptr), c, s, nullptr, nullptr, whole);
   ASSERT_EQ(whole.size(), 1u);
   EXPECT_EQ(seen.points.size() + hidden.points.size(), whole[0].points.size() + 4);
   EXPECT_EQ(glm::vec2(seen.points.front()), glm::vec2(hidden.points.back()));

@@ -58,16 +58,21 @@ def test_info_agrees_with_the_cli(shared):
 def test_lines_agree_with_the_cli(shared):
     for path in shared_meshes(shared):
         mesh = airbrush.Mesh.load(str(path))
-        for view in (("--view-dir", "0,0,-1"), ("--eye", "0.3,0.2,3")):
-            key = view[0][2:].replace("-", "_")
-            vec = [float(x) for x in view[1].split(",")]
-            ours = airbrush.lines(mesh, **{key: vec}, crease=40)
-            cli = run_cli("lines", path, *view, "--crease", 40, "--json", "--edges")
+        # Every option left at its default, then each view option given: the same view, light and crease.
+        for view, keywords in (((), {}), (("--view-dir", "0,0,-1"), {"view_dir": (0, 0, -1)}),
+                               (("--eye", "0.3,0.2,3"), {"eye": (0.3, 0.2, 3)}),
+                               (("--view-dir", "1,0,-1", "--ortho"), {"view_dir": (1, 0, -1), "ortho": True}),
+                               (("--light", "1,0,0", "--crease", "40"), {"light": (1, 0, 0), "crease": 40}),
+                               (("--size", "300x200", "--fov", "50"), {"width": 300, "height": 200, "fov": 50})):
+            ours = airbrush.lines(mesh, **keywords)
+            cli = run_cli("lines", path, *view, "--json", "--edges")
             for kind, edges in ours["edges"].items():
                 assert ours["counts"][kind] == cli[kind] == len(edges), (path, view, kind)
                 assert edges.tolist() == cli["edge_lists"][kind], (path, view, kind)
-    with pytest.raises(ValueError, match="give exactly one of eye or view_dir"):
-        airbrush.lines(mesh)
+    with pytest.raises(ValueError, match="^eye: give an eye or a view direction, not both"):
+        airbrush.lines(mesh, eye=(0, 0, 3), view_dir=(0, 0, -1))
+    with pytest.raises(ValueError, match="^crease: must be from 0 to 180"):
+        airbrush.lines(mesh, crease=200)
 
 
 def test_strokes_of_a_sphere_are_one_closed_circular_contour():
@@ -80,5 +85,5 @@ def test_strokes_of_a_sphere_are_one_closed_circular_contour():
     r = np.hypot(p[:, 0] - 100.0, p[:, 1] - 100.0)
     assert abs(r.mean() - 100.0) < 1.0 and r.std() < 0.5, "the sphere touches the image sides"
     assert ((p[:, 3] >= 0) & (p[:, 3] <= 1)).all()
-    with pytest.raises(ValueError, match="^size: must be"):
+    with pytest.raises(ValueError, match="^size: expected 1x1 to 8192x8192 pixels, got 0x10"):
         airbrush.strokes(sphere, 0, 10)

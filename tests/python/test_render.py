@@ -116,7 +116,7 @@ def test_a_render_in_a_thread_lets_python_run():
 
 def test_bad_keywords_raise_value_errors(head):
     r = airbrush.Renderer(64, 64)
-    with pytest.raises(ValueError, match="^view_dir: give view_dir or eye, not both"):
+    with pytest.raises(ValueError, match="^eye: give an eye or a view direction, not both"):
         r.render(head, view_dir=(0, 0, -1), eye=(0, 0, 3))
     with pytest.raises(ValueError, match="^light: must not be zero"):
         r.render(head, light=(0, 0, 0))

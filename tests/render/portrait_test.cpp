@@ -28,7 +28,7 @@ TEST(PortraitRenderer, TheCliRendersWhatTheFacadeRenders) {
   PortraitRequest request;
   request.width = 96, request.height = 80;
   request.camera.eye = glm::vec3(0.5f, 2.0f, 3.0f);
-  const Image facade = portrait.render(test::topology_of("builtin:torus"), default_look(), request);
+  const Image facade = portrait.render(test::mesh_of("builtin:torus"), default_look(), request);
   ASSERT_EQ(facade.width, cli.width);
   ASSERT_EQ(facade.height, cli.height);
   float worst = 0.0f;
@@ -45,7 +45,7 @@ TEST(PortraitRenderer, TheCliRendersWhatTheFacadeRenders) {
 
 TEST(PortraitRenderer, KeepsTheMeshAndTheMapWhileFramesShareThem) {
   PortraitRenderer portrait;
-  const auto torus = test::topology_of("builtin:torus"), cube = test::topology_of("builtin:cube");
+  const auto torus = test::mesh_of("builtin:torus"), cube = test::mesh_of("builtin:cube");
   PortraitRequest request;
   request.width = 64, request.height = 64;
   Look look = default_look();
@@ -65,12 +65,13 @@ TEST(PortraitRenderer, KeepsTheMeshAndTheMapWhileFramesShareThem) {
   portrait.render_into(torus, look, request, frame);
   EXPECT_EQ(portrait.maps_built(), 2);
   portrait.render_into(cube, look, request, frame);
-  EXPECT_EQ(portrait.renderer().topology().face_count(), cube->face_count()) << "another mesh, uploaded";
+  EXPECT_EQ(portrait.renderer().topology().face_count(), cube->topology().face_count())
+      << "another mesh, uploaded";
   EXPECT_EQ(portrait.maps_built(), 2) << "with the same map";
 }
 
 TEST(PortraitRenderer, DrawsIntoTheCallersFramebufferWhatItRendersInItsOwnContext) {
-  const auto torus = test::topology_of("builtin:torus");
+  const auto torus = test::mesh_of("builtin:torus");
   PortraitRequest request;
   request.width = 64, request.height = 48;
   request.camera.eye = glm::vec3(0.5f, 2.0f, 3.0f);
@@ -126,7 +127,7 @@ TEST(PortraitRenderer, DrawsIntoTheCallersFramebufferWhatItRendersInItsOwnContex
 }
 
 TEST(PortraitRenderer, UploadsAGivenMapAgainOnlyWhenItsVersionChanges) {
-  const auto sphere = test::topology_of("builtin:sphere");
+  const auto sphere = test::mesh_of("builtin:sphere");
   PortraitRequest request;
   request.width = request.height = 32;
   request.lines = false;
@@ -150,8 +151,8 @@ TEST(PortraitRenderer, UploadsAGivenMapAgainOnlyWhenItsVersionChanges) {
 }
 
 TEST(PortraitRenderer, FramesAStandInAsTheMeshItStandsFor) {
-  const auto head = test::topology_of("builtin:head");
-  const auto stand_in = std::make_shared<const MeshTopology>(build_topology(simplified_mesh(*head, 3000)));
+  const auto head = test::mesh_of("builtin:head");
+  const auto stand_in = make_mesh_data(build_topology(simplified_mesh(head->topology(), 3000)));
   PortraitRequest request;
   request.width = 64, request.height = 80;
   request.turntable_degrees = 40.0f;

@@ -16,12 +16,15 @@ inline HeadlessGl& gl() {
   return *context;
 }
 
-inline std::shared_ptr<const MeshTopology> topology_of(const std::string& mesh) {
-  return std::make_shared<const MeshTopology>(build_topology(load_mesh(mesh)));
+inline std::shared_ptr<const MeshData> mesh_of(const std::string& mesh) {
+  return make_mesh_data(build_topology(load_mesh(mesh)), mesh);
 }
 
 inline BoundingSphere bounding_sphere(const MeshTopology& t) {
   return airbrush::bounding_sphere(t.positions);
+}
+inline BoundingSphere bounding_sphere(const MeshData& m) {
+  return m.bounds();
 }
 
 /// Pixels where two renders differ by more than `threshold` in any channel: the lines, when `b` is `a`

@@ -21,7 +21,7 @@ namespace airbrush {
 namespace {
 
 using test::bounding_sphere;
-using test::topology_of;
+using test::mesh_of;
 
 Look plain_look() {
   Look look = default_look();
@@ -39,7 +39,7 @@ SphereMap test_map(int size) {
 }
 
 // The surface alone (no lines, no blur) of `mesh` with `map`, seen as `cp` says.
-Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const SphereMap& map,
+Image render_surface(const std::shared_ptr<const MeshData>& mesh, const SphereMap& map,
                      const CameraParams& cp, int size) {
   Renderer r(mesh);
   r.set_map(map);
@@ -53,7 +53,7 @@ Image render_surface(const std::shared_ptr<const MeshTopology>& mesh, const Sphe
 
 TEST(Renderer, SphereRoundTripGivesTheMapBack) {
   test::gl();
-  auto sphere = topology_of("builtin:sphere:160");
+  auto sphere = mesh_of("builtin:sphere:160");
   for (const bool from_file : {false, true}) {
     SphereMap map = test_map(512);
     if (from_file && !test::shared_data().empty()) {
@@ -80,7 +80,7 @@ TEST(Renderer, SphereRoundTripGivesTheMapBack) {
 
 TEST(Renderer, OffCentreSphereAtWideAngleSamplesTheRimAllAround) {
   test::gl();
-  auto sphere = topology_of("builtin:sphere:128");
+  auto sphere = mesh_of("builtin:sphere:128");
   // The map's red channel is the disk radius: 1 on the rim.
   const SphereMap map = make_sphere_map(512, Parameterization::orthographic, [](const glm::vec3& n) {
     return glm::vec3(std::sqrt(n.x * n.x + n.y * n.y), 0, 0);
@@ -121,12 +121,12 @@ Image render_sphere_lines(Renderer& r, const MeshTopology& t, LineMethod method,
 
 TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
   test::gl();
-  auto sphere = topology_of("builtin:sphere:48");
+  auto sphere = mesh_of("builtin:sphere:48");
   Renderer r(sphere);
   r.set_map(test_map(256));
   r.set_style(plain_look());
-  const Image with = render_sphere_lines(r, *sphere, LineMethod::cpu, true);
-  const Image without = render_sphere_lines(r, *sphere, LineMethod::cpu, false);
+  const Image with = render_sphere_lines(r, sphere->topology(), LineMethod::cpu, true);
+  const Image without = render_sphere_lines(r, sphere->topology(), LineMethod::cpu, false);
   const auto mask = test::difference_mask(with, without);
   // Project the CPU silhouette edges' midpoints.
   FrameSettings f;
@@ -134,11 +134,11 @@ TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
   cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
   const Camera cam = frame_camera(cp, bounding_sphere(*sphere), 256, 256);
   LineParams p;
-  const FeatureLines lines = extract_lines(*sphere, cam.line_view(), p);
+  const FeatureLines lines = extract_lines(sphere->topology(), cam.line_view(), p);
   int hit = 0, total = 0;
   for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
     for (const auto& e : lines[k]) {
-      const glm::vec3 mid = 0.5f * (sphere->positions[e.x] + sphere->positions[e.y]);
+      const glm::vec3 mid = 0.5f * (sphere->topology().positions[e.x] + sphere->topology().positions[e.y]);
       const glm::vec4 c = cam.projection * cam.view * glm::vec4(mid, 1.0f);
       const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 256),
                 y = static_cast<int>((0.5f - 0.5f * c.y / c.w) * 256);
@@ -158,7 +158,7 @@ TEST(Renderer, HiddenLinesAreRemoved) {
   const auto base = static_cast<std::uint32_t>(a.positions.size());
   for (auto p : b.positions) a.positions.push_back(p * 0.5f + glm::vec3(0.3f, 0.2f, -2.0f));
   for (auto t : b.triangles) a.triangles.push_back(t + glm::uvec3(base));
-  auto t = std::make_shared<const MeshTopology>(build_topology(a));
+  auto t = make_mesh_data(build_topology(a));
   Renderer r(t);
   r.set_map(test_map(256));
   r.set_style(plain_look());
@@ -188,22 +188,23 @@ TEST(Renderer, HiddenLinesAreRemoved) {
 TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   test::gl();
   for (const char* mesh : {"builtin:sphere:64", "builtin:torus:24"}) {
-    auto t = topology_of(mesh);
+    auto t = mesh_of(mesh);
     Renderer r(t);
     r.set_map(test_map(256));
     Look look = plain_look();
     look.crease_degrees = 25.0f;
     r.set_style(look);
-    const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
-    const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none);
+    const Image none = render_sphere_lines(r, t->topology(), LineMethod::cpu, false, 384);
+    const auto cpu =
+        test::difference_mask(render_sphere_lines(r, t->topology(), LineMethod::cpu, true, 384), none);
     const auto geometry =
-        test::difference_mask(render_sphere_lines(r, *t, LineMethod::geometry, true, 384), none);
+        test::difference_mask(render_sphere_lines(r, t->topology(), LineMethod::geometry, true, 384), none);
     const double overlap = test::iou(cpu, geometry);
     std::cout << mesh << ": IoU(cpu, geometry) = " << overlap << "\n";
     EXPECT_GE(overlap, 0.9) << mesh << " geometry";
   }
   // The stencil method draws silhouettes only: compare with the CPU silhouettes.
-  auto t = topology_of("builtin:sphere:64");
+  auto t = mesh_of("builtin:sphere:64");
   Renderer r(t);
   r.set_map(test_map(256));
   Look look = plain_look();
@@ -213,11 +214,12 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
     look.line(k).softness = 0.0f, look.line(k).opacity = 1.0f, look.line(k).width = 8.0f;
   r.set_style(look);
-  const Image none = render_sphere_lines(r, *t, LineMethod::cpu, false, 384);
+  const Image none = render_sphere_lines(r, t->topology(), LineMethod::cpu, false, 384);
   // Hardware wide lines are aliased: compare the lines' cores, not their faint antialiased fringes.
-  const auto cpu = test::difference_mask(render_sphere_lines(r, *t, LineMethod::cpu, true, 384), none, 0.2f);
-  const auto stencil =
-      test::difference_mask(render_sphere_lines(r, *t, LineMethod::stencil, true, 384), none, 0.2f);
+  const auto cpu =
+      test::difference_mask(render_sphere_lines(r, t->topology(), LineMethod::cpu, true, 384), none, 0.2f);
+  const auto stencil = test::difference_mask(
+      render_sphere_lines(r, t->topology(), LineMethod::stencil, true, 384), none, 0.2f);
   const double overlap = test::iou(cpu, stencil);
   std::cout << "builtin:sphere:64: IoU(cpu, stencil) = " << overlap << "\n";
   EXPECT_GE(overlap, 0.9) << "stencil";
@@ -225,7 +227,7 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
 
 TEST(Renderer, TransparentBackgroundAndBareFloor) {
   test::gl();
-  auto t = topology_of("builtin:cube");
+  auto t = mesh_of("builtin:cube");
   Renderer r(t);
   r.set_map(test_map(128));
   Look look = plain_look();
@@ -245,7 +247,7 @@ TEST(Renderer, OneLookupPerPixelMatchesTheSurfaceWhereverTheCameraIs) {
   // The lookup runs only inside the screen rectangle of the mesh's bounding box (the rest is background):
   // a sphere framed off-centre, close up with the eye inside that box, and far off to one side.
   test::gl();
-  auto sphere = topology_of("builtin:sphere:96");
+  auto sphere = mesh_of("builtin:sphere:96");
   const SphereMap map = test_map(256);
   Renderer r(sphere);
   r.set_map(map);
@@ -288,7 +290,7 @@ TEST(Renderer, RealAndAwkwardMeshesRenderWithoutNaN) {
         "classic/spot.obj", "awkward/cgal_elephant-with-holes.off", "awkward/cgal_boeing.off",
         "awkward/stanford_dragon_vrip_res4.ply.gz", "awkward/assimp_spider/spider.obj",
         "awkward/cgal_degtri_sliding.off"}) {
-    auto t = topology_of((data / name).string());
+    auto t = mesh_of((data / name).string());
     for (LineMethod m : {LineMethod::cpu, LineMethod::geometry, LineMethod::strokes}) {
       PortraitRequest request;
       request.width = request.height = 160;
@@ -313,7 +315,7 @@ namespace {
 
 TEST(Renderer, AFrameLargerThanTheContextCanMakeIsRefusedBeforeAllocating) {
   test::gl();
-  const auto mesh = test::topology_of("builtin:cube");
+  const auto mesh = test::mesh_of("builtin:cube");
   Renderer r(mesh);
   GLint max_texture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);

@@ -16,7 +16,7 @@ namespace airbrush {
 namespace {
 
 using test::bounding_sphere;
-using test::topology_of;
+using test::mesh_of;
 
 // A flat light-grey surface on a white ground, one black line style for every kind, no blur: whatever a
 // line darkens is the line.
@@ -57,7 +57,7 @@ std::vector<float> darkness(const Image& with, const Image& without) {
 
 TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   test::gl();
-  auto sphere = topology_of("builtin:sphere:128");
+  auto sphere = mesh_of("builtin:sphere:128");
   Renderer r(sphere);
   r.set_map(flat_map());
   r.set_style(flat_look());
@@ -65,7 +65,7 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   cp.orthographic = true;
   const int size = 512;
   const std::vector<float> d =
-      darkness(render(r, *sphere, cp, size, true), render(r, *sphere, cp, size, false));
+      darkness(render(r, sphere->topology(), cp, size, true), render(r, sphere->topology(), cp, size, false));
   EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::contour)], 1u);
   // The darkness summed over 10-degree wedges of the annulus around the contour.
   const float c = 0.5f * size, radius = c / 1.15f;  // the default margin
@@ -89,7 +89,7 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
 
 TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
   test::gl();
-  auto sphere = topology_of("builtin:sphere:96");
+  auto sphere = mesh_of("builtin:sphere:96");
   Renderer r(sphere);
   r.set_map(flat_map());
   Look look = flat_look();
@@ -102,8 +102,8 @@ TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
   auto offset = [&](bool one_sided) {
     look.strokes.one_sided_contours = one_sided;
     r.set_style(look);
-    const std::vector<float> d =
-        darkness(render(r, *sphere, cp, size, true), render(r, *sphere, cp, size, false));
+    const std::vector<float> d = darkness(render(r, sphere->topology(), cp, size, true),
+                                          render(r, sphere->topology(), cp, size, false));
     double sum = 0.0, weight = 0.0;
     for (int y = 0; y < size; ++y)
       for (int x = 0; x < size; ++x) {
@@ -120,7 +120,7 @@ TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
 }
 
 // A folded sheet: two planes meeting at a 45-degree ridge along x (from -2 to 2), seen from above.
-std::shared_ptr<const MeshTopology> ridge_sheet() {
+std::shared_ptr<const MeshData> ridge_sheet() {
   Mesh m;
   const int nx = 81, nu = 9;
   for (int i = 0; i < nx; ++i)
@@ -134,7 +134,7 @@ std::shared_ptr<const MeshTopology> ridge_sheet() {
       m.triangles.push_back({a, b, b + 1});
       m.triangles.push_back({a, b + 1, a + 1});
     }
-  return std::make_shared<const MeshTopology>(build_topology(m));
+  return make_mesh_data(build_topology(m));
 }
 
 TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
@@ -152,7 +152,7 @@ TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
   cp.orthographic = true;
   const int size = 400;
   const std::vector<float> d =
-      darkness(render(r, *sheet, cp, size, true), render(r, *sheet, cp, size, false));
+      darkness(render(r, sheet->topology(), cp, size, true), render(r, sheet->topology(), cp, size, false));
   EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::ridge)], 1u);
   // Column sums of the darkness over the rows around the ridge.
   std::vector<double> column(size, 0.0);
@@ -173,7 +173,7 @@ TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
 TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
   test::gl();
   for (const char* mesh : {"builtin:sphere:64", "builtin:torus:24"}) {
-    auto t = topology_of(mesh);
+    auto t = mesh_of(mesh);
     Renderer r(t);
     r.set_map(flat_map());
     Look look = flat_look();
@@ -185,9 +185,11 @@ TEST(StrokeRender, PolygonalStrokesCoverWhatTheEdgeByEdgeMethodDraws) {
     r.set_style(look);
     CameraParams cp;
     cp.view_dir = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
-    const Image none = render(r, *t, cp, 384, false);
-    const auto edges = test::difference_mask(render(r, *t, cp, 384, true, LineMethod::cpu), none, 0.1f);
-    const auto strokes = test::difference_mask(render(r, *t, cp, 384, true, LineMethod::strokes), none, 0.1f);
+    const Image none = render(r, t->topology(), cp, 384, false);
+    const auto edges =
+        test::difference_mask(render(r, t->topology(), cp, 384, true, LineMethod::cpu), none, 0.1f);
+    const auto strokes =
+        test::difference_mask(render(r, t->topology(), cp, 384, true, LineMethod::strokes), none, 0.1f);
     const double overlap = test::iou(edges, strokes);
     std::cout << mesh << ": IoU(cpu, strokes) = " << overlap << "\n";
     EXPECT_GE(overlap, 0.85) << mesh;
@@ -202,7 +204,7 @@ namespace {
 
 TEST(StrokeRender, HiddenLinesAreDrawnFaintOrDashedOnRequest) {
   test::gl();
-  auto torus = topology_of("builtin:torus:48");
+  auto torus = mesh_of("builtin:torus:48");
   Renderer r(torus);
   r.set_map(flat_map());
   CameraParams cp;
@@ -214,7 +216,7 @@ TEST(StrokeRender, HiddenLinesAreDrawnFaintOrDashedOnRequest) {
     look.strokes.hidden_dash_pixels = dash;
     r.set_style(look);
     const std::vector<float> d =
-        darkness(render(r, *torus, cp, 256, true), render(r, *torus, cp, 256, false));
+        darkness(render(r, torus->topology(), cp, 256, true), render(r, torus->topology(), cp, 256, false));
     double sum = 0;
     for (float v : d) sum += std::max(v, 0.0f);
     return sum;

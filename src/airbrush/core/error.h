@@ -58,6 +58,19 @@ class Error : public std::runtime_error {
   bool field_ = false;
 };
 
+/// `parse(key)`, where a parser that names what it refuses by the `where` it is given (parse_hex_color,
+/// an EnumNames' parse) is given the field's key: an Error it throws about the key itself becomes
+/// Error::in_field(key), so that each front end spells the key its own way.
+template <class Parse>
+auto parse_field(const std::string& key, Parse&& parse) -> decltype(parse(key)) {
+  try {
+    return parse(key);
+  } catch (const Error& e) {
+    if (e.where() != key || e.names_field()) throw;
+    throw Error::in_field(key, e.problem(), e.kind());
+  }
+}
+
 /// `text` made fit for one line of a terminal: bytes that are not printable ASCII written as \xNN (so binary
 /// garbage from a file cannot garble the terminal, and a newline cannot split the line), and anything past
 /// `max_chars` cut, with "..." in its place.

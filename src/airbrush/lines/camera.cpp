@@ -29,10 +29,10 @@ Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int wid
   cam.height = height;
   cam.orthographic = p.orthographic;
   const glm::vec3 target = p.target.value_or(sphere.center);
-  glm::vec3 forward = p.eye ? target - *p.eye : p.view_dir;
-  if (glm::length(forward) < 1e-12f)
-    throw Error(p.eye ? "--eye" : "--view-dir",
-                p.eye ? "the eye is at the target" : "the view direction is zero");
+  glm::vec3 forward = p.eye ? target - *p.eye : p.looking();
+  if (!(glm::length(forward) >= 1e-12f))
+    throw Error::in_field(p.eye ? "eye" : "view_dir",
+                          p.eye ? "the eye is at the target" : "the view direction is zero");
   forward = glm::normalize(forward);
   glm::vec3 up = p.up;
   if (glm::length(glm::cross(forward, up)) < 1e-4f)
@@ -64,17 +64,6 @@ Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int wid
   cam.far_plane = distance + 1.5f * r;
   cam.projection = glm::perspective(fovy, aspect, near_plane, cam.far_plane);
   return cam;
-}
-
-StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye) {
-  StrokeCamera sc;
-  sc.view = camera.view;
-  sc.projection = camera.projection;
-  sc.width = camera.width, sc.height = camera.height;
-  sc.line_view = camera.line_view();
-  sc.light = camera.eye_to_mesh(light_eye);
-  sc.radius = camera.radius;
-  return sc;
 }
 
 }  // namespace airbrush

@@ -9,19 +9,23 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/view.h"
-#include "airbrush/lines/view_strokes.h"
 
 namespace airbrush {
 
 struct CameraParams {
   bool orthographic = false;
   float fov_degrees = 30.0f;  ///< perspective: the field of view across the shorter image side
-  /// Where the viewer looks (default -z, so the +z side faces the viewer); ignored when `eye` is set.
-  glm::vec3 view_dir{0.0f, 0.0f, -1.0f};
+  /// Where the viewer looks (default -z, so the +z side faces the viewer: kDefaultViewDir); not with `eye`.
+  std::optional<glm::vec3> view_dir;
   std::optional<glm::vec3> eye;     ///< an explicit eye point, looking at `target`
   std::optional<glm::vec3> target;  ///< default: the centre of the mesh's bounding box
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float margin = 0.15f;  ///< room around the bounding sphere, as a fraction of its radius
+
+  /// The direction the camera looks along before any turning: view_dir, or the default.
+  glm::vec3 looking() const { return view_dir.value_or(kDefaultViewDir); }
+  bool operator==(const CameraParams&) const = default;
+  static constexpr glm::vec3 kDefaultViewDir{0.0f, 0.0f, -1.0f};
 };
 
 /// A bounding sphere: the centre of the bounding box, and the distance to the farthest vertex.
@@ -52,10 +56,8 @@ struct Camera {
 /// Frames `sphere` in a width x height image. Perspective: the camera backs off along the view direction
 /// until the sphere grown by the margin fills the field of view across the shorter side (with `eye`, it stays
 /// where it is). Orthographic: the sphere grown by the margin exactly spans the shorter side, so a margin of
-/// 0 makes the sphere touch it. Throws Error for a zero view direction or an eye at the target.
+/// 0 makes the sphere touch it. Throws Error::in_field ("view_dir", "eye") for a zero view direction or an
+/// eye at the target.
 Camera frame_camera(const CameraParams& params, const BoundingSphere& sphere, int width, int height);
-
-/// The camera as stroke extraction takes it, with the key light `light_eye` (towards the light, eye space).
-StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye);
 
 }  // namespace airbrush

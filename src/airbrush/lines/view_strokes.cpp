@@ -1,6 +1,7 @@
 #include "airbrush/lines/view_strokes.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,10 @@
 
 namespace airbrush {
 namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Visibility is sampled at least this often along a stroke on screen (pixels).
 constexpr float kSampleSpacing = 1.0f;
@@ -326,165 +331,222 @@ float Stroke::screen_length() const {
   return len;
 }
 
-void build_view_strokes(const MeshTopology& t, const StrokeCamera& camera, const StrokeSettings& settings,
-                        const DepthRaster* depth, const LineHierarchy* hierarchy,
-                        const MeshCurvature* curvature, std::vector<Stroke>& out, StrokeStats* stats,
-                        ViewStrokeScratch* scratch) {
+namespace {
+
+// What every kind's strokes are made with: the search over the mesh, the view, the settings, and where the
+// strokes go.
+struct StrokeContext {
+  const LineSearch& search;
+  const StrokeCamera& camera;
+  const StrokeSettings& settings;
+  const Projector& proj;
+  ViewStrokeScratch& sc;
+  std::vector<Stroke>& out;
+  StrokeStats* stats;
+
+  const MeshTopology& topology() const { return search.topology(); }
+  bool wanted(StrokeKind k) const { return settings.kinds[static_cast<std::size_t>(k)]; }
+  float warm(const glm::vec3& normal) const { return warm_weight(normal, camera.light, settings.warm_blend); }
+};
+
+// The smooth contour: its segments chained head to tail, warm by the interpolated normal.
+void contour_strokes(const StrokeContext& c) {
+  const MeshTopology& t = c.topology();
+  std::vector<ContourSegment>& segments = c.sc.segments;
+  c.search.contours(c.camera.line_view, segments, c.sc.hierarchy);
+  std::vector<ContourChain>& chains = c.sc.contour_chains;
+  c.search.chain(segments, chains, c.sc.chain);
+  emit_chains(chains.size(), StrokeKind::contour, c.proj, c.settings, c.out, c.stats,
+              [&](std::size_t ci, MeshStroke& m) {
+                const ContourChain& chain = chains[ci];
+                m.closed = chain.closed;
+                const std::size_t np = chain.points.size();
+                m.positions.reserve(np);
+                m.warm.reserve(np);
+                for (std::size_t i = 0; i < std::min(kAhead, np); ++i) prefetch_vertices(t, chain.points[i]);
+                for (std::size_t i = 0; i < np; ++i) {
+                  if (i + kAhead < np) prefetch_vertices(t, chain.points[i + kAhead]);
+                  const ContourPoint& p = chain.points[i];
+                  const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
+                  const float len = glm::length(n);
+                  m.positions.push_back(contour_position(t, p));
+                  m.warm.push_back(c.warm(len > 0.0f ? n / len : n));
+                }
+                return true;
+              });
+}
+
+// The polygonal kinds: silhouettes, boundaries, non-manifold edges and creases (kept by hysteresis), each
+// kind's edges chained straight on through junctions.
+void polygonal_strokes(const StrokeContext& c) {
+  const MeshTopology& t = c.topology();
+  const bool creases = c.wanted(StrokeKind::ridge) || c.wanted(StrokeKind::valley);
+  if (!(creases || c.wanted(StrokeKind::silhouette) || c.wanted(StrokeKind::boundary) ||
+        c.wanted(StrokeKind::nonmanifold)))
+    return;
+  LineParams params;
+  params.light = c.camera.light;
+  params.crease_degrees = std::min(c.settings.crease_low_degrees, c.settings.crease_degrees);
+  FeatureLines& lines = c.sc.feature_lines;
+  c.search.lines(c.camera.line_view, params, lines, c.sc.hierarchy);
+  const float strong_cosine = crease_cosine(c.settings.crease_degrees);
+  struct Source {
+    StrokeKind kind;
+    std::vector<glm::uvec2> edges;
+  };
+  std::vector<Source> sources;
+  if (c.wanted(StrokeKind::silhouette)) {
+    Source s{StrokeKind::silhouette, lines[LineKind::silhouette_warm]};
+    s.edges.insert(s.edges.end(), lines[LineKind::silhouette_cool].begin(),
+                   lines[LineKind::silhouette_cool].end());
+    sources.push_back(std::move(s));
+  }
+  const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},
+                                                   {StrokeKind::nonmanifold, LineKind::nonmanifold},
+                                                   {StrokeKind::ridge, LineKind::ridge},
+                                                   {StrokeKind::valley, LineKind::valley}};
+  for (const auto& [kind, line_kind] : plain)
+    if (c.wanted(kind)) sources.push_back({kind, lines[line_kind]});
+  std::vector<EdgeChain>& chains = c.sc.edge_chains;
+  for (const Source& s : sources) {
+    chain_edges(s.edges, t.positions, chains);
+    const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
+    emit_chains(chains.size(), s.kind, c.proj, c.settings, c.out, c.stats, [&](std::size_t i, MeshStroke& m) {
+      const EdgeChain& chain = chains[i];
+      // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
+      // high one.
+      if (crease && std::none_of(chain.edges.begin(), chain.edges.end(), [&](std::uint32_t e) {
+            return edge_cosine(t, s.edges[e]) <= strong_cosine;
+          }))
+        return false;
+      m.closed = chain.closed;
+      for (std::uint32_t v : chain.vertices) {
+        m.positions.push_back(t.positions[v]);
+        m.warm.push_back(s.kind == StrokeKind::ridge    ? 1.0f
+                         : s.kind == StrokeKind::valley ? 0.0f
+                                                        : c.warm(t.vertex_normals[v]));
+      }
+      return true;
+    });
+  }
+}
+
+// Segments of a line from curvature (suggestive contours, curvature ridges or valleys) as strokes of `kind`:
+// chained undirected, faded in from `low` to `high` by their strength, and kept where a chain reaches `high`
+// somewhere (hysteresis).
+void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float high) {
+  const MeshTopology& t = c.topology();
+  const std::vector<FadedSegment>& segments = c.sc.faded;
+  std::vector<ContourSegment>& plain = c.sc.segments;
+  std::vector<ContourChain>& chains = c.sc.contour_chains;
+  plain.clear();
+  for (const FadedSegment& f : segments) plain.push_back(f.segment);
+  chain_contours(plain, chains, false);
+  const float span = std::max(high - low, 1e-6f);
+  emit_chains(chains.size(), kind, c.proj, c.settings, c.out, c.stats, [&](std::size_t ci, MeshStroke& m) {
+    const ContourChain& chain = chains[ci];
+    float strongest = 0.0f;
+    std::vector<float> strength(chain.points.size());
+    for (std::size_t i = 0; i < chain.points.size(); ++i) {
+      // The strength at point i: the start of segment i (its end, reversed), or the last segment's end.
+      const bool last = i == chain.segments.size();
+      const FadedSegment& f = segments[chain.segments[last ? i - 1 : i]];
+      const bool at_to = last != bool(chain.reversed[last ? i - 1 : i]);
+      strength[i] = at_to ? f.strength_to : f.strength_from;
+      strongest = std::max(strongest, strength[i]);
+    }
+    if (strongest < high) return false;
+    m.closed = chain.closed;
+    for (std::size_t i = 0; i < chain.points.size(); ++i) {
+      const ContourPoint& p = chain.points[i];
+      const glm::vec3 n =
+          glm::normalize(glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t));
+      m.positions.push_back(contour_position(t, p));
+      m.warm.push_back(kind == StrokeKind::curvature_ridge    ? 1.0f
+                       : kind == StrokeKind::curvature_valley ? 0.0f
+                                                              : c.warm(n));
+      m.fade.push_back(std::clamp((strength[i] - low) / span, 0.0f, 1.0f));
+    }
+    return true;
+  });
+}
+
+// Suggestive contours and curvature ridges and valleys, from the mesh's curvature.
+void curvature_strokes(const StrokeContext& c, const MeshCurvature& curvature) {
+  const MeshTopology& t = c.topology();
+  const StrokeSettings& s = c.settings;
+  const float radius = c.camera.radius;
+  if (c.wanted(StrokeKind::suggestive)) {
+    extract_suggestive_contours(t, curvature, c.camera.line_view, s.suggestive_threshold, radius, c.sc.faded);
+    // Faded in from the threshold to twice it, as rtsc does.
+    faded_strokes(c, StrokeKind::suggestive, s.suggestive_threshold, 2.0f * s.suggestive_threshold);
+  }
+  const float low = std::min(s.curvature_low_threshold, s.curvature_threshold);
+  for (const bool ridge : {true, false}) {
+    const StrokeKind kind = ridge ? StrokeKind::curvature_ridge : StrokeKind::curvature_valley;
+    if (!c.wanted(kind)) continue;
+    extract_curvature_lines(t, curvature, c.camera.line_view, ridge, low, radius, c.sc.faded);
+    faded_strokes(c, kind, low, s.curvature_threshold);
+  }
+}
+
+}  // namespace
+
+bool needs_curvature(const StrokeSettings& settings) {
+  return settings.kinds[static_cast<std::size_t>(StrokeKind::suggestive)] ||
+         settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_ridge)] ||
+         settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_valley)];
+}
+
+void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
+                        const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
+                        StrokeStats* stats, ViewStrokeScratch* scratch) {
   ViewStrokeScratch local;
   ViewStrokeScratch& sc = scratch ? *scratch : local;
   out.clear();
   if (stats) *stats = StrokeStats{};
   const Projector proj(camera, depth, settings);
-  auto wanted = [&](StrokeKind k) { return settings.kinds[static_cast<std::size_t>(k)]; };
+  const StrokeContext context{search, camera, settings, proj, sc, out, stats};
+  if (context.wanted(StrokeKind::contour)) contour_strokes(context);
+  polygonal_strokes(context);
+  if (!needs_curvature(settings)) return;
+  if (curvature) {
+    curvature_strokes(context, *curvature);
+  } else {
+    const MeshCurvature own = estimate_curvature(search.topology());
+    curvature_strokes(context, own);
+  }
+}
 
-  if (wanted(StrokeKind::contour)) {
-    std::vector<ContourSegment>& segments = sc.segments;
-    if (hierarchy)
-      hierarchy->extract_contours(t, camera.line_view, segments, sc.hierarchy);
-    else
-      extract_contours(t, camera.line_view, segments, sc.contour);
-    std::vector<ContourChain>& chains = sc.contour_chains;
-    if (hierarchy)
-      chain_contours(segments, ContourSurface{t, hierarchy->face_adjacency()}, chains, &sc.chain);
-    else
-      chain_contours(segments, chains, true, &sc.chain);
-    emit_chains(
-        chains.size(), StrokeKind::contour, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
-          const ContourChain& c = chains[i];
-          m.closed = c.closed;
-          m.positions.reserve(c.points.size());
-          m.warm.reserve(c.points.size());
-          const std::size_t np = c.points.size();
-          for (std::size_t i = 0; i < std::min(kAhead, np); ++i) prefetch_vertices(t, c.points[i]);
-          for (std::size_t i = 0; i < np; ++i) {
-            if (i + kAhead < np) prefetch_vertices(t, c.points[i + kAhead]);
-            const ContourPoint& p = c.points[i];
-            const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
-            const float len = glm::length(n);
-            m.positions.push_back(contour_position(t, p));
-            m.warm.push_back(warm_weight(len > 0.0f ? n / len : n, camera.light, settings.warm_blend));
-          }
-          return true;
-        });
+void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                       const StrokeSettings& settings, const DepthRaster* depth, SearchMethod method,
+                       std::vector<Stroke>& out, StrokeStats* stats, ViewStrokeScratch* scratch) {
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
+  if (!depth) {
+    const auto start = std::chrono::steady_clock::now();
+    const MeshTopology& t = mesh.topology();
+    rasterize_depth(t.positions, t.triangles, camera.view, camera.projection, camera.width, camera.height,
+                    sc.depth);
+    depth = &sc.depth;
+    if (stats) stats->depth_raster_ms = ms_since(start);
   }
+  const double raster_ms = stats ? stats->depth_raster_ms : 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  build_view_strokes(mesh.search(method), stroke_camera(camera, light_eye), settings, depth,
+                     needs_curvature(settings) ? &mesh.curvature() : nullptr, out, stats, &sc);
+  if (stats) stats->depth_raster_ms = raster_ms, stats->strokes_ms = ms_since(start);
+}
 
-  auto polygonal = [&] {
-    const bool creases = wanted(StrokeKind::ridge) || wanted(StrokeKind::valley);
-    if (!(creases || wanted(StrokeKind::silhouette) || wanted(StrokeKind::boundary) ||
-          wanted(StrokeKind::nonmanifold)))
-      return;
-    LineParams params;
-    params.light = camera.light;
-    params.crease_degrees = std::min(settings.crease_low_degrees, settings.crease_degrees);
-    FeatureLines& lines = sc.feature_lines;
-    if (hierarchy)
-      hierarchy->extract(t, camera.line_view, params, lines, sc.hierarchy);
-    else
-      extract_lines(t, camera.line_view, params, lines, sc.lines);
-    const float strong_cosine = crease_cosine(settings.crease_degrees);
-    struct Source {
-      StrokeKind kind;
-      std::vector<glm::uvec2> edges;
-    };
-    std::vector<Source> sources;
-    if (wanted(StrokeKind::silhouette)) {
-      Source s{StrokeKind::silhouette, lines[LineKind::silhouette_warm]};
-      s.edges.insert(s.edges.end(), lines[LineKind::silhouette_cool].begin(),
-                     lines[LineKind::silhouette_cool].end());
-      sources.push_back(std::move(s));
-    }
-    const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},
-                                                     {StrokeKind::nonmanifold, LineKind::nonmanifold},
-                                                     {StrokeKind::ridge, LineKind::ridge},
-                                                     {StrokeKind::valley, LineKind::valley}};
-    for (const auto& [kind, line_kind] : plain)
-      if (wanted(kind)) sources.push_back({kind, lines[line_kind]});
-    std::vector<EdgeChain>& chains = sc.edge_chains;
-    for (const Source& s : sources) {
-      chain_edges(s.edges, t.positions, chains);
-      const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
-      emit_chains(chains.size(), s.kind, proj, settings, out, stats, [&](std::size_t i, MeshStroke& m) {
-        const EdgeChain& c = chains[i];
-        // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
-        // high one.
-        if (crease && std::none_of(c.edges.begin(), c.edges.end(), [&](std::uint32_t e) {
-              return edge_cosine(t, s.edges[e]) <= strong_cosine;
-            }))
-          return false;
-        m.closed = c.closed;
-        for (std::uint32_t v : c.vertices) {
-          m.positions.push_back(t.positions[v]);
-          m.warm.push_back(s.kind == StrokeKind::ridge ? 1.0f
-                           : s.kind == StrokeKind::valley
-                               ? 0.0f
-                               : warm_weight(t.vertex_normals[v], camera.light, settings.warm_blend));
-        }
-        return true;
-      });
-    }
-  };
-  polygonal();
-
-  // The lines from curvature: chained undirected, faded by their strength; curvature lines keep a chain
-  // that reaches the high threshold somewhere (hysteresis).
-  const bool suggestive = wanted(StrokeKind::suggestive);
-  const bool ridges = wanted(StrokeKind::curvature_ridge), valleys = wanted(StrokeKind::curvature_valley);
-  if (!(suggestive || ridges || valleys)) return;
-  MeshCurvature own;
-  if (!curvature) {
-    own = estimate_curvature(t);
-    curvature = &own;
-  }
-  const float radius = camera.radius;
-  std::vector<FadedSegment>& segments = sc.faded;
-  std::vector<ContourSegment>& plain = sc.segments;
-  std::vector<ContourChain>& chains = sc.contour_chains;
-  auto strokes_of = [&](StrokeKind kind, float low, float high) {
-    plain.clear();
-    for (const FadedSegment& f : segments) plain.push_back(f.segment);
-    chain_contours(plain, chains, false);
-    const float span = std::max(high - low, 1e-6f);
-    emit_chains(chains.size(), kind, proj, settings, out, stats, [&](std::size_t ci, MeshStroke& m) {
-      const ContourChain& c = chains[ci];
-      float strongest = 0.0f;
-      std::vector<float> strength(c.points.size());
-      for (std::size_t i = 0; i < c.points.size(); ++i) {
-        // The strength at point i: the start of segment i (its end, reversed), or the last segment's end.
-        const bool last = i == c.segments.size();
-        const FadedSegment& f = segments[c.segments[last ? i - 1 : i]];
-        const bool at_to = last != bool(c.reversed[last ? i - 1 : i]);
-        strength[i] = at_to ? f.strength_to : f.strength_from;
-        strongest = std::max(strongest, strength[i]);
-      }
-      if (strongest < high) return false;
-      m.closed = c.closed;
-      for (std::size_t i = 0; i < c.points.size(); ++i) {
-        const ContourPoint& p = c.points[i];
-        const glm::vec3 n =
-            glm::normalize(glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t));
-        m.positions.push_back(contour_position(t, p));
-        m.warm.push_back(kind == StrokeKind::curvature_ridge ? 1.0f
-                         : kind == StrokeKind::curvature_valley
-                             ? 0.0f
-                             : warm_weight(n, camera.light, settings.warm_blend));
-        m.fade.push_back(std::clamp((strength[i] - low) / span, 0.0f, 1.0f));
-      }
-      return true;
-    });
-  };
-  if (suggestive) {
-    extract_suggestive_contours(t, *curvature, camera.line_view, settings.suggestive_threshold, radius,
-                                segments);
-    // Faded in from the threshold to twice it, as rtsc does.
-    strokes_of(StrokeKind::suggestive, settings.suggestive_threshold, 2.0f * settings.suggestive_threshold);
-  }
-  const float low = std::min(settings.curvature_low_threshold, settings.curvature_threshold);
-  for (const bool ridge : {true, false}) {
-    if (!(ridge ? ridges : valleys)) continue;
-    extract_curvature_lines(t, *curvature, camera.line_view, ridge, low, radius, segments);
-    strokes_of(ridge ? StrokeKind::curvature_ridge : StrokeKind::curvature_valley, low,
-               settings.curvature_threshold);
-  }
+StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye) {
+  StrokeCamera sc;
+  sc.view = camera.view;
+  sc.projection = camera.projection;
+  sc.width = camera.width, sc.height = camera.height;
+  sc.line_view = camera.line_view();
+  sc.light = camera.eye_to_mesh(light_eye);
+  sc.radius = camera.radius;
+  return sc;
 }
 
 }  // namespace airbrush

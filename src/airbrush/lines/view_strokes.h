@@ -12,11 +12,14 @@
 
 #include "airbrush/geometry/curvature.h"
 #include "airbrush/geometry/topology.h"
+#include "airbrush/lines/camera.h"
 #include "airbrush/lines/chains.h"
 #include "airbrush/lines/curvature_lines.h"
 #include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
+#include "airbrush/lines/line_search.h"
+#include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/lines/view.h"
 
@@ -58,35 +61,49 @@ struct StrokeCamera {
   float radius = 1.0f;                ///< the framed bounding radius, for depth tolerances
 };
 
+/// The camera as stroke extraction takes it, with the key light `light_eye` (towards it, eye space).
+StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye);
+
 /// How many strokes of each kind came out, and what the chaining and splitting did.
 struct StrokeStats {
   std::array<std::size_t, kStrokeKindCount> chains{};   ///< chains before visibility and length
   std::array<std::size_t, kStrokeKindCount> strokes{};  ///< visible strokes written
   std::size_t dropped_short = 0;                        ///< visible pieces under min_length_pixels
+  double depth_raster_ms = 0.0;  ///< find_view_strokes: rasterizing the depth on the CPU (0: given one)
+  double strokes_ms = 0.0;       ///< find_view_strokes: finding the strokes
 };
 
 /// Buffers reused across calls (a renderer keeps one), so that a warm call allocates little.
 struct ViewStrokeScratch {
   HierarchyScratch hierarchy;
-  ContourScratch contour;
-  LineScratch lines;
   FeatureLines feature_lines;
   std::vector<ContourSegment> segments;
   std::vector<ContourChain> contour_chains;
   ChainScratch chain;
   std::vector<EdgeChain> edge_chains;
   std::vector<FadedSegment> faded;
+  DepthRaster depth;  ///< find_view_strokes: the CPU's depth of the view
 };
 
-/// The strokes of `camera`'s view of `topology`, visible ones against `depth` (nullptr: every point counts
-/// as visible; points behind the eye never do). `hierarchy`, when given, finds the lines output-sensitively
-/// (the result is the same). `curvature` (of the topology) serves the suggestive contours and curvature
-/// lines; when null and they are asked for it is estimated here. Order: the polygonal and contour kinds,
-/// then suggestive contours and curvature lines; chain by chain. Deterministic.
-void build_view_strokes(const MeshTopology& topology, const StrokeCamera& camera,
-                        const StrokeSettings& settings, const DepthRaster* depth,
-                        const LineHierarchy* hierarchy, const MeshCurvature* curvature,
-                        std::vector<Stroke>& out, StrokeStats* stats = nullptr,
-                        ViewStrokeScratch* scratch = nullptr);
+/// Whether `settings` asks for a kind found from the mesh's curvature (suggestive contours, curvature
+/// ridges and valleys).
+bool needs_curvature(const StrokeSettings& settings);
+
+/// The strokes of `camera`'s view of the mesh `search` searches, visible ones against `depth` (nullptr:
+/// every point counts as visible; points behind the eye never do). `curvature` (of the mesh) serves the
+/// suggestive contours and curvature lines; when null and they are asked for it is estimated here. Order: the
+/// contour and polygonal kinds, then suggestive contours and curvature lines; chain by chain. Deterministic.
+void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
+                        const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
+                        StrokeStats* stats = nullptr, ViewStrokeScratch* scratch = nullptr);
+
+/// The strokes of the view `camera` of `mesh` under the key light `light_eye` (towards it, eye space): the
+/// one stroke pipeline of the renderer, `lines --strokes` and Python. Lines are found by `method`, the
+/// curvature taken from `mesh` (built there once), and visibility tested against `depth`, the renderer's
+/// depth of this very view, or, where `depth` is null, against the mesh rasterized here on the CPU.
+void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                       const StrokeSettings& settings, const DepthRaster* depth, SearchMethod method,
+                       std::vector<Stroke>& out, StrokeStats* stats = nullptr,
+                       ViewStrokeScratch* scratch = nullptr);
 
 }  // namespace airbrush

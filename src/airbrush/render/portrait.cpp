@@ -1,7 +1,6 @@
 #include "airbrush/render/portrait.h"
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look_map.h"
@@ -26,16 +25,7 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
   frame.blur = request.blur;
   frame.bare = request.bare;
   frame.method = request.method;
-  const BoundingSphere framed = request.framed_to.value_or(sphere);
-  CameraParams cp = request.camera;
-  if (request.turntable_degrees != 0.0f) {
-    const glm::mat4 rot =
-        glm::rotate(glm::mat4(1.0f), glm::radians(request.turntable_degrees), glm::normalize(cp.up));
-    cp.view_dir = glm::vec3(rot * glm::vec4(request.camera.view_dir, 0.0f));
-    if (cp.eye)
-      cp.eye = framed.center + glm::vec3(rot * glm::vec4(*request.camera.eye - framed.center, 0.0f));
-  }
-  frame.camera = frame_camera(cp, framed, request.width, request.height);
+  frame.camera = frame_view(request, request.framed_to.value_or(sphere), request.turntable_degrees);
   return frame;
 }
 
@@ -53,7 +43,7 @@ const HeadlessGl& PortraitRenderer::gl() {
   return *gl_;
 }
 
-FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                         const PortraitRequest& request, GivenMap map) {
   if (context_ == PortraitContext::own_headless) gl().make_current();
   if (!renderer_ || mesh != mesh_) {
@@ -87,30 +77,29 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshTopology
   return portrait_frame(request, renderer_->bounds(), look);
 }
 
-void PortraitRenderer::render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+void PortraitRenderer::render_into(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                    const PortraitRequest& request, Image& out, GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
   renderer_->render_into(frame, out);
 }
 
-Image PortraitRenderer::render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+Image PortraitRenderer::render(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                const PortraitRequest& request, GivenMap map) {
   Image out;
   render_into(mesh, look, request, out, map);
   return out;
 }
 
-void PortraitRenderer::render_to(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+void PortraitRenderer::render_to(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                  const PortraitRequest& request, unsigned int target, int x, int y,
                                  const glm::vec3& background, GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
   renderer_->render_to(frame, target, x, y, renderer_->style().background.value_or(background));
 }
 
-VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshTopology>& mesh,
-                                              const Look& look, const PortraitRequest& request,
-                                              const VectorOptions& options, bool embed_shading,
-                                              GivenMap map) {
+VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
+                                              const PortraitRequest& request, const VectorOptions& options,
+                                              bool embed_shading, GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
   return render_vector_drawing(*renderer_, frame, options, embed_shading);
 }

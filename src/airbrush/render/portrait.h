@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/view_request.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/renderer.h"
@@ -19,10 +20,9 @@
 
 namespace airbrush {
 
-struct PortraitRequest {
-  int width = 1024, height = 1280;
-  CameraParams camera;
-  std::optional<glm::vec3> light;  ///< towards the key light, eye space, unit; default: the look's
+/// A picture to render: the view (its size, camera and light; checked(view) holds its rules) and how to
+/// draw it.
+struct PortraitRequest : ViewRequest {
   std::string matcap;  ///< an orthographic matcap image to shade with instead of the look's source
   /// A background color, or nullopt inside for transparent; default: the look's.
   std::optional<std::optional<glm::vec3>> background;
@@ -70,21 +70,21 @@ class PortraitRenderer {
   /// returns the frame to draw; the mesh is uploaded again only when it is another one, the map built again
   /// only when what it is made from changed (another mesh keeps it). `map`, if given, is the shading model
   /// instead of the look's. The renderer's context is current on the calling thread afterwards. Throws Error.
-  FrameSettings prepare(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+  FrameSettings prepare(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                         const PortraitRequest& request, GivenMap map = {});
   /// prepare, then the picture into `out` (linear, straight alpha; its memory reused).
-  void render_into(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+  void render_into(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                    const PortraitRequest& request, Image& out, GivenMap map = {});
-  Image render(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
-               const PortraitRequest& request, GivenMap map = {});
+  Image render(const std::shared_ptr<const MeshData>& mesh, const Look& look, const PortraitRequest& request,
+               GivenMap map = {});
   /// prepare, then the picture drawn into the rectangle (x, y, request.width, request.height) of framebuffer
   /// `target` (0: the window), sRGB-encoded over the look's background or else over `background`, without
   /// the blur and with no read back (Renderer::render_to): the studio's viewport.
-  void render_to(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+  void render_to(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                  const PortraitRequest& request, unsigned int target, int x, int y,
                  const glm::vec3& background, GivenMap map = {});
   /// prepare, then the picture as a vector drawing (render_vector.h).
-  VectorDrawing render_vector(const std::shared_ptr<const MeshTopology>& mesh, const Look& look,
+  VectorDrawing render_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                               const PortraitRequest& request, const VectorOptions& options,
                               bool embed_shading, GivenMap map = {});
 
@@ -98,7 +98,7 @@ class PortraitRenderer {
  private:
   PortraitContext context_;
   std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
-  std::shared_ptr<const MeshTopology> mesh_;
+  std::shared_ptr<const MeshData> mesh_;
   std::unique_ptr<Renderer> renderer_;
   SphereMap map_;  ///< the last map built, kept for the next mesh
   struct MapKey {

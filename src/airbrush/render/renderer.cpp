@@ -34,11 +34,8 @@
 
 namespace airbrush {
 
-Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
-    : topology_(std::move(topology)),
-      bounds_(bounding_sphere(topology_->positions)),
-      style_(default_look()),
-      gl_(std::make_unique<Gl>()) {
+Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
+    : mesh_(std::move(mesh)), style_(default_look()), gl_(std::make_unique<Gl>()) {
   const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
   const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
   gl_->surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
@@ -53,7 +50,7 @@ Renderer::Renderer(std::shared_ptr<const MeshTopology> topology)
   gl_->stroke_composite_ = GlProgram("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl);
   gl_->present_vao_ = GlVertexArray::make();
 
-  const MeshTopology& t = *topology_;
+  const MeshTopology& t = mesh_->topology();
   gl_->vao_ = GlVertexArray::make();
   glBindVertexArray(gl_->vao_);
   const auto upload_attribute = [](GLuint location, GlBuffer& buffer, const std::vector<glm::vec3>& data) {
@@ -261,7 +258,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   bool behind = false;
   for (int c = 0; c < 8; ++c) {
     const glm::vec3 corner =
-        bounds_.center + bounds_.radius * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+        bounds().center + bounds().radius * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
     const glm::vec4 clip = cam.projection * cam.view * glm::vec4(corner, 1.0f);
     if (clip.w <= 0.0f) behind = true;
     lo = glm::min(lo, glm::vec2(clip) / clip.w), hi = glm::max(hi, glm::vec2(clip) / clip.w);
@@ -316,7 +313,7 @@ void Renderer::draw_surface(const FrameSettings& frame) {
   }
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glBindVertexArray(gl_->vao_);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology().face_count()), GL_UNSIGNED_INT, nullptr);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }

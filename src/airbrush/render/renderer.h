@@ -20,6 +20,7 @@
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/line_strokes.h"
+#include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/draw_style.h"
@@ -74,8 +75,9 @@ struct FrameStats {
 
 class Renderer {
  public:
-  /// Uploads the mesh (welded positions, smooth normals, triangles) and compiles the shaders.
-  explicit Renderer(std::shared_ptr<const MeshTopology> topology);
+  /// Uploads the mesh (welded positions, smooth normals, triangles) and compiles the shaders. What the
+  /// line methods derive from the mesh (its hierarchy, curvature) is built into `mesh` on first use.
+  explicit Renderer(std::shared_ptr<const MeshData> mesh);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -99,10 +101,11 @@ class Renderer {
   const FrameStats& stats() const { return stats_; }
   /// The strokes of the last frame drawn with the strokes method (screen space, that frame's camera).
   const std::vector<Stroke>& view_strokes() const { return view_strokes_; }
-  const MeshTopology& topology() const { return *topology_; }
+  const MeshTopology& topology() const { return mesh_->topology(); }
+  const std::shared_ptr<const MeshData>& mesh() const { return mesh_; }
   const DrawStyle& style() const { return style_; }
   /// The mesh's bounding sphere, as frames are framed to it.
-  const BoundingSphere& bounds() const { return bounds_; }
+  const BoundingSphere& bounds() const { return mesh_->bounds(); }
 
  private:
   void ensure_framebuffers(int width, int height);
@@ -120,8 +123,7 @@ class Renderer {
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
-  std::shared_ptr<const MeshTopology> topology_;
-  BoundingSphere bounds_;  ///< of the mesh: the surface's pixels lie in its box's screen rectangle
+  std::shared_ptr<const MeshData> mesh_;
   DrawStyle style_;
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
@@ -131,14 +133,11 @@ class Renderer {
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
 
   FeatureLines lines_cache_;
-  std::optional<LineHierarchy>
-      hierarchy_;  ///< output-sensitive extraction, built on the first CPU-lines frame
   HierarchyScratch hierarchy_scratch_;
   Strokes strokes_;
   StrokeScratch stroke_scratch_;
   std::vector<glm::vec4>
       segment_endpoints_;  ///< CPU lines: two clip-space endpoints per segment, kinds in draw order
-  std::optional<MeshCurvature> curvature_;  ///< for suggestive contours and curvature lines, on first use
   DepthRaster stroke_depth_;
   std::vector<float> depth_readback_;
   Image readback_;  ///< the frame as read back (premultiplied, bottom-up), kept between frames

@@ -78,13 +78,12 @@ void Renderer::set_line_uniforms(const GlProgram& program, const FrameSettings& 
 }
 
 void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) {
-  const MeshTopology& t = *topology_;
+  const MeshTopology& t = topology();
   LineParams params;
   params.light = frame.camera.eye_to_mesh(frame.light_eye);
   params.crease_degrees = style_.crease_degrees;
   // The hierarchy is built on the first frame that needs it (the GPU methods never do).
-  if (!hierarchy_) hierarchy_.emplace(t);
-  hierarchy_->extract(t, frame.camera.line_view(), params, lines_cache_, hierarchy_scratch_);
+  mesh_->search().lines(frame.camera.line_view(), params, lines_cache_, hierarchy_scratch_);
 
   // Chains of edges, straight runs as one segment (within a third of a pixel, and a fraction of the depth
   // test's tolerance).
@@ -133,7 +132,7 @@ void Renderer::draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp) 
 }
 
 void Renderer::draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp) {
-  const MeshTopology& t = *topology_;
+  const MeshTopology& t = topology();
   if (!gl_->adjacency_vao_) {
     const std::vector<std::uint32_t> adj = adjacency_indices(t);
     gl_->adjacency_vao_ = GlVertexArray::make();
@@ -204,7 +203,7 @@ void Renderer::draw_stencil_lines(const FrameSettings& frame, const glm::mat4& m
   glStencilFunc(GL_EQUAL, 0, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   glBindVertexArray(gl_->vao_);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology_->face_count()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology().face_count()), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glDisable(GL_POLYGON_OFFSET_LINE);

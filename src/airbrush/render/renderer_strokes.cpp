@@ -36,21 +36,13 @@ void Renderer::read_depth(const Camera& cam, DepthRaster& out) {
 }
 
 void Renderer::draw_strokes(const FrameSettings& frame) {
-  const MeshTopology& t = *topology_;
   const Camera& cam = frame.camera;
   const StrokeLook& sl = style_.strokes;
   StrokeSettings settings = stroke_settings(style_);
   settings.keep_hidden = settings.keep_hidden || frame.keep_hidden_strokes;
-  const StrokeCamera sc = stroke_camera(cam, frame.light_eye);
-
   read_depth(cam, stroke_depth_);
-  if (!hierarchy_) hierarchy_.emplace(t);
-  const bool needs_curvature = settings.kinds[static_cast<std::size_t>(StrokeKind::suggestive)] ||
-                               settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_ridge)] ||
-                               settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_valley)];
-  if (needs_curvature && !curvature_) curvature_ = estimate_curvature(t);
-  build_view_strokes(t, sc, settings, &stroke_depth_, &*hierarchy_, curvature_ ? &*curvature_ : nullptr,
-                     view_strokes_, nullptr, &view_stroke_scratch_);
+  find_view_strokes(*mesh_, cam, frame.light_eye, settings, &stroke_depth_, SearchMethod::hierarchy,
+                    view_strokes_, nullptr, &view_stroke_scratch_);
   if (frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
 
   // Every stroke's strip, kind by kind in draw order, into one buffer.
@@ -60,7 +52,7 @@ void Renderer::draw_strokes(const FrameSettings& frame) {
   std::size_t kind_begin[kStrokeKindCount + 1] = {};
   std::size_t order = 0;
   for (StrokeKind k : kStrokeDrawOrder) {
-    const StrokeStyle style = stroke_style(style_, k, -(cam.view * glm::vec4(bounds_.center, 1.0f)).z);
+    const StrokeStyle style = stroke_style(style_, k, -(cam.view * glm::vec4(bounds().center, 1.0f)).z);
     kind_begin[order] = counts.size();
     StrokeStyle hidden = style;  // hidden parts, when drawn: faint
     hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;

@@ -161,10 +161,13 @@ TEST(CliBatch, BadLinesAreReportedAndTheOthersGoOn) {
       {R"({"mesh": "builtin:cube", "out": "o.txt"})", "unsupported output format"},
       {R"({"mesh": "builtin:cube", "ortho": 1, "out": "o.png"})", "ortho: a flag"},
       {R"({"mesh": "builtin:cube", "fov": true, "out": "o.png"})", "fov: expected a value"},
-      {R"({"mesh": "builtin:cube", "fov": 500, "out": "o.png"})", "--fov"},
+      {R"({"mesh": "builtin:cube", "fov": 500, "out": "o.png"})", ": fov: must be from 1 to 170"},
+      {R"({"mesh": "builtin:cube", "fov": "nan", "out": "o.png"})", ": fov: must be from 1 to 170"},
+      {R"({"mesh": "builtin:cube", "margin": "nan", "out": "o.png"})", ": margin: must be from 0 to 10"},
+      {R"({"mesh": "builtin:cube", "view_dir": [0, 0, 0], "out": "o.png"})", ": view_dir: must not be zero"},
       {R"({"mesh": "builtin:cube", "repeat": 3, "out": "o.png"})", "repeat: not for batch jobs"},
       {R"({"mesh": "builtin:cube", "size": {"w": 4}, "out": "o.png"})", "size: expected a string"},
-      {R"({"mesh": "builtin:cube", "turntable": 4, "frames": "3:9", "out": "o.png"})", "--frames"},
+      {R"({"mesh": "builtin:cube", "turntable": 4, "frames": "3:9", "out": "o.png"})", ": frames: frame 9"},
       {R"([1, 2])", "expected a JSON object"},
   };
   std::string text = R"({"mesh": "builtin:cube", "size": "40x48", "out": "first.png"})"

@@ -1,0 +1,53 @@
+#include "airbrush/lines/mesh_data.h"
+
+namespace airbrush {
+
+MeshData::MeshData(MeshTopology topology, std::string name)
+    : topology_(std::move(topology)), name_(std::move(name)), bounds_(bounding_sphere(topology_.positions)) {}
+
+MeshData::MeshData(LoadedMesh loaded, std::string name)
+    : MeshData(std::move(loaded.topology), std::move(name)) {
+  load_ms_ = loaded.load_ms, topology_ms_ = loaded.topology_ms;
+}
+
+const MeshCurvature& MeshData::curvature() const {
+  std::call_once(curvature_once_, [this] {
+    curvature_.emplace(estimate_curvature(topology_));
+    curvature_built_.store(true, std::memory_order_release);
+  });
+  return *curvature_;
+}
+
+const LineHierarchy& MeshData::hierarchy() const {
+  std::call_once(hierarchy_once_, [this] {
+    hierarchy_.emplace(topology_);
+    hierarchy_built_.store(true, std::memory_order_release);
+  });
+  return *hierarchy_;
+}
+
+bool MeshData::has_hierarchy() const {
+  return hierarchy_built_.load(std::memory_order_acquire);
+}
+
+LineSearch MeshData::search(SearchMethod method) const {
+  return LineSearch(topology_, method == SearchMethod::hierarchy ? &hierarchy() : nullptr);
+}
+
+std::size_t MeshData::memory_bytes() const {
+  std::size_t bytes = topology_.memory_bytes();
+  // Only what is built; a built piece never changes.
+  if (has_hierarchy()) bytes += hierarchy_->memory_bytes();
+  if (curvature_built_.load(std::memory_order_acquire)) bytes += curvature_->memory_bytes();
+  return bytes;
+}
+
+std::shared_ptr<const MeshData> make_mesh_data(MeshTopology topology, std::string name) {
+  return std::make_shared<const MeshData>(std::move(topology), std::move(name));
+}
+
+std::shared_ptr<const MeshData> load_mesh_data(const std::string& path, const TopologyOptions& options) {
+  return std::make_shared<const MeshData>(load_topology(path, options), path);
+}
+
+}  // namespace airbrush
