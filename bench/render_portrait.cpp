@@ -58,8 +58,8 @@ void BM_DragonFullLookVsBare(benchmark::State& state) {
   state.counters["bare_ms"] = b * 1e3;
   state.counters["ratio_to_bare"] = f / b;
   render(full);
-  state.counters["strokes"] = static_cast<double>(s->portrait.renderer().stats().strokes_drawn);
-  state.counters["stroke_points"] = static_cast<double>(s->portrait.renderer().stats().stroke_points);
+  state.counters["strokes"] = static_cast<double>(s->portrait.stats().strokes_drawn);
+  state.counters["stroke_points"] = static_cast<double>(s->portrait.stats().stroke_points);
 }
 BENCHMARK(BM_DragonFullLookVsBare)->Iterations(5)->Unit(benchmark::kMillisecond);
 

@@ -15,49 +15,23 @@ namespace {
 /// --stats / --repeat: renders the first frame N times after a warm-up and prints the timing JSON.
 void run_timed(const RenderJob& job) {
   RenderSession session;
-  FrameSettings frame;
-  Renderer& renderer = session.prepare(job, job.frames.first, frame);
-  const std::vector<std::string> files = job.outputs();
-  // A vector drawing is timed whole: the render, its strokes as paths, and the file written.
-  auto export_vector = [&] {
-    const VectorDrawing drawing = render_vector_drawing(renderer, frame, job.vector, job.embed_shading);
-    write_vector_file(drawing, files.front());
-    return pen_travel(drawing);
-  };
-  PenTravel pen;
-  if (job.vector_output)
-    export_vector();
-  else
-    renderer.render(frame);  // warm-up: shader compilation, uploads
   const int n = std::max(job.options.repeat, 1);
-  std::vector<double> times;
-  Image last;
-  for (int i = 0; i < n; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (job.vector_output)
-      pen = export_vector();
-    else
-      last = renderer.render(frame);
-    times.push_back(ms_since(t0));
-  }
-  if (!files.empty() && !job.vector_output) write_image(last, files.front());
-  nlohmann::json vector;
-  if (job.vector_output)
-    vector = {{"vector_strokes", vector_strokes_name(job.vector.strokes)},
-              {"paths", pen.paths},
-              {"pen_up_px", pen.pen_up_px},
-              {"pen_down_px", pen.pen_down_px}};
-  nlohmann::json stats = {{"frame_ms_median", median(times)},
+  const FrameTiming timing = session.time(job, n);
+  nlohmann::json stats = {{"frame_ms_median", median(timing.frame_ms)},
                           {"frames", n},
                           {"width", job.view.width},
                           {"height", job.view.height},
                           {"triangles", session.mesh().topology().face_count()},
-                          {"lines", renderer.stats().lines_drawn},
-                          {"line_segments", renderer.stats().segments_drawn},
+                          {"lines", timing.stats.lines_drawn},
+                          {"line_segments", timing.stats.segments_drawn},
                           {"line_method", line_method_name(job.method)},
                           {"bare", job.options.bare},
                           {"gl", session.gl().description()}};
-  if (job.vector_output) stats.update(vector);
+  if (job.vector_output)
+    stats.update({{"vector_strokes", vector_strokes_name(job.vector.strokes)},
+                  {"paths", timing.pen.paths},
+                  {"pen_up_px", timing.pen.pen_up_px},
+                  {"pen_down_px", timing.pen.pen_down_px}});
   print_json(stats);
 }
 

@@ -151,11 +151,19 @@ PortraitRequest RenderJob::request(int index) const {
   return r;
 }
 
-Renderer& RenderSession::prepare(const RenderJob& job, int index, FrameSettings& frame) {
+FrameTiming RenderSession::time(const RenderJob& job, int frames) {
   load_look(job);  // first: a bad look is reported before a large mesh is loaded
   use_mesh(job);
-  frame = portrait_.prepare(mesh_, look_, job.request(index));
-  return portrait_.renderer();
+  const std::vector<std::string> files = job.outputs();
+  const PortraitRequest request = job.request(job.frames.first);
+  if (job.vector_output)
+    return portrait_.time_vector(mesh_, look_, request, job.vector, job.embed_shading, frames,
+                                 [&](const VectorDrawing& drawing) {
+                                   if (!files.empty()) write_vector_file(drawing, files.front());
+                                 });
+  FrameTiming timing = portrait_.time_frames(mesh_, look_, request, frames, frame_);
+  if (!files.empty()) write_image(frame_, files.front());
+  return timing;
 }
 
 RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
@@ -175,8 +183,8 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
       if (!file.empty()) write_image(frame_, file);
     }
     ++result.frames;
-    result.lines = portrait_.renderer().stats().lines_drawn;
-    result.segments = portrait_.renderer().stats().segments_drawn;
+    result.lines = portrait_.stats().lines_drawn;
+    result.segments = portrait_.stats().segments_drawn;
     if (on_frame) on_frame();
   }
   result.triangles = mesh_ ? mesh_->topology().face_count() : 0;

@@ -75,8 +75,9 @@ class RenderSession {
   /// Renders the job's frames and writes each atomically; `on_frame` is called after each. Throws Error.
   Result run(const RenderJob& job, const std::function<void()>& on_frame = {});
 
-  /// Prepares the job's renderer and its frame settings for frame `index` without rendering, for timing.
-  Renderer& prepare(const RenderJob& job, int index, FrameSettings& frame);
+  /// Renders the job's first frame once to warm up, then `frames` times, timing each (`--stats`); the last
+  /// picture is written to the job's output (a vector drawing is written every frame, as part of its time).
+  FrameTiming time(const RenderJob& job, int frames);
 
   const MeshData& mesh() const { return *mesh_; }
   /// How often a mesh, a look and a map were loaded or built (not reused from the previous job).

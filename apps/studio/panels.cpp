@@ -315,7 +315,7 @@ void StudioApp::draw_status_bar(double frame_ms) {
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(w), kStatusBarHeight), ImGuiCond_Always);
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  const FrameStats& s = (drew_preview_ ? stand_in_portrait_ : portrait_)->renderer().stats();
+  const FrameStats& s = (drew_preview_ ? stand_in_portrait_ : portrait_)->stats();
   if (drew_preview_)
     ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", frame_ms,
                 stand_in_->topology().face_count(), mesh_->topology().face_count(), doc_.mesh.c_str());

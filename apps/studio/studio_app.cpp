@@ -25,6 +25,7 @@
 #include "airbrush/geometry/simplify.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
+#include "airbrush/image/srgb8.h"
 #include "airbrush/look/look_map.h"
 #include "airbrush/shading/region_placement.h"
 #include "airbrush/shading/regions_builder.h"
@@ -276,10 +277,7 @@ void StudioApp::redo() {
 
 void StudioApp::upload_preview(GLuint& texture, const Image& image) {
   std::vector<std::uint8_t> px(image.pixels.size() * 4);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(image.pixels[i][k]);
-    px[4 * i + 3] = static_cast<std::uint8_t>(std::clamp(image.pixels[i].w, 0.0f, 1.0f) * 255.0f + 0.5f);
-  }
+  pack_srgb8(image, px.data());
   if (!texture) glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

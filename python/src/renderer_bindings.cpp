@@ -6,8 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "airbrush/core/error.h"
-#include "airbrush/core/parallel.h"
-#include "airbrush/image/color.h"
+#include "airbrush/image/srgb8.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
 #include "bindings.h"
@@ -48,15 +47,7 @@ class PyRenderer {
       // linear: a fresh one, handed to NumPy.
       portrait_.render_into(mesh.data, base, request, linear ? image : frame_,
                             matcap_map ? &*matcap_map : nullptr);
-      if (px)
-        parallel_for_ranges(
-            std::size_t(0), frame_.pixels.size(), 1 << 16, [&](std::size_t lo, std::size_t hi) {
-              for (std::size_t i = lo; i < hi; ++i) {  // as the PNG writer encodes
-                const glm::vec4& c = frame_.pixels[i];
-                for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(c[k]);
-                px[4 * i + 3] = static_cast<std::uint8_t>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
-              }
-            });
+      if (px) pack_srgb8(frame_, px);  // as the PNG writer encodes
     }
     if (srgb) return std::move(*srgb);
     return array_of(std::move(image));  // the rendered pixels themselves

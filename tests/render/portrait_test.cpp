@@ -51,12 +51,12 @@ TEST(PortraitRenderer, KeepsTheMeshAndTheMapWhileFramesShareThem) {
   Look look = default_look();
   Image frame;
   portrait.render_into(torus, look, request, frame);
-  Renderer* const first = &portrait.renderer();
+  EXPECT_EQ(portrait.meshes_uploaded(), 1);
   for (const float degrees : {30.0f, 60.0f, 90.0f}) {
     request.turntable_degrees = degrees;
     portrait.render_into(torus, look, request, frame);
   }
-  EXPECT_EQ(&portrait.renderer(), first) << "one upload of the mesh for a turntable";
+  EXPECT_EQ(portrait.meshes_uploaded(), 1) << "one upload of the mesh for a turntable";
   EXPECT_EQ(portrait.maps_built(), 1) << "and one map";
   look.line(LineKind::ridge).width += 1.0f;  // a line style is not what the map is made from
   portrait.render_into(torus, look, request, frame);
@@ -65,8 +65,8 @@ TEST(PortraitRenderer, KeepsTheMeshAndTheMapWhileFramesShareThem) {
   portrait.render_into(torus, look, request, frame);
   EXPECT_EQ(portrait.maps_built(), 2);
   portrait.render_into(cube, look, request, frame);
-  EXPECT_EQ(portrait.renderer().topology().face_count(), cube->topology().face_count())
-      << "another mesh, uploaded";
+  EXPECT_EQ(portrait.meshes_uploaded(), 2) << "another mesh, uploaded";
+  EXPECT_EQ(portrait.mesh(), cube);
   EXPECT_EQ(portrait.maps_built(), 2) << "with the same map";
 }
 

@@ -10,7 +10,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/json_object.h"
 #include "airbrush/core/limits.h"
-#include "airbrush/geometry/mesh_readers.h"
+#include "airbrush/geometry/internal/mesh_readers.h"
 
 namespace airbrush::detail {
 namespace {

@@ -11,7 +11,7 @@
 #include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/core/read_file.h"
-#include "airbrush/geometry/mesh_readers.h"
+#include "airbrush/geometry/internal/mesh_readers.h"
 #include "airbrush/geometry/procedural.h"
 
 namespace airbrush {

@@ -4,8 +4,8 @@
 #include <tiny_obj_loader.h>
 
 #include "airbrush/core/error.h"
-#include "airbrush/geometry/mesh_readers.h"
-#include "text_scanner.h"
+#include "airbrush/geometry/internal/mesh_readers.h"
+#include "airbrush/geometry/internal/text_scanner.h"
 
 #include <cmath>
 

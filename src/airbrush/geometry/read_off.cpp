@@ -6,8 +6,8 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
-#include "airbrush/geometry/mesh_readers.h"
-#include "text_scanner.h"
+#include "airbrush/geometry/internal/mesh_readers.h"
+#include "airbrush/geometry/internal/text_scanner.h"
 
 namespace airbrush::detail {
 namespace {

@@ -7,7 +7,7 @@
 #include <assimp/Importer.hpp>
 
 #include "airbrush/core/error.h"
-#include "airbrush/geometry/mesh_readers.h"
+#include "airbrush/geometry/internal/mesh_readers.h"
 
 namespace airbrush::detail {
 namespace {

@@ -17,6 +17,7 @@
 #include "airbrush/core/file_kind.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/image/color.h"
+#include "airbrush/image/srgb8.h"
 
 namespace airbrush {
 namespace {
@@ -149,11 +150,7 @@ Image read_image(const std::string& path) {
 
 std::string encode_png_srgb(const Image& image, const std::string& where) {
   std::vector<png_byte> px(image.pixels.size() * 4);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const glm::vec4& c = image.pixels[i];
-    for (int k = 0; k < 3; ++k) px[4 * i + k] = linear_to_srgb8(c[k]);
-    px[4 * i + 3] = static_cast<png_byte>(std::lround(std::clamp(c.w, 0.0f, 1.0f) * 255.0f));
-  }
+  pack_srgb8(image, px.data());
   return encode_png(px, image.width, image.height, where);
 }
 

@@ -1,4 +1,4 @@
-#include "airbrush/render/gl_program.h"
+#include "airbrush/render/internal/gl_program.h"
 
 #include <string>
 

@@ -1,5 +1,7 @@
 #include "airbrush/render/portrait.h"
 
+#include <chrono>
+
 #include <glm/geometric.hpp>
 
 #include "airbrush/core/error.h"
@@ -51,6 +53,7 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshData>& m
     mesh_.reset();
     renderer_ = std::make_unique<Renderer>(mesh);
     mesh_ = mesh;
+    ++meshes_uploaded_;
     given_version_.reset();
     if (map_key_) renderer_->set_map(map_);  // the map does not depend on the mesh
   }
@@ -102,6 +105,54 @@ VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshDa
                                               bool embed_shading, GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
   return render_vector_drawing(*renderer_, frame, options, embed_shading);
+}
+
+const FrameStats& PortraitRenderer::stats() const {
+  static const FrameStats none;
+  return renderer_ ? renderer_->stats() : none;
+}
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+FrameTiming PortraitRenderer::time_frames(const std::shared_ptr<const MeshData>& mesh, const Look& look,
+                                          const PortraitRequest& request, int frames, Image& out) {
+  const FrameSettings frame = prepare(mesh, look, request);
+  renderer_->render_into(frame, out);  // warm-up: shader compilation, uploads
+  FrameTiming timing;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer_->render_into(frame, out);
+    timing.frame_ms.push_back(ms_since(start));
+  }
+  timing.stats = renderer_->stats();
+  return timing;
+}
+
+FrameTiming PortraitRenderer::time_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
+                                          const PortraitRequest& request, const VectorOptions& options,
+                                          bool embed_shading, int frames,
+                                          const std::function<void(const VectorDrawing&)>& write) {
+  const FrameSettings frame = prepare(mesh, look, request);
+  FrameTiming timing;
+  auto export_once = [&] {
+    const VectorDrawing drawing = render_vector_drawing(*renderer_, frame, options, embed_shading);
+    write(drawing);
+    timing.pen = pen_travel(drawing);
+  };
+  export_once();  // warm-up
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    export_once();
+    timing.frame_ms.push_back(ms_since(start));
+  }
+  timing.stats = renderer_->stats();
+  return timing;
 }
 
 }  // namespace airbrush

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,13 @@ struct GivenMap {
   GivenMap(const SphereMap& map, std::uint64_t version) : map(&map), version(version) {}
 };
 
+/// How long each of several frames took, and what the last one drew.
+struct FrameTiming {
+  std::vector<double> frame_ms;  ///< each timed frame, in order
+  FrameStats stats;              ///< the last frame's
+  PenTravel pen;                 ///< a vector drawing's: the last frame's pen travel
+};
+
 /// `look` as `request` draws it: with request.matcap, that image (orthographic, its disk found) as the
 /// shading source; with request.background, that background.
 Look requested_look(Look look, const PortraitRequest& request);
@@ -88,8 +96,22 @@ class PortraitRenderer {
                               const PortraitRequest& request, const VectorOptions& options,
                               bool embed_shading, GivenMap map = {});
 
-  /// The renderer of the last prepared mesh (valid after prepare).
-  Renderer& renderer() { return *renderer_; }
+  /// What the last frame drew (Renderer::stats).
+  const FrameStats& stats() const;
+  /// How often a mesh was uploaded (not reused from the call before).
+  int meshes_uploaded() const { return meshes_uploaded_; }
+  /// The mesh of the last call (null before the first).
+  const std::shared_ptr<const MeshData>& mesh() const { return mesh_; }
+
+  /// Renders `request` once to warm up (shaders compiled, the mesh and map uploaded), then `frames` times
+  /// more, timing each; the last picture goes into `out` (`airbrush render --stats`).
+  FrameTiming time_frames(const std::shared_ptr<const MeshData>& mesh, const Look& look,
+                          const PortraitRequest& request, int frames, Image& out);
+  /// The same for a vector drawing: each frame rendered, turned into paths and handed to `write` (a file
+  /// written), all of it timed.
+  FrameTiming time_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
+                          const PortraitRequest& request, const VectorOptions& options, bool embed_shading,
+                          int frames, const std::function<void(const VectorDrawing&)>& write);
   /// The renderer's own context, made if it is not yet (PortraitContext::own_headless only; else Error).
   const HeadlessGl& gl();
   /// How often a map was built (not reused).
@@ -108,7 +130,7 @@ class PortraitRenderer {
   };
   std::optional<MapKey> map_key_;  ///< what map_ (the renderer's map) was made from; none: unknown
   std::optional<std::uint64_t> given_version_;  ///< the version of the given map the renderer has
-  int maps_built_ = 0;
+  int maps_built_ = 0, meshes_uploaded_ = 0;
 };
 
 }  // namespace airbrush

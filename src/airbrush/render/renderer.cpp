@@ -1,6 +1,4 @@
 #include "airbrush/render/renderer.h"
-#include "airbrush/core/parallel.h"
-#include "airbrush/render/renderer_gl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,47 +10,32 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
+#include "airbrush/core/parallel.h"
 #include "airbrush/image/blur.h"
 #include "airbrush/look/look.h"
+#include "airbrush/render/internal/line_passes.h"
+#include "airbrush/render/internal/renderer_gl.h"
 #include "airbrush/shaders/bare_fs_glsl.h"
-#include "airbrush/shaders/composite_fs_glsl.h"
-#include "airbrush/shaders/gpu_lines_gs_glsl.h"
-#include "airbrush/shaders/gpu_lines_vs_glsl.h"
-#include "airbrush/shaders/line_common_glsl.h"
-#include "airbrush/shaders/line_fs_glsl.h"
-#include "airbrush/shaders/line_vs_glsl.h"
 #include "airbrush/shaders/present_fs_glsl.h"
 #include "airbrush/shaders/present_vs_glsl.h"
 #include "airbrush/shaders/shade_fs_glsl.h"
-#include "airbrush/shaders/stencil_fs_glsl.h"
-#include "airbrush/shaders/stencil_vs_glsl.h"
-#include "airbrush/shaders/stroke_composite_fs_glsl.h"
-#include "airbrush/shaders/stroke_fs_glsl.h"
-#include "airbrush/shaders/stroke_vs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
 
 namespace airbrush {
 
 Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
-    : mesh_(std::move(mesh)), style_(default_look()), gl_(std::make_unique<Gl>()) {
-  const std::string line_vs = std::string(k_line_common_glsl) + k_line_vs_glsl;
-  const std::string gs = std::string(k_line_common_glsl) + k_gpu_lines_gs_glsl;
-  gl_->surface_ = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
-  gl_->bare_ = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
-  gl_->lines_ = GlProgram("lines", line_vs.c_str(), k_line_fs_glsl);
-  gl_->gpu_lines_ = GlProgram("gpu_lines", k_gpu_lines_vs_glsl, k_line_fs_glsl, gs.c_str());
-  gl_->stencil_ = GlProgram("stencil", k_stencil_vs_glsl, k_stencil_fs_glsl);
-  gl_->present_ = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
-  gl_->shade_ = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
-  gl_->composite_ = GlProgram("composite", k_present_vs_glsl, k_composite_fs_glsl);
-  gl_->stroke_program_ = GlProgram("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl);
-  gl_->stroke_composite_ = GlProgram("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl);
-  gl_->present_vao_ = GlVertexArray::make();
+    : mesh_(std::move(mesh)), style_(default_look()), gl_(std::make_unique<RendererGl>()) {
+  RendererGl& gl = *gl_;
+  gl.surface = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
+  gl.bare = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
+  gl.present = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
+  gl.shade = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
+  gl.present_vao = GlVertexArray::make();
 
   const MeshTopology& t = mesh_->topology();
-  gl_->vao_ = GlVertexArray::make();
-  glBindVertexArray(gl_->vao_);
+  gl.mesh_vao = GlVertexArray::make();
+  glBindVertexArray(gl.mesh_vao);
   const auto upload_attribute = [](GLuint location, GlBuffer& buffer, const std::vector<glm::vec3>& data) {
     buffer = GlBuffer::make();
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
@@ -60,36 +43,15 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
     glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(location);
   };
-  upload_attribute(0, gl_->positions_, t.positions);
-  upload_attribute(1, gl_->normals_, t.vertex_normals);
-  gl_->indices_ = GlBuffer::make();
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl_->indices_);
+  upload_attribute(0, gl.positions, t.positions);
+  upload_attribute(1, gl.normals, t.vertex_normals);
+  gl.indices = GlBuffer::make();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl.indices);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
                GL_STATIC_DRAW);
-
-  // CPU lines: no vertex attributes (a core context still needs a vertex array bound); the endpoints go to
-  // a buffer texture.
-  gl_->line_vao_ = GlVertexArray::make();
-  gl_->line_endpoints_ = GlBuffer::make();
-  gl_->line_endpoints_texture_ = GlTexture::make();
-  // Strokes: strips of StripVertex.
-  gl_->stroke_vao_ = GlVertexArray::make();
-  glBindVertexArray(gl_->stroke_vao_);
-  gl_->stroke_vertices_ = GlBuffer::make();
-  glBindBuffer(GL_ARRAY_BUFFER, gl_->stroke_vertices_);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex), nullptr);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
-                        reinterpret_cast<const void*>(offsetof(StripVertex, across)));
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
-                        reinterpret_cast<const void*>(offsetof(StripVertex, warm)));
-  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
-                        reinterpret_cast<const void*>(offsetof(StripVertex, one_sided)));
-  glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
-                        reinterpret_cast<const void*>(offsetof(StripVertex, arc)));
-  for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
   glBindVertexArray(0);
 
-  gl_->map_texture_ = GlTexture::make();
+  gl.map = GlTexture::make();
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ =
@@ -98,9 +60,14 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
 
 Renderer::~Renderer() = default;  // the handles delete their GL objects
 
+const std::vector<Stroke>& Renderer::view_strokes() const {
+  static const std::vector<Stroke> none;
+  return stroke_pass_ ? stroke_pass_->strokes() : none;
+}
+
 void Renderer::set_map(const SphereMap& map) {
   parameterization_ = map.parameterization;
-  glBindTexture(GL_TEXTURE_2D, gl_->map_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->map);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, map.image.width, map.image.height, 0, GL_RGBA, GL_FLOAT,
                map.image.pixels.data());
@@ -140,7 +107,7 @@ void attach_new_texture(GLuint fbo, GLenum attachment, GLuint texture, GLenum fo
 }  // namespace
 
 void Renderer::ensure_framebuffers(int width, int height) {
-  if (width == fb_width_ && height == fb_height_ && gl_->msaa_fbo_) return;
+  if (width == fb_width_ && height == fb_height_ && gl_->msaa_fbo) return;
   // What this context can make, asked before allocating anything (the CLI's own limit is lower still).
   GLint max_texture = 0, max_renderbuffer = 0, max_viewport[2] = {0, 0};
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
@@ -151,31 +118,31 @@ void Renderer::ensure_framebuffers(int width, int height) {
     throw Error("render size", std::to_string(width) + "x" + std::to_string(height) +
                                    " is more than this OpenGL can make (" + std::to_string(max_side) +
                                    " a side)");
-  if (!gl_->msaa_fbo_) {
-    gl_->msaa_fbo_ = GlFramebuffer::make();
-    gl_->resolve_fbo_ = GlFramebuffer::make();
-    gl_->msaa_color_ = GlRenderbuffer::make();
-    gl_->msaa_depth_ = GlRenderbuffer::make();
-    gl_->resolve_color_ = GlTexture::make();
-    gl_->depth_fbo_ = GlFramebuffer::make();
-    gl_->depth_texture_ = GlTexture::make();
-    gl_->normals_fbo_ = GlFramebuffer::make();
-    gl_->normals_texture_ = GlTexture::make();
+  if (!gl_->msaa_fbo) {
+    gl_->msaa_fbo = GlFramebuffer::make();
+    gl_->resolve_fbo = GlFramebuffer::make();
+    gl_->msaa_color = GlRenderbuffer::make();
+    gl_->msaa_depth = GlRenderbuffer::make();
+    gl_->resolve_color = GlTexture::make();
+    gl_->depth_fbo = GlFramebuffer::make();
+    gl_->depth_texture = GlTexture::make();
+    gl_->normals_fbo = GlFramebuffer::make();
+    gl_->normals_texture = GlTexture::make();
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_color);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA16F, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_color);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
   check_framebuffer("multisampled");
-  attach_new_texture(gl_->resolve_fbo_, GL_COLOR_ATTACHMENT0, gl_->resolve_color_, GL_RGBA16F, width, height,
+  attach_new_texture(gl_->resolve_fbo, GL_COLOR_ATTACHMENT0, gl_->resolve_color, GL_RGBA16F, width, height,
                      GL_LINEAR, "resolve");
-  attach_new_texture(gl_->depth_fbo_, GL_DEPTH_STENCIL_ATTACHMENT, gl_->depth_texture_, GL_DEPTH24_STENCIL8,
+  attach_new_texture(gl_->depth_fbo, GL_DEPTH_STENCIL_ATTACHMENT, gl_->depth_texture, GL_DEPTH24_STENCIL8,
                      width, height, GL_NEAREST, "depth");
-  attach_new_texture(gl_->normals_fbo_, GL_COLOR_ATTACHMENT0, gl_->normals_texture_, GL_RGBA16F, width,
-                     height, GL_NEAREST, "normals");
+  attach_new_texture(gl_->normals_fbo, GL_COLOR_ATTACHMENT0, gl_->normals_texture, GL_RGBA16F, width, height,
+                     GL_NEAREST, "normals");
   fb_width_ = width;
   fb_height_ = height;
 }
@@ -193,7 +160,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   stats_ = {};
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
   glViewport(0, 0, w, h);
   const glm::vec4 clear = frame.bare ? background : glm::vec4(0.0f);
   glClearColor(clear.x, clear.y, clear.z, clear.w);
@@ -207,45 +174,45 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
   draw_surface(frame);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
   if (frame.bare) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     return;
   }
   // Resolve the normals (averaged over each pixel's samples) and the depth (for hidden lines).
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->normals_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->normals_fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
   glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
   shade_surface(frame, background);
 
-  if (!frame.lines || frame.method != LineMethod::strokes) view_strokes_.clear();
-  if (frame.lines) {
-    const glm::mat4 mvp = cam.projection * cam.view;
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
-    switch (frame.method) {
-      case LineMethod::cpu:
-        draw_cpu_lines(frame, mvp);
-        break;
-      case LineMethod::stencil:
-        draw_stencil_lines(frame, mvp);
-        break;
-      case LineMethod::geometry:
-        draw_geometry_lines(frame, mvp);
-        break;
-      case LineMethod::strokes:
-        draw_strokes(frame);
-        break;
-    }
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-  }
+  if (stroke_pass_ && !(frame.lines && frame.method == LineMethod::strokes)) stroke_pass_->clear();
+  if (frame.lines) draw_lines(frame);
   glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::draw_lines(const FrameSettings& frame) {
+  std::unique_ptr<LinePass>& pass = line_passes_[static_cast<std::size_t>(frame.method)];
+  if (!pass) {
+    if (frame.method == LineMethod::strokes) {
+      auto strokes = std::make_unique<StrokePass>(*gl_);
+      stroke_pass_ = strokes.get();
+      pass = std::move(strokes);
+    } else {
+      pass = make_edge_line_pass(frame.method, *gl_);
+    }
+  }
+  const Camera& cam = frame.camera;
+  const LineFrame f{frame, style_, cam.projection * cam.view, cam.eye_to_mesh(frame.light_eye), stats_};
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  pass->draw(*mesh_, f);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
 }
 
 void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
@@ -272,33 +239,27 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   if (p1.x <= p0.x || p1.y <= p0.y) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
-  gl_->shade_.use();
+  gl_->shade.use();
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, gl_->normals_texture_);
+  glBindTexture(GL_TEXTURE_2D, gl_->normals_texture);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, gl_->map_texture_);
-  glUniform1i(gl_->shade_.uniform("u_normals"), 1);
-  glUniform1i(gl_->shade_.uniform("u_map"), 0);
-  glUniform1i(gl_->shade_.uniform("u_parameterization"), static_cast<int>(parameterization_));
-  glUniform1i(gl_->shade_.uniform("u_orthographic"), cam.orthographic);
+  glBindTexture(GL_TEXTURE_2D, gl_->map);
+  glUniform1i(gl_->shade.uniform("u_normals"), 1);
+  glUniform1i(gl_->shade.uniform("u_map"), 0);
+  glUniform1i(gl_->shade.uniform("u_parameterization"), static_cast<int>(parameterization_));
+  glUniform1i(gl_->shade.uniform("u_orthographic"), cam.orthographic);
   const glm::mat4 inverse_projection = glm::inverse(cam.projection);
-  glUniformMatrix4fv(gl_->shade_.uniform("u_inverse_projection"), 1, GL_FALSE,
+  glUniformMatrix4fv(gl_->shade.uniform("u_inverse_projection"), 1, GL_FALSE,
                      glm::value_ptr(inverse_projection));
-  glUniform2f(gl_->shade_.uniform("u_viewport"), float(cam.width), float(cam.height));
-  glUniform4f(gl_->shade_.uniform("u_background"), background.x, background.y, background.z, background.w);
-  draw_full_screen();
+  glUniform2f(gl_->shade.uniform("u_viewport"), float(cam.width), float(cam.height));
+  glUniform4f(gl_->shade.uniform("u_background"), background.x, background.y, background.z, background.w);
+  gl_->draw_full_screen();
   glDisable(GL_SCISSOR_TEST);
-}
-
-void Renderer::draw_full_screen() const {
-  glBindVertexArray(gl_->present_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
-  const GlProgram& program = frame.bare ? gl_->bare_ : gl_->surface_;
+  const GlProgram& program = frame.bare ? gl_->bare : gl_->surface;
   program.use();
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(cam.view));
   glUniformMatrix4fv(program.uniform("u_model_view"), 1, GL_FALSE, glm::value_ptr(cam.view));
@@ -312,7 +273,7 @@ void Renderer::draw_surface(const FrameSettings& frame) {
     glPolygonOffset(1.0f, 2.0f);
   }
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glBindVertexArray(gl_->vao_);
+  glBindVertexArray(gl_->mesh_vao);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology().face_count()), GL_UNSIGNED_INT, nullptr);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -327,7 +288,7 @@ Image Renderer::render(const FrameSettings& frame) {
 void Renderer::render_into(const FrameSettings& frame, Image& out) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
   Image& raw = readback_;  // kept between frames: fresh pages cost more than the copy on some machines
   raw.width = w, raw.height = h;
   raw.pixels.resize(std::size_t(w) * h);
@@ -356,12 +317,12 @@ void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y
   glViewport(x, y, w, h);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  gl_->present_.use();
+  gl_->present.use();
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, gl_->resolve_color_);
-  glUniform1i(gl_->present_.uniform("u_frame"), 0);
-  glUniform3f(gl_->present_.uniform("u_background"), background.x, background.y, background.z);
-  draw_full_screen();
+  glBindTexture(GL_TEXTURE_2D, gl_->resolve_color);
+  glUniform1i(gl_->present.uniform("u_frame"), 0);
+  glUniform3f(gl_->present.uniform("u_background"), background.x, background.y, background.z);
+  gl_->draw_full_screen();
 }
 
 }  // namespace airbrush

@@ -7,6 +7,7 @@
 // surface, so hidden lines are removed), then the image-space blur.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,19 +18,18 @@
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/camera.h"
-#include "airbrush/lines/extract_lines.h"
-#include "airbrush/lines/line_hierarchy.h"
-#include "airbrush/lines/line_strokes.h"
+#include "airbrush/lines/feature_lines.h"
 #include "airbrush/lines/mesh_data.h"
-#include "airbrush/lines/stroke_strips.h"
-#include "airbrush/lines/view_strokes.h"
+#include "airbrush/lines/stroke.h"
 #include "airbrush/look/draw_style.h"
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
 
-class GlProgram;
+struct RendererGl;
+class LinePass;
+class StrokePass;
 
 enum class LineMethod {
   cpu,       ///< feature edges found on the CPU, drawn edge by edge as soft screen-space quads
@@ -100,7 +100,7 @@ class Renderer {
 
   const FrameStats& stats() const { return stats_; }
   /// The strokes of the last frame drawn with the strokes method (screen space, that frame's camera).
-  const std::vector<Stroke>& view_strokes() const { return view_strokes_; }
+  const std::vector<Stroke>& view_strokes() const;
   const MeshTopology& topology() const { return mesh_->topology(); }
   const std::shared_ptr<const MeshData>& mesh() const { return mesh_; }
   const DrawStyle& style() const { return style_; }
@@ -111,15 +111,8 @@ class Renderer {
   void ensure_framebuffers(int width, int height);
   void draw_frame(const FrameSettings& frame);
   void draw_surface(const FrameSettings& frame);
-  /// One triangle covering the viewport, for the full-screen passes (their vertex shader is present_vs).
-  void draw_full_screen() const;
-  void draw_cpu_lines(const FrameSettings& frame, const glm::mat4& mvp);
-  void draw_stencil_lines(const FrameSettings& frame, const glm::mat4& mvp);
-  void draw_geometry_lines(const FrameSettings& frame, const glm::mat4& mvp);
-  void draw_strokes(const FrameSettings& frame);
-  /// The resolved surface depth as eye-space depths, for the strokes' visibility.
-  void read_depth(const Camera& camera, DepthRaster& out);
-  void set_line_uniforms(const GlProgram& program, const FrameSettings& frame, const glm::mat4& mvp);
+  /// Draws the frame's lines with its method's pass (made on the first frame that asks for it).
+  void draw_lines(const FrameSettings& frame);
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
@@ -128,22 +121,12 @@ class Renderer {
   Parameterization parameterization_ = Parameterization::orthographic;
   FrameStats stats_;
 
-  struct Gl;  ///< the OpenGL objects, all owning handles (renderer_gl.h)
-  std::unique_ptr<Gl> gl_;
+  std::unique_ptr<RendererGl> gl_;  ///< the OpenGL objects, all owning handles (internal/renderer_gl.h)
   int fb_width_ = 0, fb_height_ = 0, samples_ = 4;
-
-  FeatureLines lines_cache_;
-  HierarchyScratch hierarchy_scratch_;
-  Strokes strokes_;
-  StrokeScratch stroke_scratch_;
-  std::vector<glm::vec4>
-      segment_endpoints_;  ///< CPU lines: two clip-space endpoints per segment, kinds in draw order
-  DepthRaster stroke_depth_;
-  std::vector<float> depth_readback_;
+  /// One pass per line method, each keeping its own buffers (internal/line_passes.h); made on first use.
+  std::array<std::unique_ptr<LinePass>, kLineMethodNames.size()> line_passes_;
+  StrokePass* stroke_pass_ = nullptr;  ///< line_passes_'s strokes pass, once made
   Image readback_;  ///< the frame as read back (premultiplied, bottom-up), kept between frames
-  std::vector<Stroke> view_strokes_;
-  ViewStrokeScratch view_stroke_scratch_;
-  std::vector<StripVertex> strip_vertices_;
 };
 
 }  // namespace airbrush

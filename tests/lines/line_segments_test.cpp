@@ -1,4 +1,4 @@
-// Strokes: chains of feature edges, straight runs joined, against hand-made polylines and a sphere.
+// LineSegments: chains of feature edges, straight runs joined, against hand-made polylines and a sphere.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,14 +9,14 @@
 
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/lines/extract_lines.h"
-#include "airbrush/lines/line_strokes.h"
+#include "airbrush/lines/line_segments.h"
 
 namespace airbrush {
 namespace {
 
 // Looking down -z at the square [-10, 10]^2 on a 200 x 200 image: 10 pixels per unit.
-StrokeParams top_view(bool perspective = false) {
-  StrokeParams p;
+SegmentParams top_view(bool perspective = false) {
+  SegmentParams p;
   p.view = glm::lookAt(glm::vec3(0, 0, 20), glm::vec3(0), glm::vec3(0, 1, 0));
   p.projection = perspective ? glm::perspective(glm::radians(53.13f), 1.0f, 1.0f, 100.0f)
                              : glm::ortho(-10.0f, 10.0f, -10.0f, 10.0f, 1.0f, 100.0f);
@@ -36,7 +36,7 @@ FeatureLines polyline(std::vector<glm::vec3>& positions, const std::vector<glm::
   return l;
 }
 
-glm::vec2 pixel(const glm::vec4& clip, const StrokeParams& p) {
+glm::vec2 pixel(const glm::vec4& clip, const SegmentParams& p) {
   return glm::vec2(clip) / clip.w * (0.5f * p.viewport);
 }
 
@@ -47,11 +47,11 @@ TEST(LineStrokes, AStraightRunBecomesOneSegmentAndCornersStay) {
   for (int i = 1; i <= 4; ++i) points.push_back({4.0f, float(i), 0.0f});
   const FeatureLines l = polyline(positions, points);
   for (bool perspective : {false, true}) {
-    const StrokeParams p = top_view(perspective);
-    Strokes s;
-    StrokeScratch scratch;
-    build_strokes(l, positions, p, s, scratch);
-    const auto& seg = s.segments[static_cast<std::size_t>(LineKind::boundary)];
+    const SegmentParams p = top_view(perspective);
+    LineSegments s;
+    SegmentScratch scratch;
+    build_segments(l, positions, p, s, scratch);
+    const auto& seg = s.endpoints[static_cast<std::size_t>(LineKind::boundary)];
     ASSERT_EQ(seg.size(), 4u);  // two segments: along x, then up from the corner
     std::vector<glm::vec2> ends;
     for (const glm::vec4& c : seg) ends.push_back(pixel(c, p));
@@ -67,13 +67,13 @@ TEST(LineStrokes, AStraightRunBecomesOneSegmentAndCornersStay) {
   std::vector<glm::vec3> zag;
   for (int i = 0; i <= 10; ++i) zag.push_back({-5.0f + i, (i % 2 ? 0.05f : -0.05f), 0.0f});
   const FeatureLines z = polyline(zig, zag);
-  StrokeParams p = top_view();
-  Strokes s;
-  StrokeScratch scratch;
-  build_strokes(z, zig, p, s, scratch);
+  SegmentParams p = top_view();
+  LineSegments s;
+  SegmentScratch scratch;
+  build_segments(z, zig, p, s, scratch);
   EXPECT_EQ(s.segment_count(), 10u);
   p.tolerance_pixels = 1.2f;
-  build_strokes(z, zig, p, s, scratch);
+  build_segments(z, zig, p, s, scratch);
   EXPECT_EQ(s.segment_count(), 1u);
 }
 
@@ -96,32 +96,32 @@ TEST(LineStrokes, ChainsGoStraightThroughJunctionsAndBreakAtDepthKinksAndBehindT
   // Two straight lines of six edges crossing at a vertex: a chain goes straight through the junction, as a
   // stroke's does, so each line is one segment.
   std::vector<glm::vec3> positions;
-  Strokes s;
-  StrokeScratch scratch;
+  LineSegments s;
+  SegmentScratch scratch;
   FeatureLines l = arms(positions, {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}});
-  build_strokes(l, positions, top_view(), s, scratch);
+  build_segments(l, positions, top_view(), s, scratch);
   EXPECT_EQ(s.segment_count(), 2u);
   // Three straight arms from one vertex, none straight on from another: three segments, none through the
   // junction.
   l = arms(positions, {{1, 0, 0}, {0, 1, 0}, {-1, -1, 0}});
-  build_strokes(l, positions, top_view(), s, scratch);
+  build_segments(l, positions, top_view(), s, scratch);
   EXPECT_EQ(s.segment_count(), 3u);
 
   // Straight on screen, but one vertex is 0.5 nearer the viewer: the run breaks there.
   std::vector<glm::vec3> kink;
   FeatureLines k = polyline(kink, {{-3, 0, 0}, {-2, 0, 0}, {-1, 0, 0}, {0, 0, 0.5f}, {1, 0, 0}, {2, 0, 0}});
-  build_strokes(k, kink, top_view(), s, scratch);
+  build_segments(k, kink, top_view(), s, scratch);
   EXPECT_EQ(s.segment_count(), 4u);  // -3..-1, then each edge next to the raised vertex alone, then 1..2
   // A run through a vertex behind the eye is not joined.
   std::vector<glm::vec3> behind;
   FeatureLines b = polyline(behind, {{0, 0, 30}, {0, 0, 25}, {0, 0, 19}, {0, 0, 10}});
-  build_strokes(b, behind, top_view(true), s, scratch);
+  build_segments(b, behind, top_view(true), s, scratch);
   EXPECT_EQ(s.segment_count(), 3u);
 }
 
 TEST(LineStrokes, ASphereSilhouetteStaysWithinTheToleranceAndCloses) {
   const MeshTopology t = build_topology(make_sphere(48));
-  StrokeParams p;
+  SegmentParams p;
   p.view = glm::lookAt(glm::vec3(0.3f, 0.4f, 4.0f), glm::vec3(0), glm::vec3(0, 1, 0));
   p.projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 10.0f);
   p.viewport = {512.0f, 512.0f};
@@ -129,12 +129,12 @@ TEST(LineStrokes, ASphereSilhouetteStaysWithinTheToleranceAndCloses) {
   LineParams lp;
   lp.light = {1.0f, 0.0f, 0.0f};  // warm on one side, cool on the other
   const FeatureLines lines = extract_lines(t, View::perspective({0.3f, 0.4f, 4.0f}), lp);
-  Strokes s;
-  StrokeScratch scratch;
-  build_strokes(lines, t.positions, p, s, scratch);
+  LineSegments s;
+  SegmentScratch scratch;
+  build_segments(lines, t.positions, p, s, scratch);
   for (LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool}) {
     const auto& edges = lines[kind];
-    const auto& seg = s.segments[static_cast<std::size_t>(kind)];
+    const auto& seg = s.endpoints[static_cast<std::size_t>(kind)];
     ASSERT_FALSE(edges.empty());
     EXPECT_LT(seg.size() / 2, edges.size());
     // Every silhouette vertex lies within the tolerance of some segment.
@@ -152,15 +152,15 @@ TEST(LineStrokes, ASphereSilhouetteStaysWithinTheToleranceAndCloses) {
   // Warm and cool together form closed loops: every segment end meets another segment's end.
   std::map<std::pair<int, int>, int> ends;
   for (LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
-    for (const glm::vec4& c : s.segments[static_cast<std::size_t>(kind)]) {
+    for (const glm::vec4& c : s.endpoints[static_cast<std::size_t>(kind)]) {
       const glm::vec2 q = pixel(c, p) * 1000.0f;
       ++ends[{static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y))}];
     }
   for (const auto& [where, n] : ends) EXPECT_EQ(n % 2, 0) << where.first << "," << where.second;
   // The same again (the scratch reused) gives the same segments.
-  Strokes again;
-  build_strokes(lines, t.positions, p, again, scratch);
-  EXPECT_EQ(again.segments, s.segments);
+  LineSegments again;
+  build_segments(lines, t.positions, p, again, scratch);
+  EXPECT_EQ(again.endpoints, s.endpoints);
 }
 
 }  // namespace

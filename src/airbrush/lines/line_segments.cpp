@@ -1,4 +1,4 @@
-#include "airbrush/lines/line_strokes.h"
+#include "airbrush/lines/line_segments.h"
 #include "airbrush/core/parallel.h"
 #include "airbrush/lines/chains.h"
 
@@ -11,8 +11,8 @@ namespace {
 constexpr std::size_t kMaxEdgesPerSegment = 32;  // bounds the cost of checking a segment's dropped vertices
 
 // Appends the chain's segments: from each kept vertex, as far along as the dropped vertices allow.
-void simplify_chain(const std::vector<glm::vec3>& positions, const StrokeParams& p, const glm::mat4& mvp,
-                    bool orthographic, StrokeScratch::Kind& k, std::vector<glm::vec4>& out) {
+void simplify_chain(const std::vector<glm::vec3>& positions, const SegmentParams& p, const glm::mat4& mvp,
+                    bool orthographic, SegmentScratch::Kind& k, std::vector<glm::vec4>& out) {
   const std::size_t n = k.chain.size();
   k.clip.resize(n);
   k.screen.resize(n);
@@ -53,20 +53,20 @@ void simplify_chain(const std::vector<glm::vec3>& positions, const StrokeParams&
 
 }  // namespace
 
-std::size_t Strokes::segment_count() const {
+std::size_t LineSegments::segment_count() const {
   std::size_t n = 0;
-  for (const auto& s : segments) n += s.size() / 2;
+  for (const auto& s : endpoints) n += s.size() / 2;
   return n;
 }
 
-void build_strokes(const FeatureLines& lines, const std::vector<glm::vec3>& positions,
-                   const StrokeParams& params, Strokes& out, StrokeScratch& scratch) {
+void build_segments(const FeatureLines& lines, const std::vector<glm::vec3>& positions,
+                    const SegmentParams& params, LineSegments& out, SegmentScratch& scratch) {
   const glm::mat4 mvp = params.projection * params.view;
   const bool orthographic = params.projection[3][3] == 1.0f;
   parallel_for(std::size_t{0}, kLineKindCount, [&](std::size_t kind) {
     const std::vector<glm::uvec2>& edges = lines.edges[kind];
-    StrokeScratch::Kind& k = scratch.kinds[kind];
-    std::vector<glm::vec4>& segments = out.segments[kind];
+    SegmentScratch::Kind& k = scratch.kinds[kind];
+    std::vector<glm::vec4>& segments = out.endpoints[kind];
     segments.clear();
     if (edges.empty()) return;
     // The same chains as the strokes': through junctions along the straightest branch.

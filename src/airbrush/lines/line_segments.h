@@ -1,4 +1,4 @@
-// line_strokes: feature lines made ready to draw. Each kind's edges are joined into chains by chain_edges
+// line_segments: feature lines made ready to draw. Each kind's edges are joined into chains by chain_edges
 // (as the strokes' are: through the vertices that exactly two edges of the kind share, and at a junction
 // along the straightest branch), and every run of edges that looks straight from the camera becomes one
 // segment. On a dense mesh, where edges are a pixel or two long on screen, that is a
@@ -19,7 +19,7 @@
 
 namespace airbrush {
 
-struct StrokeParams {
+struct SegmentParams {
   glm::mat4 view{1.0f};        ///< mesh to eye space
   glm::mat4 projection{1.0f};  ///< eye to clip space
   glm::vec2 viewport{1.0f};    ///< pixels
@@ -29,14 +29,14 @@ struct StrokeParams {
   float depth_tolerance = 1e-3f;
 };
 
-struct Strokes {
-  /// segments[kind]: clip-space endpoints, two per segment, chain by chain.
-  std::array<std::vector<glm::vec4>, kLineKindCount> segments;
+struct LineSegments {
+  /// endpoints[kind]: clip-space endpoints, two per segment, chain by chain.
+  std::array<std::vector<glm::vec4>, kLineKindCount> endpoints;
   std::size_t segment_count() const;
 };
 
 /// Scratch buffers reused across calls, one set per kind.
-struct StrokeScratch {
+struct SegmentScratch {
   struct Kind {
     std::vector<EdgeChain> chains;     ///< the kind's chains
     std::vector<std::uint32_t> chain;  ///< the vertices of the chain being simplified (a loop closed)
@@ -49,7 +49,7 @@ struct StrokeScratch {
 /// Joins and simplifies `lines` (whose vertex indices index `positions`) for the camera of `params`. Every
 /// edge is covered: a segment replaces a run of edges only where each vertex it drops lies within the
 /// tolerances, and never across a vertex behind the eye. Kinds in parallel; deterministic.
-void build_strokes(const FeatureLines& lines, const std::vector<glm::vec3>& positions,
-                   const StrokeParams& params, Strokes& out, StrokeScratch& scratch);
+void build_segments(const FeatureLines& lines, const std::vector<glm::vec3>& positions,
+                    const SegmentParams& params, LineSegments& out, SegmentScratch& scratch);
 
 }  // namespace airbrush

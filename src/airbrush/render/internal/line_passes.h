@@ -1,0 +1,81 @@
+// The line methods of Renderer, one class each, owning what it keeps between frames (its programs, buffers
+// and scratch). Each draws its lines over the shaded frame. Internal to the renderer.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "airbrush/lines/depth_raster.h"
+#include "airbrush/lines/mesh_data.h"
+#include "airbrush/lines/stroke.h"
+#include "airbrush/lines/stroke_strips.h"
+#include "airbrush/lines/view_strokes.h"
+#include "airbrush/render/internal/renderer_gl.h"
+#include "airbrush/render/renderer.h"
+
+namespace airbrush {
+
+/// What one frame's lines are drawn with.
+struct LineFrame {
+  const FrameSettings& frame;
+  const DrawStyle& style;
+  glm::mat4 mvp;    ///< mesh to clip space
+  glm::vec3 light;  ///< towards the key light in mesh coordinates, unit (converted once a frame)
+  FrameStats& stats;
+};
+
+class LinePass {
+ public:
+  explicit LinePass(const RendererGl& gl) : gl_(gl) {}
+  virtual ~LinePass() = default;
+  LinePass(const LinePass&) = delete;
+  LinePass& operator=(const LinePass&) = delete;
+
+  /// Draws the lines of `mesh` over the shaded frame: the resolve framebuffer is bound, premultiplied
+  /// blending on, depth writes off; the surface's resolved depth is in gl.depth_texture.
+  virtual void draw(const MeshData& mesh, const LineFrame& f) = 0;
+
+ protected:
+  const RendererGl& gl_;
+};
+
+/// The pass of `method` (cpu, stencil or geometry; strokes have StrokePass).
+std::unique_ptr<LinePass> make_edge_line_pass(LineMethod method, const RendererGl& gl);
+
+/// The strokes method: the view's strokes found on the CPU (find_view_strokes) against the surface's
+/// read-back depth, each drawn as one soft strip into its kind's layer (MAX blending, so nothing is covered
+/// twice), each layer then laid over the frame in draw order.
+class StrokePass : public LinePass {
+ public:
+  explicit StrokePass(const RendererGl& gl);
+  void draw(const MeshData& mesh, const LineFrame& f) override;
+  /// The strokes of the last frame (screen space, that frame's camera).
+  const std::vector<Stroke>& strokes() const { return strokes_; }
+  void clear() { strokes_.clear(); }
+
+ private:
+  /// The resolved surface depth as eye-space depths, for the strokes' visibility.
+  void read_depth(const Camera& camera);
+  /// Each stroke's strip, kind by kind in draw order, into strip_vertices_; their draws into firsts_ and
+  /// counts_, kind k's from kind_begin_[k].
+  void build_strips(const LineFrame& f, const BoundingSphere& bounds);
+  /// Kind `order`'s layer drawn and laid over the frame.
+  void draw_layer(const LineFrame& f, std::size_t order);
+
+  GlProgram program_, composite_;
+  GlVertexArray vao_;
+  GlBuffer vertices_;
+  DepthRaster depth_;
+  std::vector<float> depth_readback_;
+  std::vector<Stroke> strokes_;
+  ViewStrokeScratch scratch_;
+  std::vector<StripVertex> strip_vertices_;
+  std::vector<GLint> firsts_;
+  std::vector<GLsizei> counts_;
+  std::size_t kind_begin_[kStrokeKindCount + 1] = {};
+};
+
+}  // namespace airbrush

@@ -1,0 +1,35 @@
+// RendererGl: the OpenGL objects of a Renderer's surface and frame (the mesh's buffers, the map, the
+// framebuffers and the programs of the passes that every frame runs), every one an owning handle; the line
+// methods keep their own (line_passes.h). Internal to the renderer's sources, so that renderer.h includes no
+// GL header.
+#pragma once
+
+#include "airbrush/render/internal/gl_program.h"
+
+namespace airbrush {
+
+struct RendererGl {
+  GlProgram surface, bare, shade, present;
+  GlVertexArray present_vao;  ///< no attributes: one triangle over the viewport (present_vs)
+  GlVertexArray mesh_vao;     ///< positions (0) and normals (1), indexed by `indices`
+  GlBuffer positions, normals, indices;
+  GlTexture map;
+  GlFramebuffer msaa_fbo, resolve_fbo;
+  GlRenderbuffer msaa_color, msaa_depth;
+  GlTexture resolve_color;
+  GlFramebuffer depth_fbo;  ///< the surface's depth, resolved, for hidden-line removal
+  GlTexture depth_texture;
+  /// The surface's normals, averaged over each pixel's samples; once the surface is shaded, a scratch layer
+  /// for the line methods (the stencil method's resolved lines, a stroke kind's coverage).
+  GlFramebuffer normals_fbo;
+  GlTexture normals_texture;
+
+  /// One triangle covering the viewport, for the full-screen passes (their vertex shader is present_vs).
+  void draw_full_screen() const {
+    glBindVertexArray(present_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+  }
+};
+
+}  // namespace airbrush

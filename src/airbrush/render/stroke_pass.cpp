@@ -1,0 +1,154 @@
+// The strokes line method (StrokePass): the lines of the view chained into strokes on the CPU, their
+// visibility sampled against the surface's resolved depth, each drawn as one soft strip into its kind's layer
+// (MAX blending, so nothing is covered twice), each layer then laid over the frame in draw order.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "airbrush/look/look_strokes.h"
+#include "airbrush/render/internal/line_passes.h"
+#include "airbrush/shaders/present_vs_glsl.h"
+#include "airbrush/shaders/stroke_composite_fs_glsl.h"
+#include "airbrush/shaders/stroke_fs_glsl.h"
+#include "airbrush/shaders/stroke_vs_glsl.h"
+
+namespace airbrush {
+
+StrokePass::StrokePass(const RendererGl& gl)
+    : LinePass(gl),
+      program_("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl),
+      composite_("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl),
+      vao_(GlVertexArray::make()),
+      vertices_(GlBuffer::make()) {
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex), nullptr);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, across)));
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, warm)));
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, one_sided)));
+  glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(StripVertex),
+                        reinterpret_cast<const void*>(offsetof(StripVertex, arc)));
+  for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
+  glBindVertexArray(0);
+}
+
+void StrokePass::read_depth(const Camera& cam) {
+  const int w = cam.width, h = cam.height;
+  depth_readback_.resize(std::size_t(w) * h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_.depth_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_readback_.data());
+  depth_.width = w, depth_.height = h;
+  depth_.depth.resize(std::size_t(w) * h);
+  const float n = cam.near_plane, f = cam.far_plane;
+  // GL's rows run bottom-up; the raster's top-down. Window depth 1 is the cleared background.
+  for (int y = 0; y < h; ++y) {
+    const float* src = &depth_readback_[std::size_t(h - 1 - y) * w];
+    float* dst = &depth_.depth[std::size_t(y) * w];
+    for (int x = 0; x < w; ++x) {
+      const float d = src[x];
+      const float z = 2.0f * d - 1.0f;
+      dst[x] = d >= 1.0f          ? DepthRaster::kEmpty
+               : cam.orthographic ? 0.5f * (z * (f - n) + (f + n))
+                                  : 2.0f * n * f / (f + n - z * (f - n));
+    }
+  }
+}
+
+void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
+  const Camera& cam = f.frame.camera;
+  StrokeSettings settings = stroke_settings(f.style);
+  settings.keep_hidden = settings.keep_hidden || f.frame.keep_hidden_strokes;
+  read_depth(cam);
+  find_view_strokes(mesh, cam, f.frame.light_eye, settings, &depth_, SearchMethod::hierarchy, strokes_,
+                    nullptr, &scratch_);
+  if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
+  build_strips(f, mesh.bounds());
+  if (strip_vertices_.empty()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_);
+  glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
+               GL_STREAM_DRAW);
+  glEnable(GL_SCISSOR_TEST);
+  for (std::size_t o = 0; o < kStrokeKindCount; ++o) draw_layer(f, o);
+  glDisable(GL_SCISSOR_TEST);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  f.stats.lines_drawn = f.stats.stroke_points;
+  f.stats.segments_drawn = f.stats.strokes_drawn;
+}
+
+void StrokePass::build_strips(const LineFrame& f, const BoundingSphere& bounds) {
+  const StrokeLook& sl = f.style.strokes;
+  const float depth_reference = -(f.frame.camera.view * glm::vec4(bounds.center, 1.0f)).z;
+  strip_vertices_.clear();
+  firsts_.clear();
+  counts_.clear();
+  std::size_t order = 0;
+  for (StrokeKind k : kStrokeDrawOrder) {
+    const StrokeStyle style = stroke_style(f.style, k, depth_reference);
+    kind_begin_[order++] = counts_.size();
+    StrokeStyle hidden = style;  // hidden parts, when drawn: faint
+    hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
+    hidden.dash_pixels = sl.hidden_dash_pixels;
+    for (const Stroke& s : strokes_) {
+      if (s.kind != k || (!s.visible && !(sl.hidden_opacity > 0.0f))) continue;
+      const std::size_t first = strip_vertices_.size();
+      const std::size_t n = append_stroke_strip(s, s.visible ? style : hidden, strip_vertices_);
+      if (n == 0) continue;
+      firsts_.push_back(static_cast<GLint>(first));
+      counts_.push_back(static_cast<GLsizei>(n));
+      ++f.stats.strokes_drawn;
+      ++f.stats.strokes_per_kind[static_cast<std::size_t>(k)];
+      f.stats.stroke_points += s.points.size();
+    }
+  }
+  kind_begin_[order] = counts_.size();
+}
+
+void StrokePass::draw_layer(const LineFrame& f, std::size_t o) {
+  const std::size_t begin = kind_begin_[o], end = kind_begin_[o + 1];
+  if (begin == end) return;
+  const int w = f.frame.camera.width, h = f.frame.camera.height;
+  // Only the kind's strips' screen rectangle is cleared, drawn and laid over the frame (full-screen passes
+  // cost the most on a software rasterizer).
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (std::size_t v = std::size_t(firsts_[begin]); v < std::size_t(firsts_[end - 1] + counts_[end - 1]); ++v)
+    lo = glm::min(lo, strip_vertices_[v].position), hi = glm::max(hi, strip_vertices_[v].position);
+  const int x0 = std::clamp(int(std::floor(lo.x)) - 1, 0, w), x1 = std::clamp(int(std::ceil(hi.x)) + 1, 0, w);
+  const int y0 = std::clamp(h - int(std::ceil(hi.y)) - 1, 0, h),
+            y1 = std::clamp(h - int(std::floor(lo.y)) + 1, 0, h);
+  if (x1 <= x0 || y1 <= y0) return;
+  glScissor(x0, y0, x1 - x0, y1 - y0);
+  // The kind's layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_.normals_fbo);
+  glViewport(0, 0, w, h);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBlendEquation(GL_MAX);
+  glBlendFunc(GL_ONE, GL_ONE);
+  program_.use();
+  glUniform2f(program_.uniform("u_viewport"), float(w), float(h));
+  glBindVertexArray(vao_);
+  glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
+                    static_cast<GLsizei>(end - begin));
+  glBindVertexArray(0);
+  // Over the frame, premultiplied.
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_.resolve_fbo);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  composite_.use();
+  const auto [cool, warm] = stroke_line_styles(f.style, kStrokeDrawOrder[o]);
+  glUniform3fv(composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
+  glUniform3fv(composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, gl_.normals_texture);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(composite_.uniform("u_layer"), 1);
+  gl_.draw_full_screen();
+}
+
+}  // namespace airbrush
