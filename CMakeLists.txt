@@ -36,6 +36,10 @@ if(AIRBRUSH_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=thread)
 endif()
+# AIRBRUSH_DCHECK (core/check.h): checked in Debug builds and wherever a sanitizer runs.
+if(AIRBRUSH_SANITIZE OR AIRBRUSH_TSAN OR AIRBRUSH_FUZZ OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_compile_definitions(AIRBRUSH_DEBUG_CHECKS)
+endif()
 if(AIRBRUSH_SANITIZE OR AIRBRUSH_TSAN OR AIRBRUSH_FUZZ)
   set(AIRBRUSH_BUILD_PYTHON OFF)  # a sanitized module would need its runtime preloaded into python
 endif()
@@ -67,6 +71,11 @@ if(AIRBRUSH_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
+# The apps and the bindings use the library's public headers only; the CLI and Python render through it
+# and include no GL (the studio draws its window itself).
+airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/apps/cli NO_GL)
+airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/apps/studio)
+airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/python/src NO_GL)
 add_subdirectory(apps)
 if(AIRBRUSH_BUILD_PYTHON)
   add_subdirectory(python)

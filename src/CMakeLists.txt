@@ -7,15 +7,40 @@
 # Each is also airbrush::<module>; airbrush_core is all six, for the apps and tests that use the whole core.
 # airbrush_check_uses(NAME modules...): the files of src/airbrush/NAME may include only its own headers and
 # those of the modules listed (all of them, not only the direct ones); any other airbrush include stops the
-# configure step, naming the file and the include.
+# configure step, naming the file and the include. A module's internal/ headers are its own: no other
+# module, app or binding may include them (airbrush_check_public_includes).
 function(airbrush_check_uses name)
-  file(GLOB files CONFIGURE_DEPENDS airbrush/${name}/*.cpp airbrush/${name}/*.h)
+  file(GLOB files CONFIGURE_DEPENDS airbrush/${name}/*.cpp airbrush/${name}/*.h airbrush/${name}/internal/*.h)
   foreach(file ${files})
     file(STRINGS ${file} includes REGEX "^#include \"airbrush/[a-z_]+/")
     foreach(line ${includes})
       string(REGEX REPLACE "^#include \"airbrush/([a-z_]+)/.*" "\\1" used "${line}")
       if(NOT used STREQUAL name AND NOT used IN_LIST ARGN)
         message(FATAL_ERROR "${file}: ${line}: module '${name}' may not use '${used}' (it uses: ${ARGN})")
+      endif()
+      if(NOT used STREQUAL name AND line MATCHES "/internal/")
+        message(FATAL_ERROR "${file}: ${line}: another module's internal header")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
+# airbrush_check_public_includes(DIR [NO_GL]): the sources under DIR (an app, the Python bindings) use the
+# library through its public headers only (none of src/airbrush/*/internal/), reach into no other folder of
+# the project ("../"), and with NO_GL include no OpenGL, EGL or GLFW header (they render through
+# PortraitRenderer). Any other include stops the configure step, naming the file and the include.
+function(airbrush_check_public_includes dir)
+  cmake_parse_arguments(ARG "NO_GL" "" "" ${ARGN})
+  file(GLOB_RECURSE files CONFIGURE_DEPENDS ${dir}/*.cpp ${dir}/*.h)
+  foreach(file ${files})
+    file(STRINGS ${file} includes REGEX "^#include ")
+    foreach(line ${includes})
+      if(line MATCHES "^#include \"airbrush/[a-z_]+/internal/")
+        message(FATAL_ERROR "${file}: ${line}: an internal header of the library (use its public headers)")
+      elseif(line MATCHES "^#include \"\\.\\./")
+        message(FATAL_ERROR "${file}: ${line}: reaches into another folder of the project")
+      elseif(ARG_NO_GL AND line MATCHES "^#include <(epoxy|GL|GLFW|EGL)/")
+        message(FATAL_ERROR "${file}: ${line}: no OpenGL here (render through airbrush/render/portrait.h)")
       endif()
     endforeach()
   endforeach()

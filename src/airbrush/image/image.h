@@ -7,6 +7,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "airbrush/core/check.h"
+
 namespace airbrush {
 
 struct Image {
@@ -20,8 +22,14 @@ struct Image {
       : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
 
   bool empty() const { return pixels.empty(); }
-  glm::vec4& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
-  const glm::vec4& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
+  glm::vec4& at(int x, int y) {
+    AIRBRUSH_DCHECK(x >= 0 && y >= 0 && x < width && y < height);
+    return pixels[std::size_t(y) * width + x];
+  }
+  const glm::vec4& at(int x, int y) const {
+    AIRBRUSH_DCHECK(x >= 0 && y >= 0 && x < width && y < height);
+    return pixels[std::size_t(y) * width + x];
+  }
   /// Bilinear sample at pixel coordinates (pixel centres at +0.5), clamped to the edge.
   glm::vec4 sample(glm::vec2 xy) const;
   /// Bilinear sample at normalised coordinates: (0,0) the top-left corner, (1,1) the bottom-right one.

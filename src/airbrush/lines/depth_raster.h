@@ -10,6 +10,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/check.h"
+
 namespace airbrush {
 
 struct DepthRaster {
@@ -18,7 +20,10 @@ struct DepthRaster {
   /// top row first; +infinity where no triangle covers the pixel.
   std::vector<float> depth;
 
-  float at(int x, int y) const { return depth[std::size_t(y) * width + x]; }
+  float at(int x, int y) const {
+    AIRBRUSH_DCHECK(x >= 0 && y >= 0 && x < width && y < height);
+    return depth[std::size_t(y) * width + x];
+  }
   static constexpr float kEmpty = std::numeric_limits<float>::infinity();
 };
 

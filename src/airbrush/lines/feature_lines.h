@@ -13,7 +13,8 @@
 namespace airbrush {
 
 enum class LineKind : std::uint8_t { silhouette_warm, silhouette_cool, boundary, nonmanifold, ridge, valley };
-inline constexpr std::size_t kLineKindCount = 6;
+/// One more than the last kind (a kind added after valley must move this; the names' table is sized by it).
+inline constexpr std::size_t kLineKindCount = static_cast<std::size_t>(LineKind::valley) + 1;
 
 /// The JSON and CLI names of the kinds.
 inline constexpr EnumNames<LineKind, kLineKindCount> kLineKindNames{

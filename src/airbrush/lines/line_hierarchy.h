@@ -165,6 +165,11 @@ class LineHierarchy {
   /// Each face's neighbours across its edges (face_adjacency), for chaining the contour it extracts.
   const FaceAdjacency& face_adjacency() const { return adjacency_; }
 
+  /// Whether the hierarchy was built over a mesh of `topology`'s size (the one a search must pass back).
+  bool built_for(const MeshTopology& topology) const {
+    return edge_count_ == topology.edge_count() && face_count_ == topology.face_count();
+  }
+
   /// Bytes held by the hierarchy.
   std::size_t memory_bytes() const;
   std::size_t cluster_count() const { return edges_.leaf_count() + faces_.leaf_count(); }

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "airbrush/core/check.h"
 #include "airbrush/core/enum_names.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/chains.h"
@@ -23,7 +24,9 @@ class LineSearch {
   /// Searches `topology` through `hierarchy` (built over it), or by brute force where it is null. Both
   /// must outlive the search.
   LineSearch(const MeshTopology& topology, const LineHierarchy* hierarchy)
-      : topology_(topology), hierarchy_(hierarchy) {}
+      : topology_(topology), hierarchy_(hierarchy) {
+    AIRBRUSH_DCHECK(!hierarchy || hierarchy->built_for(topology));
+  }
 
   /// The polygonal lines of `view` (extract_lines). `stats`, when given, says how much was visited.
   void lines(const View& view, const LineParams& params, FeatureLines& out, HierarchyScratch& scratch,

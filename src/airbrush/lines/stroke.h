@@ -24,7 +24,10 @@ enum class StrokeKind : std::uint8_t {
   curvature_ridge,   ///< maxima of the larger principal curvature along its direction (view-independent)
   curvature_valley,  ///< minima of the smaller principal curvature along its direction
 };
-inline constexpr std::size_t kStrokeKindCount = 9;
+/// One more than the last kind: a kind added after curvature_valley must move this (the names' table and
+/// kStrokeDrawOrder are sized by it, and static_asserts in look_strokes.h check the draw order lists each
+/// kind once).
+inline constexpr std::size_t kStrokeKindCount = static_cast<std::size_t>(StrokeKind::curvature_valley) + 1;
 
 /// The JSON and CLI names of the kinds.
 inline constexpr EnumNames<StrokeKind, kStrokeKindCount> kStrokeKindNames{

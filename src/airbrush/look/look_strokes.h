@@ -20,6 +20,17 @@ inline constexpr std::array<StrokeKind, kStrokeKindCount> kStrokeDrawOrder = {
     StrokeKind::curvature_ridge, StrokeKind::suggestive,       StrokeKind::contour,
     StrokeKind::silhouette,      StrokeKind::boundary,         StrokeKind::nonmanifold};
 
+/// Whether `order` lists every kind exactly once.
+constexpr bool lists_each_kind_once(const std::array<StrokeKind, kStrokeKindCount>& order) {
+  std::array<int, kStrokeKindCount> seen{};
+  for (StrokeKind k : order) {
+    const auto i = static_cast<std::size_t>(k);
+    if (i >= kStrokeKindCount || seen[i]++ > 0) return false;
+  }
+  return true;
+}
+static_assert(lists_each_kind_once(kStrokeDrawOrder), "kStrokeDrawOrder must draw every stroke kind once");
+
 /// The line styles a stroke of kind `k` blends between by its warm weight: (cool, warm). The same style
 /// twice for the kinds that have one.
 std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const DrawStyle& draw, StrokeKind k);
