@@ -86,16 +86,22 @@ RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
   CLI::App app("job");
   add_render_options(app, o);
   std::vector<std::string> args{"job"};
-  std::string mesh;
+  std::vector<std::string> meshes;
   for (const auto& [key, value] : j.items()) {
     if (key == "stats" || key == "repeat")
       throw Error(key, "not for batch jobs (batch --stats reports the whole run)");
-    std::string v = command_line_value(key, value);
-    if (is_path_key(key)) v = resolve(v, base_dir);
-    if (key == "mesh") {
-      mesh = v;
+    if (key == "mesh") {  // a file, or a list of them (one figure)
+      if (value.is_array() && !value.empty() &&
+          std::all_of(value.begin(), value.end(), [](const auto& m) { return m.is_string(); })) {
+        for (const auto& m : value) meshes.push_back(resolve(m.get<std::string>(), base_dir));
+        continue;
+      }
+      if (!value.is_string()) throw Error(key, "expected a mesh file or a list of them, got " + value.dump());
+      meshes.push_back(resolve(value.get<std::string>(), base_dir));
       continue;
     }
+    std::string v = command_line_value(key, value);
+    if (is_path_key(key)) v = resolve(v, base_dir);
     std::string name = key == "out" ? "output" : key;
     std::replace(name.begin(), name.end(), '_', '-');
     const CLI::Option* option = app.get_option_no_throw("--" + name);
@@ -111,7 +117,7 @@ RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
   if (!j.contains("mesh")) throw Error("mesh", "missing: every job names its mesh (a file or builtin:NAME)");
   if (!j.contains("out") && !j.contains("output")) throw Error("out", "missing: every job names its output");
   args.push_back("--");
-  args.push_back(mesh);
+  args.insert(args.end(), meshes.begin(), meshes.end());
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   try {

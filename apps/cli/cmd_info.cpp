@@ -4,39 +4,42 @@
 
 #include "airbrush/geometry/mesh.h"
 #include "cli_common.h"
+#include "mesh_options.h"
 
 namespace airbrush::cli {
 
 void add_info_command(CLI::App& app) {
   struct Options {
-    std::string mesh;
+    MeshOptions mesh;
     bool json = false;
-    bool keep_orientation = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd =
-      app.add_subcommand("info", "Print a mesh's size and topology: triangles, vertices, edges, components");
-  cmd->add_option("mesh", opt->mesh,
-                  "Mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME")
-      ->required();
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Print a mesh's size, topology and parts: triangles, vertices, edges, components, parts");
+  add_mesh_options(*cmd, opt->mesh, false);
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
-  cmd->add_flag("--keep-orientation", opt->keep_orientation, "Do not re-orient faces consistently");
   cmd->callback([opt] {
-    const LoadedMesh loaded = load_topology(opt->mesh, {opt->keep_orientation});
-    const Bounds b = compute_bounds(loaded.topology.positions);
-    nlohmann::json j = mesh_info(loaded.topology, opt->mesh, loaded.load_ms, loaded.topology_ms);
-    if (opt->json) {
-      print_json(j);
-      return;
-    }
-    std::cout << opt->mesh << "\n";
+    const auto mesh = load_mesh(opt->mesh);
+    const MeshTopology& t = mesh->topology();
+    const nlohmann::json j = mesh_info(t, mesh->name(), mesh->load_ms(), mesh->topology_ms());
+    if (opt->json) return print_json(j);
+    std::cout << mesh->name() << "\n";
     for (const char* key : {"triangles", "vertices", "edges", "boundary_edges", "nonmanifold_edges",
                             "components", "closed_components", "dropped_faces", "flipped_faces",
                             "inconsistent_edges", "nonorientable_components"})
       std::cout << "  " << key << ": " << j[key] << "\n";
+    const Bounds b = compute_bounds(t.positions);
     std::cout << "  bounds: [" << b.min.x << ", " << b.min.y << ", " << b.min.z << "] .. [" << b.max.x << ", "
               << b.max.y << ", " << b.max.z << "]\n";
-    std::cout << "  load: " << loaded.load_ms << " ms, topology: " << loaded.topology_ms << " ms\n";
+    std::cout << "  load: " << mesh->load_ms() << " ms, topology: " << mesh->topology_ms() << " ms\n";
+    std::cout << "  parts: " << j["parts"].size() << "\n";
+    for (const auto& p : j["parts"]) {
+      std::cout << "    " << p["name"].get<std::string>();
+      if (!p["material"].get<std::string>().empty())
+        std::cout << " [" << p["material"].get<std::string>() << "]";
+      std::cout << ": " << p["triangles"] << " triangles, " << p["vertices"] << " vertices"
+                << (p["closed"].get<bool>() ? ", closed" : "") << "\n";
+    }
   });
 }
 

@@ -15,15 +15,17 @@
 #include "airbrush/look/look_strokes.h"
 #include "cli_common.h"
 #include "lines_strokes.h"
+#include "mesh_options.h"
 #include "view_options.h"
 
 namespace airbrush::cli {
 namespace {
 
 struct LinesOptions {
-  std::string mesh = "builtin:head", look, search = "hierarchy";
+  MeshOptions mesh;
+  std::string look, search = "hierarchy";
   ViewOptions view;
-  bool json = false, edges = false, keep_orientation = false, serial = false;
+  bool json = false, edges = false, serial = false;
   int repeat = 0;
   // The line settings: the default look's unless given (LinesCommand::given tells).
   float crease = 0.0f, crease_low = 0.0f, min_length = 0.0f, suggestive_threshold = 0.0f,
@@ -194,14 +196,14 @@ void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   const ViewRequest request = view_request(o.view);
   const Look look = o.look.empty() ? default_look() : load_look(o.look);
   const StrokeSettings settings = stroke_settings_of(o, look, cmd);
-  const auto mesh = load_mesh_data(o.mesh, {o.keep_orientation});
+  const auto mesh = load_mesh(o.mesh);
   const Camera cam = frame_view(request, mesh->bounds());
   const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
   if (o.strokes) {
     nlohmann::json j =
         strokes_json(*mesh, cam, light_eye, settings, kSearchMethodNames.parse(o.search, "--search"));
     if (o.json) return print_json(j);
-    std::cout << o.mesh << ": " << j["triangles"] << " triangles, " << j["edges"] << " edges\n"
+    std::cout << mesh->name() << ": " << j["triangles"] << " triangles, " << j["edges"] << " edges\n"
               << strokes_summary(j);
     return;
   }
@@ -211,7 +213,7 @@ void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   params.light = cam.eye_to_mesh(light_eye);
   const nlohmann::json j = edges_json(*mesh, cam, params, o);
   if (o.json) return print_json(j);
-  print_edges(o.mesh, j, o.edges);
+  print_edges(mesh->name(), j, o.edges);
 }
 
 }  // namespace
@@ -220,14 +222,13 @@ void add_lines_command(CLI::App& app) {
   auto opt = std::make_shared<LinesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "lines", "Find the feature lines of one view, framed as render frames it, and print them per kind");
-  cmd->add_option("mesh", opt->mesh, "Mesh file or builtin:NAME")->capture_default_str();
+  add_mesh_options(*cmd, opt->mesh);
   add_view_options(*cmd, opt->view);
   add_line_settings(*cmd, *opt);
   cmd->add_flag("--json", opt->json, "Print JSON on stdout");
   cmd->add_flag("--edges", opt->edges, "Also print the edges of each kind as vertex index pairs");
   cmd->add_option("--repeat", opt->repeat, "Run the per-view extraction N times and report the median time")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_flag("--keep-orientation", opt->keep_orientation, "Do not re-orient faces consistently");
   cmd->add_flag("--serial", opt->serial, "Extract on one thread (the result is the same)");
   cmd->add_option("--search", opt->search,
                   "How to find the lines: hierarchy (skips clusters of faces that all face one way) or brute "

@@ -20,7 +20,7 @@ namespace airbrush::cli {
 namespace fs = std::filesystem;
 
 void add_render_options(CLI::App& cmd, RenderOptions& o) {
-  cmd.add_option("mesh", o.mesh, "Mesh file or builtin:NAME")->capture_default_str();
+  add_mesh_options(cmd, o.mesh);
   cmd.add_option("--look", o.look, "The look (JSON; see 'airbrush look --default')");
   cmd.add_option("--matcap", o.matcap,
                  "Shade with this image as an orthographic lit sphere (overrides the look)");
@@ -42,7 +42,6 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
   cmd.add_flag("--bare", o.bare,
                "The floor: the same geometry, one constant color, depth test, nothing else");
-  cmd.add_flag("--keep-orientation", o.keep_orientation, "Do not re-orient faces consistently");
   cmd.add_option("-o,--output", o.out,
                  "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
                  ".pdf)")
@@ -119,11 +118,11 @@ RenderJob check_render_job(const RenderOptions& o) {
 }
 
 void RenderSession::use_mesh(const RenderJob& job) {
-  const std::string key = job.options.mesh + (job.options.keep_orientation ? "\n1" : "\n0");
+  const std::string key = job.options.mesh.key();
   if (mesh_ && key == mesh_key_) return;
   mesh_.reset();
   mesh_key_.clear();
-  mesh_ = load_mesh_data(job.options.mesh, {job.options.keep_orientation});
+  mesh_ = load_mesh(job.options.mesh);
   mesh_key_ = key;
   ++meshes_loaded_;
 }

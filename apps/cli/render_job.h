@@ -19,18 +19,19 @@
 #include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
 #include "cli_parse.h"
+#include "mesh_options.h"
 #include "view_options.h"
 
 namespace airbrush::cli {
 
 /// render's options as given, before any checking.
 struct RenderOptions {
-  std::string mesh = "builtin:head", look, matcap;
+  MeshOptions mesh;
+  std::string look, matcap;
   ViewOptions view;
   std::string line_method = "strokes", background, frames, out = "portrait.png";
   std::string vector_shading = "embed", vector_strokes = "outline";
-  bool no_lines = false, no_blur = false, stats = false, bare = false, keep_orientation = false,
-       vector_hidden = false;
+  bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
   float vector_merge = 1.5f;
   int turntable = 0, repeat = 0;
 };

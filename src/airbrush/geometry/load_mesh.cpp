@@ -12,6 +12,7 @@
 #include "airbrush/core/limits.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/geometry/internal/mesh_readers.h"
+#include "airbrush/geometry/mesh_parts.h"
 #include "airbrush/geometry/procedural.h"
 
 namespace airbrush {
@@ -87,8 +88,20 @@ void validate(const Mesh& mesh, const std::string& where) {
 }  // namespace
 
 Mesh load_mesh(const std::string& path) {
-  if (path.rfind("builtin:", 0) == 0) return make_builtin(path);
+  if (path.rfind("builtin:", 0) == 0) {
+    Mesh mesh = make_builtin(path);
+    mesh.source = path;
+    mesh.parts = parts_of(mesh, part_stem(path));
+    return mesh;
+  }
   return load_mesh_from_memory(read_file_bytes(path, "a mesh file"), path);
+}
+
+Mesh load_meshes(const std::vector<std::string>& paths) {
+  if (paths.empty()) throw Error::in_field("mesh", "no mesh given");
+  std::vector<Mesh> meshes;
+  for (const std::string& path : paths) meshes.push_back(load_mesh(path));
+  return merge_meshes(std::move(meshes));
 }
 
 Mesh load_mesh_from_memory(std::string bytes, const std::string& path) {
@@ -111,6 +124,7 @@ Mesh load_mesh_from_memory(std::string bytes, const std::string& path) {
   }
   validate(mesh, path);
   mesh.source = path;
+  if (mesh.parts.empty()) mesh.parts = parts_of(mesh, part_stem(path));  // PLY, OFF: the file is one part
   return mesh;
 }
 

@@ -1,11 +1,15 @@
-// OBJ reader over tinyobjloader. Materials are ignored: no .mtl is ever opened, so a missing .mtl or one with
-// Windows paths in it cannot fail a load. Polygons are fan-triangulated here, after their indices are
-// range-checked (tinyobjloader's own triangulation reads positions through unchecked indices).
+// OBJ reader over tinyobjloader's line-by-line callbacks. Each face goes to the part of its object and group
+// ("o" and "g"; a face in several groups takes the first) and the material in use ("usemtl", by name: no
+// .mtl is ever opened, so a missing .mtl or one with Windows paths in it cannot fail a load). Polygons are
+// fan-triangulated here, after their indices are range-checked.
 #include <tiny_obj_loader.h>
+
+#include <sstream>
 
 #include "airbrush/core/error.h"
 #include "airbrush/geometry/internal/mesh_readers.h"
 #include "airbrush/geometry/internal/text_scanner.h"
+#include "airbrush/geometry/mesh_parts.h"
 
 #include <cmath>
 
@@ -13,8 +17,10 @@ namespace airbrush::detail {
 namespace {
 
 // tinyobjloader reads "nan", "inf" and garbage coordinates as 0 without a word, so vertex lines are checked
-// here first: every "v" line must hold at least three finite numbers.
-void check_vertex_lines(std::string_view text, const std::string& where) {
+// here first: every "v" line must hold at least three finite numbers. Returns how many line ("l") and point
+// ("p") statements the file holds, which a triangle mesh skips.
+std::size_t check_lines(std::string_view text, const std::string& where) {
+  std::size_t others = 0;
   std::size_t line_no = 0, pos = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
@@ -23,9 +29,11 @@ void check_vertex_lines(std::string_view text, const std::string& where) {
     pos = end + 1;
     ++line_no;
     const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos || line[first] != 'v' || first + 1 >= line.size() ||
+    if (first == std::string_view::npos || first + 1 >= line.size() ||
         (line[first + 1] != ' ' && line[first + 1] != '\t'))
       continue;
+    if (line[first] == 'l' || line[first] == 'p') ++others;
+    if (line[first] != 'v') continue;
     TextScanner s(line.substr(first + 1), where);
     for (int k = 0; k < 3; ++k) {
       double value = 0.0;
@@ -39,52 +47,108 @@ void check_vertex_lines(std::string_view text, const std::string& where) {
                     "line " + std::to_string(line_no) + ": vertex has a non-finite (NaN or inf) coordinate");
     }
   }
+  return others;
+}
+
+// The state of a read as tinyobjloader's callbacks report it, line by line.
+struct ObjRead {
+  const std::string& where;
+  Mesh mesh;
+  PartedFaces faces;
+  std::string object, group, material;
+  std::uint32_t part = 0;
+  bool part_known = false;
+  std::size_t face_lines = 0;
+  std::string error;  ///< the first bad face, reported once the parser returns (callbacks cannot throw)
+
+  // The part of the faces that follow: the group within the object ("object/group"), the object or the
+  // group alone, with the material in use.
+  void name_changed() { part_known = false; }
+  std::uint32_t current_part() {
+    if (!part_known) {
+      const std::string name = object.empty() ? group : group.empty() ? object : object + "/" + group;
+      part = faces.part(name, material);
+      part_known = true;
+    }
+    return part;
+  }
+};
+
+extern "C" void obj_vertex(void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z,
+                           tinyobj::real_t) {
+  static_cast<ObjRead*>(user)->mesh.positions.push_back({x, y, z});
+}
+
+extern "C" void obj_face(void* user, tinyobj::index_t* indices, int n) {
+  ObjRead& r = *static_cast<ObjRead*>(user);
+  const std::size_t face = r.face_lines++;
+  if (!r.error.empty()) return;
+  const auto nv = static_cast<long long>(r.mesh.positions.size());
+  std::uint32_t v[3] = {0, 0, 0};
+  for (int k = 0; k < n; ++k) {
+    // OBJ counts from 1, or back from the latest vertex with negative indices; 0 is no index.
+    const long long raw = indices[k].vertex_index;
+    const long long idx = raw > 0 ? raw - 1 : raw < 0 ? nv + raw : -1;
+    if (idx < 0 || idx >= nv) {
+      r.error = "face " + std::to_string(face) + " has out-of-range vertex index " + std::to_string(raw);
+      return;
+    }
+    indices[k].vertex_index = static_cast<int>(idx);
+  }
+  if (n < 3) {
+    ++r.mesh.skipped_primitives;
+    return;
+  }
+  const std::uint32_t part = r.current_part();
+  v[0] = static_cast<std::uint32_t>(indices[0].vertex_index);
+  for (int k = 1; k + 1 < n; ++k) {  // a fan: the face's vertices as written
+    v[1] = static_cast<std::uint32_t>(indices[k].vertex_index);
+    v[2] = static_cast<std::uint32_t>(indices[k + 1].vertex_index);
+    r.faces.add({v[0], v[1], v[2]}, part);
+  }
+}
+
+extern "C" void obj_group(void* user, const char** names, int n) {
+  ObjRead& r = *static_cast<ObjRead*>(user);
+  r.group = n > 0 ? names[0] : "";  // a face in several groups takes the first
+  r.name_changed();
+}
+
+extern "C" void obj_object(void* user, const char* name) {
+  ObjRead& r = *static_cast<ObjRead*>(user);
+  r.object = name;
+  r.group.clear();
+  r.name_changed();
+}
+
+extern "C" void obj_material(void* user, const char* name, int) {
+  ObjRead& r = *static_cast<ObjRead*>(user);
+  r.material = name;
+  r.name_changed();
 }
 
 }  // namespace
 
 Mesh read_obj(std::string_view bytes, const std::string& where) {
-  check_vertex_lines(bytes, where);
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(std::string(bytes), std::string(), config)) {
-    std::string message = reader.Error();
-    while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
-    throw Error(where, message.empty() ? "not a readable OBJ file" : message.substr(0, message.find('\n')));
+  const std::size_t other_primitives = check_lines(bytes, where);
+  ObjRead read{where, {}, {}, {}, {}, {}, 0, false, 0, {}};
+  tinyobj::callback_t callbacks;
+  callbacks.vertex_cb = obj_vertex;
+  callbacks.index_cb = obj_face;
+  callbacks.group_cb = obj_group;
+  callbacks.object_cb = obj_object;
+  callbacks.usemtl_cb = obj_material;
+  std::istringstream in{std::string(bytes)};
+  std::string warn, err;
+  // No material reader: no .mtl is ever opened; usemtl's names are all a part needs.
+  if (!tinyobj::LoadObjWithCallback(in, callbacks, &read, nullptr, &warn, &err)) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    throw Error(where, err.empty() ? "not a readable OBJ file" : err.substr(0, err.find('\n')));
   }
-  const auto& attrib = reader.GetAttrib();
-  Mesh mesh;
-  const std::size_t nv = attrib.vertices.size() / 3;
-  mesh.positions.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-    mesh.positions[i] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    const auto& indices = shape.mesh.indices;
-    std::size_t offset = 0;
-    for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-      const std::size_t n = shape.mesh.num_face_vertices[f];
-      if (offset + n > indices.size()) throw Error(where, "face list is inconsistent");
-      for (std::size_t k = 0; k < n; ++k) {
-        const int idx = indices[offset + k].vertex_index;
-        if (idx < 0 || static_cast<std::size_t>(idx) >= nv)
-          throw Error(where, "face " + std::to_string(f) + " of '" + shape.name +
-                                 "' has out-of-range vertex index " + std::to_string(idx + 1));
-      }
-      if (n < 3) {
-        ++mesh.skipped_primitives;
-      } else {
-        const auto v0 = static_cast<std::uint32_t>(indices[offset].vertex_index);
-        for (std::size_t k = 1; k + 1 < n; ++k)
-          mesh.triangles.push_back({v0, static_cast<std::uint32_t>(indices[offset + k].vertex_index),
-                                    static_cast<std::uint32_t>(indices[offset + k + 1].vertex_index)});
-      }
-      offset += n;
-    }
-    mesh.skipped_primitives += shape.lines.num_line_vertices.size() + shape.points.indices.size();
-  }
-  return mesh;
+  if (!read.error.empty()) throw Error(where, read.error);
+  read.faces.finish(read.mesh, part_stem(where));
+  read.mesh.skipped_primitives += other_primitives;
+  return std::move(read.mesh);
 }
 
 }  // namespace airbrush::detail

@@ -1,9 +1,11 @@
 #include "airbrush/geometry/topology.h"
 #include "airbrush/core/parallel.h"
+#include "airbrush/geometry/mesh_parts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -14,12 +16,15 @@ namespace {
 // Meshes with at least this many faces are put in spatial order (see order_spatially).
 constexpr std::size_t kSpatialOrderFaces = 65536;
 
-// Exact-position welding. Sorting (not hashing) keeps it deterministic; -0 and +0 weld together.
-std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& in, std::vector<glm::vec3>& out) {
+// Exact-position welding, within a group (a part) where `group` gives one per vertex. Sorting (not hashing)
+// keeps it deterministic; -0 and +0 weld together.
+std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& in,
+                                            const std::vector<std::uint32_t>& group,
+                                            std::vector<glm::vec3>& out) {
   const std::size_t n = in.size();
   auto key = [&](std::uint32_t i) {
     const glm::vec3 p = in[i] + glm::vec3(0.0f);  // adding +0 turns -0 into +0
-    return std::array<float, 3>{p.x, p.y, p.z};
+    return std::tuple<std::uint32_t, float, float, float>{group.empty() ? 0u : group[i], p.x, p.y, p.z};
   };
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -220,20 +225,22 @@ std::uint32_t morton3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return spread(x) | (spread(y) << 1) | (spread(z) << 2);
 }
 
-// Sorts the faces along a Morton curve through their centroids and numbers the vertices in order of first
-// use by them, so faces that share an edge sit close together in memory: the per-view pass reads the
-// front-facing flags of both faces of every edge, and scattered reads cost more than the arithmetic.
+// Sorts the faces along a Morton curve through their centroids (within each part: the faces stay sorted by
+// part) and numbers the vertices in order of first use by them, so faces that share an edge sit close
+// together in memory: the per-view pass reads the front-facing flags of both faces of every edge, and
+// scattered reads cost more than the arithmetic.
 void order_spatially(MeshTopology& t) {
   const Bounds b = compute_bounds(t.positions);
   const glm::vec3 extent = glm::max(b.max - b.min, glm::vec3(1e-30f));
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> keys(t.triangles.size());
-  parallel_for(std::size_t{0}, keys.size(), [&](std::size_t f) {
-    const glm::uvec3 tri = t.triangles[f];
-    const glm::vec3 c =
-        ((t.positions[tri.x] + t.positions[tri.y] + t.positions[tri.z]) / 3.0f - b.min) / extent;
-    const glm::uvec3 q = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 1023.0f);
-    keys[f] = {morton3(q.x, q.y, q.z), static_cast<std::uint32_t>(f)};
-  });
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(t.triangles.size());
+  for (std::size_t p = 0; p < t.parts.size(); ++p)
+    parallel_for(std::size_t{t.parts[p].first_face}, std::size_t{t.parts[p].end_face()}, [&](std::size_t f) {
+      const glm::uvec3 tri = t.triangles[f];
+      const glm::vec3 c =
+          ((t.positions[tri.x] + t.positions[tri.y] + t.positions[tri.z]) / 3.0f - b.min) / extent;
+      const glm::uvec3 q = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 1023.0f);
+      keys[f] = {(std::uint64_t(p) << 32) | morton3(q.x, q.y, q.z), static_cast<std::uint32_t>(f)};
+    });
   parallel_sort(keys.begin(), keys.end());
   std::vector<glm::uvec3> faces(t.triangles.size());
   std::vector<std::uint32_t> renumber(t.positions.size(), 0xFFFFFFFFu);
@@ -257,6 +264,10 @@ void order_spatially(MeshTopology& t) {
 }
 
 }  // namespace
+
+std::size_t MeshTopology::part_of(std::uint32_t f) const {
+  return part_of_face(parts, f);
+}
 
 std::size_t MeshTopology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
@@ -313,15 +324,45 @@ void update_geometry(MeshTopology& t) {
 MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
   MeshTopology t;
   t.source_triangles = mesh.triangles.size();
-  const std::vector<std::uint32_t> remap = weld_by_position(mesh.positions, t.positions);
-  t.triangles.reserve(mesh.triangles.size());
-  for (const auto& tri : mesh.triangles) {
-    const glm::uvec3 w(remap[tri.x], remap[tri.y], remap[tri.z]);
-    if (is_degenerate(w, t.positions)) {
-      ++t.dropped_faces;
-      continue;
+  t.parts = parts_of(mesh, part_stem(mesh.source));
+  // Each part is a surface of its own: a vertex two parts share becomes one for each, so no edge (and no
+  // crease or contour) runs from one part into another.
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> vertex_part;
+  std::vector<glm::uvec3> split_triangles;
+  if (t.parts.size() > 1) {
+    split_triangles = mesh.triangles;
+    std::vector<glm::uvec3>& triangles = split_triangles;
+    std::vector<std::uint32_t> copy_of(mesh.positions.size()), stamp(mesh.positions.size(), 0);
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      for (std::uint32_t f = t.parts[p].first_face; f < t.parts[p].end_face(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = triangles[f][k];
+          if (stamp[v] != p + 1) {
+            stamp[v] = p + 1, copy_of[v] = static_cast<std::uint32_t>(positions.size());
+            positions.push_back(mesh.positions[v]);
+            vertex_part.push_back(p);
+          }
+          triangles[f][k] = copy_of[v];
+        }
+  }
+  const bool split = t.parts.size() > 1;
+  const std::vector<glm::uvec3>& triangles = split ? split_triangles : mesh.triangles;
+  const std::vector<std::uint32_t> remap =
+      weld_by_position(split ? positions : mesh.positions, vertex_part, t.positions);
+  t.triangles.reserve(triangles.size());
+  for (MeshPart& part : t.parts) {
+    const std::uint32_t first = static_cast<std::uint32_t>(t.triangles.size());
+    for (std::uint32_t f = part.first_face; f < part.end_face(); ++f) {
+      const glm::uvec3 w(remap[triangles[f].x], remap[triangles[f].y], remap[triangles[f].z]);
+      if (is_degenerate(w, t.positions)) {
+        ++t.dropped_faces;
+        continue;
+      }
+      t.triangles.push_back(w);
     }
-    t.triangles.push_back(w);
+    part.first_face = first;
+    part.face_count = static_cast<std::uint32_t>(t.triangles.size()) - first;
   }
   if (t.triangles.size() >= kSpatialOrderFaces) order_spatially(t);
 

@@ -37,6 +37,9 @@ struct MeshTopology {
   std::vector<glm::vec3> vertex_normals;
   /// #F component id of each face, 0 .. component_count-1, in order of each component's first face.
   std::vector<std::uint32_t> face_component;
+  /// The mesh's parts, each a surface of its own (welded within itself only, so no edge joins two parts),
+  /// their face ranges tiling `triangles` in order.
+  std::vector<MeshPart> parts;
 
   /// #E unique undirected edges as (low, high) vertex index, sorted.
   std::vector<glm::uvec2> edge_vertices;
@@ -63,11 +66,14 @@ struct MeshTopology {
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t face_count() const { return triangles.size(); }
   std::size_t edge_count() const { return edge_vertices.size(); }
+  /// The part that holds face `f`.
+  std::size_t part_of(std::uint32_t f) const;
   /// Bytes held by all the arrays above.
   std::size_t memory_bytes() const;
 };
 
-/// Welds `mesh` by exact position (so uv or normal seams never become boundaries), drops degenerate faces,
+/// Welds each part of `mesh` by exact position (so uv or normal seams never become boundaries; parts are
+/// not welded to each other), drops degenerate faces,
 /// builds the edges, components and normals, and orients each component consistently (outwards where it is
 /// closed; otherwise the way most of its faces already face) unless options.keep_orientation.
 MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options = {});

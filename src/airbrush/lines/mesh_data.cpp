@@ -1,5 +1,10 @@
 #include "airbrush/lines/mesh_data.h"
 
+#include <algorithm>
+
+#include "airbrush/core/check.h"
+#include "airbrush/geometry/mesh_parts.h"
+
 namespace airbrush {
 
 MeshData::MeshData(MeshTopology topology, std::string name)
@@ -48,6 +53,31 @@ std::shared_ptr<const MeshData> make_mesh_data(MeshTopology topology, std::strin
 
 std::shared_ptr<const MeshData> load_mesh_data(const std::string& path, const TopologyOptions& options) {
   return std::make_shared<const MeshData>(load_topology(path, options), path);
+}
+
+std::shared_ptr<const MeshData> load_mesh_data(const std::vector<std::string>& paths,
+                                               const PartFilter& filter, const TopologyOptions& options) {
+  return std::make_shared<const MeshData>(load_topology(paths, filter, options), mesh_name(paths));
+}
+
+std::shared_ptr<const MeshData> MeshData::with_parts(const std::vector<bool>& keep) const {
+  AIRBRUSH_DCHECK(keep.size() == topology_.parts.size());
+  if (std::all_of(keep.begin(), keep.end(), [](bool k) { return k; })) return shared_from_this();
+  std::lock_guard lock(subsets_mutex_);
+  for (const auto& [mask, subset] : subsets_)
+    if (mask == keep) return subset;
+  Mesh whole;
+  whole.positions = topology_.positions;
+  whole.triangles = topology_.triangles;
+  whole.parts = topology_.parts;
+  whole.source = name_;
+  // Each face is oriented already: the subset keeps the windings it has here.
+  auto subset =
+      std::make_shared<const MeshData>(topology_of(airbrush::with_parts(whole, keep), name_, {true}), name_);
+  constexpr std::size_t kKept = 8;
+  if (subsets_.size() == kKept) subsets_.erase(subsets_.begin());
+  subsets_.emplace_back(keep, subset);
+  return subset;
 }
 
 }  // namespace airbrush

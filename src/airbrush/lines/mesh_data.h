@@ -13,6 +13,8 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "airbrush/geometry/curvature.h"
 #include "airbrush/geometry/mesh_info.h"
@@ -23,7 +25,7 @@
 
 namespace airbrush {
 
-class MeshData {
+class MeshData : public std::enable_shared_from_this<MeshData> {
  public:
   /// Takes over `topology`; `name` (a path, builtin:NAME) names the mesh in messages.
   explicit MeshData(MeshTopology topology, std::string name = {});
@@ -49,6 +51,11 @@ class MeshData {
   /// The search `method` asks for: through the hierarchy (built if not yet) or by brute force.
   LineSearch search(SearchMethod method = SearchMethod::hierarchy) const;
 
+  /// The figure with only the parts `keep` marks (one flag per part, at least one set), its topology built
+  /// anew from this one's (so its faces keep their orientation); the last few asked for are kept. This very
+  /// MeshData, shared, where `keep` keeps every part.
+  std::shared_ptr<const MeshData> with_parts(const std::vector<bool>& keep) const;
+
   /// Bytes held by the topology and whatever has been derived so far.
   std::size_t memory_bytes() const;
 
@@ -61,6 +68,9 @@ class MeshData {
   mutable std::optional<MeshCurvature> curvature_;
   mutable std::optional<LineHierarchy> hierarchy_;
   mutable std::atomic<bool> curvature_built_{false}, hierarchy_built_{false};
+  mutable std::mutex subsets_mutex_;
+  mutable std::vector<std::pair<std::vector<bool>, std::shared_ptr<const MeshData>>>
+      subsets_;  ///< newest last
 };
 
 /// A MeshData of `topology`, shared.
@@ -68,5 +78,8 @@ std::shared_ptr<const MeshData> make_mesh_data(MeshTopology topology, std::strin
 /// The mesh at `path` (a file or builtin:NAME) loaded and its topology built (load_topology), shared. Throws
 /// Error as load_topology does.
 std::shared_ptr<const MeshData> load_mesh_data(const std::string& path, const TopologyOptions& options = {});
+/// One figure of the meshes at `paths`, with the parts `filter` keeps (load_topology).
+std::shared_ptr<const MeshData> load_mesh_data(const std::vector<std::string>& paths,
+                                               const PartFilter& filter, const TopologyOptions& options = {});
 
 }  // namespace airbrush
