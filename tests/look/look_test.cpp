@@ -6,8 +6,10 @@
 
 #include "../test_support.h"
 #include "airbrush/core/error.h"
+#include "airbrush/image/image_io.h"
 #include "airbrush/look/look.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/look/part_looks.h"
 
 namespace airbrush {
 namespace {
@@ -28,7 +30,7 @@ TEST(Look, DefaultRoundTripsThroughJson) {
   EXPECT_EQ(to_json(back), j);
   EXPECT_TRUE(back.post.rim.has_value());
   EXPECT_EQ(back.palette.stops.size(), 3u);
-  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["version"], Look::kVersion);
   EXPECT_TRUE(back.strokes.smooth_contours);
 }
 
@@ -143,7 +145,7 @@ TEST(Look, StrictValidationNamesTheJsonPath) {
   EXPECT_EQ(error_of(R"({"shading": {"palette": {"stops": [{"color": "#fff"}]}}})"),
             "look.json: shading.palette.stops[0].color: expected a color as #rrggbb, got '#fff'");
   EXPECT_EQ(error_of(R"({"version": 7})"),
-            "look.json: version: unsupported version 7 (this airbrush reads 1 and 2)");
+            "look.json: version: unsupported version 7 (this airbrush reads 1 to 3)");
   EXPECT_EQ(error_of(R"({"background": 3})"),
             "look.json: background: expected \"#rrggbb\" or \"transparent\"");
   EXPECT_EQ(error_of(R"([1, 2])"), "look.json: the file: expected an object");
@@ -186,6 +188,110 @@ TEST(Look, BuildsItsMapFromEverySource) {
     look.image_path = (test::shared_data() / "matcaps/makehuman/skinmat_african.png").string();
     EXPECT_EQ(build_map(look).size(), 64);
   }
+  // Regions: an artwork written here, its left half red and its right half blue, two triangles placed on
+  // the left and right of the sphere; the map shows each color on its own side.
+  const auto dir = test::output_dir("look_regions");
+  Image art(64, 32, glm::vec4(0.8f, 0.05f, 0.05f, 1.0f));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 32; x < 64; ++x) art.at(x, y) = glm::vec4(0.05f, 0.05f, 0.8f, 1.0f);
+  write_image(art, (dir / "art.png").string());
+  test::write_file(dir / "spec.json", R"({"version": 1, "art": "art.png", "regions": [
+    {"source": [[2, 2], [30, 2], [2, 30]], "target": [[-0.9, 0.3, 0.3], [-0.3, 0.3, 0.9], [-0.9, -0.3, 0.3]]},
+    {"source": [[62, 2], [34, 2], [62, 30]], "target": [[0.9, 0.3, 0.3], [0.3, 0.3, 0.9], [0.9, -0.3, 0.3]]}]})");
+  look.source = ShadingSource::regions;
+  look.regions_path = (dir / "spec.json").string();
+  look.post = {};
+  const SphereMap regions = build_map(look);
+  EXPECT_EQ(regions.size(), 64);
+  const glm::vec3 left = regions.lookup(glm::normalize(glm::vec3(-0.6f, 0.1f, 0.5f)));
+  const glm::vec3 right = regions.lookup(glm::normalize(glm::vec3(0.6f, 0.1f, 0.5f)));
+  EXPECT_GT(left.x, 3.0f * left.z) << "red on the left";
+  EXPECT_GT(right.z, 3.0f * right.x) << "blue on the right";
+  look.regions_path = (dir / "missing.json").string();
+  EXPECT_THROW(build_map(look), Error);
+}
+
+TEST(Look, PartRulesRoundTripAndOverrideOnlyWhatTheyName) {
+  const Look look = parse_look(nlohmann::json::parse(R"({"version": 3, "parts": [
+      {"match": "joint-*", "visible": false},
+      {"match": "helper-?-eye", "shading": {"palette": {"preset": "monk-1"}}, "lines": {"ridge": {"width": 5}}},
+      {"match": "Lips", "shading": {"rim": null}}]})"),
+                               "look.json", "");
+  ASSERT_EQ(look.parts.size(), 3u);
+  EXPECT_FALSE(look.parts[0].visible);
+  EXPECT_EQ(look.parts[1].match, "helper-?-eye");
+  const Look eye = apply_rule(look, look.parts[1]);
+  EXPECT_EQ(eye.palette, preset_palette("monk-1", "t"));
+  EXPECT_EQ(eye.line(LineKind::ridge).width, 5.0f);
+  EXPECT_EQ(eye.line(LineKind::ridge).color, look.line(LineKind::ridge).color)
+      << "what the rule does not name";
+  EXPECT_EQ(eye.post.rim, look.post.rim);
+  EXPECT_EQ(eye.light, look.light) << "one light";
+  EXPECT_FALSE(apply_rule(look, look.parts[2]).post.rim.has_value());
+  // Written and read back as it was.
+  const Look back = parse_look(to_json(look), "again", "");
+  EXPECT_EQ(back, look);
+  EXPECT_EQ(look_text(back), look_text(look));
+}
+
+TEST(Look, OlderVersionsLoadWithTheirMeaningAndBadRulesNameTheirPath) {
+  // A version 2 look reads as it did: no rules, its own keys.
+  const Look v2 =
+      parse_look(nlohmann::json::parse(R"({"version": 2, "lines": {"crease_degrees": 30}})"), "v2", "");
+  EXPECT_TRUE(v2.parts.empty());
+  EXPECT_EQ(v2.crease_degrees, 30.0f);
+  EXPECT_EQ(error_of(R"({"version": 2, "parts": []})"),
+            "look.json: parts: part rules came with look version 3 (this look says version 2)");
+  EXPECT_EQ(error_of(R"({"parts": {}})"), "look.json: parts: expected an array of part rules");
+  EXPECT_EQ(error_of(R"({"parts": [{"visible": false}]})"), "look.json: parts[0].match: missing");
+  EXPECT_EQ(error_of(R"({"parts": [{"match": "a"}, {"match": "b", "colour": 1}]})"),
+            "look.json: parts[1].colour: unknown key");
+  EXPECT_EQ(
+      error_of(
+          R"({"parts": [{"match": "a"}, {"match": "b"}, {"match": "c", "shading": {"palette": {"preset": "monk-11"}}}]})")
+          .rfind("look.json: parts[2].shading.palette.preset: ", 0),
+      0u);
+  EXPECT_EQ(error_of(R"({"parts": [{"match": "a", "lines": {"ridge": {"widht": 2}}}]})"),
+            "look.json: parts[0].lines.ridge.widht: unknown key");
+  EXPECT_EQ(error_of(R"({"parts": [{"match": "a", "shading": {"size": 3}}]})"),
+            "look.json: parts[0].shading.size: must be from 16 to 4096");
+  EXPECT_EQ(error_of(R"({"parts": [{"match": "a", "shading": {"palette": {"light": [1, 0, 0]}}}]})")
+                .rfind("look.json: parts[0].shading.palette.light: a look has one light", 0),
+            0u);
+  EXPECT_EQ(error_of(R"({"parts": [{"match": "a", "visible": "no"}]})"),
+            "look.json: parts[0].visible: expected true or false");
+}
+
+}  // namespace
+}  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(PartLooks, TheFirstMatchingRuleDecidesAndEqualLooksAreOne) {
+  const Look look = parse_look(nlohmann::json::parse(R"({"parts": [
+      {"match": "joint-*", "visible": false},
+      {"match": "helper-?-eye", "shading": {"palette": {"preset": "monk-1"}}},
+      {"match": "Skin", "shading": {"palette": {"preset": "monk-1"}}},
+      {"match": "helper-*", "lines": {"ridge": {"width": 5}}},
+      {"match": "nothing-*"}]})"),
+                               "look.json", "");
+  const std::vector<MeshPart> parts = {{"body", "Skin", 0, 10},
+                                       {"helper-l-eye", "", 10, 2},
+                                       {"helper-hair", "", 12, 4},
+                                       {"joint-neck", "", 16, 1},
+                                       {"helper-r-eye", "Eye", 17, 2}};
+  const PartLooks p = part_looks(look, parts);
+  EXPECT_EQ(p.visible, (std::vector<bool>{true, true, true, false, true}));
+  // body (by its material) and the eyes share one look: two rules, one distinct look.
+  EXPECT_EQ(p.look_of[0], p.look_of[1]);
+  EXPECT_EQ(p.look_of[1], p.look_of[4]);
+  EXPECT_NE(p.look_of[2], p.look_of[1]);
+  EXPECT_EQ(p.looks[p.look_of[2]].line(LineKind::ridge).width, 5.0f);
+  EXPECT_EQ(p.looks[0].parts.size(), 0u);
+  EXPECT_EQ(p.unmatched, (std::vector<std::size_t>{4})) << "a rule for parts this mesh lacks: a warning";
+  EXPECT_FALSE(p.uniform());
+  EXPECT_TRUE(part_looks(default_look(), parts).uniform());
 }
 
 }  // namespace

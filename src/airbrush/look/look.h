@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -22,10 +23,23 @@ enum class ShadingSource { palette, image, regions };
 inline constexpr EnumNames<ShadingSource, 3> kShadingSourceNames{"shading source",
                                                                  {"palette", "image", "regions"}};
 
+/// A part rule (look version 3): the parts whose name or material `match` matches (a shell glob; the first
+/// rule that matches a part decides for it) are drawn or not, and with the look's shading and lines
+/// overridden by this rule's: objects with the same keys as the look's own "shading" and "lines", naming only
+/// what changes. Kept as written (with relative file paths resolved), so they apply over whatever the look
+/// is when drawn.
+struct PartRule {
+  std::string match;
+  bool visible = true;
+  nlohmann::json shading, lines;  ///< null where the rule changes none of it
+
+  bool operator==(const PartRule&) const = default;
+};
+
 /// A look is what it draws with (DrawStyle: the line and stroke styles, the blur and the background) and
 /// how its lit-sphere map is made (the rest).
 struct Look : DrawStyle {
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
 
   ShadingSource source = ShadingSource::palette;
   /// The key light: the direction towards it in eye space. The one light of a look: the palette's shading
@@ -39,9 +53,16 @@ struct Look : DrawStyle {
   int map_size = 512;
   Parameterization parameterization = Parameterization::orthographic;
   PostParams post;
+  /// How parts differ from the look (version 3); none: every part is drawn with the look itself.
+  std::vector<PartRule> parts;
 
   bool operator==(const Look&) const = default;
 };
+
+/// `look` with `rule`'s overrides read over it (and no part rules of its own). Throws Error naming `where`
+/// (the look's file) and the rule's path for a bad key or value.
+Look apply_rule(const Look& look, const PartRule& rule, const std::string& where = "look",
+                const std::string& path = "parts[0]");
 
 /// The default look: a warm air-brushed skin palette with a soft warm/cool rim, and soft warm/cool lines.
 Look default_look();

@@ -92,14 +92,14 @@ TEST(CliLook, DefaultPrintsAValidLook) {
   const auto r = run_cli("look --default");
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["version"], 3);
   test::write_file(dir / "look.json", r.out);
   const auto check = run_cli("look --check '" + (dir / "look.json").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.err;
   EXPECT_EQ(nlohmann::json::parse(check.out), j);
   // Written as a person writes it: 0.8, not 0.800000011920929; the version first; the same text back.
   EXPECT_NE(r.out.find("\"blur_pixels\": 0.8,"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.rfind("{\n  \"version\": 2,", 0), 0u) << r.out.substr(0, 80);
+  EXPECT_EQ(r.out.rfind("{\n  \"version\": 3,", 0), 0u) << r.out.substr(0, 80);
   EXPECT_EQ(check.out, r.out);
 }
 

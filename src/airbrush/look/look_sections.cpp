@@ -1,0 +1,296 @@
+#include "airbrush/look/internal/look_sections.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "airbrush/core/error.h"
+#include "airbrush/core/limits.h"
+#include "airbrush/image/color.h"
+
+namespace airbrush::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json vec3_json(const glm::vec3& v) {
+  return {v.x, v.y, v.z};
+}
+
+glm::vec3 read_vec3(JsonObject& o, const std::string& key, glm::vec3 fallback) {
+  const nlohmann::json* v = o.optional_raw(key);
+  if (!v) return fallback;
+  if (!v->is_array() || v->size() != 3) throw Error(o.where(), o.path_of(key) + ": expected [x, y, z]");
+  glm::vec3 out;
+  for (int k = 0; k < 3; ++k) {
+    if (!(*v)[k].is_number() || !fits_float((*v)[k].get<double>()))
+      throw Error(o.where(), o.path_of(key) + ": expected finite numbers");
+    out[k] = (*v)[k].get<float>();
+  }
+  return out;
+}
+
+glm::vec3 read_color(JsonObject& o, const std::string& key, glm::vec3 fallback) {
+  if (!o.has(key)) return fallback;
+  return parse_hex_color(o.required_string(key), o.where() + ": " + o.path_of(key));
+}
+
+// Reads the line style object `key` of `lines`, if present, over `style`.
+void read_style(JsonObject& lines, const std::string& key, LineStyle& style) {
+  auto o = lines.optional_object(key);
+  if (!o) return;
+  style.enabled = o->optional_bool("enabled", style.enabled);
+  style.color = read_color(*o, "color", style.color);
+  style.width = read_range(*o, "width", style.width, 0.0f, 64.0f);
+  style.opacity = read_range(*o, "opacity", style.opacity, 0.0f, 1.0f);
+  style.softness = read_range(*o, "softness", style.softness, 0.0f, 1.0f);
+  o->finish();
+}
+
+nlohmann::json style_json(const LineStyle& s) {
+  return {{"enabled", s.enabled},
+          {"color", to_hex_color(s.color)},
+          {"width", s.width},
+          {"opacity", s.opacity},
+          {"softness", s.softness}};
+}
+
+std::string resolve(const std::string& path, const std::string& base_dir) {
+  if (path.empty() || base_dir.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+void read_stops(const nlohmann::json& stops, JsonObject& p, PaletteParams& palette) {
+  if (!stops.is_array()) throw Error(p.where(), p.path_of("stops") + ": expected an array");
+  palette.stops.clear();
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    JsonObject stop(stops[i], p.where(), p.path_of("stops") + "[" + std::to_string(i) + "]");
+    ColorStop cs;
+    cs.color = parse_hex_color(stop.required_string("color"), p.where() + ": " + stop.path_of("color"));
+    cs.t = stop.required_float("t");
+    if (cs.t < 0.0f || cs.t > 1.0f) throw Error(p.where(), stop.path_of("t") + ": must be from 0 to 1");
+    if (!palette.stops.empty() && cs.t < palette.stops.back().t)
+      throw Error(p.where(), stop.path_of("t") + ": stop positions must increase");
+    stop.finish();
+    palette.stops.push_back(cs);
+  }
+  if (palette.stops.size() < 2)
+    throw Error(p.where(), p.path_of("stops") + ": needs at least two color stops");
+}
+
+void read_palette(JsonObject& p, Look& look) {
+  if (p.has("preset")) {
+    const std::string preset = p.required_string("preset");
+    look.palette = preset_palette(preset, p.where() + ": " + p.path_of("preset"));
+  }
+  if (const nlohmann::json* stops = p.optional_raw("stops")) read_stops(*stops, p, look.palette);
+  // Where version 1 kept the key light; still read, as the look's one light.
+  look.light = read_vec3(p, "light", look.light);
+  if (glm::length(look.light) == 0.0f) throw Error(p.where(), p.path_of("light") + ": must not be zero");
+  if (const nlohmann::json* h = p.optional_raw("highlight")) {
+    if (h->is_null()) {
+      look.palette.highlight.reset();
+    } else {
+      JsonObject ho(*h, p.where(), p.path_of("highlight"));
+      Highlight hl = look.palette.highlight.value_or(Highlight{});
+      hl.color = read_color(ho, "color", hl.color);
+      hl.shininess = read_range(ho, "shininess", hl.shininess, 1.0f, 10000.0f);
+      hl.strength = read_range(ho, "strength", hl.strength, 0.0f, 1.0f);
+      ho.finish();
+      look.palette.highlight = hl;
+    }
+  }
+  p.finish();
+}
+
+void read_post(JsonObject& s, Look& look) {
+  if (const nlohmann::json* rim = s.optional_raw("rim")) {
+    if (rim->is_null()) {
+      look.post.rim.reset();
+    } else {
+      JsonObject r(*rim, s.where(), s.path_of("rim"));
+      RimParams rp = look.post.rim.value_or(RimParams{});
+      rp.width_degrees = read_range(r, "width_degrees", rp.width_degrees, 0.0f, 90.0f);
+      rp.softness = read_range(r, "softness", rp.softness, 0.0f, 1.0f);
+      rp.strength = read_range(r, "strength", rp.strength, 0.0f, 1.0f);
+      rp.warm = read_color(r, "warm", rp.warm);
+      rp.cool = read_color(r, "cool", rp.cool);
+      r.finish();
+      look.post.rim = rp;
+    }
+  }
+  look.post.blur_degrees = read_range(s, "blur_degrees", look.post.blur_degrees, 0.0f, 45.0f);
+  look.post.rotate_degrees = s.optional_float("rotate_degrees", look.post.rotate_degrees);
+  if (const nlohmann::json* rc = s.optional_raw("recolor")) {
+    const std::string where = s.where() + ": " + s.path_of("recolor");
+    if (rc->is_null())
+      look.post.recolor.reset();
+    else if (rc->is_string() && rc->get<std::string>().rfind("monk-", 0) == 0)
+      look.post.recolor = preset_palette(rc->get<std::string>(), where).stops[1].color;
+    else if (rc->is_string())
+      look.post.recolor = parse_hex_color(rc->get<std::string>(), where);
+    else
+      throw Error(s.where(), s.path_of("recolor") + ": expected \"#rrggbb\", \"monk-N\" or null");
+  }
+}
+
+}  // namespace
+
+float read_range(JsonObject& o, const std::string& key, float fallback, float lo, float hi) {
+  const float v = o.optional_float(key, fallback);
+  if (v < lo || v > hi)
+    throw Error(o.where(), o.path_of(key) + ": must be from " + std::to_string(lo).substr(0, 6) + " to " +
+                               std::to_string(hi).substr(0, 6));
+  return v;
+}
+
+void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
+  look.source = kShadingSourceNames.parse(
+      s.optional_string("source", std::string(kShadingSourceNames.name(look.source))),
+      s.where() + ": " + s.path_of("source"));
+  look.map_size = s.optional_int("size", look.map_size);
+  if (look.map_size < 16 || look.map_size > 4096)
+    throw Error(s.where(), s.path_of("size") + ": must be from 16 to 4096");
+  look.parameterization = parse_parameterization(
+      s.optional_string("parameterization", parameterization_name(look.parameterization)),
+      s.where() + ": " + s.path_of("parameterization"));
+  if (auto p = s.optional_object("palette")) read_palette(*p, look);
+  if (auto im = s.optional_object("image")) {
+    look.image_path = resolve(im->required_string("path"), base_dir);
+    if (im->has("circle")) {
+      const glm::vec3 c = read_vec3(*im, "circle", {});
+      if (c.z < 4.0f)
+        throw Error(s.where(), im->path_of("circle") + ": the radius must be at least 4 pixels");
+      look.image_circle = Circle{c.x, c.y, c.z};
+    }
+    im->finish();
+  }
+  if (auto rg = s.optional_object("regions")) {
+    look.regions_path = resolve(rg->required_string("spec"), base_dir);
+    rg->finish();
+  }
+  if (look.source == ShadingSource::image && look.image_path.empty())
+    throw Error(s.where(), s.path_of("image.path") + ": missing (the source is \"image\")");
+  if (look.source == ShadingSource::regions && look.regions_path.empty())
+    throw Error(s.where(), s.path_of("regions.spec") + ": missing (the source is \"regions\")");
+  read_post(s, look);
+  s.finish();
+}
+
+namespace {
+
+void read_stroke_look(JsonObject& l, Look& look) {
+  StrokeLook& st = look.strokes;
+  const std::string contours = l.optional_string("contours", st.smooth_contours ? "smooth" : "polygonal");
+  if (contours != "smooth" && contours != "polygonal")
+    throw Error(l.where(), l.path_of("contours") + ": must be \"smooth\" or \"polygonal\"");
+  st.smooth_contours = contours == "smooth";
+  st.crease_low_degrees =
+      read_range(l, "crease_low_degrees", std::min(st.crease_low_degrees, look.crease_degrees), 0.0f, 180.0f);
+  if (st.crease_low_degrees > look.crease_degrees)
+    throw Error(l.where(),
+                l.path_of("crease_low_degrees") + ": must not exceed " + l.path_of("crease_degrees"));
+  st.min_length_pixels = read_range(l, "min_length_pixels", st.min_length_pixels, 0.0f, 1e4f);
+  st.taper_pixels = read_range(l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
+  st.warm_blend = read_range(l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
+  st.width_by_depth = read_range(l, "width_by_depth", st.width_by_depth, 0.0f, 2.0f);
+  st.width_by_curvature = read_range(l, "width_by_curvature", st.width_by_curvature, 0.0f, 4.0f);
+  const std::string profile =
+      l.optional_string("contour_profile", st.one_sided_contours ? "inside" : "centred");
+  if (profile != "inside" && profile != "centred")
+    throw Error(l.where(), l.path_of("contour_profile") + ": must be \"centred\" or \"inside\"");
+  st.one_sided_contours = profile == "inside";
+  read_style(l, "suggestive", st.suggestive);
+  read_style(l, "curvature_ridge", st.curvature_ridge);
+  read_style(l, "curvature_valley", st.curvature_valley);
+  st.suggestive_threshold = read_range(l, "suggestive_threshold", st.suggestive_threshold, 0.0f, 1e6f);
+  st.hidden_opacity = read_range(l, "hidden_opacity", st.hidden_opacity, 0.0f, 1.0f);
+  st.hidden_dash_pixels = read_range(l, "hidden_dash_pixels", st.hidden_dash_pixels, 0.0f, 1000.0f);
+  st.curvature_threshold = read_range(l, "curvature_threshold", st.curvature_threshold, 0.0f, 1e6f);
+  st.curvature_low_threshold = read_range(
+      l, "curvature_low_threshold", std::min(st.curvature_low_threshold, st.curvature_threshold), 0.0f, 1e6f);
+  if (st.curvature_low_threshold > st.curvature_threshold)
+    throw Error(l.where(), l.path_of("curvature_low_threshold") + ": must not exceed " +
+                               l.path_of("curvature_threshold"));
+}
+
+}  // namespace
+
+void read_lines(JsonObject& l, Look& look, int version) {
+  look.crease_degrees = read_range(l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);
+  if (version == 1)
+    look.strokes.crease_low_degrees = look.crease_degrees;
+  else
+    read_stroke_look(l, look);
+  for (std::size_t k = 0; k < kLineKindCount; ++k)
+    read_style(l, std::string(line_kind_name(static_cast<LineKind>(k))), look.lines[k]);
+  l.finish();
+}
+
+nlohmann::json shading_json(const Look& look) {
+  nlohmann::json stops = nlohmann::json::array();
+  for (const ColorStop& s : look.palette.stops)
+    stops.push_back({{"color", to_hex_color(s.color)}, {"t", s.t}});
+  nlohmann::json palette = {{"stops", stops}};
+  palette["highlight"] = look.palette.highlight
+                             ? nlohmann::json{{"color", to_hex_color(look.palette.highlight->color)},
+                                              {"shininess", look.palette.highlight->shininess},
+                                              {"strength", look.palette.highlight->strength}}
+                             : nlohmann::json(nullptr);
+  nlohmann::json shading = {{"source", kShadingSourceNames.name(look.source)},
+                            {"size", look.map_size},
+                            {"parameterization", parameterization_name(look.parameterization)},
+                            {"palette", palette}};
+  if (!look.image_path.empty()) {
+    shading["image"] = {{"path", look.image_path}};
+    if (look.image_circle)
+      shading["image"]["circle"] = {look.image_circle->cx, look.image_circle->cy, look.image_circle->r};
+  }
+  if (!look.regions_path.empty()) shading["regions"] = {{"spec", look.regions_path}};
+  shading["rim"] = look.post.rim ? nlohmann::json{{"width_degrees", look.post.rim->width_degrees},
+                                                  {"softness", look.post.rim->softness},
+                                                  {"strength", look.post.rim->strength},
+                                                  {"warm", to_hex_color(look.post.rim->warm)},
+                                                  {"cool", to_hex_color(look.post.rim->cool)}}
+                                 : nlohmann::json(nullptr);
+  shading["blur_degrees"] = look.post.blur_degrees;
+  shading["rotate_degrees"] = look.post.rotate_degrees;
+  shading["recolor"] =
+      look.post.recolor ? nlohmann::json(to_hex_color(*look.post.recolor)) : nlohmann::json(nullptr);
+  return shading;
+}
+
+nlohmann::json lines_json(const Look& look) {
+  nlohmann::json lines = {{"crease_degrees", look.crease_degrees},
+                          {"contours", look.strokes.smooth_contours ? "smooth" : "polygonal"},
+                          {"crease_low_degrees", look.strokes.crease_low_degrees},
+                          {"min_length_pixels", look.strokes.min_length_pixels},
+                          {"taper_pixels", look.strokes.taper_pixels},
+                          {"warm_blend", look.strokes.warm_blend},
+                          {"width_by_depth", look.strokes.width_by_depth},
+                          {"width_by_curvature", look.strokes.width_by_curvature},
+                          {"contour_profile", look.strokes.one_sided_contours ? "inside" : "centred"}};
+  for (std::size_t k = 0; k < kLineKindCount; ++k)
+    lines[std::string(line_kind_name(static_cast<LineKind>(k)))] = style_json(look.lines[k]);
+  lines["suggestive"] = style_json(look.strokes.suggestive);
+  lines["curvature_ridge"] = style_json(look.strokes.curvature_ridge);
+  lines["curvature_valley"] = style_json(look.strokes.curvature_valley);
+  lines["suggestive_threshold"] = look.strokes.suggestive_threshold;
+  lines["hidden_opacity"] = look.strokes.hidden_opacity;
+  lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;
+  lines["curvature_threshold"] = look.strokes.curvature_threshold;
+  lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
+  return lines;
+}
+
+nlohmann::json with_resolved_paths(nlohmann::json shading, const std::string& base_dir) {
+  if (!shading.is_object()) return shading;
+  for (const auto& [object, key] : {std::pair{"image", "path"}, std::pair{"regions", "spec"}})
+    if (shading.contains(object) && shading[object].is_object() && shading[object].contains(key) &&
+        shading[object][key].is_string())
+      shading[object][key] = resolve(shading[object][key].get<std::string>(), base_dir);
+  return shading;
+}
+
+}  // namespace airbrush::detail
