@@ -8,6 +8,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/geometry/load_mesh.h"
+#include "airbrush/look/look.h"
 
 namespace airbrush::cli {
 
@@ -36,6 +37,16 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void warn_unmatched_rules(const std::string& look_path, const Look& look,
+                          const std::vector<std::size_t>& unmatched, const std::string& mesh) {
+  for (std::size_t r : unmatched)
+    std::cerr << "airbrush: warning: "
+              << printable_line((look_path.empty() ? "the look" : look_path) + ": parts[" +
+                                std::to_string(r) + "]: '" + look.parts[r].match + "' matches no part of " +
+                                mesh)
+              << "\n";
 }
 
 void print_json(const nlohmann::json& json) {

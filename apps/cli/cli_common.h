@@ -11,6 +11,7 @@
 
 #include "airbrush/geometry/mesh_info.h"
 #include "airbrush/geometry/topology.h"
+#include "airbrush/look/look.h"
 #include "cli_parse.h"
 
 namespace airbrush::cli {
@@ -27,6 +28,12 @@ void print_json(const nlohmann::json& json);
 /// number that fits in a float (CLI11's ranges let NaN through): --fov nan, --crease inf and --rotate 1e39
 /// are one-line errors naming the option.
 void require_finite_numbers(CLI::App& app);
+
+/// Prints a one-line warning on stderr for each of `look`'s part rules listed in `unmatched` (indices into
+/// look.parts) that matches no part of `mesh`: a look is reused across meshes, so this is no error.
+/// `look_path` names the look ("" for the default look).
+void warn_unmatched_rules(const std::string& look_path, const Look& look,
+                          const std::vector<std::size_t>& unmatched, const std::string& mesh);
 
 /// Thrown by a command that has reported its failures itself, line by line: main exits with `code` and prints
 /// nothing more.

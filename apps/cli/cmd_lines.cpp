@@ -13,6 +13,7 @@
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/look/look.h"
 #include "airbrush/look/look_strokes.h"
+#include "airbrush/look/part_looks.h"
 #include "cli_common.h"
 #include "lines_strokes.h"
 #include "mesh_options.h"
@@ -81,9 +82,8 @@ void add_line_settings(CLI::App& cmd, LinesOptions& o) {
   cmd.add_flag("--hidden", o.hidden, "--strokes: also print the hidden parts (\"visible\": false)");
 }
 
-/// The stroke settings of the look with the options given on the command line over them.
-StrokeSettings stroke_settings_of(const LinesOptions& o, const Look& look, const CLI::App& cmd) {
-  StrokeSettings s = stroke_settings(look);
+/// Stroke settings (a look's) with the options given on the command line over them.
+StrokeSettings with_options(StrokeSettings s, const LinesOptions& o, const CLI::App& cmd) {
   const auto given = [&](const char* option) { return cmd.count(option) > 0; };
   const auto range = [](float value, float lo, float hi, const char* key) {
     if (!(value >= lo && value <= hi))
@@ -195,15 +195,21 @@ void print_edges(const std::string& mesh, const nlohmann::json& j, bool with_edg
 void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   const ViewRequest request = view_request(o.view);
   const Look look = o.look.empty() ? default_look() : load_look(o.look);
-  const StrokeSettings settings = stroke_settings_of(o, look, cmd);
-  const auto mesh = load_mesh(o.mesh);
-  const Camera cam = frame_view(request, mesh->bounds());
+  const StrokeSettings settings = with_options(stroke_settings(look), o, cmd);
+  // The parts the look shows, each with its own settings, as render draws them.
+  const ShownFigure figure = shown_figure(load_mesh(o.mesh), look);
+  warn_unmatched_rules(o.look, look, figure.unmatched, figure.mesh->name());
+  const MeshData& mesh = *figure.mesh;
+  const Camera cam = frame_view(request, mesh.bounds());
   const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
   if (o.strokes) {
-    nlohmann::json j =
-        strokes_json(*mesh, cam, light_eye, settings, kSearchMethodNames.parse(o.search, "--search"));
+    std::vector<std::uint32_t> settings_of_part;
+    std::vector<StrokeSettings> all = figure.stroke_settings(settings_of_part);
+    for (StrokeSettings& s : all) s = with_options(s, o, cmd);
+    const nlohmann::json j = strokes_json(mesh, cam, light_eye, all, settings_of_part,
+                                          kSearchMethodNames.parse(o.search, "--search"));
     if (o.json) return print_json(j);
-    std::cout << mesh->name() << ": " << j["triangles"] << " triangles, " << j["edges"] << " edges\n"
+    std::cout << mesh.name() << ": " << j["triangles"] << " triangles, " << j["edges"] << " edges\n"
               << strokes_summary(j);
     return;
   }
@@ -211,9 +217,9 @@ void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   params.crease_degrees = settings.crease_degrees;
   params.serial = o.serial;
   params.light = cam.eye_to_mesh(light_eye);
-  const nlohmann::json j = edges_json(*mesh, cam, params, o);
+  const nlohmann::json j = edges_json(mesh, cam, params, o);
   if (o.json) return print_json(j);
-  print_edges(mesh->name(), j, o.edges);
+  print_edges(mesh.name(), j, o.edges);
 }
 
 }  // namespace

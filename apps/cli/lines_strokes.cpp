@@ -5,10 +5,11 @@
 namespace airbrush::cli {
 
 nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
-                            const StrokeSettings& settings, SearchMethod method) {
+                            const std::vector<StrokeSettings>& settings,
+                            const std::vector<std::uint32_t>& settings_of_part, SearchMethod method) {
   std::vector<Stroke> strokes;
   StrokeStats stats;
-  find_view_strokes(mesh, cam, light_eye, settings, nullptr, method, strokes, &stats);
+  find_figure_strokes(mesh, cam, light_eye, settings, settings_of_part, nullptr, method, strokes, &stats);
 
   nlohmann::json j;
   j["width"] = cam.width;
@@ -19,8 +20,10 @@ nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::
   for (const Stroke& s : strokes) {
     nlohmann::json points = nlohmann::json::array();
     for (const glm::vec4& p : s.points) points.push_back({p.x, p.y, p.z, p.w});
-    nlohmann::json js = {
-        {"kind", stroke_kind_name(s.kind)}, {"closed", s.closed}, {"points", std::move(points)}};
+    nlohmann::json js = {{"kind", stroke_kind_name(s.kind)},
+                         {"part", mesh.topology().parts[s.part].name},
+                         {"closed", s.closed},
+                         {"points", std::move(points)}};
     if (!s.visible) js["visible"] = false;
     if (!s.fade.empty()) js["fade"] = s.fade;
     list.push_back(std::move(js));

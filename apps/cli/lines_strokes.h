@@ -13,11 +13,12 @@
 
 namespace airbrush::cli {
 
-/// The strokes of the view `cam` of `mesh` under the key light `light_eye` (eye space), as `settings` asks.
-/// JSON: width, height, projection, strokes [{kind, closed, points [[x, y, depth, warm], ...]}], counts,
-/// triangles and edges.
+/// The strokes of the view `cam` of `mesh` under the key light `light_eye` (eye space), each part as
+/// settings[settings_of_part[p]] asks (find_figure_strokes). JSON: width, height, projection, strokes
+/// [{kind, part, closed, points [[x, y, depth, warm], ...]}], counts, triangles and edges.
 nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
-                            const StrokeSettings& settings, SearchMethod method);
+                            const std::vector<StrokeSettings>& settings,
+                            const std::vector<std::uint32_t>& settings_of_part, SearchMethod method);
 
 /// A short summary of strokes_json's result, for people.
 std::string strokes_summary(const nlohmann::json& strokes);

@@ -181,12 +181,16 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
       portrait_.render_into(mesh_, look_, job.request(i), frame_);
       if (!file.empty()) write_image(frame_, file);
     }
+    if (result.frames == 0 && warned_for_ != mesh_key_ + "\n" + look_path_) {
+      warn_unmatched_rules(look_path_, look_, portrait_.unmatched_rules(), mesh_->name());
+      warned_for_ = mesh_key_ + "\n" + look_path_;
+    }
     ++result.frames;
     result.lines = portrait_.stats().lines_drawn;
     result.segments = portrait_.stats().segments_drawn;
     if (on_frame) on_frame();
   }
-  result.triangles = mesh_ ? mesh_->topology().face_count() : 0;
+  result.triangles = portrait_.shown_mesh() ? portrait_.shown_mesh()->topology().face_count() : 0;
   return result;
 }
 

@@ -97,7 +97,8 @@ class RenderSession {
   bool look_loaded_ = false;
   std::string look_path_;
   Look look_;
-  Image frame_;  ///< the last frame, its memory reused
+  Image frame_;             ///< the last frame, its memory reused
+  std::string warned_for_;  ///< the mesh and look the look's unmatched part rules were last reported for
   int meshes_loaded_ = 0, looks_loaded_ = 0;
 };
 

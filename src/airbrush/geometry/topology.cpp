@@ -273,7 +273,8 @@ std::size_t MeshTopology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
   return bytes(positions) + bytes(triangles) + bytes(face_normals) + bytes(face_offsets) +
          bytes(vertex_normals) + bytes(face_component) + bytes(edge_vertices) + bytes(edge_faces) +
-         bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces);
+         bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces) +
+         bytes(vertex_part) + bytes(part_radius);
 }
 
 void update_geometry(MeshTopology& t) {
@@ -392,6 +393,23 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
       }
   }
 
+  if (t.parts.size() > 1) {
+    t.vertex_part.assign(t.vertex_count(), 0);
+    std::vector<Bounds> box(t.parts.size(), Bounds{glm::vec3(1e30f), glm::vec3(-1e30f)});
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      for (std::uint32_t f = t.parts[p].first_face; f < t.parts[p].end_face(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = t.triangles[f][k];
+          t.vertex_part[v] = p;
+          box[p].min = glm::min(box[p].min, t.positions[v]),
+          box[p].max = glm::max(box[p].max, t.positions[v]);
+        }
+    t.part_radius.assign(t.parts.size(), 0.0f);
+    for (std::uint32_t v = 0; v < t.vertex_count(); ++v) {
+      const std::uint32_t p = t.vertex_part[v];
+      t.part_radius[p] = std::max(t.part_radius[p], glm::length(t.positions[v] - box[p].center()));
+    }
+  }
   update_geometry(t);
   return t;
 }

@@ -40,6 +40,12 @@ struct MeshTopology {
   /// The mesh's parts, each a surface of its own (welded within itself only, so no edge joins two parts),
   /// their face ranges tiling `triangles` in order.
   std::vector<MeshPart> parts;
+  /// #V the part of each vertex, or empty for a mesh of one part.
+  std::vector<std::uint32_t> vertex_part;
+  /// Per part, the distance from the centre of its bounding box to its farthest vertex (empty for a mesh of
+  /// one part): the scale of tolerances that go with a part's size, such as how far behind the surface a
+  /// stroke may lie and still show.
+  std::vector<float> part_radius;
 
   /// #E unique undirected edges as (low, high) vertex index, sorted.
   std::vector<glm::uvec2> edge_vertices;
@@ -68,6 +74,8 @@ struct MeshTopology {
   std::size_t edge_count() const { return edge_vertices.size(); }
   /// The part that holds face `f`.
   std::size_t part_of(std::uint32_t f) const;
+  /// The part vertex `v` belongs to (each vertex belongs to one: parts are not welded together).
+  std::uint32_t part_of_vertex(std::uint32_t v) const { return vertex_part.empty() ? 0u : vertex_part[v]; }
   /// Bytes held by all the arrays above.
   std::size_t memory_bytes() const;
 };

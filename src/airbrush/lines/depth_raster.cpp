@@ -37,8 +37,10 @@ int clip_near(const std::array<glm::vec4, 3>& in, const std::array<float, 3>& de
   return n;
 }
 
+// `part` (+1) goes with the depth where the raster keeps parts (out.part not empty).
 void raster_triangle(const Corner& a, const Corner& b, const Corner& c, int row_begin, int row_end,
-                     DepthRaster& out) {
+                     std::uint32_t part, DepthRaster& out) {
+  const bool parts = !out.part.empty();
   const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   if (!(std::abs(area) > 0.0f)) return;
   const float min_x = std::min({a.x, b.x, c.x}), max_x = std::max({a.x, b.x, c.x});
@@ -52,6 +54,7 @@ void raster_triangle(const Corner& a, const Corner& b, const Corner& c, int row_
   for (int y = y0; y <= y1; ++y) {
     const float py = float(y) + 0.5f;
     float* row = &out.depth[std::size_t(y) * out.width];
+    std::uint32_t* part_row = parts ? &out.part[std::size_t(y) * out.width] : nullptr;
     for (int x = x0; x <= x1; ++x) {
       const float px = float(x) + 0.5f;
       // Barycentric weights; a pixel centre on an edge counts for both triangles (the depth is the same).
@@ -61,7 +64,10 @@ void raster_triangle(const Corner& a, const Corner& b, const Corner& c, int row_
       if (wa < 0.0f || wb < 0.0f || wc < 0.0f) continue;
       const float inv_w = wa * a.inv_w + wb * b.inv_w + wc * c.inv_w;
       const float d = (wa * a.depth_over_w + wb * b.depth_over_w + wc * c.depth_over_w) / inv_w;
-      if (d < row[x]) row[x] = d;
+      if (d < row[x]) {
+        row[x] = d;
+        if (parts) part_row[x] = part;
+      }
     }
   }
 }
@@ -70,9 +76,14 @@ void raster_triangle(const Corner& a, const Corner& b, const Corner& c, int row_
 
 void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                      const glm::mat4& view, const glm::mat4& projection, int width, int height,
-                     DepthRaster& out) {
+                     DepthRaster& out, const std::vector<std::uint32_t>* face_part) {
   out.width = width, out.height = height;
   out.depth.assign(std::size_t(width) * height, DepthRaster::kEmpty);
+  if (face_part)
+    out.part.assign(out.depth.size(), 0);
+  else
+    out.part.clear();
+  const auto part_of = [&](std::size_t f) { return face_part ? (*face_part)[f] + 1 : 0u; };
   if (width <= 0 || height <= 0) return;
   // Every vertex once: its clip position, eye depth and, in front of the near plane, its screen corner.
   const std::size_t nv = positions.size(), nf = triangles.size();
@@ -118,6 +129,7 @@ void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<
   struct Extra {
     Corner c[3];
     glm::ivec2 bands;
+    std::uint32_t part;
   };
   std::vector<Extra> extra;
   for (std::size_t f = 0; f < nf; ++f) {
@@ -131,7 +143,8 @@ void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<
     for (int k = 2; k < n; ++k) {
       Extra e{{to_corner(poly[0], poly_depth[0]), to_corner(poly[k - 1], poly_depth[k - 1]),
                to_corner(poly[k], poly_depth[k])},
-              {}};
+              {},
+              part_of(f)};
       band_range(e.c[0].y, e.c[1].y, e.c[2].y, e.bands);
       if (e.bands.y >= e.bands.x) extra.push_back(e);
     }
@@ -155,10 +168,10 @@ void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<
       const std::uint32_t m = members[k];
       if (m < nf) {
         const glm::uvec3 t = triangles[m];
-        raster_triangle(corner[t.x], corner[t.y], corner[t.z], row_begin, row_end, out);
+        raster_triangle(corner[t.x], corner[t.y], corner[t.z], row_begin, row_end, part_of(m), out);
       } else {
         const Extra& e = extra[m - nf];
-        raster_triangle(e.c[0], e.c[1], e.c[2], row_begin, row_end, out);
+        raster_triangle(e.c[0], e.c[1], e.c[2], row_begin, row_end, e.part, out);
       }
     }
   });

@@ -19,6 +19,9 @@ struct DepthRaster {
   /// Eye-space depth (distance in front of the eye along the view axis, mesh units) at each pixel centre,
   /// top row first; +infinity where no triangle covers the pixel.
   std::vector<float> depth;
+  /// Empty, or per pixel the nearest surface's part plus one (0: none), for figures of several parts: a
+  /// stroke behind another part is hidden by it even where it lies within the depth tolerance of its own.
+  std::vector<std::uint32_t> part;
 
   float at(int x, int y) const {
     AIRBRUSH_DCHECK(x >= 0 && y >= 0 && x < width && y < height);
@@ -29,9 +32,10 @@ struct DepthRaster {
 
 /// Rasterizes `triangles` over `positions` seen through `view` (mesh to eye) and `projection` (eye to clip)
 /// into a width x height raster: pixel (x, y) covers [x, x+1) x [y, y+1) with y down, sampled at its centre,
-/// as OpenGL does. Triangles are clipped at the near plane; both windings count. Parallel.
+/// as OpenGL does. Triangles are clipped at the near plane; both windings count. With `face_part` (one per
+/// triangle), each pixel's part is kept too. Parallel.
 void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                      const glm::mat4& view, const glm::mat4& projection, int width, int height,
-                     DepthRaster& out);
+                     DepthRaster& out, const std::vector<std::uint32_t>* face_part = nullptr);
 
 }  // namespace airbrush

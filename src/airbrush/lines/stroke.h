@@ -59,6 +59,8 @@ struct Stroke {
   /// Per point, 0..1: how strongly the stroke shows there (suggestive contours and curvature lines fade by
   /// their strength); empty for full strength everywhere.
   std::vector<float> fade;
+  /// The part of the mesh it lies on (an index into MeshTopology::parts; a stroke never crosses parts).
+  std::uint32_t part = 0;
 
   /// The length on screen, in pixels (closing segment included when closed).
   float screen_length() const;

@@ -46,6 +46,7 @@ float warm_weight(const glm::vec3& normal, const glm::vec3& light, float blend) 
 struct MeshStroke {
   StrokeKind kind;
   bool closed;
+  std::uint32_t part = 0;  ///< the part of the mesh the chain lies on
   std::vector<glm::vec3> positions;
   std::vector<float> warm;
   std::vector<float> fade;  ///< empty: 1 everywhere
@@ -53,10 +54,24 @@ struct MeshStroke {
 
 class Projector {
  public:
-  Projector(const StrokeCamera& c, const DepthRaster* depth, const StrokeSettings& s)
+  // The depth tolerance scales with the framed radius, or for a figure of several parts with each part's
+  // own size where that is smaller: an eye under its lid lies a little behind the skin, far less than the
+  // whole figure's tolerance.
+  Projector(const StrokeCamera& c, const DepthRaster* depth, const StrokeSettings& s, const MeshTopology& t)
       : c_(c), depth_(depth), tolerance_(s.depth_tolerance * c.radius) {
     orthographic_ = c.projection[3][3] == 1.0f;
+    for (const float r : t.part_radius) part_tolerance_.push_back(s.depth_tolerance * std::min(c.radius, r));
   }
+
+  // The tolerance of strokes on `part`.
+  float tolerance(std::uint32_t part) const {
+    return part < part_tolerance_.size() ? part_tolerance_[part] : tolerance_;
+  }
+  // How the depth raster numbers `part` (the raster may cover a larger figure than this mesh).
+  std::uint32_t raster_part(std::uint32_t part) const {
+    return raster_parts_ && part < raster_parts_->size() ? (*raster_parts_)[part] : part;
+  }
+  void set_raster_parts(const std::vector<std::uint32_t>* parts) { raster_parts_ = parts; }
 
   // (x, y, depth, warm) of p, or false where p lies behind the eye.
   bool project(const glm::vec3& p, float warm, glm::vec4& out) const {
@@ -88,15 +103,25 @@ class Projector {
 
   // Visible unless the depth raster's farthest sample around the point lies in front of it by more than
   // the tolerance: at a contour the pixels beside it show what is behind, so it stays visible.
-  bool visible(const glm::vec4& p) const {
+  // With a raster of parts, a neighbour of another part than the stroke's (`part`, as the raster numbers it)
+  // gets no tolerance: the stroke is behind it.
+  bool visible(const glm::vec4& p, float tolerance, std::uint32_t part) const {
     if (!depth_) return true;
     const int px = int(std::floor(p.x)), py = int(std::floor(p.y));
     const int w = depth_->width;
     // Nothing there beside the raster's border.
     if (px < 1 || py < 1 || px >= w - 1 || py >= depth_->height - 1) return true;
-    const float needed = p.z - tolerance_;  // visible where some neighbour's depth reaches this
+    const float needed = p.z - tolerance;  // visible where some neighbour's depth reaches this
     if (needed <= 0.0f) return true;
     const float* centre = depth_->depth.data() + std::size_t(py) * w + px;
+    if (!depth_->part.empty()) {
+      const std::uint32_t* parts = depth_->part.data() + std::size_t(py) * w + px;
+      float reach = -std::numeric_limits<float>::infinity();
+      for (const int row : {-w, 0, w})
+        for (const int col : {-1, 0, 1})
+          reach = std::max(reach, centre[row + col] + (parts[row + col] == part + 1 ? tolerance : 0.0f));
+      return reach >= p.z;
+    }
     // The farthest of the nine, without branches: which of them reaches is as good as random, and
     // mispredicted early exits cost more than the reads.
     float farthest = centre[-w - 1];
@@ -109,6 +134,8 @@ class Projector {
   const StrokeCamera& c_;
   const DepthRaster* depth_;
   float tolerance_;
+  std::vector<float> part_tolerance_;  ///< per part, for a figure of several
+  const std::vector<std::uint32_t>* raster_parts_ = nullptr;
   bool orthographic_ = false;
 };
 
@@ -134,8 +161,9 @@ struct Piece {
 // half-way (in length) between the last sample of its visibility and the next. Samples by length rather
 // than at every point: a dense mesh puts a contour point every half pixel or so, and the samples are most of
 // the strokes' time. Hidden pieces get their samples only when `keep_hidden`.
-void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj, bool keep_hidden,
-                         std::vector<Piece>& pieces, std::vector<float>& along) {
+void split_by_visibility(const std::vector<Sample>& run, bool closed, const Projector& proj, float tolerance,
+                         std::uint32_t raster_part, bool keep_hidden, std::vector<Piece>& pieces,
+                         std::vector<float>& along) {
   const std::size_t first_piece = pieces.size();
   const std::size_t n = run.size();
   const std::size_t segments = closed ? n : n - 1;
@@ -148,7 +176,7 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
   for (std::size_t i = 0; i < segments; ++i)
     along[i + 1] = along[i] + glm::length(glm::vec2(run[(i + 1) % n].p) - glm::vec2(run[i].p));
   const float total = along[segments];
-  Piece current{proj.visible(run[0].p), {}};
+  Piece current{proj.visible(run[0].p, tolerance, raster_part), {}};
   add(current, run[0]);
   float sampled = 0.0f;  // where the last sample was
   // Where sample `at` (inside segment i, or at its end) differs from the last: the cut half-way back, which
@@ -179,12 +207,12 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
     // The samples inside this segment; the run's end is sampled below, exactly at its last point.
     for (; next <= end && next < total; next += kSampleSpacing) {
       const Sample here = lerp(a, b, (next - start) / (end - start));
-      const bool vis = proj.visible(here.p);
+      const bool vis = proj.visible(here.p, tolerance, raster_part);
       if (vis != current.visible) cut_before(i, next, vis);
       sampled = next;
     }
     if (i + 1 == segments) {
-      const bool vis = proj.visible(b.p);
+      const bool vis = proj.visible(b.p, tolerance, raster_part);
       if (vis != current.visible) cut_before(i, total, vis);
     }
     add(current, b);
@@ -267,10 +295,13 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   std::vector<Piece> pieces;
   std::vector<float> along;
   for (const std::vector<Sample>& run : runs)
-    if (run.size() >= 2) split_by_visibility(run, m.closed && all, proj, settings.keep_hidden, pieces, along);
+    if (run.size() >= 2)
+      split_by_visibility(run, m.closed && all, proj, proj.tolerance(m.part), proj.raster_part(m.part),
+                          settings.keep_hidden, pieces, along);
   for (Piece& piece : pieces) {
     if (!piece.visible && !settings.keep_hidden) continue;
     Stroke s{m.kind, piece.closed, piece.visible, piece.cut_start, piece.cut_end, {}, {}};
+    s.part = m.part;
     s.points.reserve(piece.samples.size());
     for (const Sample& x : piece.samples) s.points.push_back(x.p);
     if (s.screen_length() < settings.min_length_pixels) {
@@ -295,7 +326,7 @@ void emit_chains(std::size_t n, StrokeKind kind, const Projector& proj, const St
   std::vector<std::vector<Stroke>> per(n);
   std::vector<StrokeStats> counts(n);
   parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    MeshStroke m{kind, false, {}, {}, {}};
+    MeshStroke m{kind, false, 0, {}, {}, {}};
     if (!make(i, m)) return;
     ++counts[i].chains[static_cast<std::size_t>(kind)];
     emit(m, proj, settings, per[i], &counts[i]);
@@ -333,6 +364,10 @@ float Stroke::screen_length() const {
 
 namespace {
 
+std::uint32_t part_of_face(const MeshTopology& t, std::uint32_t face) {
+  return t.parts.size() > 1 ? static_cast<std::uint32_t>(t.part_of(face)) : 0u;
+}
+
 // What every kind's strokes are made with: the search over the mesh, the view, the settings, and where the
 // strokes go.
 struct StrokeContext {
@@ -360,6 +395,7 @@ void contour_strokes(const StrokeContext& c) {
               [&](std::size_t ci, MeshStroke& m) {
                 const ContourChain& chain = chains[ci];
                 m.closed = chain.closed;
+                if (!chain.segments.empty()) m.part = part_of_face(t, segments[chain.segments[0]].face);
                 const std::size_t np = chain.points.size();
                 m.positions.reserve(np);
                 m.warm.reserve(np);
@@ -420,6 +456,7 @@ void polygonal_strokes(const StrokeContext& c) {
           }))
         return false;
       m.closed = chain.closed;
+      if (!chain.vertices.empty()) m.part = t.part_of_vertex(chain.vertices[0]);
       for (std::uint32_t v : chain.vertices) {
         m.positions.push_back(t.positions[v]);
         m.warm.push_back(s.kind == StrokeKind::ridge    ? 1.0f
@@ -457,6 +494,7 @@ void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float hig
     }
     if (strongest < high) return false;
     m.closed = chain.closed;
+    if (!chain.segments.empty()) m.part = part_of_face(t, segments[chain.segments[0]].segment.face);
     for (std::size_t i = 0; i < chain.points.size(); ++i) {
       const ContourPoint& p = chain.points[i];
       const glm::vec3 n =
@@ -500,12 +538,14 @@ bool needs_curvature(const StrokeSettings& settings) {
 
 void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
                         const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
-                        StrokeStats* stats, ViewStrokeScratch* scratch) {
+                        StrokeStats* stats, ViewStrokeScratch* scratch,
+                        const std::vector<std::uint32_t>* raster_parts) {
   ViewStrokeScratch local;
   ViewStrokeScratch& sc = scratch ? *scratch : local;
   out.clear();
   if (stats) *stats = StrokeStats{};
-  const Projector proj(camera, depth, settings);
+  Projector proj(camera, depth, settings, search.topology());
+  proj.set_raster_parts(raster_parts);
   const StrokeContext context{search, camera, settings, proj, sc, out, stats};
   if (context.wanted(StrokeKind::contour)) contour_strokes(context);
   polygonal_strokes(context);
@@ -518,24 +558,77 @@ void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, co
   }
 }
 
+void rasterize_figure_depth(const MeshTopology& t, const Camera& camera, DepthRaster& out) {
+  // A figure of several parts keeps each pixel's part, so that a part hides the strokes of another.
+  std::vector<std::uint32_t> face_part;
+  if (t.parts.size() > 1) {
+    face_part.resize(t.face_count());
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      std::fill(face_part.begin() + t.parts[p].first_face, face_part.begin() + t.parts[p].end_face(), p);
+  }
+  rasterize_depth(t.positions, t.triangles, camera.view, camera.projection, camera.width, camera.height, out,
+                  face_part.empty() ? nullptr : &face_part);
+}
+
 void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
                        const StrokeSettings& settings, const DepthRaster* depth, SearchMethod method,
-                       std::vector<Stroke>& out, StrokeStats* stats, ViewStrokeScratch* scratch) {
+                       std::vector<Stroke>& out, StrokeStats* stats, ViewStrokeScratch* scratch,
+                       const std::vector<std::uint32_t>* raster_parts) {
   ViewStrokeScratch local;
   ViewStrokeScratch& sc = scratch ? *scratch : local;
   if (!depth) {
     const auto start = std::chrono::steady_clock::now();
-    const MeshTopology& t = mesh.topology();
-    rasterize_depth(t.positions, t.triangles, camera.view, camera.projection, camera.width, camera.height,
-                    sc.depth);
+    rasterize_figure_depth(mesh.topology(), camera, sc.depth);
     depth = &sc.depth;
     if (stats) stats->depth_raster_ms = ms_since(start);
   }
   const double raster_ms = stats ? stats->depth_raster_ms : 0.0;
   const auto start = std::chrono::steady_clock::now();
   build_view_strokes(mesh.search(method), stroke_camera(camera, light_eye), settings, depth,
-                     needs_curvature(settings) ? &mesh.curvature() : nullptr, out, stats, &sc);
+                     needs_curvature(settings) ? &mesh.curvature() : nullptr, out, stats, &sc, raster_parts);
   if (stats) stats->depth_raster_ms = raster_ms, stats->strokes_ms = ms_since(start);
+}
+
+void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                         const std::vector<StrokeSettings>& settings,
+                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
+                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats,
+                         ViewStrokeScratch* scratch) {
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
+  const MeshTopology& t = mesh.topology();
+  const auto start = std::chrono::steady_clock::now();
+  if (!depth) {
+    rasterize_figure_depth(t, camera, sc.depth);
+    depth = &sc.depth;
+  }
+  const double raster_ms = ms_since(start);
+  out.clear();
+  StrokeStats total;
+  std::vector<Stroke> found;
+  for (std::uint32_t s = 0; s < settings.size(); ++s) {
+    std::vector<bool> keep(t.parts.size(), false);
+    std::vector<std::uint32_t> part_in_figure;
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      if ((p < settings_of_part.size() ? settings_of_part[p] : 0u) == s)
+        keep[p] = true, part_in_figure.push_back(p);
+    if (part_in_figure.empty()) continue;
+    StrokeStats part_stats;
+    find_view_strokes(*mesh.with_parts(keep), camera, light_eye, settings[s], depth, method, found,
+                      &part_stats, &sc, &part_in_figure);
+    for (Stroke& stroke : found) {
+      stroke.part = part_in_figure[stroke.part];
+      out.push_back(std::move(stroke));
+    }
+    for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+      total.chains[k] += part_stats.chains[k], total.strokes[k] += part_stats.strokes[k];
+    total.dropped_short += part_stats.dropped_short;
+  }
+  if (stats) {
+    *stats = total;
+    stats->depth_raster_ms = raster_ms;
+    stats->strokes_ms = ms_since(start) - raster_ms;
+  }
 }
 
 StrokeCamera stroke_camera(const Camera& camera, const glm::vec3& light_eye) {

@@ -49,6 +49,8 @@ struct StrokeSettings {
   float depth_tolerance = 0.015f;
   /// Keep the hidden parts too, as strokes with visible = false.
   bool keep_hidden = false;
+
+  bool operator==(const StrokeSettings&) const = default;
 };
 
 /// The camera and light of the view.
@@ -93,9 +95,12 @@ bool needs_curvature(const StrokeSettings& settings);
 /// every point counts as visible; points behind the eye never do). `curvature` (of the mesh) serves the
 /// suggestive contours and curvature lines; when null and they are asked for it is estimated here. Order: the
 /// contour and polygonal kinds, then suggestive contours and curvature lines; chain by chain. Deterministic.
+/// `raster_parts`, when the depth raster keeps parts (DepthRaster::part) of a larger figure than this
+/// mesh, gives the raster's number of each of this mesh's parts; null: the same numbers.
 void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
                         const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
-                        StrokeStats* stats = nullptr, ViewStrokeScratch* scratch = nullptr);
+                        StrokeStats* stats = nullptr, ViewStrokeScratch* scratch = nullptr,
+                        const std::vector<std::uint32_t>* raster_parts = nullptr);
 
 /// The strokes of the view `camera` of `mesh` under the key light `light_eye` (towards it, eye space): the
 /// one stroke pipeline of the renderer, `lines --strokes` and Python. Lines are found by `method`, the
@@ -104,6 +109,22 @@ void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, co
 void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
                        const StrokeSettings& settings, const DepthRaster* depth, SearchMethod method,
                        std::vector<Stroke>& out, StrokeStats* stats = nullptr,
-                       ViewStrokeScratch* scratch = nullptr);
+                       ViewStrokeScratch* scratch = nullptr,
+                       const std::vector<std::uint32_t>* raster_parts = nullptr);
+
+/// The depth of the view `camera` of `topology` rasterized on the CPU, with each pixel's part for a mesh of
+/// several.
+void rasterize_figure_depth(const MeshTopology& topology, const Camera& camera, DepthRaster& out);
+
+/// The strokes of a figure whose parts are drawn with different settings: for each of `settings`, those of
+/// the parts `settings_of_part` gives it (one entry per part), found over those parts alone (the figure less
+/// the others, MeshData::with_parts) and visible against the whole figure's `depth` (null: rasterized here
+/// on the CPU). Each stroke's part is an index into the figure's parts. One entry of settings and none of
+/// settings_of_part (or all 0) is find_view_strokes of the whole figure.
+void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                         const std::vector<StrokeSettings>& settings,
+                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
+                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats = nullptr,
+                         ViewStrokeScratch* scratch = nullptr);
 
 }  // namespace airbrush

@@ -180,17 +180,17 @@ std::string look_text(const Look& look) {
   // The order a person reads a look in: what it is, its light and backdrop, the shading, then the lines
   // (their shared settings, then one style per kind, in draw order).
   static constexpr std::string_view order[] = {
-      "version", "light", "background", "blur_pixels", "shading", "source", "size", "parameterization",
-      "palette", "stops", "highlight", "image", "path", "circle", "regions", "spec", "rim", "blur_degrees",
-      "rotate_degrees", "recolor", "lines", "contours", "contour_profile", "crease_degrees",
-      "crease_low_degrees", "min_length_pixels", "taper_pixels", "warm_blend", "width_by_depth",
-      "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
+      "version", "match", "visible", "light", "background", "blur_pixels", "shading", "source", "size",
+      "parameterization", "palette", "stops", "highlight", "image", "path", "circle", "regions", "spec",
+      "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours", "contour_profile",
+      "crease_degrees", "crease_low_degrees", "min_length_pixels", "taper_pixels", "warm_blend",
+      "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
       "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "silhouette_cool",
       "silhouette_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",
-      "warm", "cool", "parts", "match", "visible"};
+      "warm", "cool", "parts"};
   return dump_in_order(to_json(look), order, 2) + "\n";
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "airbrush/geometry/mesh_parts.h"
+#include "airbrush/look/look_strokes.h"
 
 namespace airbrush {
 
@@ -41,6 +42,28 @@ PartLooks part_looks(const Look& look, const std::vector<MeshPart>& parts) {
       out.unmatched.push_back(r);
   // Looks no shown part uses stay (their indices are the rules'), but drawing skips them.
   return out;
+}
+
+ShownFigure shown_figure(const std::shared_ptr<const MeshData>& figure, const Look& look) {
+  const PartLooks parts = part_looks(look, figure->topology().parts);
+  ShownFigure out;
+  out.mesh = figure->with_parts(parts.visible);
+  out.looks = parts.looks;
+  out.unmatched = parts.unmatched;
+  for (std::uint32_t p = 0; p < parts.visible.size(); ++p)
+    if (parts.visible[p]) out.look_of.push_back(parts.look_of[p]), out.part_in_figure.push_back(p);
+  return out;
+}
+
+std::vector<StrokeSettings> ShownFigure::stroke_settings(std::vector<std::uint32_t>& settings_of_part) const {
+  std::vector<StrokeSettings> all;
+  for (const Look& l : looks) all.push_back(airbrush::stroke_settings(l));
+  std::vector<StrokeSettings> distinct;
+  const std::vector<std::uint32_t> of_look = distinct_indices(
+      all, [](const StrokeSettings& s) { return s; }, distinct);
+  settings_of_part.resize(look_of.size());
+  for (std::size_t p = 0; p < look_of.size(); ++p) settings_of_part[p] = of_look[look_of[p]];
+  return distinct;
 }
 
 }  // namespace airbrush

@@ -6,6 +6,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/look/part_looks.h"
 #include "airbrush/render/render_vector.h"
 
 namespace airbrush {
@@ -26,6 +27,7 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
   frame.lines = request.lines;
   frame.blur = request.blur;
   frame.bare = request.bare;
+  frame.part_ids = request.part_ids;
   frame.method = request.method;
   frame.camera = frame_view(request, request.framed_to.value_or(sphere), request.turntable_degrees);
   return frame;
@@ -45,39 +47,93 @@ const HeadlessGl& PortraitRenderer::gl() {
   return *gl_;
 }
 
+const SphereMap& PortraitRenderer::map_of(const MapKey& key) {
+  for (const auto& [k, m] : maps_)
+    if (k == key) return m;
+  constexpr std::size_t kKept = Renderer::kMaxMaps;
+  if (maps_.size() == kKept) maps_.erase(maps_.begin());
+  maps_.emplace_back(key, build_map(key.inputs, key.light));
+  ++maps_built_;
+  return maps_.back().second;
+}
+
+void PortraitRenderer::set_part_looks(const std::vector<Look>& looks,
+                                      const std::vector<std::uint32_t>& look_of,
+                                      const PortraitRequest& request, GivenMap given) {
+  // The looks the shown parts use, each map once (two looks that differ in their lines share a map).
+  std::vector<bool> used(looks.size(), false);
+  for (std::uint32_t l : look_of) used[l] = true;
+  used[0] = true;  // the figure's own look: its background, blur and edge methods
+  std::vector<LayerKey> layers;
+  std::vector<std::uint32_t> layer_of_look(looks.size(), 0);
+  for (std::size_t l = 0; l < looks.size(); ++l) {
+    if (!used[l]) continue;
+    LayerKey k;
+    if (l == 0 && given.map)
+      k.given = given.version.value_or(~std::uint64_t(0));
+    else
+      k.key = MapKey{map_inputs(looks[l]), request.light};
+    std::size_t i = 0;
+    while (i < layers.size() && !(layers[i] == k)) ++i;
+    if (i == layers.size()) layers.push_back(k);
+    layer_of_look[l] = static_cast<std::uint32_t>(i);
+  }
+  // Every map built (or found) first, then their addresses taken (building one may move the others), and
+  // uploaded together only when they changed (a given map without a version: every call).
+  for (const LayerKey& k : layers)
+    if (k.key) map_of(*k.key);
+  std::vector<const SphereMap*> maps;
+  for (const LayerKey& k : layers) maps.push_back(k.key ? &map_of(*k.key) : given.map);
+  const bool unversioned = given.map && !given.version;
+  if (!(uploaded_ && *uploaded_ == layers) || unversioned) {
+    std::vector<std::uint32_t> map_of_part(look_of.size());
+    for (std::size_t p = 0; p < look_of.size(); ++p) map_of_part[p] = layer_of_look[look_of[p]];
+    renderer_->set_maps(maps, map_of_part);
+    uploaded_ = layers;
+  }
+  // The styles: one per distinct DrawStyle of the used looks.
+  std::vector<DrawStyle> styles;
+  std::vector<std::uint32_t> style_of_look(looks.size(), 0);
+  for (std::size_t l = 0; l < looks.size(); ++l) {
+    if (!used[l]) continue;
+    const DrawStyle& d = looks[l];
+    std::size_t i = 0;
+    while (i < styles.size() && !(styles[i] == d)) ++i;
+    if (i == styles.size()) styles.push_back(d);
+    style_of_look[l] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<std::uint32_t> style_of_part(look_of.size());
+  for (std::size_t p = 0; p < look_of.size(); ++p) style_of_part[p] = style_of_look[look_of[p]];
+  renderer_->set_styles(std::move(styles), std::move(style_of_part));
+}
+
 FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                         const PortraitRequest& request, GivenMap map) {
   if (context_ == PortraitContext::own_headless) gl().make_current();
-  if (!renderer_ || mesh != mesh_) {
-    renderer_.reset();
-    mesh_.reset();
-    renderer_ = std::make_unique<Renderer>(mesh);
-    mesh_ = mesh;
-    ++meshes_uploaded_;
-    given_version_.reset();
-    if (map_key_) renderer_->set_map(map_);  // the map does not depend on the mesh
-  }
   const Look drawn = requested_look(look, request);
-  if (map.map) {
-    map_key_.reset();
-    if (!(map.version && given_version_ == map.version)) {
-      renderer_->set_map(*map.map);
-      given_version_ = map.version;
-    }
-  } else {
-    given_version_.reset();
-    // The map depends on the shading settings and the light only (not on lines or background).
-    MapKey key{map_inputs(drawn), request.light};
-    if (!(map_key_ && *map_key_ == key)) {
-      map_key_.reset();
-      map_ = build_map(drawn, request.light);
-      renderer_->set_map(map_);
-      map_key_ = std::move(key);
-      ++maps_built_;
-    }
+  // Which parts show, and in which looks: the look's part rules over the mesh's parts.
+  const ShownFigure figure = shown_figure(mesh, drawn);
+  unmatched_rules_ = figure.unmatched;
+  if (!renderer_ || figure.mesh != shown_) {
+    renderer_.reset();
+    renderer_ = std::make_unique<Renderer>(figure.mesh);
+    shown_ = figure.mesh;
+    ++meshes_uploaded_;
+    uploaded_.reset();
   }
-  renderer_->set_style(drawn);
+  mesh_ = mesh;
+  part_in_mesh_ = figure.part_in_figure;
+  set_part_looks(figure.looks, figure.look_of, request, map);
   return portrait_frame(request, renderer_->bounds(), look);
+}
+
+std::vector<std::uint32_t> PortraitRenderer::part_ids() const {
+  if (!renderer_) return {};
+  std::vector<std::uint32_t> ids = renderer_->part_ids();
+  // The renderer numbers the shown parts; the caller knows the mesh's own numbers.
+  for (std::uint32_t& id : ids)
+    if (id > 0 && id <= part_in_mesh_.size()) id = part_in_mesh_[id - 1] + 1;
+  return ids;
 }
 
 void PortraitRenderer::render_into(const std::shared_ptr<const MeshData>& mesh, const Look& look,

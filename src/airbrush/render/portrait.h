@@ -28,6 +28,7 @@ struct PortraitRequest : ViewRequest {
   /// A background color, or nullopt inside for transparent; default: the look's.
   std::optional<std::optional<glm::vec3>> background;
   bool lines = true, blur = true, bare = false;
+  bool part_ids = false;  ///< keep each pixel's part for PortraitRenderer::part_ids (picking, tests)
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
   /// Frame the camera to this sphere instead of the mesh's bounding sphere: a simplified stand-in framed as
@@ -102,6 +103,8 @@ class PortraitRenderer {
   int meshes_uploaded() const { return meshes_uploaded_; }
   /// The mesh of the last call (null before the first).
   const std::shared_ptr<const MeshData>& mesh() const { return mesh_; }
+  /// The parts of it the look shows: what was drawn.
+  const std::shared_ptr<const MeshData>& shown_mesh() const { return shown_; }
 
   /// Renders `request` once to warm up (shaders compiled, the mesh and map uploaded), then `frames` times
   /// more, timing each; the last picture goes into `out` (`airbrush render --stats`).
@@ -116,20 +119,42 @@ class PortraitRenderer {
   const HeadlessGl& gl();
   /// How often a map was built (not reused).
   int maps_built() const { return maps_built_; }
+  /// The look's part rules that matched no part of the last mesh drawn (indices into look.parts): worth a
+  /// warning, as a look is reused across meshes.
+  const std::vector<std::size_t>& unmatched_rules() const { return unmatched_rules_; }
+  /// After a frame drawn with request.part_ids: each pixel's part (an index into the mesh's parts) plus one,
+  /// 0 where no surface is, top row first.
+  std::vector<std::uint32_t> part_ids() const;
 
  private:
   PortraitContext context_;
   std::unique_ptr<HeadlessGl> gl_;  ///< declared first: outlives the renderer
   std::shared_ptr<const MeshData> mesh_;
   std::unique_ptr<Renderer> renderer_;
-  SphereMap map_;  ///< the last map built, kept for the next mesh
+  std::shared_ptr<const MeshData> shown_;  ///< the parts of mesh_ the look shows: what renderer_ draws
+  /// What a map is made from: the look's map_inputs and the request's light.
   struct MapKey {
-    Look inputs;                     ///< map_inputs of the look drawn
-    std::optional<glm::vec3> light;  ///< the request's light
+    Look inputs;
+    std::optional<glm::vec3> light;
     bool operator==(const MapKey&) const = default;
   };
-  std::optional<MapKey> map_key_;  ///< what map_ (the renderer's map) was made from; none: unknown
-  std::optional<std::uint64_t> given_version_;  ///< the version of the given map the renderer has
+  /// The maps built lately (the map does not depend on the mesh, so another mesh keeps them), newest last.
+  std::vector<std::pair<MapKey, SphereMap>> maps_;
+  /// What the renderer's map layers were made from, in order (a given map by its version); none: unknown.
+  struct LayerKey {
+    std::optional<MapKey> key;
+    std::optional<std::uint64_t> given;
+    bool operator==(const LayerKey&) const = default;
+  };
+  std::optional<std::vector<LayerKey>> uploaded_;
+  std::vector<std::size_t> unmatched_rules_;
+  std::vector<std::uint32_t> part_in_mesh_;  ///< per part of shown_, its index in mesh_
+  /// The map of `key`, built now if it is not among maps_.
+  const SphereMap& map_of(const MapKey& key);
+  /// Gives the renderer the looks' maps and styles for its parts (part p of shown_ drawn with
+  /// looks[look_of[p]]), `given` standing for looks[0]'s map.
+  void set_part_looks(const std::vector<Look>& looks, const std::vector<std::uint32_t>& look_of,
+                      const PortraitRequest& request, GivenMap given);
   int maps_built_ = 0, meshes_uploaded_ = 0;
 };
 

@@ -21,11 +21,12 @@
 #include "airbrush/shaders/shade_fs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
+#include "airbrush/shading/parameterization.h"
 
 namespace airbrush {
 
 Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
-    : mesh_(std::move(mesh)), style_(default_look()), gl_(std::make_unique<RendererGl>()) {
+    : mesh_(std::move(mesh)), styles_{default_look()}, gl_(std::make_unique<RendererGl>()) {
   RendererGl& gl = *gl_;
   gl.surface = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
   gl.bare = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
@@ -45,13 +46,25 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
   };
   upload_attribute(0, gl.positions, t.positions);
   upload_attribute(1, gl.normals, t.vertex_normals);
+  // Each vertex's part, for the part buffer (a single-part mesh: all 0).
+  std::vector<std::uint32_t> part_of_vertex(t.vertex_count());
+  for (std::uint32_t v = 0; v < t.vertex_count(); ++v) part_of_vertex[v] = t.part_of_vertex(v);
+  gl.parts = GlBuffer::make();
+  glBindBuffer(GL_ARRAY_BUFFER, gl.parts);
+  glBufferData(GL_ARRAY_BUFFER, part_of_vertex.size() * sizeof(std::uint32_t), part_of_vertex.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, 0, nullptr);
+  glEnableVertexAttribArray(2);
   gl.indices = GlBuffer::make();
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl.indices);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
                GL_STATIC_DRAW);
   glBindVertexArray(0);
 
-  gl.map = GlTexture::make();
+  gl.maps = GlTexture::make();
+  gl.layer_of_part = GlBuffer::make();
+  gl.layer_of_part_texture = GlTexture::make();
+  style_of_part_.assign(t.parts.size(), 0);
   GLint max_samples = 4;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ =
@@ -66,19 +79,55 @@ const std::vector<Stroke>& Renderer::view_strokes() const {
 }
 
 void Renderer::set_map(const SphereMap& map) {
-  parameterization_ = map.parameterization;
-  glBindTexture(GL_TEXTURE_2D, gl_->map);
+  set_maps({&map}, {});
+}
+
+void Renderer::set_maps(const std::vector<const SphereMap*>& maps,
+                        const std::vector<std::uint32_t>& map_of_part) {
+  if (maps.empty() || maps.size() > kMaxMaps)
+    throw Error("part maps", "a figure is shaded by 1 to " + std::to_string(kMaxMaps) +
+                                 " distinct maps, not " + std::to_string(maps.size()));
+  int size = 0;
+  for (const SphereMap* m : maps) size = std::max(size, m->size());
+  glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, map.image.width, map.image.height, 0, GL_RGBA, GL_FLOAT,
-               map.image.pixels.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16F, size, size, static_cast<GLsizei>(maps.size()), 0, GL_RGBA,
+               GL_FLOAT, nullptr);
+  layer_parameterizations_.assign(kMaxMaps, 0);
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    const SphereMap& m = *maps[i];
+    const SphereMap resized = m.size() == size ? SphereMap{} : resample(m, m.parameterization, size);
+    const SphereMap& layer = m.size() == size ? m : resized;
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(i), size, size, 1, GL_RGBA, GL_FLOAT,
+                    layer.image.pixels.data());
+    layer_parameterizations_[i] = static_cast<int>(m.parameterization);
+  }
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  per_part_maps_ = maps.size() > 1;
+  if (!per_part_maps_) return;
+  std::vector<std::uint32_t> layers(topology().parts.size(), 0);
+  for (std::size_t p = 0; p < layers.size() && p < map_of_part.size(); ++p)
+    layers[p] = map_of_part[p] < maps.size() ? map_of_part[p] : 0;
+  glBindBuffer(GL_TEXTURE_BUFFER, gl_->layer_of_part);
+  glBufferData(GL_TEXTURE_BUFFER, layers.size() * sizeof(std::uint32_t), layers.data(), GL_STATIC_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, gl_->layer_of_part_texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, gl_->layer_of_part);
 }
 
 void Renderer::set_style(const DrawStyle& style) {
-  style_ = style;
+  set_styles({style}, {});
+}
+
+void Renderer::set_styles(std::vector<DrawStyle> styles, std::vector<std::uint32_t> style_of_part) {
+  if (styles.empty()) throw Error("renderer", "no style to draw with", Error::Kind::internal);
+  style_of_part.resize(topology().parts.size(), 0);
+  for (std::uint32_t& s : style_of_part)
+    if (s >= styles.size()) s = 0;
+  styles_ = std::move(styles);
+  style_of_part_ = std::move(style_of_part);
 }
 
 namespace {
@@ -136,6 +185,9 @@ void Renderer::ensure_framebuffers(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_color);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
+  // The part buffer, if any, is made again at the new size when a frame next needs it.
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, 0);
+  part_fb_width_ = part_fb_height_ = 0;
   check_framebuffer("multisampled");
   attach_new_texture(gl_->resolve_fbo, GL_COLOR_ATTACHMENT0, gl_->resolve_color, GL_RGBA16F, width, height,
                      GL_LINEAR, "resolve");
@@ -147,6 +199,40 @@ void Renderer::ensure_framebuffers(int width, int height) {
   fb_height_ = height;
 }
 
+void Renderer::ensure_part_buffers(int width, int height) {
+  if (width == part_fb_width_ && height == part_fb_height_ && gl_->msaa_parts) return;
+  if (!gl_->msaa_parts) {
+    gl_->msaa_parts = GlRenderbuffer::make();
+    gl_->parts_fbo = GlFramebuffer::make();
+    gl_->parts_texture = GlTexture::make();
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_parts);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_R32UI, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, gl_->msaa_parts);
+  check_framebuffer("multisampled parts");
+  glBindTexture(GL_TEXTURE_2D, gl_->parts_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, width, height, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->parts_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gl_->parts_texture, 0);
+  check_framebuffer("parts");
+  part_fb_width_ = width, part_fb_height_ = height;
+}
+
+std::vector<std::uint32_t> Renderer::part_ids() const {
+  if (!last_frame_had_ids_) return {};
+  const int w = part_fb_width_, h = part_fb_height_;
+  std::vector<std::uint32_t> bottom_up(std::size_t(w) * h), out(bottom_up.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->parts_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, bottom_up.data());
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&bottom_up[std::size_t(h - 1 - y) * w], w, &out[std::size_t(y) * w]);
+  return out;
+}
+
 void Renderer::draw_frame(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
   if (cam.width < 1 || cam.height < 1 || static_cast<long long>(cam.width) * cam.height > kMaxRenderPixels)
@@ -155,8 +241,8 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const int w = cam.width, h = cam.height;
   ensure_framebuffers(w, h);
   // The framebuffers hold premultiplied color, so a transparent background composites correctly.
-  const glm::vec3 bg = style_.background.value_or(glm::vec3(0.0f));
-  const glm::vec4 background(bg, style_.background ? 1.0f : 0.0f);
+  const glm::vec3 bg = style().background.value_or(glm::vec3(0.0f));
+  const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);
   stats_ = {};
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
@@ -173,8 +259,25 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
+  const bool ids = keeps_part_ids(frame) && !frame.bare;
+  if (ids) {
+    ensure_part_buffers(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, both);
+    const GLuint none[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 1, none);
+  }
   draw_surface(frame);
+  glDrawBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+  last_frame_had_ids_ = ids;
+  if (ids) {  // one sample's part per pixel (an integer buffer resolves to one of its samples)
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->parts_fbo);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+  }
   if (frame.bare) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -206,7 +309,14 @@ void Renderer::draw_lines(const FrameSettings& frame) {
     }
   }
   const Camera& cam = frame.camera;
-  const LineFrame f{frame, style_, cam.projection * cam.view, cam.eye_to_mesh(frame.light_eye), stats_};
+  const LineFrame f{frame,
+                    style(),
+                    styles_,
+                    style_of_part_,
+                    cam.projection * cam.view,
+                    cam.eye_to_mesh(frame.light_eye),
+                    stats_,
+                    last_frame_had_ids_};
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
@@ -239,20 +349,29 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   if (p1.x <= p0.x || p1.y <= p0.y) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
-  gl_->shade.use();
+  const GlProgram& shade = gl_->shade;
+  shade.use();
+  // Each sampler on a unit of its own (samplers of different types may not share one).
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, gl_->normals_texture);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, gl_->parts_texture);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_BUFFER, gl_->layer_of_part_texture);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, gl_->map);
-  glUniform1i(gl_->shade.uniform("u_normals"), 1);
-  glUniform1i(gl_->shade.uniform("u_map"), 0);
-  glUniform1i(gl_->shade.uniform("u_parameterization"), static_cast<int>(parameterization_));
-  glUniform1i(gl_->shade.uniform("u_orthographic"), cam.orthographic);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
+  glUniform1i(shade.uniform("u_normals"), 1);
+  glUniform1i(shade.uniform("u_maps"), 0);
+  glUniform1i(shade.uniform("u_parts"), 2);
+  glUniform1i(shade.uniform("u_layer_of_part"), 3);
+  glUniform1i(shade.uniform("u_per_part"), per_part_maps_);
+  glUniform1iv(shade.uniform("u_parameterizations"), static_cast<GLsizei>(kMaxMaps),
+               layer_parameterizations_.data());
+  glUniform1i(shade.uniform("u_orthographic"), cam.orthographic);
   const glm::mat4 inverse_projection = glm::inverse(cam.projection);
-  glUniformMatrix4fv(gl_->shade.uniform("u_inverse_projection"), 1, GL_FALSE,
-                     glm::value_ptr(inverse_projection));
-  glUniform2f(gl_->shade.uniform("u_viewport"), float(cam.width), float(cam.height));
-  glUniform4f(gl_->shade.uniform("u_background"), background.x, background.y, background.z, background.w);
+  glUniformMatrix4fv(shade.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
+  glUniform2f(shade.uniform("u_viewport"), float(cam.width), float(cam.height));
+  glUniform4f(shade.uniform("u_background"), background.x, background.y, background.z, background.w);
   gl_->draw_full_screen();
   glDisable(GL_SCISSOR_TEST);
 }
@@ -295,8 +414,8 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
-  if (frame.blur && !frame.bare && style_.blur_pixels > 0.0f)
-    gaussian_blur_premultiplied(raw, style_.blur_pixels);
+  if (frame.blur && !frame.bare && style().blur_pixels > 0.0f)
+    gaussian_blur_premultiplied(raw, style().blur_pixels);
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);
   parallel_for(0, h, [&](int y) {

@@ -62,6 +62,9 @@ struct FrameSettings {
   /// The strokes method: keep the hidden parts of strokes in view_strokes (drawn only when the look draws
   /// hidden lines).
   bool keep_hidden_strokes = false;
+  /// Keep each pixel's part for part_ids() (for picking and tests); figures with a map per part keep them
+  /// anyway.
+  bool part_ids = false;
 };
 
 struct FrameStats {
@@ -82,11 +85,19 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Uses `map` for the surface from the next frame on.
+  /// Uses `map` for the whole surface from the next frame on.
   void set_map(const SphereMap& map);
+  /// Uses `maps` (at most kMaxMaps, of any sizes and parameterizations) from the next frame on, part p's
+  /// surface shaded by maps[map_of_part[p]] (one entry per part of the mesh). Maps of another size than the
+  /// largest are resampled to it.
+  void set_maps(const std::vector<const SphereMap*>& maps, const std::vector<std::uint32_t>& map_of_part);
+  static constexpr std::size_t kMaxMaps = 32;  ///< as shade_fs.glsl's kMaxMaps
   /// Draws with `style` (a look's line and stroke styles, crease threshold, blur and background) from the
   /// next frame on; the map comes by set_map.
   void set_style(const DrawStyle& style);
+  /// Draws part p's strokes with styles[style_of_part[p]] (one entry per part); styles[0] is the figure's
+  /// own: its background, blur and the edge-by-edge line methods'.
+  void set_styles(std::vector<DrawStyle> styles, std::vector<std::uint32_t> style_of_part);
 
   /// Renders a frame into the internal framebuffer (resized to the camera's size) and reads it back as
   /// straight-alpha linear RGBA, top row first.
@@ -103,7 +114,13 @@ class Renderer {
   const std::vector<Stroke>& view_strokes() const;
   const MeshTopology& topology() const { return mesh_->topology(); }
   const std::shared_ptr<const MeshData>& mesh() const { return mesh_; }
-  const DrawStyle& style() const { return style_; }
+  const DrawStyle& style() const { return styles_.front(); }
+  /// The styles and which part draws with which (set_styles).
+  const std::vector<DrawStyle>& styles() const { return styles_; }
+  const std::vector<std::uint32_t>& style_of_part() const { return style_of_part_; }
+  /// After a frame drawn with FrameSettings::part_ids (or a map per part): each pixel's part plus one, 0
+  /// where no surface is, top row first.
+  std::vector<std::uint32_t> part_ids() const;
   /// The mesh's bounding sphere, as frames are framed to it.
   const BoundingSphere& bounds() const { return mesh_->bounds(); }
 
@@ -116,9 +133,21 @@ class Renderer {
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
+  /// Whether this frame keeps each pixel's part.
+  /// (and its strokes' visibility tells the parts apart: one part hides another's strokes).
+  bool keeps_part_ids(const FrameSettings& frame) const {
+    return frame.part_ids || per_part_maps_ ||
+           (topology().parts.size() > 1 && frame.lines && frame.method == LineMethod::strokes);
+  }
+  void ensure_part_buffers(int width, int height);
+
   std::shared_ptr<const MeshData> mesh_;
-  DrawStyle style_;
-  Parameterization parameterization_ = Parameterization::orthographic;
+  std::vector<DrawStyle> styles_{DrawStyle{}};
+  std::vector<std::uint32_t> style_of_part_;
+  std::vector<int> layer_parameterizations_{0};  ///< per map layer, as shade_fs takes them
+  bool per_part_maps_ = false;                   ///< more than one map in use
+  int part_fb_width_ = 0, part_fb_height_ = 0;
+  bool last_frame_had_ids_ = false;
   FrameStats stats_;
 
   std::unique_ptr<RendererGl> gl_;  ///< the OpenGL objects, all owning handles (internal/renderer_gl.h)

@@ -36,7 +36,7 @@ StrokePass::StrokePass(const RendererGl& gl)
   glBindVertexArray(0);
 }
 
-void StrokePass::read_depth(const Camera& cam) {
+void StrokePass::read_depth(const Camera& cam, bool part_ids) {
   const int w = cam.width, h = cam.height;
   depth_readback_.resize(std::size_t(w) * h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_.depth_fbo);
@@ -57,15 +57,26 @@ void StrokePass::read_depth(const Camera& cam) {
                                   : 2.0f * n * f / (f + n - z * (f - n));
     }
   }
+  // A figure of several parts: each pixel's part too, so that one part hides another's strokes.
+  depth_.part.clear();
+  if (!part_ids) return;
+  parts_readback_.resize(std::size_t(w) * h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_.parts_fbo);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, parts_readback_.data());
+  depth_.part.resize(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&parts_readback_[std::size_t(h - 1 - y) * w], w, &depth_.part[std::size_t(y) * w]);
 }
 
 void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
-  const Camera& cam = f.frame.camera;
-  StrokeSettings settings = stroke_settings(f.style);
-  settings.keep_hidden = settings.keep_hidden || f.frame.keep_hidden_strokes;
-  read_depth(cam);
-  find_view_strokes(mesh, cam, f.frame.light_eye, settings, &depth_, SearchMethod::hierarchy, strokes_,
-                    nullptr, &scratch_);
+  read_depth(f.frame.camera, f.part_ids && mesh.topology().parts.size() > 1);
+  std::vector<StrokeSettings> settings;
+  for (const DrawStyle& style : f.styles) {
+    settings.push_back(stroke_settings(style));
+    settings.back().keep_hidden = settings.back().keep_hidden || f.frame.keep_hidden_strokes;
+  }
+  find_figure_strokes(mesh, f.frame.camera, f.frame.light_eye, settings, f.style_of_part, &depth_,
+                      SearchMethod::hierarchy, strokes_, nullptr, &scratch_);
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
   build_strips(f, mesh.bounds());
   if (strip_vertices_.empty()) return;
@@ -73,7 +84,7 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
                GL_STREAM_DRAW);
   glEnable(GL_SCISSOR_TEST);
-  for (std::size_t o = 0; o < kStrokeKindCount; ++o) draw_layer(f, o);
+  for (const Layer& layer : layers_) draw_layer(f, layer);
   glDisable(GL_SCISSOR_TEST);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -82,38 +93,41 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
 }
 
 void StrokePass::build_strips(const LineFrame& f, const BoundingSphere& bounds) {
-  const StrokeLook& sl = f.style.strokes;
   const float depth_reference = -(f.frame.camera.view * glm::vec4(bounds.center, 1.0f)).z;
   strip_vertices_.clear();
   firsts_.clear();
   counts_.clear();
-  std::size_t order = 0;
-  for (StrokeKind k : kStrokeDrawOrder) {
-    const StrokeStyle style = stroke_style(f.style, k, depth_reference);
-    kind_begin_[order++] = counts_.size();
-    StrokeStyle hidden = style;  // hidden parts, when drawn: faint
-    hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
-    hidden.dash_pixels = sl.hidden_dash_pixels;
-    for (const Stroke& s : strokes_) {
-      if (s.kind != k || (!s.visible && !(sl.hidden_opacity > 0.0f))) continue;
-      const std::size_t first = strip_vertices_.size();
-      const std::size_t n = append_stroke_strip(s, s.visible ? style : hidden, strip_vertices_);
-      if (n == 0) continue;
-      firsts_.push_back(static_cast<GLint>(first));
-      counts_.push_back(static_cast<GLsizei>(n));
-      ++f.stats.strokes_drawn;
-      ++f.stats.strokes_per_kind[static_cast<std::size_t>(k)];
-      f.stats.stroke_points += s.points.size();
+  layers_.clear();
+  for (StrokeKind k : kStrokeDrawOrder)
+    for (std::uint32_t g = 0; g < f.styles.size(); ++g) {
+      const DrawStyle& draw = f.styles[g];
+      const StrokeLook& sl = draw.strokes;
+      const StrokeStyle style = stroke_style(draw, k, depth_reference);
+      StrokeStyle hidden = style;  // hidden parts, when drawn: faint
+      hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
+      hidden.dash_pixels = sl.hidden_dash_pixels;
+      Layer layer{k, g, counts_.size(), 0};
+      for (const Stroke& s : strokes_) {
+        if (s.kind != k || f.style_of_part[s.part] != g || (!s.visible && !(sl.hidden_opacity > 0.0f)))
+          continue;
+        const std::size_t first = strip_vertices_.size();
+        const std::size_t n = append_stroke_strip(s, s.visible ? style : hidden, strip_vertices_);
+        if (n == 0) continue;
+        firsts_.push_back(static_cast<GLint>(first));
+        counts_.push_back(static_cast<GLsizei>(n));
+        ++f.stats.strokes_drawn;
+        ++f.stats.strokes_per_kind[static_cast<std::size_t>(k)];
+        f.stats.stroke_points += s.points.size();
+      }
+      layer.end = counts_.size();
+      if (layer.end > layer.begin) layers_.push_back(layer);
     }
-  }
-  kind_begin_[order] = counts_.size();
 }
 
-void StrokePass::draw_layer(const LineFrame& f, std::size_t o) {
-  const std::size_t begin = kind_begin_[o], end = kind_begin_[o + 1];
-  if (begin == end) return;
+void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
+  const std::size_t begin = layer.begin, end = layer.end;
   const int w = f.frame.camera.width, h = f.frame.camera.height;
-  // Only the kind's strips' screen rectangle is cleared, drawn and laid over the frame (full-screen passes
+  // Only the layer's strips' screen rectangle is cleared, drawn and laid over the frame (full-screen passes
   // cost the most on a software rasterizer).
   glm::vec2 lo(1e30f), hi(-1e30f);
   for (std::size_t v = std::size_t(firsts_[begin]); v < std::size_t(firsts_[end - 1] + counts_[end - 1]); ++v)
@@ -123,7 +137,7 @@ void StrokePass::draw_layer(const LineFrame& f, std::size_t o) {
             y1 = std::clamp(h - int(std::floor(lo.y)) + 1, 0, h);
   if (x1 <= x0 || y1 <= y0) return;
   glScissor(x0, y0, x1 - x0, y1 - y0);
-  // The kind's layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
+  // The layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
   glBindFramebuffer(GL_FRAMEBUFFER, gl_.normals_fbo);
   glViewport(0, 0, w, h);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -141,7 +155,7 @@ void StrokePass::draw_layer(const LineFrame& f, std::size_t o) {
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   composite_.use();
-  const auto [cool, warm] = stroke_line_styles(f.style, kStrokeDrawOrder[o]);
+  const auto [cool, warm] = stroke_line_styles(f.styles[layer.style], layer.kind);
   glUniform3fv(composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
   glUniform3fv(composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
   glActiveTexture(GL_TEXTURE1);

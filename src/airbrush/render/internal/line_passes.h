@@ -21,10 +21,14 @@ namespace airbrush {
 /// What one frame's lines are drawn with.
 struct LineFrame {
   const FrameSettings& frame;
-  const DrawStyle& style;
+  const DrawStyle& style;  ///< the figure's own (the edge-by-edge methods draw every part with it)
+  /// The strokes method: each part's style, styles[style_of_part[p]].
+  const std::vector<DrawStyle>& styles;
+  const std::vector<std::uint32_t>& style_of_part;
   glm::mat4 mvp;    ///< mesh to clip space
   glm::vec3 light;  ///< towards the key light in mesh coordinates, unit (converted once a frame)
   FrameStats& stats;
+  bool part_ids;  ///< gl.parts_texture holds each pixel's part this frame
 };
 
 class LinePass {
@@ -47,7 +51,9 @@ std::unique_ptr<LinePass> make_edge_line_pass(LineMethod method, const RendererG
 
 /// The strokes method: the view's strokes found on the CPU (find_view_strokes) against the surface's
 /// read-back depth, each drawn as one soft strip into its kind's layer (MAX blending, so nothing is covered
-/// twice), each layer then laid over the frame in draw order.
+/// twice), each layer then laid over the frame in draw order. Parts drawn in styles of their own have their
+/// strokes found with their settings (over the figure less the other parts, visibility against the whole)
+/// and drawn in layers of their own, kind by kind.
 class StrokePass : public LinePass {
  public:
   explicit StrokePass(const RendererGl& gl);
@@ -58,24 +64,30 @@ class StrokePass : public LinePass {
 
  private:
   /// The resolved surface depth as eye-space depths, for the strokes' visibility.
-  void read_depth(const Camera& camera);
-  /// Each stroke's strip, kind by kind in draw order, into strip_vertices_; their draws into firsts_ and
-  /// counts_, kind k's from kind_begin_[k].
+  void read_depth(const Camera& camera, bool part_ids);
+  /// Each stroke's strip, kind by kind in draw order and style by style within a kind, into
+  /// strip_vertices_; their draws into firsts_ and counts_, a layer per kind and style.
   void build_strips(const LineFrame& f, const BoundingSphere& bounds);
-  /// Kind `order`'s layer drawn and laid over the frame.
-  void draw_layer(const LineFrame& f, std::size_t order);
+  /// One layer drawn and laid over the frame.
+  struct Layer {
+    StrokeKind kind;
+    std::uint32_t style;
+    std::size_t begin, end;  ///< its draws in firsts_ and counts_
+  };
+  void draw_layer(const LineFrame& f, const Layer& layer);
 
   GlProgram program_, composite_;
   GlVertexArray vao_;
   GlBuffer vertices_;
   DepthRaster depth_;
   std::vector<float> depth_readback_;
+  std::vector<std::uint32_t> parts_readback_;
   std::vector<Stroke> strokes_;
   ViewStrokeScratch scratch_;
   std::vector<StripVertex> strip_vertices_;
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
-  std::size_t kind_begin_[kStrokeKindCount + 1] = {};
+  std::vector<Layer> layers_;
 };
 
 }  // namespace airbrush

@@ -11,9 +11,16 @@ namespace airbrush {
 struct RendererGl {
   GlProgram surface, bare, shade, present;
   GlVertexArray present_vao;  ///< no attributes: one triangle over the viewport (present_vs)
-  GlVertexArray mesh_vao;     ///< positions (0) and normals (1), indexed by `indices`
-  GlBuffer positions, normals, indices;
-  GlTexture map;
+  GlVertexArray mesh_vao;     ///< positions (0), normals (1) and parts (2), indexed by `indices`
+  GlBuffer positions, normals, parts, indices;
+  GlTexture maps;  ///< a 2-D array texture: the figure's distinct maps, one a layer
+  /// The part of each pixel (part + 1, 0: none): drawn into msaa_parts beside the normals when asked for
+  /// (a figure whose parts have maps of their own, or picking), resolved into parts_texture.
+  GlRenderbuffer msaa_parts;
+  GlFramebuffer parts_fbo;
+  GlTexture parts_texture;
+  GlBuffer layer_of_part;  ///< per part, its map's layer (a buffer texture of R32UI)
+  GlTexture layer_of_part_texture;
   GlFramebuffer msaa_fbo, resolve_fbo;
   GlRenderbuffer msaa_color, msaa_depth;
   GlTexture resolve_color;

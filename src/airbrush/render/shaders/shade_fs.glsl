@@ -3,10 +3,15 @@
 // pixel's covered samples, alpha the coverage). Perspective-correct: the normal is expressed in a frame built
 // around the view ray through this pixel (as Blender's workbench and three.js do), so the silhouette of any
 // object, anywhere in a wide field of view, samples the rim of the map. Writes premultiplied color over the
-// background.
+// background. A figure whose parts have maps of their own looks up each pixel's part (one of its samples')
+// in the part buffer, and that part's map among the layers.
 uniform sampler2D u_normals;
-uniform sampler2D u_map;
-uniform int u_parameterization;  // 0 orthographic, 1 equal-angle, 2 equal-area
+uniform sampler2DArray u_maps;
+const int kMaxMaps = 32;
+uniform int u_parameterizations[kMaxMaps];  // per layer: 0 orthographic, 1 equal-angle, 2 equal-area
+uniform bool u_per_part;
+uniform usampler2D u_parts;              // part + 1 per pixel, 0 where none (u_per_part)
+uniform usamplerBuffer u_layer_of_part;  // the map layer of each part (u_per_part)
 uniform bool u_orthographic;
 uniform mat4 u_inverse_projection;
 uniform vec2 u_viewport;
@@ -15,13 +20,13 @@ out vec4 frag_color;
 
 const float kHalfPi = 1.57079632679;
 
-vec2 to_uv(vec3 n) {
+vec2 to_uv(vec3 n, int parameterization) {
   if (n.z < 0.0) n = vec3(normalize(n.xy + vec2(1e-12)), 0.0);  // below the horizon: the rim
   float s = length(n.xy);
   vec2 d = n.xy;
-  if (u_parameterization != 0 && s > 0.0) {
+  if (parameterization != 0 && s > 0.0) {
     float theta = atan(s, n.z);
-    float r = u_parameterization == 1 ? theta / kHalfPi : sqrt(2.0) * sin(0.5 * theta);
+    float r = parameterization == 1 ? theta / kHalfPi : sqrt(2.0) * sin(0.5 * theta);
     d = n.xy * (min(r, 1.0) / s);
   }
   return vec2(0.5 * (d.x + 1.0), 0.5 * (1.0 - d.y));
@@ -43,5 +48,11 @@ void main() {
   vec3 y = cross(v, x);
   vec3 local = vec3(dot(x, n), dot(y, n), dot(v, n));
   float coverage = min(g.a, 1.0);
-  frag_color = vec4(texture(u_map, to_uv(local)).rgb * coverage, coverage) + (1.0 - coverage) * u_background;
+  int layer = 0;
+  if (u_per_part) {
+    uint part = texelFetch(u_parts, ivec2(gl_FragCoord.xy), 0).r;
+    if (part > 0u) layer = int(texelFetch(u_layer_of_part, int(part) - 1).r);
+  }
+  vec3 color = texture(u_maps, vec3(to_uv(local, u_parameterizations[layer]), float(layer))).rgb;
+  frag_color = vec4(color * coverage, coverage) + (1.0 - coverage) * u_background;
 }

@@ -1,9 +1,14 @@
 #version 330 core
 // The surface pass writes each sample's eye-space normal (the lookup happens once per pixel, later, in
 // shade_fs, which normalises the mean of a pixel's samples): with a dense mesh many triangles cover each
-// pixel, and shading them all costs more than the rasterization itself.
+// pixel, and shading them all costs more than the rasterization itself. The second output is the sample's
+// part, plus one (0: no surface), for figures whose parts have maps of their own and for picking; where no
+// buffer is bound to it, it is dropped.
 in vec3 v_eye_normal;
-out vec4 frag_normal;
+flat in uint v_part;
+layout(location = 0) out vec4 frag_normal;
+layout(location = 1) out uint frag_part;
 void main() {
   frag_normal = vec4(gl_FrontFacing ? v_eye_normal : -v_eye_normal, 1.0);  // a back face: an open mesh's inside
+  frag_part = v_part + 1u;
 }
