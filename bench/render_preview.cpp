@@ -30,7 +30,7 @@ void BM_DragonPreviewWhileDragging(benchmark::State& state) {
   PortraitRenderer full, preview;
   PortraitRequest request;
   request.width = 700, request.height = 750;
-  request.framed_to = mesh->bounds();  // the stand-in framed as the dragon
+  request.framed_to = mesh->frame_bounds();  // the stand-in framed as the dragon
   Image out;
   const auto draw = [&](PortraitRenderer& portrait, const std::shared_ptr<const MeshData>& drawn) {
     portrait.render_into(drawn, look, request, out, {map, 1});

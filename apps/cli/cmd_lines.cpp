@@ -200,7 +200,7 @@ void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   const ShownFigure figure = shown_figure(load_mesh(o.mesh), look);
   warn_unmatched_rules(o.look, look, figure.unmatched, figure.mesh->name());
   const MeshData& mesh = *figure.mesh;
-  const Camera cam = frame_view(request, mesh.bounds());
+  const Camera cam = frame_view(request, mesh.frame_bounds());
   const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
   if (o.strokes) {
     std::vector<std::uint32_t> settings_of_part;

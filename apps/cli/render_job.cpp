@@ -146,7 +146,8 @@ PortraitRequest RenderJob::request(int index) const {
   r.bare = options.bare;
   r.method = method;
   if (options.turntable > 0)
-    r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable);
+    r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable),
+    r.turntable = true;
   return r;
 }
 

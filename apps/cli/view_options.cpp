@@ -1,5 +1,6 @@
 #include "view_options.h"
 
+#include "airbrush/core/error.h"
 #include "cli_parse.h"
 
 namespace airbrush::cli {
@@ -21,7 +22,12 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
   vd->excludes(eye);
   cmd.add_option("--target", o.target, "The point looked at (default: the centre of the bounding box)");
   cmd.add_option("--up", o.up, "The up direction (default 0,1,0)");
-  cmd.add_option("--margin", o.margin, "Room around the bounding sphere, a fraction of its radius (0 to 10)")
+  cmd.add_option(
+         "--framing", o.framing,
+         "fit (what is shown fills the frame less the margin) or sphere (its bounding sphere does, as "
+         "before airbrush 0.2)")
+      ->capture_default_str();
+  cmd.add_option("--margin", o.margin, "Room around what is framed, a fraction of its size (0 to 10)")
       ->capture_default_str();
   cmd.add_option("--light", o.light,
                  "Direction towards the key light in eye space X,Y,Z (x right, y up, z towards the viewer; "
@@ -35,6 +41,8 @@ ViewRequest view_request(const ViewOptions& o) {
   c.orthographic = o.ortho;
   c.fov_degrees = o.fov;
   c.margin = o.margin;
+  c.framing =
+      parse_field("framing", [&](const std::string& key) { return kFramingNames.parse(o.framing, key); });
   if (!o.view_dir.empty()) c.view_dir = parse_vec3(o.view_dir, "view_dir");
   if (!o.eye.empty()) c.eye = parse_vec3(o.eye, "eye");
   if (!o.target.empty()) c.target = parse_vec3(o.target, "target");

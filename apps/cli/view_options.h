@@ -13,7 +13,7 @@ namespace airbrush::cli {
 
 /// The view options as given, before any checking; the defaults are ViewRequest's.
 struct ViewOptions {
-  std::string size = default_size(), view_dir, eye, target, up, light;
+  std::string size = default_size(), view_dir, eye, target, up, light, framing = "fit";
   bool ortho = false;
   float fov = CameraParams{}.fov_degrees, margin = CameraParams{}.margin;
 
@@ -21,7 +21,8 @@ struct ViewOptions {
   static std::string default_size();
 };
 
-/// Registers --size, --ortho, --fov, --view-dir, --eye, --target, --up, --margin and --light on `cmd`.
+/// Registers --size, --ortho, --fov, --view-dir, --eye, --target, --up, --margin, --framing and --light on
+/// `cmd`.
 void add_view_options(CLI::App& cmd, ViewOptions& o);
 
 /// The request the options make, checked (`checked` in view_request.h). Throws Error::in_field naming the

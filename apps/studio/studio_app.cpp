@@ -332,7 +332,7 @@ PortraitRequest StudioApp::view_request(int width, int height) const {
   cp.margin = (1.0f + CameraParams{}.margin) / view_.zoom - 1.0f;
   const glm::vec3 right = view_.rotation * glm::vec3(1, 0, 0);
   cp.target = sphere.center + sphere.radius * (view_.pan.x * right + view_.pan.y * cp.up);
-  request.framed_to = sphere;  // the stand-in as its mesh
+  request.framed_to = mesh_->frame_bounds();  // the stand-in as its mesh
   request.method = view_.line_method;
   return request;
 }

@@ -201,7 +201,7 @@ py::dict lines(const PyMesh& mesh, int width, int height, const PyLook* look, co
   FeatureLines found;
   {
     py::gil_scoped_release release;
-    const Camera cam = frame_view(request, mesh.data->bounds());
+    const Camera cam = frame_view(request, mesh.data->frame_bounds());
     params.light = cam.eye_to_mesh(request.light.value_or(glm::normalize(l.light)));
     HierarchyScratch scratch;
     mesh.data->search().lines(cam.line_view(), params, found, scratch);
@@ -227,7 +227,7 @@ py::list strokes(const PyMesh& mesh, int width, int height, const PyLook* look, 
   std::vector<Stroke> found;
   {
     py::gil_scoped_release release;
-    const Camera cam = frame_view(request, mesh.data->bounds());
+    const Camera cam = frame_view(request, mesh.data->frame_bounds());
     find_view_strokes(*mesh.data, cam, request.light.value_or(glm::normalize(l.light)), stroke_settings(l),
                       nullptr, SearchMethod::hierarchy, found);
   }

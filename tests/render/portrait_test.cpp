@@ -162,7 +162,7 @@ TEST(PortraitRenderer, FramesAStandInAsTheMeshItStandsFor) {
     if (eye) request.camera.eye = glm::vec3(0.4f, 0.3f, 2.5f);
     const Camera expected = full.prepare(head, default_look(), request).camera;
     const Camera own_framing = proxy.prepare(stand_in, default_look(), request).camera;
-    request.framed_to = test::bounding_sphere(*head);
+    request.framed_to = head->frame_bounds();
     const Camera framed = proxy.prepare(stand_in, default_look(), request).camera;
     EXPECT_EQ(framed.view, expected.view) << eye;
     EXPECT_EQ(framed.projection, expected.projection) << eye;

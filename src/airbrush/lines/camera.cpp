@@ -66,4 +66,106 @@ Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int wid
   return cam;
 }
 
+namespace {
+
+// The camera's axes for a view looking along `forward` with `up` (up made perpendicular to it).
+struct Axes {
+  glm::vec3 right, up, forward;
+};
+Axes axes_of(const glm::vec3& forward, glm::vec3 up) {
+  if (glm::length(glm::cross(forward, up)) < 1e-4f)
+    up = std::abs(forward.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
+  return {right, glm::cross(right, forward), forward};
+}
+
+// The points in the camera's frame about `origin`: (x right, y up, z along the view). For a turntable, each
+// point as the worst it gets over a whole turn about the up axis through the origin: at its distance from
+// the axis both across and towards the camera.
+struct Extent {
+  float x_lo = 1e30f, x_hi = -1e30f, y_lo = 1e30f, y_hi = -1e30f;
+};
+Extent extent_of(std::span<const glm::vec3> points, const glm::vec3& origin, const Axes& a, bool turntable) {
+  Extent e;
+  for (const glm::vec3& p : points) {
+    const glm::vec3 q = p - origin;
+    const float y = glm::dot(q, a.up);
+    const float x = turntable ? glm::length(q - y * a.up) : glm::dot(q, a.right);
+    e.x_lo = std::min(e.x_lo, turntable ? -x : x), e.x_hi = std::max(e.x_hi, x);
+    e.y_lo = std::min(e.y_lo, y), e.y_hi = std::max(e.y_hi, y);
+  }
+  return e;
+}
+
+}  // namespace
+
+Camera frame_camera(const CameraParams& p, const FrameBounds& bounds, int width, int height, bool turntable) {
+  if (p.framing == Framing::sphere || bounds.points.empty())
+    return frame_camera(p, bounds.sphere, width, height);
+  const BoundingSphere& sphere = bounds.sphere;
+  glm::vec3 target = p.target.value_or(sphere.center);
+  glm::vec3 forward = p.eye ? target - *p.eye : p.looking();
+  if (!(glm::length(forward) >= 1e-12f))
+    throw Error::in_field(p.eye ? "eye" : "view_dir",
+                          p.eye ? "the eye is at the target" : "the view direction is zero");
+  forward = glm::normalize(forward);
+  const Axes axes = axes_of(forward, p.up);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const float grow = 1.0f + std::max(p.margin, 0.0f);
+  // Centred on the projected bounds unless a target or an eye is given (a turntable centres only in height:
+  // its axis stays where it is).
+  Extent e = extent_of(bounds.points, target, axes, turntable);
+  if (!p.target && !p.eye) {
+    const glm::vec3 shift =
+        (turntable ? 0.0f : 0.5f * (e.x_lo + e.x_hi)) * axes.right + 0.5f * (e.y_lo + e.y_hi) * axes.up;
+    target += shift;
+    e = extent_of(bounds.points, target, axes, turntable);
+  }
+  const float half_x = std::max(std::abs(e.x_lo), std::abs(e.x_hi)) * grow,
+              half_y = std::max(std::abs(e.y_lo), std::abs(e.y_hi)) * grow;
+  if (!(half_x > 0.0f || half_y > 0.0f)) return frame_camera(p, sphere, width, height);
+  Camera cam;
+  cam.width = width, cam.height = height;
+  cam.orthographic = p.orthographic;
+  cam.forward = forward;
+  cam.radius = std::max(sphere.radius, 1e-6f);
+  const float r = cam.radius * grow;
+  if (p.orthographic) {
+    const float half_h = std::max(half_y, half_x / aspect), half_w = half_h * aspect;
+    const float back = p.eye ? glm::length(target - *p.eye) : 3.0f * r;
+    cam.eye = p.eye ? *p.eye : target - forward * back;
+    cam.view = glm::lookAt(cam.eye, target, axes.up);
+    const float depth = glm::length(target - cam.eye);
+    cam.near_plane = std::max(depth - 2.0f * r, -4.0f * r);
+    cam.far_plane = depth + 2.0f * r;
+    cam.projection = glm::ortho(-half_w, half_w, -half_h, half_h, cam.near_plane, cam.far_plane);
+    return cam;
+  }
+  // The field of view is across the shorter side; each point must lie inside it, less the margin.
+  const float half_fov = 0.5f * std::clamp(p.fov_degrees, 1.0f, 170.0f) * 3.14159265f / 180.0f;
+  const float fovy = aspect >= 1 ? 2.0f * half_fov : 2.0f * std::atan(std::tan(half_fov) / aspect);
+  const float tan_y = std::tan(0.5f * fovy) / grow, tan_x = std::tan(0.5f * fovy) * aspect / grow;
+  float distance = 0.0f;
+  if (p.eye) {
+    distance = glm::length(target - *p.eye);
+  } else {
+    for (const glm::vec3& point : bounds.points) {
+      const glm::vec3 q = point - target;
+      const float y = glm::dot(q, axes.up);
+      const float across = turntable ? glm::length(q - y * axes.up) : std::abs(glm::dot(q, axes.right));
+      const float z = turntable ? -across : glm::dot(q, forward);  // its nearest over a turn
+      distance = std::max(distance, std::max(across / tan_x, std::abs(y) / tan_y) - z);
+    }
+    distance = std::max(distance, 1e-3f * r);
+  }
+  cam.eye = target - forward * distance;
+  cam.view = glm::lookAt(cam.eye, target, axes.up);
+  const glm::vec3 to_centre = sphere.center - cam.eye;
+  const float centre_depth = glm::dot(to_centre, forward);
+  cam.near_plane = std::max(centre_depth - 1.5f * r, std::max(distance, centre_depth) * 1e-3f);
+  cam.far_plane = centre_depth + 1.5f * r;
+  cam.projection = glm::perspective(fovy, aspect, cam.near_plane, cam.far_plane);
+  return cam;
+}
+
 }  // namespace airbrush

@@ -38,6 +38,8 @@ class MeshData : public std::enable_shared_from_this<MeshData> {
   const std::string& name() const { return name_; }
   /// The bounding sphere views are framed to.
   const BoundingSphere& bounds() const { return bounds_; }
+  /// What views of it are framed to: its sphere and its vertices.
+  FrameBounds frame_bounds() const { return {bounds_, topology_.positions}; }
   /// How long reading the file and building the topology took (0 for a topology given as is).
   double load_ms() const { return load_ms_; }
   double topology_ms() const { return topology_ms_; }

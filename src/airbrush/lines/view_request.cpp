@@ -50,14 +50,15 @@ ViewRequest checked(ViewRequest r) {
   return r;
 }
 
-Camera frame_view(const ViewRequest& request, const BoundingSphere& sphere, float turn_degrees) {
+Camera frame_view(const ViewRequest& request, const FrameBounds& bounds, float turn_degrees, bool turntable) {
+  const BoundingSphere& sphere = bounds.sphere;
   CameraParams cp = request.camera;
   if (turn_degrees != 0.0f) {
     const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(turn_degrees), glm::normalize(cp.up));
     cp.view_dir = glm::vec3(turn * glm::vec4(cp.looking(), 0.0f));
     if (cp.eye) cp.eye = sphere.center + glm::vec3(turn * glm::vec4(*cp.eye - sphere.center, 0.0f));
   }
-  return frame_camera(cp, sphere, request.width, request.height);
+  return frame_camera(cp, bounds, request.width, request.height, turntable);
 }
 
 }  // namespace airbrush

@@ -32,9 +32,10 @@ struct ViewRequest {
 /// Throws Error::in_field naming the field's key.
 ViewRequest checked(ViewRequest request);
 
-/// The camera of `request` framed to `sphere` (frame_camera), its view turned by `turn_degrees` about its up
-/// direction around the sphere's centre (a turntable's frame). Throws Error::in_field for an eye at the
-/// target.
-Camera frame_view(const ViewRequest& request, const BoundingSphere& sphere, float turn_degrees = 0.0f);
+/// The camera of `request` framed to `bounds` (frame_camera), its view turned by `turn_degrees` about its up
+/// direction around the bounds' centre (a turntable's frame; with `turntable` every turn frames alike).
+/// Throws Error::in_field for an eye at the target.
+Camera frame_view(const ViewRequest& request, const FrameBounds& bounds, float turn_degrees = 0.0f,
+                  bool turntable = false);
 
 }  // namespace airbrush

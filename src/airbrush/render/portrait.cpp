@@ -21,7 +21,7 @@ Look requested_look(Look look, const PortraitRequest& request) {
   return look;
 }
 
-FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSphere& sphere, const Look& look) {
+FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& bounds, const Look& look) {
   FrameSettings frame;
   frame.light_eye = request.light.value_or(glm::normalize(look.light));
   frame.lines = request.lines;
@@ -29,7 +29,8 @@ FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSpher
   frame.bare = request.bare;
   frame.part_ids = request.part_ids;
   frame.method = request.method;
-  frame.camera = frame_view(request, request.framed_to.value_or(sphere), request.turntable_degrees);
+  frame.camera =
+      frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);
   return frame;
 }
 
@@ -124,7 +125,7 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshData>& m
   mesh_ = mesh;
   part_in_mesh_ = figure.part_in_figure;
   set_part_looks(figure.looks, figure.look_of, request, map);
-  return portrait_frame(request, renderer_->bounds(), look);
+  return portrait_frame(request, renderer_->mesh()->frame_bounds(), look);
 }
 
 std::vector<std::uint32_t> PortraitRenderer::part_ids() const {

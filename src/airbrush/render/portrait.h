@@ -31,9 +31,11 @@ struct PortraitRequest : ViewRequest {
   bool part_ids = false;  ///< keep each pixel's part for PortraitRenderer::part_ids (picking, tests)
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
-  /// Frame the camera to this sphere instead of the mesh's bounding sphere: a simplified stand-in framed as
-  /// the mesh it stands in for, so the view does not jump when one replaces the other.
-  std::optional<BoundingSphere> framed_to;
+  bool turntable = false;          ///< a frame of a turntable: every turn framed alike (frame_camera)
+  /// Frame the camera to these bounds instead of the mesh's: a simplified stand-in framed as the mesh it
+  /// stands in for, so the view does not jump when one replaces the other. Borrowed: the points must outlive
+  /// the call.
+  std::optional<FrameBounds> framed_to;
 };
 
 /// Where a PortraitRenderer draws: in a headless context of its own, made on first use, or in whatever
@@ -66,7 +68,7 @@ Look requested_look(Look look, const PortraitRequest& request);
 /// The frame settings of `request` for a mesh whose bounding sphere is `sphere`: the camera framed to it,
 /// or to request.framed_to (turned by turntable_degrees), the request's light or else `look`'s key light,
 /// lines, blur and method.
-FrameSettings portrait_frame(const PortraitRequest& request, const BoundingSphere& sphere, const Look& look);
+FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& bounds, const Look& look);
 
 class PortraitRenderer {
  public:

@@ -10,8 +10,10 @@ VectorDrawing render_vector_drawing(Renderer& renderer, FrameSettings frame, con
   const Image picture = renderer.render(frame);
   const Camera& cam = frame.camera;
   const float depth_reference = -(cam.view * glm::vec4(renderer.bounds().center, 1.0f)).z;
-  return make_vector_drawing(renderer.view_strokes(), renderer.style(), depth_reference, cam.width,
-                             cam.height, options, &picture, embed_shading);
+  std::vector<std::string> names;
+  for (const MeshPart& part : renderer.topology().parts) names.push_back(part.name);
+  return make_vector_drawing(renderer.view_strokes(), renderer.styles(), renderer.style_of_part(), names,
+                             depth_reference, cam.width, cam.height, options, &picture, embed_shading);
 }
 
 }  // namespace airbrush

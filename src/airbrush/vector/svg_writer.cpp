@@ -1,5 +1,6 @@
 #include "airbrush/vector/svg_writer.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -46,6 +47,37 @@ void append_number(std::string& out, float v) {
   out.append(buf, p);
 }
 
+// `text` as an XML attribute value.
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += (static_cast<unsigned char>(c) < 0x20) ? ' ' : c;
+    }
+  }
+  return out;
+}
+
+// `text` as the tail of an XML id: letters, digits, '-' and '_'; anything else a '-'.
+std::string id_safe(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '-';
+  return out;
+}
+
 void append_path_data(std::string& out, const VectorPath& path) {
   out += " d=\"";
   for (std::size_t i = 0; i < path.points.size(); ++i) {
@@ -78,8 +110,14 @@ std::string svg_text(const VectorDrawing& d) {
     append_base64(out, encode_png_srgb(*d.shading, "the embedded shading"));
     out += "\"/>\n</g>\n";
   }
+  std::size_t part_number = 0;
   for (std::size_t l = 0; l < d.layers.size(); ++l) {
     const VectorLayer& layer = d.layers[l];
+    // A figure of several parts: each part's kind layers inside a layer of the part, so that an illustrator
+    // can hide the clothes.
+    if (!layer.part.empty() && (l == 0 || d.layers[l - 1].part != layer.part))
+      out += "<g inkscape:groupmode=\"layer\" id=\"part" + std::to_string(++part_number) + "-" +
+             id_safe(layer.part) + "\" inkscape:label=\"" + xml_escaped(layer.part) + "\">\n";
     out += "<g inkscape:groupmode=\"layer\" id=\"layer" + std::to_string(l + 1) + "-" + layer.name +
            "\" inkscape:label=\"" + layer.label + "\"";
     const bool stroked = !layer.paths.empty() && layer.paths.front().width > 0.0f;
@@ -102,6 +140,8 @@ std::string svg_text(const VectorDrawing& d) {
       out += "/>\n";
     }
     out += "</g>\n";
+    if (!layer.part.empty() && (l + 1 == d.layers.size() || d.layers[l + 1].part != layer.part))
+      out += "</g>\n";
   }
   out += "</svg>\n";
   return out;

@@ -215,37 +215,73 @@ void add_centerlines(const Stroke& stroke, const DrawStyle& draw, const LayerInd
 
 }  // namespace
 
+namespace {
+
+// One part's layers and styles, and its strokes drawn into them.
+struct PartLayers {
+  const DrawStyle* draw;
+  LayerIndex index;
+  std::array<StrokeStyle, kStrokeKindCount> styles;
+};
+
+void add_stroke(const Stroke& s, const PartLayers& part, const VectorOptions& options, const Image* picture,
+                std::vector<StripVertex>& strip, std::vector<VectorLayer>& layers) {
+  const DrawStyle& draw = *part.draw;
+  const LayerIndex& index = part.index;
+  if (s.points.size() < 2) return;
+  if (!s.visible) {
+    if (index.hidden == LayerIndex::kNone) return;
+    const LineStyle& cool = stroke_line_styles(draw, s.kind).first;
+    VectorPath path;
+    for (const glm::vec4& q : s.points) path.points.emplace_back(q);
+    path.closed = s.closed;
+    path.color = cool.color;
+    path.opacity = 0.7f;
+    path.width = std::max(0.75f, 0.5f * cool.width);
+    layers[static_cast<std::size_t>(index.hidden)].paths.push_back(std::move(path));
+    return;
+  }
+  if (index.of[static_cast<std::size_t>(s.kind)][0] == LayerIndex::kNone) return;
+  if (options.strokes == VectorStrokes::outline)
+    add_outlines(s, part.styles[static_cast<std::size_t>(s.kind)], draw, index, picture, strip, layers);
+  else
+    add_centerlines(s, draw, index, picture, layers);
+}
+
+}  // namespace
+
 VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const DrawStyle& draw,
                                   float depth_reference, int width, int height, const VectorOptions& options,
                                   const Image* picture, bool embed) {
+  return make_vector_drawing(strokes, {draw}, {}, {}, depth_reference, width, height, options, picture,
+                             embed);
+}
+
+VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std::vector<DrawStyle>& styles,
+                                  const std::vector<std::uint32_t>& style_of_part,
+                                  const std::vector<std::string>& part_names, float depth_reference,
+                                  int width, int height, const VectorOptions& options, const Image* picture,
+                                  bool embed) {
   VectorDrawing drawing;
   drawing.width = width, drawing.height = height;
   if (picture && embed) drawing.shading = *picture;
-  const LayerIndex index = make_layers(draw, options.hidden, drawing.layers);
-  std::array<StrokeStyle, kStrokeKindCount> styles;
-  for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-    styles[k] = stroke_style(draw, static_cast<StrokeKind>(k), depth_reference);
-  std::vector<StripVertex> strip;
-  for (const Stroke& s : strokes) {
-    if (s.points.size() < 2) continue;
-    if (!s.visible) {
-      if (index.hidden == LayerIndex::kNone) continue;
-      const LineStyle& cool = stroke_line_styles(draw, s.kind).first;
-      VectorPath path;
-      for (const glm::vec4& q : s.points) path.points.emplace_back(q);
-      path.closed = s.closed;
-      path.color = cool.color;
-      path.opacity = 0.7f;
-      path.width = std::max(0.75f, 0.5f * cool.width);
-      drawing.layers[static_cast<std::size_t>(index.hidden)].paths.push_back(std::move(path));
-      continue;
-    }
-    if (index.of[static_cast<std::size_t>(s.kind)][0] == LayerIndex::kNone) continue;
-    if (options.strokes == VectorStrokes::outline)
-      add_outlines(s, styles[static_cast<std::size_t>(s.kind)], draw, index, picture, strip, drawing.layers);
-    else
-      add_centerlines(s, draw, index, picture, drawing.layers);
+  // One set of layers per part (one for a figure of one part), numbered on through them.
+  const std::size_t parts = std::max<std::size_t>(part_names.size(), 1);
+  std::vector<PartLayers> layers(parts);
+  for (std::size_t p = 0; p < parts; ++p) {
+    const DrawStyle& draw =
+        styles[p < style_of_part.size() && style_of_part[p] < styles.size() ? style_of_part[p] : 0];
+    layers[p].draw = &draw;
+    const std::size_t first = drawing.layers.size();
+    layers[p].index = make_layers(draw, options.hidden, drawing.layers);
+    if (part_names.size() > 1)
+      for (std::size_t l = first; l < drawing.layers.size(); ++l) drawing.layers[l].part = part_names[p];
+    for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+      layers[p].styles[k] = stroke_style(draw, static_cast<StrokeKind>(k), depth_reference);
   }
+  std::vector<StripVertex> strip;
+  for (const Stroke& s : strokes)
+    add_stroke(s, layers[s.part < parts ? s.part : 0], options, picture, strip, drawing.layers);
   for (VectorLayer& layer : drawing.layers) {
     if (options.strokes != VectorStrokes::centerline && !layer.dashed) continue;
     merge_paths(layer.paths, options.merge_pixels);

@@ -4,6 +4,7 @@
 // optionally the shaded picture underneath and the hidden parts in a dashed layer of their own.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ struct VectorLayer {
   std::string name;   ///< "valley", "contour-warm", "hidden": for ids
   bool dashed = false;
   std::vector<VectorPath> paths;  ///< in drawing (and plotting) order
+  /// The part of the figure it draws ("" for a figure of one part): a figure of several parts has one set
+  /// of kind layers per part, one after another, which the SVG nests in a layer per part.
+  std::string part;
 };
 
 struct VectorDrawing {
@@ -75,6 +79,15 @@ struct VectorOptions {
 /// chosen so that over the picture's color where it lies it gives the renderer's result.
 VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const DrawStyle& draw,
                                   float depth_reference, int width, int height, const VectorOptions& options,
+                                  const Image* picture = nullptr, bool embed = false);
+
+/// The same for a figure of several parts (`part_names`, one per part; a stroke's part indexes it), part p
+/// drawn in styles[style_of_part[p]]: the kind layers of each part in turn, numbered on through the parts,
+/// each layer marked with its part. One part is the drawing above.
+VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std::vector<DrawStyle>& styles,
+                                  const std::vector<std::uint32_t>& style_of_part,
+                                  const std::vector<std::string>& part_names, float depth_reference,
+                                  int width, int height, const VectorOptions& options,
                                   const Image* picture = nullptr, bool embed = false);
 
 /// Pen travel over a drawing, layer by layer in path order, each layer from the origin (the pen's home).
