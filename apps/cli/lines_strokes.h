@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/figure_strokes.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/view_strokes.h"
 

@@ -177,4 +177,16 @@ void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<
   });
 }
 
+void rasterize_figure_depth(const MeshTopology& t, const Camera& camera, DepthRaster& out) {
+  // A figure of several parts keeps each pixel's part, so that a part hides the strokes of another.
+  std::vector<std::uint32_t> face_part;
+  if (t.parts.size() > 1) {
+    face_part.resize(t.face_count());
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      std::fill(face_part.begin() + t.parts[p].first_face, face_part.begin() + t.parts[p].end_face(), p);
+  }
+  rasterize_depth(t.positions, t.triangles, camera.view, camera.projection, camera.width, camera.height, out,
+                  face_part.empty() ? nullptr : &face_part);
+}
+
 }  // namespace airbrush

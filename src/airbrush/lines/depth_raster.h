@@ -11,6 +11,8 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/core/check.h"
+#include "airbrush/geometry/topology.h"
+#include "airbrush/lines/camera.h"
 
 namespace airbrush {
 
@@ -37,5 +39,9 @@ struct DepthRaster {
 void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                      const glm::mat4& view, const glm::mat4& projection, int width, int height,
                      DepthRaster& out, const std::vector<std::uint32_t>* face_part = nullptr);
+
+/// The depth of the view `camera` of `topology` rasterized on the CPU (rasterize_depth), with each pixel's
+/// part for a mesh of several.
+void rasterize_figure_depth(const MeshTopology& topology, const Camera& camera, DepthRaster& out);
 
 }  // namespace airbrush

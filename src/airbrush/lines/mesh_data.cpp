@@ -35,6 +35,18 @@ bool MeshData::has_hierarchy() const {
   return hierarchy_built_.load(std::memory_order_acquire);
 }
 
+const std::vector<SpaceCurve>& MeshData::intersection_curves(bool self) const {
+  std::call_once(intersections_once_[self], [&] {
+    intersections_[self] = airbrush::intersection_curves(topology_, self, &intersection_stats_[self]);
+  });
+  return intersections_[self];
+}
+
+IntersectionStats MeshData::intersection_stats(bool self) const {
+  intersection_curves(self);
+  return intersection_stats_[self];
+}
+
 LineSearch MeshData::search(SearchMethod method) const {
   return LineSearch(topology_, method == SearchMethod::hierarchy ? &hierarchy() : nullptr);
 }

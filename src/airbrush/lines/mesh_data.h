@@ -20,6 +20,7 @@
 #include "airbrush/geometry/mesh_info.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/intersections.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/line_search.h"
 
@@ -52,6 +53,11 @@ class MeshData : public std::enable_shared_from_this<MeshData> {
   bool has_hierarchy() const;
   /// The search `method` asks for: through the hierarchy (built if not yet) or by brute force.
   LineSearch search(SearchMethod method = SearchMethod::hierarchy) const;
+  /// The curves where the parts cross one another (and, with `self`, where a part crosses itself), found on
+  /// the first call for each (intersections.h).
+  const std::vector<SpaceCurve>& intersection_curves(bool self) const;
+  /// What finding them took (after intersection_curves).
+  IntersectionStats intersection_stats(bool self) const;
 
   /// The figure with only the parts `keep` marks (one flag per part, at least one set), its topology built
   /// anew from this one's (so its faces keep their orientation); the last few asked for are kept. This very
@@ -70,6 +76,9 @@ class MeshData : public std::enable_shared_from_this<MeshData> {
   mutable std::optional<MeshCurvature> curvature_;
   mutable std::optional<LineHierarchy> hierarchy_;
   mutable std::atomic<bool> curvature_built_{false}, hierarchy_built_{false};
+  mutable std::once_flag intersections_once_[2];
+  mutable std::vector<SpaceCurve> intersections_[2];
+  mutable IntersectionStats intersection_stats_[2];
   mutable std::mutex subsets_mutex_;
   mutable std::vector<std::pair<std::vector<bool>, std::shared_ptr<const MeshData>>>
       subsets_;  ///< newest last

@@ -23,17 +23,19 @@ enum class StrokeKind : std::uint8_t {
   suggestive,        ///< suggestive contours: zeros of the radial curvature, where it grows towards the eye
   curvature_ridge,   ///< maxima of the larger principal curvature along its direction (view-independent)
   curvature_valley,  ///< minima of the smaller principal curvature along its direction
+  intersection,   ///< where two parts of a figure cross (or a part crosses itself): their curve of crossing
+  part_boundary,  ///< where two parts meet on screen without crossing (an eye in its socket)
 };
-/// One more than the last kind: a kind added after curvature_valley must move this (the names' table and
+/// One more than the last kind: a kind added after part_boundary must move this (the names' table and
 /// kStrokeDrawOrder are sized by it, and static_asserts in look_strokes.h check the draw order lists each
 /// kind once).
-inline constexpr std::size_t kStrokeKindCount = static_cast<std::size_t>(StrokeKind::curvature_valley) + 1;
+inline constexpr std::size_t kStrokeKindCount = static_cast<std::size_t>(StrokeKind::part_boundary) + 1;
 
 /// The JSON and CLI names of the kinds.
 inline constexpr EnumNames<StrokeKind, kStrokeKindCount> kStrokeKindNames{
     "stroke kind",
     {"contour", "silhouette", "boundary", "nonmanifold", "ridge", "valley", "suggestive", "curvature_ridge",
-     "curvature_valley"}};
+     "curvature_valley", "intersection", "part_boundary"}};
 /// The JSON and CLI name of a kind: "contour", "silhouette", ..., "curvature_valley".
 inline std::string_view stroke_kind_name(StrokeKind kind) {
   return kStrokeKindNames.name(kind);

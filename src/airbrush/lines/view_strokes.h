@@ -49,6 +49,8 @@ struct StrokeSettings {
   float depth_tolerance = 0.015f;
   /// Keep the hidden parts too, as strokes with visible = false.
   bool keep_hidden = false;
+  /// Intersection lines where a part crosses itself too, not only where parts cross each other.
+  bool self_intersections = false;
 
   bool operator==(const StrokeSettings&) const = default;
 };
@@ -111,20 +113,5 @@ void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::ve
                        std::vector<Stroke>& out, StrokeStats* stats = nullptr,
                        ViewStrokeScratch* scratch = nullptr,
                        const std::vector<std::uint32_t>* raster_parts = nullptr);
-
-/// The depth of the view `camera` of `topology` rasterized on the CPU, with each pixel's part for a mesh of
-/// several.
-void rasterize_figure_depth(const MeshTopology& topology, const Camera& camera, DepthRaster& out);
-
-/// The strokes of a figure whose parts are drawn with different settings: for each of `settings`, those of
-/// the parts `settings_of_part` gives it (one entry per part), found over those parts alone (the figure less
-/// the others, MeshData::with_parts) and visible against the whole figure's `depth` (null: rasterized here
-/// on the CPU). Each stroke's part is an index into the figure's parts. One entry of settings and none of
-/// settings_of_part (or all 0) is find_view_strokes of the whole figure.
-void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
-                         const std::vector<StrokeSettings>& settings,
-                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
-                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats = nullptr,
-                         ViewStrokeScratch* scratch = nullptr);
 
 }  // namespace airbrush

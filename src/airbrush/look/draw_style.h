@@ -50,6 +50,11 @@ struct StrokeLook {
   float hidden_dash_pixels = 0.0f;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
+  /// Where parts cross (their curve of crossing, in object space) and where they meet on screen (the edge
+  /// between their pixels); off by default, and in looks before version 3.
+  LineStyle intersection{false, glm::vec3(0.1f), 2.0f, 0.8f, 0.6f};
+  LineStyle part_boundary{false, glm::vec3(0.1f), 1.6f, 0.7f, 0.7f};
+  bool self_intersections = false;  ///< intersection lines also where a part crosses itself
 
   bool operator==(const StrokeLook&) const = default;
 };

@@ -110,6 +110,8 @@ Look default_look() {
   look.strokes.suggestive = {false, cool, 2.0f, 0.55f, 0.8f};
   look.strokes.curvature_ridge = {false, warm, 2.2f, 0.5f, 0.8f};
   look.strokes.curvature_valley = {false, cool, 2.2f, 0.55f, 0.8f};
+  look.strokes.intersection = {false, parse_hex_color("#4a2c3c", "default"), 2.2f, 0.85f, 0.6f};
+  look.strokes.part_boundary = {false, parse_hex_color("#4a2c3c", "default"), 1.8f, 0.75f, 0.7f};
   look.blur_pixels = 0.8f;
   look.background = parse_hex_color("#f4eee6", "default");
   return look;
@@ -187,6 +189,7 @@ std::string look_text(const Look& look) {
       "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
       "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "silhouette_cool",
       "silhouette_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge",
+      "intersection", "part_boundary", "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",

@@ -204,6 +204,9 @@ void read_stroke_look(JsonObject& l, Look& look) {
   read_style(l, "suggestive", st.suggestive);
   read_style(l, "curvature_ridge", st.curvature_ridge);
   read_style(l, "curvature_valley", st.curvature_valley);
+  read_style(l, "intersection", st.intersection);
+  read_style(l, "part_boundary", st.part_boundary);
+  st.self_intersections = l.optional_bool("self_intersections", st.self_intersections);
   st.suggestive_threshold = read_range(l, "suggestive_threshold", st.suggestive_threshold, 0.0f, 1e6f);
   st.hidden_opacity = read_range(l, "hidden_opacity", st.hidden_opacity, 0.0f, 1.0f);
   st.hidden_dash_pixels = read_range(l, "hidden_dash_pixels", st.hidden_dash_pixels, 0.0f, 1000.0f);
@@ -276,6 +279,9 @@ nlohmann::json lines_json(const Look& look) {
   lines["suggestive"] = style_json(look.strokes.suggestive);
   lines["curvature_ridge"] = style_json(look.strokes.curvature_ridge);
   lines["curvature_valley"] = style_json(look.strokes.curvature_valley);
+  lines["intersection"] = style_json(look.strokes.intersection);
+  lines["part_boundary"] = style_json(look.strokes.part_boundary);
+  lines["self_intersections"] = look.strokes.self_intersections;
   lines["suggestive_threshold"] = look.strokes.suggestive_threshold;
   lines["hidden_opacity"] = look.strokes.hidden_opacity;
   lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;

@@ -24,6 +24,10 @@ std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const DrawStyle
       return one(draw.strokes.curvature_ridge);
     case StrokeKind::curvature_valley:
       return one(draw.strokes.curvature_valley);
+    case StrokeKind::intersection:
+      return one(draw.strokes.intersection);
+    case StrokeKind::part_boundary:
+      return one(draw.strokes.part_boundary);
   }
   return one(draw.line(LineKind::boundary));
 }
@@ -53,6 +57,7 @@ StrokeSettings stroke_settings(const DrawStyle& draw) {
   settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
   settings.warm_blend = sl.warm_blend;
   settings.keep_hidden = sl.hidden_opacity > 0.0f;
+  settings.self_intersections = sl.self_intersections;
   return settings;
 }
 

@@ -14,11 +14,12 @@
 namespace airbrush {
 
 /// The order in which stroke kinds are drawn: valleys first (cool), then ridges (warm), suggestive
-/// contours, contours and silhouettes, boundaries and non-manifold edges.
+/// contours, contours and silhouettes, where parts cross and meet, boundaries and non-manifold edges.
 inline constexpr std::array<StrokeKind, kStrokeKindCount> kStrokeDrawOrder = {
     StrokeKind::valley,          StrokeKind::curvature_valley, StrokeKind::ridge,
     StrokeKind::curvature_ridge, StrokeKind::suggestive,       StrokeKind::contour,
-    StrokeKind::silhouette,      StrokeKind::boundary,         StrokeKind::nonmanifold};
+    StrokeKind::silhouette,      StrokeKind::intersection,     StrokeKind::part_boundary,
+    StrokeKind::boundary,        StrokeKind::nonmanifold};
 
 /// Whether `order` lists every kind exactly once.
 constexpr bool lists_each_kind_once(const std::array<StrokeKind, kStrokeKindCount>& order) {

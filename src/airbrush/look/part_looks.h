@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "airbrush/geometry/mesh.h"
+#include "airbrush/lines/figure_strokes.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/look/look.h"

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "airbrush/lines/figure_strokes.h"
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/render/internal/line_passes.h"
 #include "airbrush/shaders/present_vs_glsl.h"

@@ -1,0 +1,216 @@
+#include "airbrush/lines/figure_strokes.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "airbrush/lines/internal/stroke_emit.h"
+#include "airbrush/lines/intersections.h"
+
+namespace airbrush {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool wants(const StrokeSettings& s, StrokeKind k) {
+  return s.kinds[static_cast<std::size_t>(k)];
+}
+
+// The curves where the figure's parts cross, as strokes of the settings of their first part, where those
+// ask for intersection lines: projected and tested for visibility like any stroke, against the pixels of
+// both parts.
+void intersection_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                          const std::vector<StrokeSettings>& settings,
+                          const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
+                          std::vector<Stroke>& out, StrokeStats* stats) {
+  const MeshTopology& t = mesh.topology();
+  const auto settings_of = [&](std::uint32_t part) {
+    return part < settings_of_part.size() ? settings_of_part[part] : 0u;
+  };
+  bool self = false, any = false;
+  for (const StrokeSettings& s : settings)
+    if (wants(s, StrokeKind::intersection)) any = true, self = self || s.self_intersections;
+  if (!any) return;
+  const std::vector<SpaceCurve>& curves = mesh.intersection_curves(self);
+  const StrokeCamera sc = stroke_camera(camera, light_eye);
+  for (std::uint32_t s = 0; s < settings.size(); ++s) {
+    if (!wants(settings[s], StrokeKind::intersection)) continue;
+    std::vector<const SpaceCurve*> mine;
+    for (const SpaceCurve& c : curves)
+      if (settings_of(c.part) == s && (settings[s].self_intersections || c.part != c.other_part))
+        mine.push_back(&c);
+    const detail::Projector proj(sc, depth, settings[s], t);
+    std::vector<std::vector<Stroke>> per(mine.size());
+    std::vector<StrokeStats> counts(mine.size());
+    parallel_for(std::size_t{0}, mine.size(), [&](std::size_t i) {
+      const SpaceCurve& c = *mine[i];
+      detail::MeshStroke m{StrokeKind::intersection, c.closed, c.part, c.points, {}, {}};
+      for (const glm::vec3& n : c.normals)
+        m.warm.push_back(detail::warm_weight(n, sc.light, settings[s].warm_blend));
+      ++counts[i].chains[static_cast<std::size_t>(StrokeKind::intersection)];
+      detail::emit(m, proj, settings[s], per[i], &counts[i], true);
+    });
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      out.insert(out.end(), std::make_move_iterator(per[i].begin()), std::make_move_iterator(per[i].end()));
+      if (!stats) continue;
+      for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+        stats->chains[k] += counts[i].chains[k], stats->strokes[k] += counts[i].strokes[k];
+      stats->dropped_short += counts[i].dropped_short;
+    }
+  }
+}
+
+}  // namespace
+
+void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                         const std::vector<StrokeSettings>& settings,
+                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
+                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats,
+                         ViewStrokeScratch* scratch) {
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
+  const MeshTopology& t = mesh.topology();
+  const auto start = std::chrono::steady_clock::now();
+  if (!depth) {
+    rasterize_figure_depth(t, camera, sc.depth);
+    depth = &sc.depth;
+  }
+  const double raster_ms = ms_since(start);
+  out.clear();
+  StrokeStats total;
+  std::vector<Stroke> found;
+  for (std::uint32_t s = 0; s < settings.size(); ++s) {
+    std::vector<bool> keep(t.parts.size(), false);
+    std::vector<std::uint32_t> part_in_figure;
+    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+      if ((p < settings_of_part.size() ? settings_of_part[p] : 0u) == s)
+        keep[p] = true, part_in_figure.push_back(p);
+    if (part_in_figure.empty()) continue;
+    StrokeStats part_stats;
+    find_view_strokes(*mesh.with_parts(keep), camera, light_eye, settings[s], depth, method, found,
+                      &part_stats, &sc, &part_in_figure);
+    for (Stroke& stroke : found) {
+      stroke.part = part_in_figure[stroke.part];
+      out.push_back(std::move(stroke));
+    }
+    for (std::size_t k = 0; k < kStrokeKindCount; ++k)
+      total.chains[k] += part_stats.chains[k], total.strokes[k] += part_stats.strokes[k];
+    total.dropped_short += part_stats.dropped_short;
+  }
+  intersection_strokes(mesh, camera, light_eye, settings, settings_of_part, depth, out, &total);
+  // Where parts meet on screen, from the raster's parts, as strokes of the nearer part's settings.
+  if (!depth->part.empty())
+    for (std::uint32_t s = 0; s < settings.size(); ++s) {
+      if (!wants(settings[s], StrokeKind::part_boundary)) continue;
+      std::vector<Stroke> edges;
+      part_boundary_strokes(*depth, 2.0f * settings[s].depth_tolerance * camera.radius,
+                            settings[s].min_length_pixels, edges);
+      for (Stroke& e : edges) {
+        if ((e.part < settings_of_part.size() ? settings_of_part[e.part] : 0u) != s) continue;
+        ++total.strokes[static_cast<std::size_t>(StrokeKind::part_boundary)];
+        out.push_back(std::move(e));
+      }
+    }
+  if (stats) {
+    *stats = total;
+    stats->depth_raster_ms = raster_ms;
+    stats->strokes_ms = ms_since(start) - raster_ms;
+  }
+}
+
+namespace {
+
+// A corner of the pixel grid: x and y from 0 to width and height.
+using Corner = std::pair<int, int>;
+
+struct BoundaryEdge {
+  Corner a, b;
+  float depth;
+  std::uint32_t part;  ///< the nearer part's index
+};
+
+}  // namespace
+
+void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_length_pixels,
+                           std::vector<Stroke>& out) {
+  out.clear();
+  if (depth.part.empty()) return;
+  const int w = depth.width, h = depth.height;
+  std::vector<BoundaryEdge> edges;
+  // Between pixel (x, y) and its neighbour to the right or below: an edge along their shared side.
+  const auto consider = [&](int x0, int y0, int x1, int y1, Corner a, Corner b) {
+    const std::size_t i = std::size_t(y0) * w + x0, j = std::size_t(y1) * w + x1;
+    const std::uint32_t pi = depth.part[i], pj = depth.part[j];
+    if (pi == 0 || pj == 0 || pi == pj) return;
+    const float di = depth.depth[i], dj = depth.depth[j];
+    if (!(std::abs(di - dj) <= tolerance)) return;  // one hides the other: its contour draws that
+    edges.push_back({a, b, std::min(di, dj), (di <= dj ? pi : pj) - 1});
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (x + 1 < w) consider(x, y, x + 1, y, {x + 1, y}, {x + 1, y + 1});
+      if (y + 1 < h) consider(x, y, x, y + 1, {x, y + 1}, {x + 1, y + 1});
+    }
+  // Chain the edges through corners where exactly two meet (of one part).
+  std::map<Corner, std::vector<std::uint32_t>> at;
+  for (std::uint32_t e = 0; e < edges.size(); ++e) at[edges[e].a].push_back(e), at[edges[e].b].push_back(e);
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  const auto other_end = [&](std::uint32_t e, const Corner& c) {
+    return edges[e].a == c ? edges[e].b : edges[e].a;
+  };
+  const auto next_at = [&](const Corner& c, std::uint32_t from) -> std::int64_t {
+    const auto& list = at[c];
+    if (list.size() != 2) return -1;
+    const std::uint32_t n = list[0] == from ? list[1] : list[0];
+    return edges[n].part == edges[from].part && !used[n] ? n : -1;
+  };
+  for (std::uint32_t seed = 0; seed < edges.size(); ++seed) {
+    if (used[seed]) continue;
+    // Back to the chain's start, then along it.
+    std::uint32_t first = seed;
+    Corner start = edges[seed].a;
+    for (std::size_t steps = 0; steps < edges.size(); ++steps) {
+      const std::int64_t prev = next_at(start, first);
+      if (prev < 0 || prev == seed) break;
+      start = other_end(static_cast<std::uint32_t>(prev), start), first = static_cast<std::uint32_t>(prev);
+    }
+    std::vector<glm::vec2> corners{glm::vec2(start.first, start.second)};
+    std::vector<float> depths;
+    Corner here = start;
+    std::uint32_t e = first;
+    bool closed = false;
+    for (std::size_t steps = 0; steps < edges.size(); ++steps) {
+      used[e] = 1;
+      depths.push_back(edges[e].depth);
+      here = other_end(e, here);
+      corners.emplace_back(here.first, here.second);
+      if (here == start) {
+        closed = true;
+        break;
+      }
+      const std::int64_t next = next_at(here, e);
+      if (next < 0) break;
+      e = static_cast<std::uint32_t>(next);
+    }
+    // The mid-points of the unit edges (no stair steps), smoothed once along the chain.
+    const std::size_t n = depths.size();
+    std::vector<glm::vec2> mid(n);
+    for (std::size_t i = 0; i < n; ++i) mid[i] = 0.5f * (corners[i] + corners[i + 1]);
+    Stroke s;
+    s.kind = StrokeKind::part_boundary;
+    s.closed = closed && n > 2;
+    s.part = edges[first].part;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool ends = !s.closed && (i == 0 || i + 1 == n);
+      const glm::vec2 prev = mid[s.closed ? (i + n - 1) % n : std::max<std::size_t>(i, 1) - 1];
+      const glm::vec2 next = mid[s.closed ? (i + 1) % n : std::min(i + 1, n - 1)];
+      const glm::vec2 p = ends ? mid[i] : 0.25f * prev + 0.5f * mid[i] + 0.25f * next;
+      s.points.emplace_back(p.x, p.y, depths[i], 0.5f);
+    }
+    if (s.points.size() >= 2 && s.screen_length() >= min_length_pixels) out.push_back(std::move(s));
+  }
+}
+
+}  // namespace airbrush
