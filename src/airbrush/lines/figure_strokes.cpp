@@ -164,7 +164,7 @@ void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_
     const auto& list = at[c];
     if (list.size() != 2) return -1;
     const std::uint32_t n = list[0] == from ? list[1] : list[0];
-    return edges[n].part == edges[from].part && !used[n] ? n : -1;
+    return edges[n].part == edges[from].part && !used[n] ? std::int64_t(n) : std::int64_t(-1);
   };
   for (std::uint32_t seed = 0; seed < edges.size(); ++seed) {
     if (used[seed]) continue;
