@@ -5,7 +5,7 @@ include(GoogleTest)
 # shared data, its output folder and the CLI are, registered with CTest test by test.
 function(airbrush_add_test_suite name)
   cmake_parse_arguments(ARG "" "TIMEOUT;LABEL" "SOURCES;LIBS;DEPENDS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} test_support.cpp)
+  add_executable(${name} ${ARG_SOURCES} test_support.cpp part_meshes.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"

@@ -131,7 +131,6 @@ std::vector<bool> kept_parts(const std::vector<MeshPart>& parts, const PartFilte
 
 Mesh with_parts(const Mesh& mesh, const std::vector<bool>& keep) {
   Mesh out;
-  out.positions = mesh.positions;
   out.skipped_primitives = mesh.skipped_primitives;
   out.source = mesh.source;
   const std::vector<MeshPart> parts = parts_of(mesh, part_stem(mesh.source));
@@ -144,6 +143,15 @@ Mesh with_parts(const Mesh& mesh, const std::vector<bool>& keep) {
     part.first_face = first;
     out.parts.push_back(std::move(part));
   }
+  // Only the vertices the kept faces use (the others would still count in the figure's bounds).
+  std::vector<std::uint32_t> renumber(mesh.positions.size(), ~0u);
+  for (glm::uvec3& t : out.triangles)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t& r = renumber[t[k]];
+      if (r == ~0u)
+        r = static_cast<std::uint32_t>(out.positions.size()), out.positions.push_back(mesh.positions[t[k]]);
+      t[k] = r;
+    }
   return out;
 }
 

@@ -65,8 +65,8 @@ std::vector<std::string> split_globs(const std::string& text);
 /// part at all ("'helpr-*' matches no part"), and Error::in_field("parts") where nothing would be left.
 std::vector<bool> kept_parts(const std::vector<MeshPart>& parts, const PartFilter& filter);
 
-/// `mesh` with only the faces of the parts `keep` marks (and the parts' ranges moved to match); its
-/// vertices are kept as they are.
+/// `mesh` with only the faces of the parts `keep` marks (and the parts' ranges moved to match) and the
+/// vertices they use.
 Mesh with_parts(const Mesh& mesh, const std::vector<bool>& keep);
 
 }  // namespace airbrush

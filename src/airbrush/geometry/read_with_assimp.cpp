@@ -14,11 +14,11 @@
 namespace airbrush::detail {
 namespace {
 
-// The node's path below the scene's root, "Armature/Body": the names of the nodes from the root's child
-// down, unnamed ones left out.
+// The node's path, "Armature/Body": the names of the nodes from the top down, unnamed ones left out, and the
+// root's where assimp made it up (a glTF scene of several top nodes gets a "ROOT"; an STL a "<STL_BINARY>").
 std::string child_path(const std::string& parent, const aiNode& node, bool root) {
   const std::string name = node.mName.C_Str();
-  if (root || name.empty()) return parent;
+  if (name.empty() || (root && (name == "ROOT" || name.front() == '<'))) return parent;
   return parent.empty() ? name : parent + "/" + name;
 }
 

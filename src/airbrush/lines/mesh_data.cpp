@@ -8,7 +8,15 @@
 namespace airbrush {
 
 MeshData::MeshData(MeshTopology topology, std::string name)
-    : topology_(std::move(topology)), name_(std::move(name)), bounds_(bounding_sphere(topology_.positions)) {}
+    : topology_(std::move(topology)), name_(std::move(name)) {
+  // Framed by the vertices the faces use: a file's unused vertices (or a part's, once hidden) do not count.
+  std::vector<std::uint8_t> used(topology_.vertex_count(), 0);
+  for (const glm::uvec3& t : topology_.triangles) used[t.x] = used[t.y] = used[t.z] = 1;
+  if (std::find(used.begin(), used.end(), 0) != used.end())
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (used[v]) used_positions_.push_back(topology_.positions[v]);
+  bounds_ = bounding_sphere(used_positions_.empty() ? topology_.positions : used_positions_);
+}
 
 MeshData::MeshData(LoadedMesh loaded, std::string name)
     : MeshData(std::move(loaded.topology), std::move(name)) {

@@ -39,8 +39,11 @@ class MeshData : public std::enable_shared_from_this<MeshData> {
   const std::string& name() const { return name_; }
   /// The bounding sphere views are framed to.
   const BoundingSphere& bounds() const { return bounds_; }
-  /// What views of it are framed to: its sphere and its vertices.
-  FrameBounds frame_bounds() const { return {bounds_, topology_.positions}; }
+  /// What views of it are framed to: its sphere and its vertices (those its faces use).
+  FrameBounds frame_bounds() const {
+    return {bounds_,
+            used_positions_.empty() ? std::span<const glm::vec3>(topology_.positions) : used_positions_};
+  }
   /// How long reading the file and building the topology took (0 for a topology given as is).
   double load_ms() const { return load_ms_; }
   double topology_ms() const { return topology_ms_; }
@@ -71,6 +74,7 @@ class MeshData : public std::enable_shared_from_this<MeshData> {
   MeshTopology topology_;
   std::string name_;
   BoundingSphere bounds_;
+  std::vector<glm::vec3> used_positions_;  ///< the vertices the faces use, where some are used by none
   double load_ms_ = 0.0, topology_ms_ = 0.0;
   mutable std::once_flag curvature_once_, hierarchy_once_;
   mutable std::optional<MeshCurvature> curvature_;
