@@ -11,8 +11,8 @@ find_package(pybind11 CONFIG REQUIRED)
 set(AIRBRUSH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/airbrush)
 # NO_EXTRAS: no link-time optimisation (a serial LTO link of the whole renderer costs minutes of CI for no
 # measurable gain: the work is in the static libraries, compiled as usual).
-pybind11_add_module(airbrush_python MODULE NO_EXTRAS src/module.cpp src/look_bindings.cpp src/envmap_bindings.cpp
-  src/renderer_bindings.cpp)
+file(GLOB AIRBRUSH_PYTHON_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+pybind11_add_module(airbrush_python MODULE NO_EXTRAS ${AIRBRUSH_PYTHON_SOURCES})
 set_target_properties(airbrush_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${AIRBRUSH_PYTHON_DIR})
 target_link_libraries(airbrush_python PRIVATE airbrush_render)
 foreach(file __init__.py __init__.pyi envmap.pyi py.typed)

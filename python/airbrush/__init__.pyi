@@ -10,17 +10,31 @@ from . import envmap as envmap
 Vec3 = Sequence[float]
 StrPath = str | PathLike[str]
 
+Globs = str | Sequence[str]  # "joint-*,helper-*" or ["joint-*", "helper-*"]
+
+class Part(TypedDict):
+    name: str
+    material: str
+    first_face: int
+    face_count: int
+
 class Mesh:
-    """A triangle mesh as airbrush draws it: welded by exact position, degenerate faces dropped, each
-    component oriented consistently."""
+    """A triangle mesh as airbrush draws it: a figure of named parts, each welded by exact position,
+    degenerate faces dropped, each component oriented consistently."""
 
     def __init__(self, V: npt.ArrayLike, F: npt.ArrayLike) -> None:
         """From an (N, 3) array of positions and an (M, 3) array of integer vertex indices, checked
         (ValueError for a wrong shape or dtype, a non-finite position or an index out of range)."""
     @staticmethod
-    def load(path: StrPath) -> Mesh:
-        """A mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES].
-        FileNotFoundError for a missing file, ValueError for a bad one."""
+    def load(path: StrPath | Sequence[StrPath], *, parts: Globs | None = None, hide: Globs | None = None,
+             keep_orientation: bool = False) -> Mesh:
+        """A mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES], or a list of
+        them as one figure (each file's parts under its name). parts/hide: keep only / drop the parts a
+        glob matches by name or material (ValueError for a glob that matches none). FileNotFoundError for a
+        missing file, ValueError for a bad one."""
+    @property
+    def parts(self) -> list[Part]:
+        """The parts in order, each a run of faces."""
     @property
     def vertices(self) -> npt.NDArray[np.float32]:
         """(#V, 3) positions, read-only, no copy."""
@@ -51,25 +65,32 @@ class Lines(TypedDict):
     counts: dict[str, int]
 
 def lines(
-    mesh: Mesh, *, eye: Vec3 | None = None, view_dir: Vec3 | None = None, light: Vec3 | None = None,
-    crease: float = 50.0,
+    mesh: Mesh, width: int = 1024, height: int = 1280, look: Look | StrPath | dict[str, Any] | None = None, *,
+    view_dir: Vec3 | None = None, eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None,
+    ortho: bool = False, fov: float | None = None, margin: float | None = None,
+    framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
+    hide: Globs | None = None, crease: float | None = None,
 ) -> Lines:
-    """The feature edges of one view by kind (silhouette, boundary, nonmanifold, ridge, valley), as
-    (N, 2) vertex index arrays into mesh.vertices, as `airbrush lines --json --edges`."""
+    """The feature edges of the view render frames for the same keywords, by kind (silhouette, boundary,
+    nonmanifold, ridge, valley), as (N, 2) vertex index arrays into mesh.vertices, as
+    `airbrush lines --json --edges`. A misspelt keyword is a one-line TypeError."""
 
 class Stroke(TypedDict):
     kind: str
+    part: str
     closed: bool
     visible: bool
     points: npt.NDArray[np.float32]  # (N, 4): x, y (pixels, y down), eye depth, warm weight
 
 def strokes(
-    mesh: Mesh, width: int, height: int, look: Look | None = None, *, view_dir: Vec3 | None = None,
-    eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
-    fov: float | None = None, margin: float | None = None, light: Vec3 | None = None,
+    mesh: Mesh, width: int = 1024, height: int = 1280, look: Look | StrPath | dict[str, Any] | None = None, *,
+    view_dir: Vec3 | None = None, eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None,
+    ortho: bool = False, fov: float | None = None, margin: float | None = None,
+    framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
+    hide: Globs | None = None, hidden: bool = False,
 ) -> list[Stroke]:
-    """The visible strokes of the view, the kinds and thresholds the look draws, framed as render
-    frames it."""
+    """The visible strokes of the view as the look draws them (its parts and their settings), framed as
+    render frames it; with hidden=True the hidden parts too ("visible": False)."""
 
 class Renderer:
     """Headless renders of width x height (OpenGL through EGL); reusable across many frames and meshes."""
@@ -83,17 +104,21 @@ class Renderer:
     def gl(self) -> str: ...
     @overload
     def render(
-        self, mesh: Mesh, look: Look | None = None, *, view_dir: Vec3 | None = None, eye: Vec3 | None = None,
-        target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False, fov: float | None = None,
-        margin: float | None = None, light: Vec3 | None = None,
-        matcap: StrPath | npt.ArrayLike | None = None, lines: bool = True, blur: bool = True,
-        linear: Literal[False] = False,
+        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, view_dir: Vec3 | None = None,
+        eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
+        fov: float | None = None, margin: float | None = None, framing: Literal["fit", "sphere"] | None = None,
+        light: Vec3 | None = None, parts: Globs | None = None, hide: Globs | None = None,
+        matcap: StrPath | npt.ArrayLike | None = None, background: str | None = None,
+        line_method: Literal["strokes", "cpu", "stencil", "geometry"] | None = None, lines: bool = True,
+        blur: bool = True, linear: Literal[False] = False,
     ) -> npt.NDArray[np.uint8]: ...
     @overload
     def render(
-        self, mesh: Mesh, look: Look | None = None, *, view_dir: Vec3 | None = None, eye: Vec3 | None = None,
-        target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False, fov: float | None = None,
-        margin: float | None = None, light: Vec3 | None = None,
-        matcap: StrPath | npt.ArrayLike | None = None, lines: bool = True, blur: bool = True,
-        linear: Literal[True] = ...,
+        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, view_dir: Vec3 | None = None,
+        eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
+        fov: float | None = None, margin: float | None = None, framing: Literal["fit", "sphere"] | None = None,
+        light: Vec3 | None = None, parts: Globs | None = None, hide: Globs | None = None,
+        matcap: StrPath | npt.ArrayLike | None = None, background: str | None = None,
+        line_method: Literal["strokes", "cpu", "stencil", "geometry"] | None = None, lines: bool = True,
+        blur: bool = True, linear: Literal[True] = ...,
     ) -> npt.NDArray[np.float32]: ...

@@ -1,5 +1,5 @@
-// The Python module's shared pieces: the mesh object, NumPy conversions, the view keywords of render and
-// strokes, and one registration function per part of the API.
+// The Python module's shared pieces: the mesh and look objects, NumPy and JSON conversions, and one
+// registration function per part of the API (the keywords in keywords.h).
 #pragma once
 
 #include <memory>
@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 
 #include "airbrush/geometry/mesh_info.h"
+#include "airbrush/geometry/mesh_parts.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/look/look.h"
@@ -30,25 +31,14 @@ struct PyLook {
   Look look;
 };
 
-/// The view keywords of render and strokes, as the CLI's options of the same names: view_dir, eye,
-/// target, up (3-sequences), ortho, fov, margin, light. Throws Error naming the keyword.
-struct ViewKeywords {
-  std::optional<py::object> view_dir, eye, target, up, light;
-  bool ortho = false;
-  std::optional<float> fov, margin;
-};
-/// The view keywords as the bindings receive them, gathered.
-ViewKeywords view_keywords(std::optional<py::object> view_dir, std::optional<py::object> eye,
-                           std::optional<py::object> target, std::optional<py::object> up, bool ortho,
-                           std::optional<float> fov, std::optional<float> margin,
-                           std::optional<py::object> light);
-/// The view of a width x height picture from `view` (camera and light), checked by the rules every door
-/// shares (`checked`, view_request.h); errors name the keyword.
-ViewRequest view_request(int width, int height, const ViewKeywords& view);
-/// A portrait request of that view.
-PortraitRequest portrait_request(int width, int height, const ViewKeywords& view);
+/// The look a call is given: None (the default look), a Look, a path to a look file, or a dict of a look
+/// file's keys.
+Look look_argument(const py::handle& look);
 
-/// A 3-vector from a sequence of three finite numbers; throws Error(where, ...) otherwise.
+/// The mesh with only the parts `filter` keeps (the mesh itself for an empty filter).
+std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter);
+
+/// A 3-vector from a sequence of three finite numbers (that fit a float); throws Error::in_field(where).
 glm::vec3 vec3_of(const py::handle& value, const std::string& where);
 
 /// An image from an (H, W, 3|4) array: floats are linear, uint8 sRGB. Throws Error(where, ...).
@@ -60,6 +50,8 @@ py::array_t<float> array_of(Image&& image);
 py::object json_to_python(const nlohmann::json& j);
 nlohmann::json json_from_python(const py::handle& value, const std::string& where);
 
+void register_mesh(py::module_& m);
+void register_lines(py::module_& m);
 void register_look(py::module_& m);
 void register_envmap(py::module_& m);
 void register_renderer(py::module_& m);

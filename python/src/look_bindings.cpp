@@ -16,6 +16,16 @@ Look look_from(const py::handle& dict, const std::string& where) {
 
 }  // namespace
 
+Look look_argument(const py::handle& look) {
+  if (look.is_none()) return default_look();
+  if (py::isinstance<PyLook>(look)) return look.cast<const PyLook&>().look;
+  if (py::isinstance<py::str>(look) || py::hasattr(look, "__fspath__"))
+    return load_look(py::str(py::module_::import("os").attr("fspath")(look)));
+  if (py::isinstance<py::dict>(look)) return look_from(look, "look");
+  throw py::type_error("look: expected a Look, a path to a look file or a dict, not " +
+                       std::string(py::str(py::type::handle_of(look).attr("__name__"))));
+}
+
 void register_look(py::module_& m) {
   py::class_<PyLook>(m, "Look", R"(A look: the shading source and its map, the key light, line styles and
 strokes, blur and background. Fields read and write as attributes (look.blur_pixels = 1.2); nested ones
@@ -24,7 +34,7 @@ strokes, blur and background. Fields read and write as attributes (look.blur_pix
           "default", [] { return PyLook{default_look()}; }, "The default look (airbrush look --default).")
       .def_static(
           "load", [](const std::filesystem::path& path) { return PyLook{load_look(path.string())}; },
-          py::arg("path"), "Reads a look file (JSON, version 1 or 2).")
+          py::arg("path"), "Reads a look file (JSON, versions 1 to 3).")
       .def_static(
           "from_dict", [](const py::dict& d) { return PyLook{look_from(d, "look")}; }, py::arg("d"),
           "A look from a dict of a look file's keys.")

@@ -6,10 +6,12 @@
 #include <pybind11/stl.h>
 
 #include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
 #include "airbrush/image/srgb8.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
 #include "bindings.h"
+#include "keywords.h"
 
 namespace airbrush::python {
 namespace {
@@ -17,24 +19,47 @@ namespace {
 class PyRenderer {
  public:
   PyRenderer(int width, int height) : width_(width), height_(height) {
-    portrait_request(width, height, {});  // checks the size
+    ViewRequest size;
+    size.width = width, size.height = height;
+    checked(size);
     py::gil_scoped_release release;
     portrait_.gl();
   }
 
-  py::array render(const PyMesh& mesh, const PyLook* look, const ViewKeywords& view,
-                   std::optional<py::object> matcap, bool lines, bool blur, bool linear) {
-    PortraitRequest request = portrait_request(width_, height_, view);
-    request.lines = lines;
-    request.blur = blur;
+  py::array render(const PyMesh& mesh, const py::object& look_arg, const py::kwargs& kwargs) {
+    const Keywords k(kwargs, "render",
+                     joined(joined(kViewKeywords, kPartKeywords),
+                            {"matcap", "lines", "blur", "linear", "background", "line_method"}));
+    PortraitRequest request;
+    static_cast<ViewRequest&>(request) = view_request(width_, height_, k);
+    request.lines = k.value<bool>("lines", true);
+    request.blur = k.value<bool>("blur", true);
+    const bool linear = k.value<bool>("linear", false);
+    if (const auto bg = k.get("background")) {
+      if (!py::isinstance<py::str>(*bg))
+        k.throw_type_error("background", *bg, "\"#rrggbb\" or \"transparent\"");
+      const std::string text = bg->cast<std::string>();
+      request.background =
+          text == "transparent"
+              ? std::nullopt
+              : std::optional<glm::vec3>(parse_field(
+                    "background", [&](const std::string& key) { return parse_hex_color(text, key); }));
+    }
+    if (const auto method = k.get("line_method")) {
+      if (!py::isinstance<py::str>(*method)) k.throw_type_error("line_method", *method, "a string");
+      request.method = parse_line_method(method->cast<std::string>(), "line_method");
+    }
     std::optional<SphereMap> matcap_map;  // an array: an orthographic matcap, as is
-    if (matcap && (py::isinstance<py::str>(*matcap) || py::hasattr(*matcap, "__fspath__")))
-      request.matcap = py::str(py::module_::import("os").attr("fspath")(*matcap));
-    else if (matcap)
-      matcap_map = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
+    if (const auto matcap = k.get("matcap")) {
+      if (py::isinstance<py::str>(*matcap) || py::hasattr(*matcap, "__fspath__"))
+        request.matcap = py::str(py::module_::import("os").attr("fspath")(*matcap));
+      else
+        matcap_map = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
+    }
     if (matcap_map && matcap_map->image.width != matcap_map->image.height)
-      throw Error("matcap", "a matcap must be square");
-    const Look base = look ? look->look : default_look();
+      throw Error::in_field("matcap", "a matcap must be square");
+    const Look base = look_argument(look_arg);
+    const std::shared_ptr<const MeshData> drawn = with_parts(mesh, part_filter(k));
     Image image;
     std::optional<py::array_t<std::uint8_t>> srgb;
     std::uint8_t* px = nullptr;
@@ -45,7 +70,7 @@ class PyRenderer {
       if (matcap_map) finish_disk(*matcap_map);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
-      portrait_.render_into(mesh.data, base, request, linear ? image : frame_,
+      portrait_.render_into(drawn, base, request, linear ? image : frame_,
                             matcap_map ? &*matcap_map : nullptr);
       if (px) pack_srgb8(frame_, px);  // as the PNG writer encodes
     }
@@ -74,24 +99,12 @@ reusable across many frames and meshes.)")
       .def_property_readonly("width", &PyRenderer::width)
       .def_property_readonly("height", &PyRenderer::height)
       .def_property_readonly("gl", &PyRenderer::gl_description, "The OpenGL renderer and version in use.")
-      .def(
-          "render",
-          [](PyRenderer& r, const PyMesh& mesh, const PyLook* look, std::optional<py::object> view_dir,
-             std::optional<py::object> eye, std::optional<py::object> target, std::optional<py::object> up,
-             bool ortho, std::optional<float> fov, std::optional<float> margin,
-             std::optional<py::object> light, std::optional<py::object> matcap, bool lines, bool blur,
-             bool linear) {
-            return r.render(mesh, look, view_keywords(view_dir, eye, target, up, ortho, fov, margin, light),
-                            matcap, lines, blur, linear);
-          },
-          py::arg("mesh"), py::arg("look") = nullptr, py::kw_only(), py::arg("view_dir") = py::none(),
-          py::arg("eye") = py::none(), py::arg("target") = py::none(), py::arg("up") = py::none(),
-          py::arg("ortho") = false, py::arg("fov") = py::none(), py::arg("margin") = py::none(),
-          py::arg("light") = py::none(), py::arg("matcap") = py::none(), py::arg("lines") = true,
-          py::arg("blur") = true, py::arg("linear") = false,
-          R"(Renders `mesh` with `look` (default: the default look) as `airbrush render` would with the options
-of the same names: an (H, W, 4) uint8 sRGB array, or float32 linear with linear=True. matcap: a path, as
---matcap, or an (S, S, 3|4) array (an orthographic matcap). The GIL is released while it renders.)");
+      .def("render", &PyRenderer::render, py::arg("mesh"), py::arg("look") = py::none(),
+           R"(Renders `mesh` with `look` (a Look, a look file's path or a dict; default: the default look) as
+`airbrush render` would with the options of the same names: an (H, W, 4) uint8 sRGB array, or float32 linear
+with linear=True. Keywords: the view's (view_dir, eye, target, up, ortho, fov, margin, framing, light), parts
+and hide, matcap (a path, as --matcap, or an (S, S, 3|4) array: an orthographic matcap), background
+("#rrggbb" or "transparent"), line_method, lines, blur, linear. The GIL is released while it renders.)");
 }
 
 }  // namespace airbrush::python

@@ -1,0 +1,145 @@
+// airbrush.Mesh: a mesh (a figure of named parts) as airbrush draws it, from a file or from arrays.
+#include <cmath>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "airbrush/core/error.h"
+#include "airbrush/geometry/load_mesh.h"
+#include "bindings.h"
+#include "keywords.h"
+
+namespace airbrush::python {
+namespace {
+
+// A read-only NumPy view of `data` (rows of `columns` values), kept alive by `owner`.
+template <class T>
+py::array view_of(const T* data, std::size_t rows, std::size_t columns, py::handle owner) {
+  py::array a(py::dtype::of<T>(), {rows, columns}, {columns * sizeof(T), sizeof(T)}, data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+PyMesh mesh_from_arrays(const py::object& V_in, const py::object& F_in) {
+  const py::object asarray = py::module_::import("numpy").attr("asarray");
+  const py::array V = asarray(V_in), F = asarray(F_in);
+  if (V.ndim() != 2 || V.shape(1) != 3) throw Error("V", "expected an (N, 3) array of vertex positions");
+  if (F.ndim() != 2 || F.shape(1) != 3) throw Error("F", "expected an (M, 3) array of vertex indices");
+  if (V.dtype().kind() != 'f' && V.dtype().kind() != 'i' && V.dtype().kind() != 'u')
+    throw Error("V", "expected numbers, not " + std::string(py::str(V.dtype())));
+  if (F.dtype().kind() != 'i' && F.dtype().kind() != 'u')
+    throw Error("F", "expected integer indices, not " + std::string(py::str(F.dtype())));
+  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(V);
+  const auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(F);
+  Mesh mesh;
+  const std::size_t nv = static_cast<std::size_t>(v.shape(0)), nf = static_cast<std::size_t>(f.shape(0));
+  if (nv > 20'000'000 || nf > 20'000'000) throw Error("V", "more than 20 million vertices or faces");
+  mesh.positions.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double* p = v.data() + 3 * i;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || std::abs(p[0]) > 1e30 ||
+        std::abs(p[1]) > 1e30 || std::abs(p[2]) > 1e30)
+      throw Error("V", "vertex " + std::to_string(i) + " is not finite");
+    mesh.positions[i] = glm::vec3(p[0], p[1], p[2]);
+  }
+  mesh.triangles.resize(nf);
+  for (std::size_t i = 0; i < nf; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const long long index = f.data()[3 * i + k];
+      if (index < 0 || static_cast<std::size_t>(index) >= nv)
+        throw Error("F", "face " + std::to_string(i) + " has index " + std::to_string(index) +
+                             ", out of range for " + std::to_string(nv) + " vertices");
+      mesh.triangles[i][k] = static_cast<unsigned>(index);
+    }
+  if (nf == 0) throw Error("F", "no faces");
+  py::gil_scoped_release release;
+  return {std::make_shared<const MeshData>(topology_of(mesh, "Mesh(V, F)"), "Mesh(V, F)")};
+}
+
+// The paths `source` names: one path (str or os.PathLike) or a sequence of them.
+std::vector<std::string> paths_of(const py::object& source) {
+  const py::object fspath = py::module_::import("os").attr("fspath");
+  if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) return {py::str(fspath(source))};
+  std::vector<std::string> out;
+  try {
+    for (const py::handle item : source.cast<py::sequence>()) out.push_back(py::str(fspath(item)));
+  } catch (const py::error_already_set&) {
+    throw py::type_error("Mesh.load(): path: expected a path or a list of paths, not " +
+                         std::string(py::str(py::type::handle_of(source).attr("__name__"))));
+  }
+  if (out.empty()) throw Error::in_field("path", "no mesh given");
+  return out;
+}
+
+PyMesh load(const py::object& source, const py::kwargs& kwargs) {
+  const Keywords k(kwargs, "Mesh.load", {"parts", "hide", "keep_orientation"});
+  const std::vector<std::string> paths = paths_of(source);
+  const PartFilter filter = part_filter(k);
+  const bool keep = k.value<bool>("keep_orientation", false);
+  py::gil_scoped_release release;
+  return {load_mesh_data(paths, filter, {keep})};
+}
+
+py::list parts_of(const PyMesh& m) {
+  py::list out;
+  for (const MeshPart& p : m.data->topology().parts) {
+    py::dict d;
+    d["name"] = p.name;
+    d["material"] = p.material;
+    d["first_face"] = p.first_face;
+    d["face_count"] = p.face_count;
+    out.append(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter) {
+  if (filter.empty()) return mesh.data;
+  return mesh.data->with_parts(kept_parts(mesh.data->topology().parts, filter));
+}
+
+void register_mesh(py::module_& m) {
+  py::class_<PyMesh>(m, "Mesh",
+                     R"(A triangle mesh as airbrush draws it: a figure of named parts, each welded by
+exact position, degenerate faces dropped, each component oriented consistently.)")
+      .def(py::init(&mesh_from_arrays), py::arg("V"), py::arg("F"),
+           "From an (N, 3) array of positions and an (M, 3) array of vertex indices, checked.")
+      .def_static(
+          "load", &load, py::arg("path"),
+          R"(Loads a mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES], or a
+list of them as one figure (each file's parts under its name). Keywords: parts, hide (shell globs on a part's
+name or material, as a string "a,b" or a list: keep only these, drop these), keep_orientation.)")
+      .def_property_readonly("parts", &parts_of,
+                             R"(The parts in order: [{"name", "material", "first_face", "face_count"}], each
+a run of faces.)")
+      .def_property_readonly(
+          "vertices",
+          [](py::object self) {
+            const PyMesh& m = self.cast<const PyMesh&>();
+            return view_of(&m.data->topology().positions[0].x, m.data->topology().vertex_count(), 3, self);
+          },
+          "The (#V, 3) float32 positions (read-only, no copy).")
+      .def_property_readonly(
+          "faces",
+          [](py::object self) {
+            const PyMesh& m = self.cast<const PyMesh&>();
+            return view_of(&m.data->topology().triangles[0].x, m.data->topology().face_count(), 3, self);
+          },
+          "The (#F, 3) uint32 vertex indices (read-only, no copy).")
+      .def(
+          "info",
+          [](const PyMesh& m) {
+            return json_to_python(
+                mesh_info(m.data->topology(), m.data->name(), m.data->load_ms(), m.data->topology_ms()));
+          },
+          "The same keys and values as `airbrush info --json`.")
+      .def("__repr__", [](const PyMesh& m) {
+        return "<airbrush.Mesh " + m.data->name() + ": " + std::to_string(m.data->topology().vertex_count()) +
+               " vertices, " + std::to_string(m.data->topology().face_count()) + " triangles, " +
+               std::to_string(m.data->topology().parts.size()) + " parts>";
+      });
+}
+
+}  // namespace airbrush::python
