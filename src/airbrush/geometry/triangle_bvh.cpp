@@ -1,7 +1,6 @@
 #include "airbrush/geometry/triangle_bvh.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include <glm/common.hpp>
 
@@ -34,21 +33,33 @@ Box TriangleBvh::box_of(const MeshTopology& t, std::uint32_t f) {
 
 TriangleBvh::TriangleBvh(const MeshTopology& t, std::vector<std::uint32_t> faces) : faces_(std::move(faces)) {
   if (faces_.empty()) return;
-  boxes_.resize(faces_.size());
-  centres_.resize(faces_.size());
-  for (std::size_t i = 0; i < faces_.size(); ++i) {
-    boxes_[i] = box_of(t, faces_[i]);
-    centres_[i] = 0.5f * (boxes_[i].lo + boxes_[i].hi);
+  const std::size_t n = faces_.size();
+  std::vector<Box> boxes(n);
+  centres_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    boxes[i] = box_of(t, faces_[i]);
+    centres_[i] = 0.5f * (boxes[i].lo + boxes[i].hi);
   }
-  nodes_.reserve(2 * faces_.size() / kLeafFaces + 2);
+  // The tree is built over an order of the faces, split in place; the faces and boxes are put in that
+  // order at the end.
+  order_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) order_[i] = i;
+  box_scratch_ = &boxes;
+  nodes_.reserve(2 * n / kLeafFaces + 2);
   nodes_.emplace_back();
-  build(0, 0, static_cast<std::uint32_t>(faces_.size()), 0);
-  centres_ = {};
+  build(0, 0, static_cast<std::uint32_t>(n), 0);
+  std::vector<std::uint32_t> faces_in_order(n);
+  boxes_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) faces_in_order[i] = faces_[order_[i]], boxes_[i] = boxes[order_[i]];
+  faces_.swap(faces_in_order);
+  centres_ = {}, order_ = {};
+  box_scratch_ = nullptr;
 }
 
 void TriangleBvh::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
+  const std::vector<Box>& boxes = *box_scratch_;
   Box box;
-  for (std::uint32_t i = begin; i < end; ++i) box.grow(boxes_[i]);
+  for (std::uint32_t i = begin; i < end; ++i) box.grow(boxes[order_[i]]);
   nodes_[node].box = box;
   if (end - begin <= kLeafFaces || depth >= kMaxDepth) {
     nodes_[node].first = begin, nodes_[node].count = end - begin;
@@ -56,26 +67,15 @@ void TriangleBvh::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
   }
   const glm::vec3 size = box.hi - box.lo;
   const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
-  // Sort this node's faces (with their boxes and centres) about the median centre along the axis.
-  std::vector<std::uint32_t> order(end - begin);
-  std::iota(order.begin(), order.end(), begin);
-  const std::uint32_t mid = (end - begin) / 2;
-  std::nth_element(order.begin(), order.begin() + mid, order.end(),
+  const std::uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
                    [&](std::uint32_t a, std::uint32_t b) { return centres_[a][axis] < centres_[b][axis]; });
-  std::vector<std::uint32_t> faces(order.size());
-  std::vector<Box> boxes(order.size());
-  std::vector<glm::vec3> centres(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    faces[i] = faces_[order[i]], boxes[i] = boxes_[order[i]], centres[i] = centres_[order[i]];
-  std::copy(faces.begin(), faces.end(), faces_.begin() + begin);
-  std::copy(boxes.begin(), boxes.end(), boxes_.begin() + begin);
-  std::copy(centres.begin(), centres.end(), centres_.begin() + begin);
   const auto left = static_cast<std::uint32_t>(nodes_.size());
   nodes_[node].first = left, nodes_[node].count = 0;
   nodes_.emplace_back();
   nodes_.emplace_back();
-  build(left, begin, begin + mid, depth + 1);
-  build(left + 1, begin + mid, end, depth + 1);
+  build(left, begin, mid, depth + 1);
+  build(left + 1, mid, end, depth + 1);
 }
 
 std::size_t TriangleBvh::memory_bytes() const {

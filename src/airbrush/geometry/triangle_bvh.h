@@ -64,7 +64,10 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> faces_;  ///< in leaf order
   std::vector<Box> boxes_;            ///< of faces_, in the same order
-  std::vector<glm::vec3> centres_;    ///< while building
+  // While building: the faces' centres and boxes, and the order the tree splits them in.
+  std::vector<glm::vec3> centres_;
+  std::vector<std::uint32_t> order_;
+  const std::vector<Box>* box_scratch_ = nullptr;
 };
 
 }  // namespace airbrush

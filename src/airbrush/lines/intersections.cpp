@@ -203,10 +203,11 @@ std::vector<SpaceCurve> intersection_curves(const MeshTopology& t, bool self, In
   std::vector<std::size_t> tested(blocks, 0);
   const bool several = t.parts.size() > 1;
   parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::vector<std::uint32_t> candidates;
     for (std::uint32_t f = static_cast<std::uint32_t>(b * kBlock);
          f < std::min(t.face_count(), (b + 1) * kBlock); ++f) {
       const std::size_t pf = several ? t.part_of(f) : 0;
-      std::vector<std::uint32_t> candidates;
+      candidates.clear();
       bvh.overlapping(TriangleBvh::box_of(t, f), [&](std::uint32_t g) {
         const std::size_t pg = several ? t.part_of(g) : 0;
         if (pg < pf || (pg == pf && (!self || g <= f))) return;
