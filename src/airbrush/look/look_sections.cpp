@@ -14,10 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json vec3_json(const glm::vec3& v) {
-  return {v.x, v.y, v.z};
-}
-
 glm::vec3 read_vec3(JsonObject& o, const std::string& key, glm::vec3 fallback) {
   const nlohmann::json* v = o.optional_raw(key);
   if (!v) return fallback;
@@ -158,6 +154,9 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
   if (auto p = s.optional_object("palette")) read_palette(*p, look);
   if (auto im = s.optional_object("image")) {
     look.image_path = resolve(im->required_string("path"), base_dir);
+    // An image comes with its own disk: one the object does not give is found anew, not kept from the
+    // image a part rule's overrides replace.
+    look.image_circle.reset();
     if (im->has("circle")) {
       const glm::vec3 c = read_vec3(*im, "circle", {});
       if (c.z < 4.0f)
