@@ -144,8 +144,9 @@ class Renderer {
   std::shared_ptr<const MeshData> mesh_;
   std::vector<DrawStyle> styles_{DrawStyle{}};
   std::vector<std::uint32_t> style_of_part_;
-  std::vector<int> layer_parameterizations_{0};  ///< per map layer, as shade_fs takes them
-  bool per_part_maps_ = false;                   ///< more than one map in use
+  std::vector<int> layer_parameterizations_ =
+      std::vector<int>(kMaxMaps, 0);  ///< per map layer, as shade_fs takes them
+  bool per_part_maps_ = false;        ///< more than one map in use
   int part_fb_width_ = 0, part_fb_height_ = 0;
   bool last_frame_had_ids_ = false;
   FrameStats stats_;
