@@ -1,13 +1,12 @@
-// Scripted sessions (--script FILE), for tests and demos: one action a frame, through the same actions the
-// menus and the capture editor use. Lines:
-//   open_mesh PATH | open_painting PATH | open_look PATH | source palette|image|regions
-//   add_triangle X,Y X,Y X,Y          a capture triangle with these corners on the painting (pixels)
-//   move_target T K NX,NY             drag corner K of triangle T on the disk to the disk point (NX, NY)
-//   move_source T K X,Y               drag corner K of triangle T on the painting
-//   undo | redo | save_look PATH | save_map PATH | export PATH WxH | screenshot PATH | quit
+#include "script.h"
+
+#include <fstream>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+
 #include "airbrush/core/error.h"
+#include "airbrush/shading/lit_sphere.h"
 #include "studio_app.h"
 
 namespace airbrush::studio {
@@ -21,62 +20,83 @@ glm::vec2 parse_pair(const std::string& text) {
   return v;
 }
 
+Region& region(StudioDocument& doc, const std::string& t) {
+  const int i = std::stoi(t);
+  if (i < 0 || i >= static_cast<int>(doc.regions.size())) throw Error("script", "no triangle " + t);
+  return doc.regions[i];
+}
+
 }  // namespace
 
-bool StudioApp::run_script_step() {
-  if (script_pos_ >= script_.size()) return false;
-  const std::string line = script_[script_pos_++];
+ScriptRunner::ScriptRunner(const std::string& path) : path_(path) {
+  if (path.empty()) return;
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot read the script", Error::Kind::cannot_read);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') lines_.push_back(line);
+}
+
+bool ScriptRunner::step(StudioApp& app) {
+  if (next_ >= lines_.size()) return false;
+  const std::string line = lines_[next_++];
+  if (line == "quit") return false;
+  try {
+    run(app, line);
+  } catch (const std::exception& e) {
+    app.show_error(path_ + ": line " + std::to_string(next_) + ": " + e.what());
+  }
+  if (!app.error().empty()) {
+    app.set_exit_code(2);
+    return false;
+  }
+  return true;
+}
+
+void ScriptRunner::run(StudioApp& app, const std::string& line) {
   std::istringstream in(line);
   std::string verb, a, b, c;
   in >> verb >> a >> b >> c;
-  try {
-    auto region = [&](const std::string& t) -> Region& {
-      const int i = std::stoi(t);
-      if (i < 0 || i >= static_cast<int>(doc_.regions.size())) throw Error("script", "no triangle " + t);
-      return doc_.regions[i];
-    };
-    if (verb == "open_mesh")
-      open_mesh(a);
-    else if (verb == "open_painting")
-      open_painting(a);
-    else if (verb == "open_look")
-      open_look(a);
-    else if (verb == "source")
-      doc_.look.source = a == "regions" ? ShadingSource::regions
-                         : a == "image" ? ShadingSource::image
-                                        : ShadingSource::palette;
-    else if (verb == "add_triangle")
-      add_region({parse_pair(a), parse_pair(b), parse_pair(c)});
-    else if (verb == "move_target") {
-      glm::vec2 d = parse_pair(c);
-      if (glm::length(d) > 0.995f) d *= 0.995f / glm::length(d);
-      region(a).target[std::stoi(b) % 3] = disk_to_normal(Parameterization::orthographic, d);
-    } else if (verb == "move_source")
-      region(a).source[std::stoi(b) % 3] = parse_pair(c);
-    else if (verb == "undo")
-      undo();
-    else if (verb == "redo")
-      redo();
-    else if (verb == "save_look")
-      save_look_to(a);
-    else if (verb == "save_map")
-      save_map_to(a);
-    else if (verb == "export") {
-      const auto x = b.find('x');
-      export_render(a, std::stoi(b.substr(0, x)), std::stoi(b.substr(x + 1)));
-    } else if (verb == "screenshot")
-      take_screenshot(a);
-    else if (verb == "quit")
-      return false;
-    else
-      throw Error(options_.script, "unknown action '" + verb + "'");
-  } catch (const std::exception& e) {
-    set_error(std::string(options_.script) + ": line " + std::to_string(script_pos_) + ": " + e.what());
-    exit_code_ = 2;
-    return false;
+  StudioDocument& doc = app.document();
+  if (verb == "open_mesh") {
+    app.open_mesh(a);
+  } else if (verb == "open_painting") {
+    app.open_painting(a);
+  } else if (verb == "open_look") {
+    app.open_look(a);
+  } else if (verb == "source") {
+    doc.look.source = kShadingSourceNames.parse(a, "source");
+  } else if (verb == "add_triangle") {
+    app.add_region({parse_pair(a), parse_pair(b), parse_pair(c)});
+  } else if (verb == "move_target") {
+    glm::vec2 d = parse_pair(c);
+    if (glm::length(d) > 0.995f) d *= 0.995f / glm::length(d);
+    region(doc, a).target[std::stoi(b) % 3] = disk_to_normal(Parameterization::orthographic, d);
+  } else if (verb == "move_source") {
+    region(doc, a).source[std::stoi(b) % 3] = parse_pair(c);
+  } else if (verb == "click") {
+    app.click(parse_pair(a));
+  } else if (verb == "select_part") {
+    app.select_part(a == "-" ? "" : a);
+  } else if (verb == "show_part") {
+    app.show_part(a, b != "off");
+  } else if (verb == "drop") {
+    app.open_dropped(a, parse_pair(b));
+  } else if (verb == "undo") {
+    app.undo();
+  } else if (verb == "redo") {
+    app.redo();
+  } else if (verb == "save_look") {
+    app.save_look_to(a);
+  } else if (verb == "save_map") {
+    app.save_map_to(a);
+  } else if (verb == "export") {
+    const auto x = b.find('x');
+    app.export_render(a, std::stoi(b.substr(0, x)), std::stoi(b.substr(x + 1)));
+  } else if (verb == "screenshot") {
+    app.save_screenshot(a);
+  } else {
+    throw Error(path_, "unknown action '" + verb + "'");
   }
-  if (!error_.empty()) exit_code_ = 2;
-  return true;
 }
 
 }  // namespace airbrush::studio

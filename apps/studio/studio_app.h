@@ -1,31 +1,31 @@
-// StudioApp: the interactive studio. One window (GLFW), Dear ImGui panels over the live portrait.
+// StudioApp: the interactive studio: one window with Dear ImGui panels over the live portrait. It owns the
+// pieces and runs the frame; each piece keeps its own state:
+//   StudioWindow (window.h)         the window, its context and Dear ImGui
+//   DocumentSession (document_session.h)  the document, undo, saved state, autosave, recent files, layout
+//   Painting, MapPreview            the open painting and the map (the whole look's, the selected part's)
+//   Viewport (viewport.h)           the mesh, the view, the portraits, picking
+//   CaptureEditor, Dialogs, ScriptRunner, and the panels (panels.h), placed by ScreenLayout (layout.h)
 //
-// Every edit changes `doc_`; at the end of each frame with no mouse button held, the document is committed to
-// the undo history, so every edit can be undone whatever widget made it. The map is rebuilt whenever the
-// shading part of the document changes.
+// Every edit changes the document; at the end of each frame with no mouse button held, the document is
+// committed to the undo history, so every edit can be undone whatever widget made it.
 #pragma once
 
-#include <epoxy/gl.h>
-
 #include <array>
-#include <chrono>
-#include <deque>
 #include <functional>
-#include <memory>
-#include <optional>
 #include <string>
 
-#include <glm/gtc/quaternion.hpp>
+#include <glm/vec2.hpp>
 
-#include "airbrush/image/image.h"
-#include "airbrush/render/portrait.h"
-#include "airbrush/shading/lit_sphere.h"
-#include "airbrush/shading/region_placement.h"
-#include "airbrush/shading/regions_builder.h"
+#include "capture_editor.h"
+#include "dialogs.h"
 #include "document.h"
+#include "document_session.h"
+#include "map_preview.h"
+#include "painting.h"
 #include "panels.h"
-
-struct GLFWwindow;
+#include "script.h"
+#include "viewport.h"
+#include "window.h"
 
 namespace airbrush::studio {
 
@@ -33,15 +33,15 @@ struct StudioOptions {
   std::string mesh = "builtin:head";
   std::string look;
   std::string screenshot;  ///< render a few frames, save the window here, exit
-  std::string script;      ///< run these actions, one a frame (see script.cpp), then exit
+  std::string script;      ///< run these actions, one a frame (script.h), then exit
   std::string recovery = default_recovery_path();
   int width = 1400, height = 900;
 };
 
 class StudioApp {
  public:
+  /// Opens the window and what the options name (a bad mesh or look is an Error, as the CLI's are).
   explicit StudioApp(const StudioOptions& options);
-  ~StudioApp();
   /// Runs until the window closes; returns the exit code.
   int run();
 
@@ -49,10 +49,14 @@ class StudioApp {
   void open_mesh(const std::string& path);
   void open_look(const std::string& path);
   void open_painting(const std::string& path);
-  /// Opens a look, a painting or a mesh by what file_kind says the file is: the one rule for drag-and-drop
-  /// and recent files.
+  /// Opens a look, a painting or a mesh by what file_kind says the file is: the one rule for
+  /// drag-and-drop and recent files.
   void open_any(const std::string& path);
+  /// A file dropped at window point `at`: an image dropped on a part of the figure becomes that part's map
+  /// (its lit sphere, the image source); anything else opens as open_any does.
+  void open_dropped(const std::string& path, glm::vec2 at);
   void save_look_to(const std::string& path);
+  /// Saves the map the Shading panel shows (the selected part's, or the look's).
   void save_map_to(const std::string& path);
   void export_render(const std::string& path, int width, int height);
   /// Makes `doc` the document and brings what it names into the studio: its mesh loaded if it is another
@@ -62,93 +66,54 @@ class StudioApp {
   void redo();
   /// Adds a capture triangle with these corners on the painting, placed at a fresh spot on the disk.
   void add_region(const std::array<glm::vec2, 3>& source);
-  StudioDocument& document() { return doc_; }
-  const std::string& error() const { return error_; }
-  void set_error(const std::string& message);
+  /// A click at window point `at`: in the viewport, selects the part under it (none over the background).
+  void click(glm::vec2 at);
+  /// Selects the part named `name` ("": none, the whole look) for the Shading and Lines panels.
+  void select_part(const std::string& name);
+  /// Shows or hides the part named `name`, as its toggle in the Parts panel does.
+  void show_part(const std::string& name, bool shown);
+  void save_screenshot(const std::string& path);
+
+  StudioDocument& document() { return session_.doc(); }
+  const std::string& error() const { return dialogs_.error(); }
+  void show_error(const std::string& message) { dialogs_.show_error(message); }
   /// Runs `action`, showing an Error it throws in the UI (and on stderr) instead.
   void reporting_errors(const std::function<void()>& action);
   void request_quit() { quit_requested_ = true; }
+  void set_exit_code(int code) { exit_code_ = code; }
 
  private:
   /// open_mesh and open_look less the reporting: they throw Error.
   void load_mesh_file(const std::string& path);
   void load_look_file(const std::string& path);
   void frame();
+  void draw_viewport(const ScreenLayout& layout);
+  void draw_panels(const ScreenLayout& layout);
   void draw_menu();
-  void draw_capture_editor();
-  void draw_status_bar(double frame_ms);
-  void draw_modals();
-  void handle_viewport_input();
+  void draw_status_bar(const ScreenLayout& layout);
   void handle_shortcuts();
-  void rebuild_map_if_needed();
-  void upload_preview(GLuint& texture, const Image& image);
-  /// The view as a request for a picture of this size: the camera of view_, the look's light.
-  PortraitRequest view_request(int width, int height) const;
-  void commit_if_idle();
-  void autosave_if_due();
-  void remember_recent(const std::string& path);
-  bool run_script_step();
-  void take_screenshot(const std::string& path);
+  DialogActions dialog_actions();
+  /// The selected part, or null (the whole look).
+  const MeshPart* selected_part() const;
+  /// The part of the figure named `name`; Error where there is none.
+  const MeshPart& part_named(const std::string& name) const;
+  /// A mouse button is held or a capture corner dragged: edits are still under way.
+  bool busy() const;
 
   StudioOptions options_;
-  GLFWwindow* window_ = nullptr;
-  StudioDocument doc_;
-  UndoHistory history_;
-  StudioDocument saved_;  ///< as last saved or opened, for the unsaved-changes prompt
-  std::string look_path_;
-  std::shared_ptr<const MeshData> mesh_;
-  /// The layout: panels left and right, the menu bar above, the status bar below and the capture editor
-  /// docked under the viewport, which fills what they leave, so the model always stays in view.
-  static constexpr int kLeftPanel = 346, kRightPanel = 246, kMenuBar = 20, kStatusBar = 26;
-  int capture_height_ = 0;              ///< the docked capture editor's height last frame (folded: its title)
-  StudioLayout layout_, saved_layout_;  ///< the user's (the capture editor's open height), and as last stored
-  bool remember_layout_ = true;         ///< not for scripted sessions, which see the same layout every time
-  /// A mouse button is held, or a capture corner is being dragged: edits are still under way.
-  bool dragging() const;
-  void save_layout_if_changed();
-  /// The mesh's portraits, in the window's context (destroyed before it). For meshes over
-  /// kPreviewAboveFaces, a simplified stand-in is drawn by a second one while a mouse button is down
-  /// (turning the view, dragging a capture triangle or a slider), so the viewport keeps up; the full mesh
-  /// is drawn again on the first frame after the drag.
-  std::unique_ptr<PortraitRenderer> portrait_ = std::make_unique<PortraitRenderer>(PortraitContext::caller),
-                                    stand_in_portrait_ =
-                                        std::make_unique<PortraitRenderer>(PortraitContext::caller);
-  std::shared_ptr<const MeshData> stand_in_;  ///< none: the mesh is small enough to drag as it is
-  bool drew_preview_ = false;                 ///< the last frame showed the stand-in
-  SphereMap map_;
-  std::uint64_t map_version_ = 0;  ///< counts the rebuilds of map_, so the portraits upload it once each
-  RegionsBuilder
-      regions_builder_;  // keeps its buffers, so rebuilding the map while dragging allocates nothing
-  /// What the shown map was made from (the document less its mesh and its lines); none: build it anew.
-  std::optional<StudioDocument> map_made_from_;
-  Image art_;
-  std::string art_loaded_, capture_opened_for_ = "-";
-  LightnessRange art_lightness_;  ///< of art_, for placing new capture triangles
-  GLuint map_preview_ = 0, art_preview_ = 0;
+  StudioWindow window_;  ///< first: its context outlives everything drawn in it
+  DocumentSession session_;
+  Painting painting_;
+  MapPreview map_;       ///< the look's map, which the viewport draws with
+  MapPreview part_map_;  ///< the selected part's, for the Shading panel's preview
+  Viewport viewport_;
+  CaptureEditor capture_;
+  Dialogs dialogs_;
+  ScriptRunner script_;
   ShadingPanelState shading_panel_;
-
-  ViewState view_;
-  glm::vec3 viewport_background_{0.956f, 0.933f, 0.902f};
-
-  // The capture editor's interaction state.
-  int selected_region_ = -1;
-  int pending_points_ = 0;  ///< >0 while clicking the three corners of a new triangle
-  glm::vec2 pending_[3]{};
-  int drag_region_ = -1, drag_vertex_ = -1;
-  bool drag_on_disk_ = false, drag_whole_ = false;
-  glm::vec2 drag_last_{0.0f};
-
-  std::string error_;
-  bool show_error_ = false, quit_requested_ = false, confirm_quit_ = false, offer_recovery_ = false;
-  std::optional<StudioDocument> recovered_;
-  std::deque<std::string> recent_;
-  std::string dialog_title_, dialog_path_;
-  std::function<void(const std::string&)> dialog_action_;
-  int export_size_[2] = {1600, 2000};
-  std::chrono::steady_clock::time_point last_autosave_ = std::chrono::steady_clock::now();
-  StudioDocument autosaved_;  ///< the document as last written to the recovery file
-  std::vector<std::string> script_;
-  std::size_t script_pos_ = 0;
+  PartsPanelState parts_panel_;
+  std::string viewport_error_;  ///< why the viewport could not be drawn last frame
+  bool quit_requested_ = false;
   int frames_ = 0;
   double last_frame_ms_ = 0.0;
   int exit_code_ = 0;

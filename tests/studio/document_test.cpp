@@ -3,6 +3,7 @@
 #include "../test_support.h"
 #include "airbrush/core/error.h"
 #include "document.h"
+#include "document_session.h"
 
 namespace airbrush::studio {
 namespace {
@@ -42,8 +43,8 @@ TEST(UndoHistory, EveryCommittedEditUndoesAndRedoes) {
 
 TEST(StudioDocument, EqualityIsFieldByField) {
   const StudioDocument a = with_triangle();
-  EXPECT_EQ(a, a);
-  // Every kind of field counts: a nested float, an optional, a capture vertex, a path.
+  EXPECT_EQ(a, with_triangle()) << "two documents built alike are equal";
+  // Every kind of field counts: a nested float, an optional, a capture vertex, a path, a part rule.
   StudioDocument b = a;
   b.look.strokes.hidden_dash_pixels = 3.0f;
   EXPECT_NE(a, b);
@@ -56,6 +57,12 @@ TEST(StudioDocument, EqualityIsFieldByField) {
   b = a;
   b.art_path += "x";
   EXPECT_NE(a, b);
+  b = a;
+  b.look.parts.push_back(PartRule{"eye*", false, nullptr, nullptr});
+  EXPECT_NE(a, b);
+  StudioDocument c = b;
+  c.look.parts[0].lines = {{"crease_degrees", 20}};
+  EXPECT_NE(b, c) << "a rule's overrides";
   // And a round trip through the recovery file's JSON gives back an equal document.
   EXPECT_EQ(StudioDocument::from_json(a.to_json(), "test"), a);
 }
@@ -120,6 +127,46 @@ TEST(StudioDocument, SavesReplaceTheOldFileRatherThanWritingIntoIt) {
   // The capture saved beside the look, too.
   test::expect_save_replaces(dir / "look.json.regions.json",
                              [&] { save_document_look(d, (dir / "look.json").string()); });
+}
+
+// The session: undo over its document, the unsaved-changes state, the autosave and the recent files, in a
+// config folder of the test's own.
+TEST(DocumentSession, UndoSavedStateAutosaveAndRecentFiles) {
+  const auto dir = test::output_dir("document_session");
+  setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
+  const std::string recovery = (dir / "recovery.json").string();
+  std::filesystem::remove(recovery);
+  DocumentSession session(recovery, true);
+  session.opened("");
+  EXPECT_FALSE(session.unsaved());
+  EXPECT_FALSE(session.take_recovered().has_value()) << "no crash left anything";
+  session.doc().look.crease_degrees = 71.0f;
+  EXPECT_TRUE(session.unsaved());
+  session.commit();
+  EXPECT_TRUE(session.can_undo());
+  EXPECT_EQ(session.undo().look.crease_degrees, default_look().crease_degrees);
+  session.doc() = session.redo();
+  session.saved((dir / "look.json").string());
+  EXPECT_FALSE(session.unsaved());
+  EXPECT_EQ(session.look_path(), (dir / "look.json").string());
+
+  session.autosave_if_due(std::chrono::seconds(0));
+  const std::optional<StudioDocument> written = read_recovery(recovery);
+  ASSERT_TRUE(written.has_value()) << "a changed document is autosaved";
+  EXPECT_EQ(written->look.crease_degrees, 71.0f);
+  // Another session finds it, unless it is what that session holds already.
+  DocumentSession next(recovery, true);
+  EXPECT_TRUE(next.take_recovered().has_value());
+  EXPECT_FALSE(next.take_recovered().has_value()) << "offered once";
+  DocumentSession scripted(recovery, false);
+  EXPECT_FALSE(scripted.take_recovered().has_value()) << "a scripted session is offered nothing";
+  session.end_cleanly();
+  EXPECT_FALSE(std::filesystem::exists(recovery));
+
+  for (int i = 0; i < 12; ++i) session.remember_recent("builtin:mesh" + std::to_string(i % 11));
+  ASSERT_EQ(session.recent().size(), 10u) << "at most ten";
+  EXPECT_EQ(session.recent().front(), "builtin:mesh0") << "the newest first, once";
+  EXPECT_EQ(DocumentSession(recovery, true).recent(), session.recent()) << "stored between sessions";
 }
 
 }  // namespace
