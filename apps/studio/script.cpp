@@ -79,6 +79,8 @@ void ScriptRunner::run(StudioApp& app, const std::string& line) {
     app.select_part(a == "-" ? "" : a);
   } else if (verb == "show_part") {
     app.show_part(a, b != "off");
+  } else if (verb == "set") {
+    app.set_look_value(a, nlohmann::json::parse(line.substr(line.find(a) + a.size())));
   } else if (verb == "drop") {
     app.open_dropped(a, parse_pair(b));
   } else if (verb == "undo") {

@@ -8,6 +8,8 @@
 //   select_part NAME | select_part -  select a part by name, or none (the whole look)
 //   show_part NAME on|off             the Parts panel's visibility toggle
 //   drop PATH X,Y                     a file dropped at this window point (on a part: an image is its map)
+//   set POINTER JSON                  a look key ("/lines/ridge/width 5") in what the panels edit: the
+//                                     selected part's own rule, or the whole look
 //   undo | redo | save_look PATH | save_map PATH | export PATH WxH | screenshot PATH | quit
 #pragma once
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include <glm/vec2.hpp>
+#include <nlohmann/json.hpp>
 
 #include "capture_editor.h"
 #include "dialogs.h"
@@ -72,6 +73,10 @@ class StudioApp {
   void select_part(const std::string& name);
   /// Shows or hides the part named `name`, as its toggle in the Parts panel does.
   void show_part(const std::string& name, bool shown);
+  /// Sets the look's value at JSON pointer `pointer` (a key of the look file: "/lines/ridge/width") to
+  /// `value` in what the Shading and Lines panels edit: the selected part's rule, or the whole look. An
+  /// unknown key or a bad value is an Error naming the pointer.
+  void set_look_value(const std::string& pointer, const nlohmann::json& value);
   void save_screenshot(const std::string& path);
 
   StudioDocument& document() { return session_.doc(); }

@@ -70,6 +70,22 @@ void StudioApp::show_part(const std::string& name, bool shown) {
   set_part_look(look, part, look_of_part(look, part), shown);
 }
 
+void StudioApp::set_look_value(const std::string& pointer, const nlohmann::json& value) {
+  Look& look = session_.doc().look;
+  const MeshPart* part = selected_part();
+  nlohmann::json edited = to_json(part ? look_of_part(look, *part) : look);
+  const nlohmann::json::json_pointer at(pointer);  // throws for a pointer that is not one
+  if (pointer.rfind("/parts", 0) == 0 || !edited.contains(at))
+    throw Error(pointer, "no such key in the look (the keys are a look file's: /lines/ridge/width)",
+                Error::Kind::bad_value);
+  edited[at] = value;
+  const Look read = parse_look(edited, pointer, "");
+  if (part)
+    set_part_look(look, *part, read, part_visible(look, *part));
+  else
+    look = read;
+}
+
 void StudioApp::open_dropped(const std::string& path, glm::vec2 at) {
   const std::optional<std::size_t> on = viewport_.part_at(at);
   if (file_kind(path) != FileKind::image || !on) return open_any(path);

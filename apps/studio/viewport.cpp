@@ -22,27 +22,27 @@ void Viewport::set_mesh(std::shared_ptr<const MeshData> mesh) {
   // under 0.1 s.
   if (mesh_->topology().face_count() > kStandInAboveFaces)
     stand_in_ = make_mesh_data(build_topology(simplified_mesh(mesh_->topology(), kStandInFaces)));
+  shown_.reset();
   view.frame_all();
 }
 
 PortraitRequest Viewport::request(int width, int height) const {
-  const BoundingSphere& sphere = mesh_->bounds();
   PortraitRequest request;
   request.width = std::max(width, 1), request.height = std::max(height, 1);
   CameraParams& cp = request.camera;
   cp.orthographic = view.orthographic;
   cp.view_dir = view.rotation * glm::vec3(0, 0, -1);
   cp.up = view.rotation * glm::vec3(0, 1, 0);
-  cp.margin = (1.0f + CameraParams{}.margin) / view.zoom - 1.0f;
-  const glm::vec3 right = view.rotation * glm::vec3(1, 0, 0);
-  cp.target = sphere.center + sphere.radius * (view.pan.x * right + view.pan.y * cp.up);
-  request.framed_to = mesh_->frame_bounds();  // the stand-in as its mesh
+  request.zoom = view.zoom, request.pan = view.pan;
+  // Framed as the CLI frames the figure: by the parts the look shows. The stand-in as the mesh it stands in
+  // for, so the view does not jump when one replaces the other.
+  if (drew_stand_in_ && shown_) request.framed_to = shown_->frame_bounds();
   request.method = view.line_method;
   return request;
 }
 
 void Viewport::draw(const Look& look, GivenMap map, const ScreenRect& where, int window_height, bool busy) {
-  drew_stand_in_ = stand_in_ && busy;
+  drew_stand_in_ = stand_in_ && busy && shown_;
   drawn_in_ = where;
   PortraitRequest r = request(static_cast<int>(where.width), static_cast<int>(where.height));
   r.part_ids = !drew_stand_in_ && mesh_->topology().parts.size() > 1;
@@ -50,6 +50,7 @@ void Viewport::draw(const Look& look, GivenMap map, const ScreenRect& where, int
   (drew_stand_in_ ? *stand_in_portrait_ : *portrait_)
       .render_to(drew_stand_in_ ? stand_in_ : mesh_, look, r, 0, static_cast<int>(where.x), gl_y, background,
                  map);
+  if (!drew_stand_in_) shown_ = portrait_->shown_mesh();
 }
 
 std::optional<glm::vec2> Viewport::handle_mouse() {

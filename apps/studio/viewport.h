@@ -54,6 +54,7 @@ class Viewport {
 
  private:
   std::shared_ptr<const MeshData> mesh_, stand_in_;  ///< stand_in_: none for a small mesh
+  std::shared_ptr<const MeshData> shown_;            ///< the parts of mesh_ the last full frame showed
   // In the window's context, which outlives the viewport.
   std::unique_ptr<PortraitRenderer> portrait_, stand_in_portrait_;
   bool drew_stand_in_ = false;

@@ -170,5 +170,31 @@ TEST(PortraitRenderer, FramesAStandInAsTheMeshItStandsFor) {
   }
 }
 
+// The studio's wheel and drag: a zoom scales the picture about its centre and a pan slides the camera
+// across it, after the framing, so zooming in goes on past the margin and the view never jumps.
+TEST(PortraitFrame, ZoomScalesAboutTheCentreAndPanSlidesAlongThePicture) {
+  const std::shared_ptr<const MeshData> mesh = test::mesh_of("builtin:sphere");
+  PortraitRequest request;
+  request.width = 200, request.height = 100;
+  const Camera framed = portrait_frame(request, mesh->frame_bounds(), default_look()).camera;
+  const auto on_screen = [](const Camera& cam, glm::vec3 p) {
+    const glm::vec4 clip = cam.projection * cam.view * glm::vec4(p, 1.0f);
+    return glm::vec2(clip) / clip.w;
+  };
+  const glm::vec3 centre = mesh->bounds().center, top = centre + glm::vec3(0, 1, 0);
+  for (float zoom : {0.5f, 3.0f, 8.0f}) {
+    request.zoom = zoom;
+    const Camera zoomed = portrait_frame(request, mesh->frame_bounds(), default_look()).camera;
+    EXPECT_NEAR(on_screen(zoomed, top).y, zoom * on_screen(framed, top).y, 1e-4f) << zoom;
+    EXPECT_LT(glm::length(on_screen(zoomed, centre) - on_screen(framed, centre)), 1e-5f) << zoom;
+  }
+  request.zoom = 1.0f;
+  request.pan = glm::vec2(0.5f, 0.0f);
+  const Camera panned = portrait_frame(request, mesh->frame_bounds(), default_look()).camera;
+  EXPECT_LT(on_screen(panned, centre).x, on_screen(framed, centre).x - 0.05f) << "the figure moves left";
+  EXPECT_NEAR(on_screen(panned, centre).y, on_screen(framed, centre).y, 1e-5f);
+  EXPECT_NEAR(glm::length(panned.eye - framed.eye), 0.5f * framed.radius, 1e-4f);
+}
+
 }  // namespace
 }  // namespace airbrush

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../part_meshes.h"
 #include "../test_support.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look.h"
@@ -47,6 +48,24 @@ double viewport_difference(const Image& a, const Image& b) {
   for (int y = 80; y < 700; ++y)
     for (int x = 420; x < 1080; ++x, ++n) d += glm::length(glm::vec3(a.at(x, y)) - glm::vec3(b.at(x, y)));
   return d / n;
+}
+
+bool have_xdotool() {
+  return have_xvfb() && std::system("command -v xdotool >/dev/null 2>&1") == 0;
+}
+
+// Runs the studio on `args` in one X server with a shell script of `steps` (xdotool input, `import`
+// screenshots, `sleep`s) started 4 s after it, then stops it. The script's output is in log.txt.
+int run_with_xdotool(const std::string& args, const fs::path& dir, const std::string& steps) {
+  std::ofstream(dir / "drive.sh") << "#!/bin/sh\n"
+                                  << "HOME='" << dir.string() << "' '" << AIRBRUSH_STUDIO << "' " << args
+                                  << " --recovery '" << (dir / "r.json").string() << "' &\n"
+                                  << "pid=$!\nsleep 4\n"
+                                  << steps << "kill $pid\nwait $pid 2>/dev/null\nexit 0\n";
+  const std::string cmd = "cd '" + dir.string() +
+                          "' && timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' sh '" +
+                          (dir / "drive.sh").string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
+  return std::system(cmd.c_str());
 }
 
 TEST(StudioSession, UndoAndRedoBringTheMeshBack) {
@@ -184,55 +203,38 @@ TEST(StudioSession, ScreenshotShowsThePortraitAndBadFilesAreNotACrash) {
 }
 
 TEST(StudioSession, XdotoolDragTurnsTheView) {
-  if (!have_xvfb() || std::system("command -v xdotool >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "xvfb-run or xdotool missing";
+  if (!have_xdotool()) GTEST_SKIP() << "xvfb-run or xdotool missing";
   const auto dir = test::output_dir("studio_xdotool");
-  // One X server for the studio and xdotool: screenshots before and after a drag across the viewport.
-  const std::string studio = AIRBRUSH_STUDIO;
-  std::ofstream(dir / "drive.sh") << "#!/bin/sh\n"
-                                  << "HOME='" << dir.string() << "' '" << studio
-                                  << "' builtin:head --recovery '" << (dir / "r.json").string() << "' &\n"
-                                  << "pid=$!\nsleep 4\n"
-                                  << "import -window root '" << (dir / "before.png").string() << "'\n"
-                                  << "xdotool mousemove 700 400 mousedown 1 mousemove 760 400 mousemove 820 "
-                                     "410 mousemove 880 420 mouseup 1\n"
-                                  << "sleep 2\nimport -window root '" << (dir / "after.png").string() << "'\n"
-                                  << "kill $pid\nwait $pid 2>/dev/null\nexit 0\n";
-  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' sh '" +
-                          (dir / "drive.sh").string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(dir / "log.txt").rdbuf();
+  // Screenshots before and after a drag across the viewport.
+  ASSERT_EQ(run_with_xdotool("builtin:head", dir,
+                             "import -window root before.png\n"
+                             "xdotool mousemove 700 400 mousedown 1 mousemove 760 400 mousemove 820 410 "
+                             "mousemove 880 420 mouseup 1\n"
+                             "sleep 2\nimport -window root after.png\n"),
+            0)
+      << std::ifstream(dir / "log.txt").rdbuf();
   const Image before = read_image((dir / "before.png").string()),
               after = read_image((dir / "after.png").string());
   EXPECT_GT(mean_difference(before, after), 0.002) << "the drag turned the head";
 }
 
 TEST(StudioSession, TheLinesPanelTurnsOnSuggestiveContoursAndHiddenLinesLive) {
-  if (!have_xvfb() || std::system("command -v xdotool >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "xvfb-run or xdotool missing";
+  if (!have_xdotool()) GTEST_SKIP() << "xvfb-run or xdotool missing";
   const auto dir = test::output_dir("studio_lines_panel");
   // The Lines panel sits at a fixed place (8, 556), so its rows do too: the "hidden lines" slider (a click
   // half-way along sets about half the opacity), then the "suggestive" kind's checkbox (which opens its
-  // threshold's row above the slider). The autosave, every
-  // 5 s, shows what the clicks changed in the document; a copy is kept before the studio is stopped (a
-  // clean exit removes it).
-  const std::string studio = AIRBRUSH_STUDIO;
-  const fs::path recovery = dir / "r.json", seen = dir / "seen.json";
-  fs::remove(recovery);
-  fs::remove(seen);
-  std::ofstream(dir / "drive.sh") << "#!/bin/sh\n"
-                                  << "HOME='" << dir.string() << "' '" << studio
-                                  << "' builtin:head --recovery '" << recovery.string() << "' &\n"
-                                  << "pid=$!\nsleep 4\n"
-                                  << "import -window root '" << (dir / "before.png").string() << "'\n"
-                                  << "xdotool mousemove 124 862 click 1\nsleep 1\n"
-                                  << "xdotool mousemove 25 793 click 1\nsleep 7\n"
-                                  << "import -window root '" << (dir / "after.png").string() << "'\n"
-                                  << "cp '" << recovery.string() << "' '" << seen.string() << "'\n"
-                                  << "kill $pid\nwait $pid 2>/dev/null\nexit 0\n";
-  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1400x900x24' sh '" +
-                          (dir / "drive.sh").string() + "' >'" + (dir / "log.txt").string() + "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(dir / "log.txt").rdbuf();
-  const std::optional<studio::StudioDocument> doc = studio::read_recovery(seen.string());
+  // threshold's row above the slider). The autosave, every 5 s, shows what the clicks changed in the
+  // document; a copy is kept before the studio is stopped (a clean exit removes it).
+  fs::remove(dir / "r.json");
+  fs::remove(dir / "seen.json");
+  ASSERT_EQ(run_with_xdotool("builtin:head", dir,
+                             "import -window root before.png\n"
+                             "xdotool mousemove 124 862 click 1\nsleep 1\n"
+                             "xdotool mousemove 25 793 click 1\nsleep 7\n"
+                             "import -window root after.png\ncp r.json seen.json\n"),
+            0)
+      << std::ifstream(dir / "log.txt").rdbuf();
+  const std::optional<studio::StudioDocument> doc = studio::read_recovery((dir / "seen.json").string());
   ASSERT_TRUE(doc.has_value()) << "no autosave after the clicks";
   EXPECT_TRUE(doc->look.strokes.suggestive.enabled);
   EXPECT_GT(doc->look.strokes.hidden_opacity, 0.3f);
@@ -240,6 +242,105 @@ TEST(StudioSession, TheLinesPanelTurnsOnSuggestiveContoursAndHiddenLinesLive) {
   const Image before = read_image((dir / "before.png").string()),
               after = read_image((dir / "after.png").string());
   EXPECT_GT(viewport_difference(before, after), 0.001) << "the new lines show in the viewport";
+}
+
+// A click on the sphere in the viewport selects it (the Lines panel's title says so), and the crease
+// slider then sets the sphere's own rule, not the look: as a user does it, with the mouse.
+TEST(StudioSession, AClickOnAPartMakesThePanelsEditThatPart) {
+  if (!have_xdotool()) GTEST_SKIP() << "xvfb-run or xdotool missing";
+  const auto dir = test::output_dir("studio_part_click");
+  test::write_file(dir / "figure.obj", test::sphere_and_plane_obj(0.3f));
+  fs::remove(dir / "r.json");
+  fs::remove(dir / "seen.json");
+  ASSERT_EQ(run_with_xdotool("figure.obj", dir,
+                             "xdotool mousemove 750 437 click 1\nsleep 1\n"
+                             "xdotool mousemove 190 615 click 1\nsleep 7\n"
+                             "import -window root after.png\ncp r.json seen.json\n"),
+            0)
+      << std::ifstream(dir / "log.txt").rdbuf();
+  const std::optional<studio::StudioDocument> doc = studio::read_recovery((dir / "seen.json").string());
+  ASSERT_TRUE(doc.has_value()) << "no autosave after the clicks";
+  EXPECT_EQ(doc->look.crease_degrees, default_look().crease_degrees) << "the look's crease is as it was";
+  ASSERT_EQ(doc->look.parts.size(), 1u);
+  const PartRule& rule = doc->look.parts[0];
+  EXPECT_EQ(rule.match, "sphere");
+  ASSERT_TRUE(rule.lines.is_object() && rule.lines.contains("crease_degrees")) << rule.lines.dump();
+  EXPECT_GT(rule.lines["crease_degrees"].get<float>(), default_look().crease_degrees + 5.0f);
+  EXPECT_FALSE(rule.shading.is_object()) << "only what changed";
+}
+
+// Parts in a scripted session on a sphere crossing a plane: a click on the sphere selects it, and what
+// the panels then edit becomes the sphere's own rule; the plane's toggle hides it; an image dropped on the
+// sphere is its map; undo takes one step back; and the export is what the CLI renders with the saved look.
+TEST(StudioSession, PartsArePickedHiddenAndGivenTheirOwnLook) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_parts");
+  test::write_file(dir / "figure.obj", test::sphere_and_plane_obj(0.3f));
+  Image blue(64, 64, glm::vec4(0, 0, 0, 1));
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      if (glm::length(glm::vec2(x - 31.5f, y - 31.5f)) < 30.0f)
+        blue.at(x, y) = glm::vec4(0.1f, 0.2f, 0.9f, 1);
+  write_image(blue, (dir / "blue.png").string());
+  const std::string centre = "750,437", plane_corner = "1000,180";
+  std::ofstream(dir / "session.txt") << "screenshot all.png\n"
+                                     << "click " << centre << "\n"
+                                     << "set /lines/ridge/width 5\n"
+                                     << "click 360,40\n"  // the background: the whole look again
+                                     << "set /lines/valley/width 4\n"
+                                     << "show_part plane off\n"
+                                     << "screenshot hidden.png\n"
+                                     << "drop blue.png " << centre << "\n"
+                                     << "save_look look.json\n"
+                                     << "export studio.png 200x200\n"
+                                     << "undo\n"
+                                     << "save_look undone.json\n"
+                                     << "quit\n";
+  ASSERT_EQ(run_studio("figure.obj --script session.txt", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  const nlohmann::json look = nlohmann::json::parse(std::ifstream(dir / "look.json"));
+  ASSERT_TRUE(look.contains("parts")) << look.dump(2);
+  const nlohmann::json& rules = look["parts"];
+  const auto rule = [&](const std::string& match) {
+    for (const nlohmann::json& r : rules)
+      if (r["match"] == match) return r;
+    ADD_FAILURE() << "no rule for " << match << " in " << rules.dump(2);
+    return nlohmann::json::object();
+  };
+  EXPECT_EQ(rules.size(), 2u) << rules.dump(2);
+  const nlohmann::json sphere = rule("sphere"), plane = rule("plane");
+  EXPECT_EQ(sphere.value("/lines/ridge/width"_json_pointer, 0.0), 5.0)
+      << "the edit made while it was selected";
+  EXPECT_FALSE(sphere.contains("/lines/valley"_json_pointer)) << "the whole look's edit is the look's";
+  EXPECT_EQ(look.value("/lines/valley/width"_json_pointer, 0.0), 4.0);
+  EXPECT_EQ(sphere.value("/shading/source"_json_pointer, ""), "image");
+  EXPECT_EQ(sphere.value("/shading/image/path"_json_pointer, ""), fs::absolute(dir / "blue.png").string());
+  EXPECT_EQ(plane.value("visible", true), false);
+  const nlohmann::json undone = nlohmann::json::parse(std::ifstream(dir / "undone.json"));
+  EXPECT_FALSE(undone.contains("/parts/0/shading"_json_pointer) ||
+               undone.contains("/parts/1/shading"_json_pointer))
+      << "undo took the dropped map back: " << undone.dump(2);
+  EXPECT_EQ(undone["parts"].size(), 2u);
+
+  const Image all = read_image((dir / "all.png").string()),
+              hidden = read_image((dir / "hidden.png").string());
+  const auto at = [](const Image& im, const std::string& xy) {
+    const auto comma = xy.find(',');
+    return glm::vec3(im.at(std::stoi(xy.substr(0, comma)), std::stoi(xy.substr(comma + 1))));
+  };
+  EXPECT_GT(glm::length(at(all, plane_corner) - at(hidden, plane_corner)), 0.1f) << "the plane is gone";
+  EXPECT_LT(glm::length(at(all, centre) - at(hidden, centre)), 0.02f) << "the sphere stays";
+  // The export is the CLI's picture of the figure in the saved look: the plane hidden, the sphere blue.
+  const auto r =
+      test::run_cli("render '" + (dir / "figure.obj").string() + "' --look '" + (dir / "look.json").string() +
+                    "' --size 200x200 -o '" + (dir / "cli.png").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image studio = read_image((dir / "studio.png").string()),
+              cli = read_image((dir / "cli.png").string());
+  ASSERT_EQ(studio.pixels.size(), cli.pixels.size());
+  EXPECT_LT(mean_difference(studio, cli), 1e-4) << "the same picture";
+  const glm::vec3 middle(studio.at(100, 100));
+  EXPECT_GT(middle.z, middle.x + 0.2f) << "the sphere shaded by the dropped blue sphere";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look_map.h"
@@ -29,8 +30,19 @@ FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& 
   frame.bare = request.bare;
   frame.part_ids = request.part_ids;
   frame.method = request.method;
-  frame.camera =
-      frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);
+  Camera& cam = frame.camera;
+  cam = frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);
+  if (request.pan != glm::vec2(0.0f)) {
+    // The view matrix's rows are the camera's right, up and backward axes in mesh space.
+    const glm::vec3 right(cam.view[0][0], cam.view[1][0], cam.view[2][0]),
+        up(cam.view[0][1], cam.view[1][1], cam.view[2][1]);
+    const glm::vec3 slide = cam.radius * (request.pan.x * right + request.pan.y * up);
+    cam.eye += slide;
+    cam.view = cam.view * glm::translate(glm::mat4(1.0f), -slide);
+  }
+  if (request.zoom != 1.0f)
+    cam.projection =
+        glm::scale(glm::mat4(1.0f), glm::vec3(request.zoom, request.zoom, 1.0f)) * cam.projection;
   return frame;
 }
 

@@ -36,6 +36,10 @@ struct PortraitRequest : ViewRequest {
   /// stands in for, so the view does not jump when one replaces the other. Borrowed: the points must outlive
   /// the call.
   std::optional<FrameBounds> framed_to;
+  /// The framed view moved as a viewer moves it: the picture scaled by `zoom` about its centre, and the
+  /// camera slid by `pan` framed radii along the picture's right and up (the studio's wheel and drag).
+  float zoom = 1.0f;
+  glm::vec2 pan{0.0f};
 };
 
 /// Where a PortraitRenderer draws: in a headless context of its own, made on first use, or in whatever
