@@ -31,15 +31,19 @@ std::string resolve(const std::string& value, const fs::path& base_dir) {
   return p.is_absolute() ? value : (base_dir / p).lexically_normal().string();
 }
 
-/// A JSON value as it would be typed on the command line.
+/// A JSON value as it would be typed on the command line: a list of numbers (a vector, "0,0,-1") or, for the
+/// globs of "parts" and "hide", of strings ("joint-*,helper-*") joined by commas.
 std::string command_line_value(const std::string& key, const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_number()) return v.dump();
-  if (v.is_array() && !v.empty() &&
-      std::all_of(v.begin(), v.end(), [](const auto& x) { return x.is_number(); })) {
+  const bool globs = key == "parts" || key == "hide";
+  if (v.is_array() && !v.empty() && std::all_of(v.begin(), v.end(), [&](const auto& x) {
+        return x.is_number() || (globs && x.is_string());
+      })) {
     std::string joined;
-    for (const auto& x : v) joined += (joined.empty() ? "" : ",") + x.dump();
+    for (const auto& x : v)
+      joined += (joined.empty() ? "" : ",") + (x.is_string() ? x.get<std::string>() : x.dump());
     return joined;
   }
   throw Error(key, "expected a string, number or boolean as on the command line, got " + v.dump());

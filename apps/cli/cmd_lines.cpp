@@ -161,14 +161,30 @@ nlohmann::json edges_json(const MeshData& mesh, const Camera& cam, const LinePar
     j["hierarchy_probe_faces_visited"] = h->probe_faces_visited();
   }
   if (o.repeat > 0) j["extract_ms_median"] = median(times), j["contour_ms_median"] = median(contour_times);
+  // Each edge's part (no edge joins two parts): counted per part, and with --edges listed beside the edges
+  // as indices into part_names.
+  nlohmann::json names = nlohmann::json::array(), per_part = nlohmann::json::object();
+  for (const MeshPart& p : t.parts) names.push_back(p.name);
+  for (std::size_t k = 0; k < kLineKindCount; ++k) {
+    const std::string kind(line_kind_name(static_cast<LineKind>(k)));
+    std::vector<std::size_t> counts(t.parts.size(), 0);
+    for (const auto& e : lines.edges[k]) ++counts[t.part_of_vertex(e.x)];
+    for (std::size_t p = 0; p < counts.size(); ++p)
+      if (counts[p] > 0) per_part[t.parts[p].name][kind] = counts[p];
+  }
+  j["part_names"] = std::move(names);
+  j["parts"] = std::move(per_part);
   if (o.edges) {
-    nlohmann::json lists;
+    nlohmann::json lists, parts;
     for (std::size_t k = 0; k < kLineKindCount; ++k) {
-      nlohmann::json list = nlohmann::json::array();
-      for (const auto& e : lines.edges[k]) list.push_back({e.x, e.y});
-      lists[std::string(line_kind_name(static_cast<LineKind>(k)))] = std::move(list);
+      nlohmann::json list = nlohmann::json::array(), part_of = nlohmann::json::array();
+      for (const auto& e : lines.edges[k]) list.push_back({e.x, e.y}), part_of.push_back(t.part_of_vertex(e.x));
+      const std::string kind(line_kind_name(static_cast<LineKind>(k)));
+      lists[kind] = std::move(list);
+      parts[kind] = std::move(part_of);
     }
     j["edge_lists"] = std::move(lists);
+    j["edge_parts"] = std::move(parts);
   }
   return j;
 }
@@ -181,6 +197,12 @@ void print_edges(const std::string& mesh, const nlohmann::json& j, bool with_edg
     const std::string name(line_kind_name(static_cast<LineKind>(k)));
     std::cout << "  " << name << ": " << j[name] << "\n";
   }
+  if (j["part_names"].size() > 1)
+    for (const auto& [part, counts] : j["parts"].items()) {
+      std::cout << "  part " << part << ":";
+      for (const auto& [kind, n] : counts.items()) std::cout << " " << kind << " " << n;
+      std::cout << "\n";
+    }
   std::cout << "  contour_segments: " << j["contour_segments"] << "\n";
   std::cout << "  search: " << j["search"].get<std::string>() << " (faces visited " << j["faces_visited"]
             << ", for the contour " << j["contour_faces_visited"] << ")\n";

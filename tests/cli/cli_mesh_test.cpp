@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../part_meshes.h"
 #include "../test_support.h"
 
 namespace airbrush {
@@ -66,6 +67,38 @@ TEST(CliLines, CubeFromACornerAsJsonWithEdges) {
   EXPECT_EQ(j["silhouette_warm"].get<int>() + j["silhouette_cool"].get<int>(), 6);
   EXPECT_EQ(j["ridge"], 3);
   EXPECT_EQ(j["edge_lists"]["ridge"].size(), 3u);
+}
+
+// Each line belongs to one part (no edge joins two): counted per part, and listed beside the edges.
+TEST(CliLines, EachLineHasItsPart) {
+  const auto dir = test::output_dir("cli_lines_parts");
+  test::write_file(dir / "spheres.obj", test::two_spheres_obj(16));
+  const std::string mesh = "'" + (dir / "spheres.obj").string() + "'";
+  const auto r = run_cli("lines " + mesh + " --eye 0,0,12 --json --edges");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["part_names"], nlohmann::json::array({"left", "right"}));
+  for (const char* kind : {"silhouette_warm", "silhouette_cool"}) {
+    const int left = j["parts"]["left"].value(kind, 0), right = j["parts"]["right"].value(kind, 0);
+    EXPECT_EQ(left + right, j[kind].get<int>()) << kind;
+    EXPECT_GT(left, 0) << kind;
+    EXPECT_GT(right, 0) << kind;
+    ASSERT_EQ(j["edge_parts"][kind].size(), j["edge_lists"][kind].size()) << kind;
+    const auto& parts = j["edge_parts"][kind];
+    EXPECT_EQ(std::count(parts.begin(), parts.end(), 0), left) << kind;
+  }
+  const int both = j["silhouette_warm"].get<int>() + j["silhouette_cool"].get<int>();
+  EXPECT_EQ(j["parts"]["left"].value("silhouette_warm", 0) + j["parts"]["left"].value("silhouette_cool", 0),
+            both / 2)
+      << "two equal spheres seen from the middle";
+  const auto hidden = run_cli("lines " + mesh + " --eye 0,0,12 --json --hide right");
+  ASSERT_EQ(hidden.exit_code, 0) << hidden.err;
+  const auto h = nlohmann::json::parse(hidden.out);
+  EXPECT_EQ(h["part_names"], nlohmann::json::array({"left"}));
+  EXPECT_EQ(h["parts"]["left"], j["parts"]["left"])
+      << "from the same eye, the other sphere changes none of its lines";
+  const auto text = run_cli("lines " + mesh + " --view-dir 0,0,-1");
+  EXPECT_NE(text.out.find("part left:"), std::string::npos) << text.out;
 }
 
 TEST(CliLines, SearchesAgreeAndReportWhatTheyVisited) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../../part_meshes.h"
 #include "../../test_support.h"
 
 namespace airbrush {
@@ -197,6 +198,35 @@ TEST(CliBatch, BadLinesAreReportedAndTheOthersGoOn) {
     EXPECT_EQ(errors[k].rfind(where, 0), 0u) << "names the file and line: " << errors[k];
     EXPECT_NE(errors[k].find(bad[k].second), std::string::npos) << bad[k].first << "\n" << errors[k];
   }
+}
+
+// A job chooses parts as render does: "parts" and "hide" (globs, a string or a list), several meshes as a
+// list; each job's picture is byte for byte the command line's, and a glob that matches nothing fails that
+// job alone, naming the key.
+TEST(CliBatch, JobsChooseAndCombinePartsAsTheCommandLineDoes) {
+  const fs::path dir = test::output_dir("batch_parts");
+  test::write_file(dir / "spheres.obj", test::two_spheres_obj(16));
+  test::write_file(
+      dir / "jobs.jsonl",
+      "{\"mesh\": \"spheres.obj\", \"hide\": \"right\", \"size\": \"64x48\", \"out\": \"hide.png\"}\n"
+      "{\"mesh\": \"spheres.obj\", \"parts\": [\"Blue\"], \"size\": \"64x48\", \"out\": \"parts.png\"}\n"
+      "{\"mesh\": [\"spheres.obj\", \"builtin:cube\"], \"hide\": \"spheres/left\", \"size\": \"64x48\", "
+      "\"out\": \"two.png\"}\n"
+      "{\"mesh\": \"spheres.obj\", \"hide\": \"rihgt\", \"size\": \"64x48\", \"out\": \"bad.png\"}\n");
+  const auto r = run_cli("batch " + q(dir / "jobs.jsonl"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("jobs.jsonl:4: hide: 'rihgt' matches no part"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  const std::string mesh = q(dir / "spheres.obj");
+  for (const auto& [out, options] : std::vector<std::pair<std::string, std::string>>{
+           {"hide.png", mesh + " --hide right"},
+           {"parts.png", mesh + " --parts Blue"},
+           {"two.png", mesh + " builtin:cube --hide spheres/left"}}) {
+    const auto cli = run_cli("render " + options + " --size 64x48 -o " + q(dir / ("cli_" + out)));
+    ASSERT_EQ(cli.exit_code, 0) << cli.err;
+    EXPECT_TRUE(bytes_of(dir / out) == bytes_of(dir / ("cli_" + out))) << out;
+  }
+  EXPECT_FALSE(bytes_of(dir / "hide.png") == bytes_of(dir / "parts.png")) << "left kept, then right kept";
 }
 
 TEST(CliBatch, BadCommandLinesAreOneLineErrors) {
