@@ -4,13 +4,17 @@
 //
 //   ratio = five rules / one look                 (the median of frame pairs, each with its read back)
 //   ratio = intersection lines / smooth contour   (the curves found from nothing, then projected and tested
-//                                                  for visibility; against the contour's extraction and chaining)
+//                                                  for visibility; against the contour's extraction and
+//                                                  chaining)
+//   ratio_both_from_nothing                       (the same, the contour's line hierarchy built too)
+//   view_only_ratio                               (a later view: the curves kept, projected and tested)
 #include <benchmark/benchmark.h>
 
 #include <nlohmann/json.hpp>
 
 #include "airbrush/lines/figure_strokes.h"
 #include "airbrush/lines/intersections.h"
+#include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/portrait.h"
 #include "bench_support.h"
@@ -71,28 +75,39 @@ void BM_MakeHumanIntersectionLinesVsContour(benchmark::State& state) {
   contours.kinds[static_cast<std::size_t>(StrokeKind::contour)] = true;
   std::vector<Stroke> out;
   IntersectionStats stats;
-  // Intersection lines from nothing: the tree, the pairs, the chains, then this view's strokes (against the
-  // figure's depth); the contour: its extraction and chaining and this view's strokes.
+  // A view's intersection strokes: the curves found from nothing (the trees, the pairs, the chains), then
+  // projected and tested against the figure's depth; a view's contour: extracted through the mesh's line
+  // hierarchy and chained into this view's strokes. `mesh` keeps what it found, so the strokes alone are
+  // what a second view of either costs.
+  const auto view_strokes = [&](const StrokeSettings& settings) {
+    find_figure_strokes(*mesh, camera, kDefaultKeyLight, {settings}, {}, &depth, SearchMethod::hierarchy,
+                        out);
+  };
   const auto lines = [&] {
-    const auto fresh = make_mesh_data(MeshTopology(t));
-    find_figure_strokes(*fresh, camera, kDefaultKeyLight, {intersections}, {}, &depth, SearchMethod::hierarchy, out);
-    stats = fresh->intersection_stats(false);
+    benchmark::DoNotOptimize(intersection_curves(t, false, &stats));
+    view_strokes(intersections);
   };
-  const auto contour = [&] {
-    find_figure_strokes(*mesh, camera, kDefaultKeyLight, {contours}, {}, &depth, SearchMethod::hierarchy, out);
-  };
+  const auto contour = [&] { view_strokes(contours); };
   lines(), contour();
   const auto r = bench::median_ratio(7, lines, contour);
-  // Once found, a view's intersection strokes alone.
-  const double view_only = bench::median_seconds(7, [&] {
-    find_figure_strokes(*mesh, camera, kDefaultKeyLight, {intersections}, {}, &depth, SearchMethod::hierarchy, out);
-  });
+  const double view_only = bench::median_seconds(7, [&] { view_strokes(intersections); });
+  // Both from nothing: the contour's line hierarchy is view-independent too, and built once per mesh.
+  const auto contour_from_nothing = [&] {
+    benchmark::DoNotOptimize(LineHierarchy(t));
+    contour();
+  };
+  const auto fresh = bench::median_ratio(7, lines, contour_from_nothing);
   for (auto _ : state) benchmark::DoNotOptimize(r);
   state.counters["ratio_to_contour"] = r[0];
   state.counters["intersection_ms"] = 1e3 * r[1];
   state.counters["contour_ms"] = 1e3 * r[2];
+  state.counters["ratio_both_from_nothing"] = fresh[0];
+  state.counters["contour_from_nothing_ms"] = 1e3 * fresh[2];
   state.counters["view_only_ms"] = 1e3 * view_only;
+  state.counters["view_only_ratio"] = view_only / r[2];
   state.counters["bvh_ms"] = stats.bvh_ms;
+  state.counters["pairs_ms"] = stats.pairs_ms;
+  state.counters["chain_ms"] = stats.chain_ms;
   state.counters["bvh_bytes_per_triangle"] = double(stats.bvh_bytes) / double(stats.triangles);
   state.counters["pairs_tested"] = double(stats.pairs_tested);
   state.counters["segments"] = double(stats.segments);

@@ -188,44 +188,56 @@ bool share_vertex(const glm::uvec3& a, const glm::uvec3& b) {
 std::vector<SpaceCurve> intersection_curves(const MeshTopology& t, bool self, IntersectionStats* stats) {
   IntersectionStats s;
   auto start = std::chrono::steady_clock::now();
-  std::vector<std::uint32_t> all(t.face_count());
-  for (std::uint32_t f = 0; f < all.size(); ++f) all[f] = f;
-  const TriangleBvh bvh(t, std::move(all));
+  // A tree per part (a mesh of one part: the whole mesh), built side by side.
+  std::vector<MeshPart> parts = t.parts;
+  if (parts.empty()) parts.push_back({"", "", 0, static_cast<std::uint32_t>(t.face_count())});
+  std::vector<TriangleBvh> trees(parts.size());
+  parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
+    std::vector<std::uint32_t> faces(parts[p].face_count);
+    for (std::uint32_t i = 0; i < faces.size(); ++i) faces[i] = parts[p].first_face + i;
+    trees[p] = TriangleBvh(t, std::move(faces));
+  });
   s.bvh_ms = ms_since(start);
-  s.bvh_bytes = bvh.memory_bytes();
+  for (const TriangleBvh& tree : trees) s.bvh_bytes += tree.memory_bytes();
   s.triangles = t.face_count();
   start = std::chrono::steady_clock::now();
-  // Each face against the faces of later parts (and, with self, the later faces of its own part), found in
-  // fixed blocks of faces in parallel and gathered in order.
-  constexpr std::size_t kBlock = 256;
-  const std::size_t blocks = (t.face_count() + kBlock - 1) / kBlock;
-  std::vector<std::vector<Segment>> found(blocks);
-  std::vector<std::size_t> tested(blocks, 0);
-  const bool several = t.parts.size() > 1;
-  parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    std::vector<std::uint32_t> candidates;
-    for (std::uint32_t f = static_cast<std::uint32_t>(b * kBlock);
-         f < std::min(t.face_count(), (b + 1) * kBlock); ++f) {
-      const std::size_t pf = several ? t.part_of(f) : 0;
-      candidates.clear();
-      bvh.overlapping(TriangleBvh::box_of(t, f), [&](std::uint32_t g) {
-        const std::size_t pg = several ? t.part_of(g) : 0;
-        if (pg < pf || (pg == pf && (!self || g <= f))) return;
-        candidates.push_back(g);
-      });
-      std::sort(candidates.begin(), candidates.end());
-      for (const std::uint32_t g : candidates) {
-        if (share_vertex(t.triangles[f], t.triangles[g])) continue;
-        ++tested[b];
-        Segment seg;
-        if (crossing_segment(t, f, g, seg)) found[b].push_back(seg);
-      }
+  // The work in a fixed list of tasks: each pair of parts whose boxes overlap, the lower one's tree split
+  // into subtrees a few levels down (so one large pair, a body and its clothes, spreads over the cores),
+  // and with `self` each part against itself. Each task keeps its segments; they are gathered in task order,
+  // so the result does not depend on the thread count.
+  struct Task {
+    std::uint32_t part, other, node;
+    bool within = false;
+  };
+  std::vector<Task> tasks;
+  for (std::uint32_t p = 0; p < parts.size(); ++p) {
+    if (self && trees[p].face_count() > 1) tasks.push_back({p, p, 0, true});
+    for (std::uint32_t q = p + 1; q < parts.size(); ++q) {
+      if (!trees[p].bounds().overlaps(trees[q].bounds())) continue;
+      const int depth = trees[p].face_count() + trees[q].face_count() > 4096 ? 4 : 0;
+      for (const std::uint32_t node : trees[p].nodes_at_depth(depth)) tasks.push_back({p, q, node});
     }
+  }
+  std::vector<std::vector<Segment>> found(tasks.size());
+  std::vector<std::size_t> tested(tasks.size(), 0);
+  parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t i) {
+    const Task& task = tasks[i];
+    const auto test = [&](std::uint32_t f, std::uint32_t g) {
+      if (f > g) std::swap(f, g);  // the lower part's face first: the curve lies on it
+      if (task.within && share_vertex(t.triangles[f], t.triangles[g])) return;
+      ++tested[i];
+      Segment seg;
+      if (crossing_segment(t, f, g, seg)) found[i].push_back(seg);
+    };
+    if (task.within)
+      trees[task.part].overlapping_pairs_within(test);
+    else
+      trees[task.part].overlapping_pairs(task.node, trees[task.other], test);
   });
   std::vector<Segment> segments;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    segments.insert(segments.end(), found[b].begin(), found[b].end());
-    s.pairs_tested += tested[b];
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    segments.insert(segments.end(), found[i].begin(), found[i].end());
+    s.pairs_tested += tested[i];
   }
   s.segments = segments.size();
   s.pairs_ms = ms_since(start);
