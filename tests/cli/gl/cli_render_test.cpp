@@ -1,6 +1,9 @@
 // airbrush render and look, as a user runs them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
@@ -35,38 +38,166 @@ TEST(CliRender, StatsIsJsonAloneOnStdout) {
   EXPECT_TRUE(bare["bare"].get<bool>());
 }
 
-TEST(CliRender, TurntableWritesNumberedFrames) {
-  const auto dir = test::output_dir("cli_turntable");
-  const auto r =
-      run_cli("render builtin:cube --size 48x48 --turntable 3 -o '" + (dir / "spin.png").string() + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"spin_0000.png", "spin_0001.png", "spin_0002.png"})
-    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+// A picture's alpha mask (alpha over a half): its bounding box, area and the box's size.
+struct Mask {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  double area = 0;
+  int width() const { return x1 - x0 + 1; }
+  int height() const { return y1 - y0 + 1; }
+};
+
+Mask mask_of(const Image& im) {
+  Mask m;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (im.at(x, y).w > 0.5f)
+        m.x0 = std::min(m.x0, x), m.x1 = std::max(m.x1, x), m.y0 = std::min(m.y0, y),
+        m.y1 = std::max(m.y1, y), m.area += 1;
+  return m;
 }
 
-TEST(CliRender, EveryOptionWorksHeadless) {
-  const auto dir = test::output_dir("cli_render_options");
-  int run = 0;
-  for (const std::string& args :
-       std::vector<std::string>{"builtin:torus --ortho --margin 0 --no-lines --no-blur",
-                                "builtin:sphere --fov 90 --eye 1,1,3 --target 0,0,0",
-                                "builtin:cube --line-method stencil --background transparent",
-                                "builtin:torus --line-method geometry --light -1,1,1",
-                                "builtin:sphere --view-dir 1,0,0 --up 0,0,1"}) {
-    // An output of its own, absent before, so a run that writes nothing cannot pass on an earlier file.
-    const auto out = (dir / ("x" + std::to_string(run++) + ".exr")).string();
-    std::filesystem::remove(out);
-    const auto r = run_cli("render " + args + " --size 64x64 -o '" + out + "'");
-    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
-    ASSERT_TRUE(std::filesystem::exists(out)) << args;
-    EXPECT_EQ(read_image(out).width, 64) << args;
+// Where the picture is brightest: the mean position of its brightest 2% of covered pixels.
+glm::vec2 brightest(const Image& im) {
+  std::vector<std::pair<float, glm::vec2>> lit;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (im.at(x, y).w > 0.99f)
+        lit.push_back({glm::dot(glm::vec3(im.at(x, y)), glm::vec3(1)), glm::vec2(x, y)});
+  std::sort(lit.begin(), lit.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  glm::vec2 sum(0.0f);
+  const std::size_t n = std::max<std::size_t>(1, lit.size() / 50);
+  for (std::size_t i = 0; i < n && i < lit.size(); ++i) sum += lit[i].second;
+  return sum / float(n);
+}
+
+// Intersection over union of two masks of one size.
+double mask_iou(const Image& a, const Image& b) {
+  double both = 0, either = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const bool in_a = a.pixels[i].w > 0.5f, in_b = b.pixels[i].w > 0.5f;
+    both += in_a && in_b, either += in_a || in_b;
   }
+  return either > 0 ? both / either : 1.0;
+}
+
+// The picture turned half a turn in its plane.
+Image turned_half(const Image& im) {
+  Image out(im.width, im.height);
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) out.at(im.width - 1 - x, im.height - 1 - y) = im.at(x, y);
+  return out;
+}
+
+class Renders {
+ public:
+  explicit Renders(const char* name) : dir_(test::output_dir(name)) {}
+  /// `airbrush render ARGS` at 64x64 (unless ARGS sizes it) into an EXR of its own, read back (linear,
+  /// straight alpha).
+  Image operator()(const std::string& args) {
+    // An output of its own, absent before, so a run that writes nothing cannot pass on an earlier file.
+    const auto out = (dir_ / ("r" + std::to_string(run_++) + ".exr")).string();
+    std::filesystem::remove(out);
+    // Transparent unless asked otherwise, so the alpha is the figure's mask.
+    const std::string size = args.find("--size") == std::string::npos ? " --size 64x64" : "";
+    const std::string clear =
+        args.find("--background") == std::string::npos ? " --background transparent" : "";
+    const auto r = run_cli("render " + args + size + clear + " -o '" + out + "'");
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    if (!std::filesystem::exists(out)) {
+      ADD_FAILURE() << args << ": no picture";
+      return Image(64, 64);
+    }
+    return read_image(out);
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  int run_ = 0;
+};
+
+TEST(CliRender, TurntableFramesTurnByEqualStepsFramedAlike) {
+  Renders render("cli_turntable");
+  const auto spin = [&](const std::string& mesh, int frames) {
+    const auto r =
+        run_cli("render " + mesh + " --size 64x64 --no-blur --background transparent --turntable " +
+                std::to_string(frames) + " -o '" + (render.dir() / "spin.exr").string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<Image> out;
+    for (int i = 0; i < frames; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "spin_%04d.exr", i);
+      EXPECT_TRUE(std::filesystem::exists(render.dir() / name)) << name;
+      out.push_back(read_image((render.dir() / name).string()));
+      std::filesystem::remove(render.dir() / name);
+    }
+    return out;
+  };
+  // A cube turned by quarter turns about its up axis shows the same outline every frame; by thirds, not.
+  const std::vector<Image> quarters = spin("builtin:cube --view-dir 0,-0.5,-1", 4),
+                           thirds = spin("builtin:cube --view-dir 0,-0.5,-1", 3);
+  for (int i = 1; i < 4; ++i) EXPECT_GT(mask_iou(quarters[0], quarters[i]), 0.97) << i;
+  EXPECT_LT(mask_iou(thirds[0], thirds[1]), 0.95);
+  // The head turns (its profile is another outline) and every frame shares one framing: the same height.
+  const std::vector<Image> head = spin("builtin:head", 4);
+  EXPECT_LT(mask_iou(head[0], head[1]), 0.9);
+  for (int i = 1; i < 4; ++i) EXPECT_NEAR(mask_of(head[i]).y0, mask_of(head[0]).y0, 1) << i;
+}
+
+// Each view option does what it says, checked on the picture (every line method runs headless too).
+TEST(CliRender, EveryOptionWorksHeadless) {
+  Renders render("cli_render_options");
+  // The light: the highlight lies towards it (eye space: x right, y up).
+  const glm::vec2 upper_left = brightest(render("builtin:sphere --no-lines --no-blur --light -1,1,1")),
+                  lower_right = brightest(render("builtin:sphere --no-lines --no-blur --light 1,-1,1"));
+  EXPECT_LT(upper_left.x, 30.0f);
+  EXPECT_LT(upper_left.y, 30.0f);
+  EXPECT_GT(lower_right.x, 34.0f);
+  EXPECT_GT(lower_right.y, 34.0f);
+  // --up turns the picture: the head, taller than wide, lies on its side.
+  const Mask upright = mask_of(render("builtin:head --no-lines")),
+             side = mask_of(render("builtin:head --no-lines --up 1,0,0"));
+  EXPECT_GT(upright.height(), upright.width());
+  EXPECT_GT(side.width(), side.height());
+  // --fov from a fixed eye: half the angle, about twice the size (tan 20 / tan 10 = 2.06).
+  const Mask narrow = mask_of(render("builtin:sphere --eye 0,0,8 --target 0,0,0 --fov 20")),
+             wide = mask_of(render("builtin:sphere --eye 0,0,8 --target 0,0,0 --fov 40"));
+  EXPECT_NEAR(double(narrow.width()) / wide.width(), 2.06, 0.2);
+  // --margin: a margin of 1 frames twice what the sphere spans.
+  const Mask tight = mask_of(render("builtin:sphere --margin 0")),
+             loose = mask_of(render("builtin:sphere --margin 1"));
+  EXPECT_GE(tight.width(), 60);
+  EXPECT_NEAR(double(tight.width()) / loose.width(), 2.0, 0.15);
+  // --ortho: a cube seen along its diagonal is the same turned half a turn; in perspective from near, not.
+  const Image ortho = render("builtin:cube --ortho --eye 2,2,2 --target 0,0,0"),
+              near = render("builtin:cube --eye 1.6,1.6,1.6 --target 0,0,0 --fov 90");
+  EXPECT_GT(mask_iou(ortho, turned_half(ortho)), 0.95);
+  EXPECT_LT(mask_iou(near, turned_half(near)), 0.9);
+  // --view-dir: the torus seen along its axis shows its hole; from the front, its middle is covered.
+  EXPECT_LT(render("builtin:torus --view-dir 0,-1,0").at(32, 32).w, 0.5f);
+  EXPECT_GT(render("builtin:torus --view-dir 0,0,-1").at(32, 32).w, 0.5f);
+  // --background: transparent, or a color; the surface over it either way.
+  const Image clear = render("builtin:cube --line-method stencil --background transparent"),
+              red = render("builtin:cube --background ff0000");
+  EXPECT_EQ(clear.at(0, 0).w, 0.0f);
+  EXPECT_GT(red.at(0, 0).x, 0.9f);
+  EXPECT_LT(red.at(0, 0).y, 0.05f);
+  EXPECT_GT(clear.at(32, 32).w, 0.99f);
+  // Lines darken the picture whatever the method draws them with; --no-blur keeps it sharper.
+  const auto luminance = [](const Image& im) {
+    double sum = 0;
+    for (const auto& p : im.pixels) sum += p.x + p.y + p.z;
+    return sum;
+  };
+  const double bare = luminance(render("builtin:torus --no-lines"));
+  for (const char* method : {"strokes", "cpu", "stencil", "geometry"})
+    EXPECT_LT(luminance(render(std::string("builtin:torus --line-method ") + method)), bare - 10.0) << method;
+  EXPECT_FALSE(render("builtin:torus --no-blur").pixels == render("builtin:torus").pixels);
   if (!test::shared_data().empty()) {
+    // A matcap: the sphere takes its colors (Blender's clay is grey, not the default skin).
     const auto matcap = (test::shared_data() / "matcaps/blender/clay_studio.png").string();
-    EXPECT_EQ(run_cli("render builtin:sphere --size 64x64 --matcap '" + matcap + "' -o '" +
-                      (dir / "m.png").string() + "'")
-                  .exit_code,
-              0);
+    const glm::vec4 middle = render("builtin:sphere --matcap '" + matcap + "'").at(32, 32);
+    EXPECT_LT(std::abs(middle.x - middle.z), 0.1f) << "grey";
   }
 }
 
