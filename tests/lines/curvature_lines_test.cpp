@@ -1,6 +1,7 @@
 // Suggestive contours and curvature ridges on shapes where they are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -41,6 +42,35 @@ TEST(SuggestiveContours, NoneOnASphereAndARingAtTheBaseOfABump) {
       EXPECT_LT(a, 0.9f);
       EXPECT_GE(s.strength_from, 20.0f);
     }
+}
+
+// The sign that makes a zero of the radial curvature a suggestive contour, checked without the strength
+// formula: across each segment's face, the radial curvature (from the vertices' principal curvatures and
+// directions alone, linear over the face) grows along the view direction projected onto the face.
+TEST(SuggestiveContours, TheRadialCurvatureGrowsTowardsTheViewerAcrossEverySegment) {
+  const MeshTopology t = build_topology(bumpy_sphere(glm::normalize(glm::vec3(1, 0, 1))));
+  const MeshCurvature c = estimate_curvature(t);
+  const glm::vec3 v(0, 0, 1);  // towards the viewer of View::ortho({0, 0, -1})
+  std::vector<FadedSegment> out;
+  extract_suggestive_contours(t, c, View::ortho({0, 0, -1}), 5.0f, 1.5f, out);
+  ASSERT_GT(out.size(), 10u);
+  const auto radial = [&](std::uint32_t i) {
+    const glm::vec3 n = t.vertex_normals[i], w = v - glm::dot(n, v) * n;
+    const float u1 = glm::dot(w, c.dir1[i]), u2 = glm::dot(w, c.dir2[i]);
+    return (c.k1[i] * u1 * u1 + c.k2[i] * u2 * u2) / std::max(u1 * u1 + u2 * u2, 1e-12f);
+  };
+  std::size_t growing = 0;
+  for (const FadedSegment& s : out) {
+    const glm::uvec3 tri = t.triangles[s.segment.face];
+    const glm::vec3 p0 = t.positions[tri.x], e1 = t.positions[tri.y] - p0, e2 = t.positions[tri.z] - p0;
+    const float k0 = radial(tri.x), d1 = radial(tri.y) - k0, d2 = radial(tri.z) - k0;
+    // The gradient of the linear function with these differences along e1 and e2, in the face's plane.
+    const glm::vec3 n = glm::cross(e1, e2);
+    const glm::vec3 gradient = (d1 * glm::cross(e2, n) + d2 * glm::cross(n, e1)) / glm::dot(n, n);
+    const glm::vec3 nf = glm::normalize(n), w = v - glm::dot(nf, v) * nf;
+    growing += glm::dot(gradient, w) > 0.0f;
+  }
+  EXPECT_GE(double(growing), 0.9 * double(out.size())) << growing << " of " << out.size();
 }
 
 TEST(CurvatureLines, AnEllipsoidsRidgeIsItsSharpestPrincipalSection) {

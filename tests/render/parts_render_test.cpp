@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -192,5 +193,29 @@ TEST(PartsRender, ADrawingOfPartsHasALayerPerPartWithItsKindLayersInside) {
   EXPECT_GT(std::stoi(svg.substr(right_first + 16)), 3);
 }
 
+// Every kind layer's id carries the number and the name its label shows ("layer3-contour-cool", "3 contour
+// cool"), numbered 1, 2, 3, ... in document order through the parts, so tools that read either agree.
+TEST(PartsRender, SvgLayerIdsMatchTheirLabels) {
+  const auto dir = test::output_dir("parts_svg_ids");
+  test::write_file(dir / "spheres.obj", test::two_spheres_obj(16));
+  for (const std::string mesh : {q(dir / "spheres.obj"), std::string("builtin:head")}) {
+    const auto r = test::run_cli("render " + mesh + " --size 200x160 -o " + q(dir / "d.svg"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string svg = test::read_file(dir / "d.svg");
+    const std::regex layer(
+        R"re(<g inkscape:groupmode="layer" id="layer(\d+)-([a-z-]+)" inkscape:label="(\d+) ([a-z ]+)")re");
+    int expected = 0, kinds = 0;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), layer); it != std::sregex_iterator(); ++it) {
+      const std::smatch& m = *it;
+      std::string words = m[4].str();
+      std::replace(words.begin(), words.end(), ' ', '-');
+      EXPECT_EQ(m[1].str(), m[3].str()) << mesh << ": " << m[0].str();
+      EXPECT_EQ(m[2].str(), words) << mesh << ": " << m[0].str();
+      EXPECT_EQ(std::stoi(m[1].str()), expected++) << mesh << ": " << m[0].str();
+      kinds += expected > 1;
+    }
+    EXPECT_GE(kinds, 6) << mesh << ": the shading layer and a layer per kind";
+  }
+}
 }  // namespace
 }  // namespace airbrush

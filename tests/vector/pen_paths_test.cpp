@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -100,6 +101,30 @@ TEST(OrderPaths, NeverLongerThanNearestNeighbourAndShorterWhereItIsPoor) {
   std::vector<VectorPath> ordered = row;
   order_paths(ordered);
   EXPECT_NEAR(pen_up_travel(ordered), 23.0, 1e-3);
+}
+
+// The order is 2-optimal: no reversal of a run of paths (each open one in it turned round) shortens the
+// pen-up travel, checked here by trying every run.
+TEST(OrderPaths, NoReversalOfARunOfPathsShortensTheTour) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1000.0f);
+  for (int trial = 0; trial < 8; ++trial) {
+    std::vector<VectorPath> paths;
+    for (int i = 0; i < 50; ++i) {
+      const glm::vec2 a(u(rng), u(rng));
+      paths.push_back(line(a, a + glm::vec2(u(rng) - 500.0f, u(rng) - 500.0f) * 0.1f));
+    }
+    order_paths(paths);
+    const double travel = pen_up_travel(paths);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      for (std::size_t j = i + 1; j <= paths.size(); ++j) {
+        std::vector<VectorPath> turned = paths;
+        std::reverse(turned.begin() + i, turned.begin() + j);
+        for (std::size_t k = i; k < j; ++k) std::reverse(turned[k].points.begin(), turned[k].points.end());
+        ASSERT_GE(pen_up_travel(turned), travel - 0.01)
+            << "trial " << trial << ": reversing " << i << ".." << j - 1;
+      }
+  }
 }
 
 TEST(OrderPaths, ClosedPathsAreEnteredAndLeftAtTheirStart) {
