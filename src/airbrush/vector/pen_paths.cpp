@@ -122,58 +122,68 @@ void merge_paths(std::vector<VectorPath>& paths, float tolerance) {
   for (VectorPath& p : closed) paths.push_back(std::move(p));
 }
 
-void order_paths(std::vector<VectorPath>& paths, glm::vec2 start) {
-  std::erase_if(paths, [](const VectorPath& p) { return p.points.empty(); });
-  const std::size_t n = paths.size();
-  if (n == 0) return;
+namespace {
+
+// A tour through the paths: the order they are drawn in, each open one either way round, and the moves that
+// shorten its pen-up travel.
+class PathTour {
+ public:
+  PathTour(const std::vector<VectorPath>& paths, glm::vec2 start) : paths_(paths), start_(start) {}
+
   // Nearest neighbour: from the pen, the nearest entry next (either end of an open path).
-  std::vector<std::size_t> order;
-  std::vector<char> flipped;
-  order.reserve(n), flipped.reserve(n);
-  std::vector<char> taken(n, 0);
-  glm::vec2 pen = start;
-  for (std::size_t step = 0; step < n; ++step) {
-    float best = INFINITY;
-    std::size_t best_i = 0;
-    bool best_flip = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (taken[i]) continue;
-      const float to_front = distance(pen, paths[i].points.front());
-      if (to_front < best) best = to_front, best_i = i, best_flip = false;
-      if (!paths[i].closed) {
-        const float to_back = distance(pen, paths[i].points.back());
-        if (to_back < best) best = to_back, best_i = i, best_flip = true;
+  void nearest_neighbour() {
+    const std::size_t n = paths_.size();
+    order_.reserve(n), flipped_.reserve(n);
+    std::vector<char> taken(n, 0);
+    glm::vec2 pen = start_;
+    for (std::size_t step = 0; step < n; ++step) {
+      float best = INFINITY;
+      std::size_t best_i = 0;
+      bool best_flip = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (taken[i]) continue;
+        const float to_front = distance(pen, paths_[i].points.front());
+        if (to_front < best) best = to_front, best_i = i, best_flip = false;
+        if (!paths_[i].closed) {
+          const float to_back = distance(pen, paths_[i].points.back());
+          if (to_back < best) best = to_back, best_i = i, best_flip = true;
+        }
       }
+      taken[best_i] = 1;
+      order_.push_back(best_i), flipped_.push_back(best_flip);
+      const VectorPath& p = paths_[best_i];
+      pen = p.closed || best_flip ? p.points.front() : p.points.back();
     }
-    taken[best_i] = 1;
-    order.push_back(best_i), flipped.push_back(best_flip);
-    const VectorPath& p = paths[best_i];
-    pen = p.closed || best_flip ? p.points.front() : p.points.back();
   }
+
   // 2-opt: reversing the run of positions i..j (each path in it turned round) changes two links only.
-  auto entry = [&](std::size_t pos) {
-    const VectorPath& p = paths[order[pos]];
-    return flipped[pos] && !p.closed ? p.points.back() : p.points.front();
-  };
-  auto exit = [&](std::size_t pos) {
-    const VectorPath& p = paths[order[pos]];
-    if (p.closed) return p.points.front();
-    return flipped[pos] ? p.points.front() : p.points.back();
-  };
-  // Or-opt: moving one path elsewhere in the order (either way round), which 2-opt alone cannot do without
-  // first making the tour longer.
-  auto entry_as = [&](std::size_t pos, bool flip) {
-    const VectorPath& p = paths[order[pos]];
-    return flip && !p.closed ? p.points.back() : p.points.front();
-  };
-  auto exit_as = [&](std::size_t pos, bool flip) {
-    const VectorPath& p = paths[order[pos]];
-    return p.closed || flip ? p.points.front() : p.points.back();
-  };
-  auto or_opt_pass = [&] {
+  bool two_opt_pass() {
+    const std::size_t n = order_.size();
     bool improved = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec2 before = i == 0 ? start : exit(i - 1);
+      const glm::vec2 before = i == 0 ? start_ : exit(i - 1);
+      for (std::size_t j = i; j < n; ++j) {
+        const glm::vec2 ei = entry(i), xj = exit(j);
+        float delta = distance(before, xj) - distance(before, ei);
+        if (j + 1 < n) delta += distance(ei, entry(j + 1)) - distance(xj, entry(j + 1));
+        if (delta < -1e-3f) {
+          std::reverse(order_.begin() + i, order_.begin() + j + 1);
+          std::reverse(flipped_.begin() + i, flipped_.begin() + j + 1);
+          for (std::size_t k = i; k <= j; ++k) flipped_[k] = !flipped_[k];
+          improved = true;
+        }
+      }
+    }
+    return improved;
+  }
+
+  // Or-opt: moving one path elsewhere in the order (either way round), which 2-opt alone cannot do without
+  // first making the tour longer.
+  bool or_opt_pass() {
+    const std::size_t n = order_.size();
+    bool improved = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec2 before = i == 0 ? start_ : exit(i - 1);
       float removed = distance(before, entry(i));  // what taking path i out saves
       if (i + 1 < n) removed += distance(exit(i), entry(i + 1)) - distance(before, entry(i + 1));
       float best = -1e-3f;
@@ -181,59 +191,71 @@ void order_paths(std::vector<VectorPath>& paths, glm::vec2 start) {
       bool best_flip = false;
       for (std::size_t k1 = 0; k1 <= n; ++k1) {  // insert after position k1 - 1 (0: first)
         if (k1 == i + 1) continue;
-        const std::size_t k = k1 - 1;  // wraps for k1 = 0: the start
-        const glm::vec2 from = k1 == 0 ? start : exit(k);
+        const glm::vec2 from = k1 == 0 ? start_ : exit(k1 - 1);
         const std::size_t next = k1 == i ? i + 1 : k1;
         for (bool flip : {false, true}) {
-          if (flip && paths[order[i]].closed) continue;
-          const bool turned = flip != static_cast<bool>(flipped[i]);
+          if (flip && paths_[order_[i]].closed) continue;
+          const bool turned = flip != static_cast<bool>(flipped_[i]);
           float added = distance(from, entry_as(i, turned));
           if (next < n) added += distance(exit_as(i, turned), entry(next)) - distance(from, entry(next));
           if (added - removed < best) best = added - removed, best_k = k1, best_flip = turned;
         }
       }
       if (best_k > n) continue;
-      const std::size_t path = order[i];
-      order.erase(order.begin() + i), flipped.erase(flipped.begin() + i);
+      const std::size_t path = order_[i];
+      order_.erase(order_.begin() + i), flipped_.erase(flipped_.begin() + i);
       const std::size_t at = best_k <= i ? best_k : best_k - 1;
-      order.insert(order.begin() + at, path), flipped.insert(flipped.begin() + at, best_flip);
+      order_.insert(order_.begin() + at, path), flipped_.insert(flipped_.begin() + at, best_flip);
       improved = true;
     }
     return improved;
-  };
-  auto two_opt_pass = [&] {
-    bool improved = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec2 before = i == 0 ? start : exit(i - 1);
-      for (std::size_t j = i; j < n; ++j) {
-        const glm::vec2 ei = entry(i), xj = exit(j);
-        float delta = distance(before, xj) - distance(before, ei);
-        if (j + 1 < n) delta += distance(ei, entry(j + 1)) - distance(xj, entry(j + 1));
-        if (delta < -1e-3f) {
-          std::reverse(order.begin() + i, order.begin() + j + 1);
-          std::reverse(flipped.begin() + i, flipped.begin() + j + 1);
-          for (std::size_t k = i; k <= j; ++k) flipped[k] = !flipped[k];
-          improved = true;
-        }
-      }
+  }
+
+  // The paths in tour order, each turned as it is drawn.
+  std::vector<VectorPath> take(std::vector<VectorPath>& paths) const {
+    std::vector<VectorPath> out;
+    out.reserve(order_.size());
+    for (std::size_t pos = 0; pos < order_.size(); ++pos) {
+      VectorPath p = std::move(paths[order_[pos]]);
+      if (flipped_[pos] && !p.closed) std::reverse(p.points.begin(), p.points.end());
+      out.push_back(std::move(p));
     }
-    return improved;
-  };
+    return out;
+  }
+
+ private:
+  glm::vec2 entry_as(std::size_t pos, bool flip) const {
+    const VectorPath& p = paths_[order_[pos]];
+    return flip && !p.closed ? p.points.back() : p.points.front();
+  }
+  glm::vec2 exit_as(std::size_t pos, bool flip) const {
+    const VectorPath& p = paths_[order_[pos]];
+    return p.closed || flip ? p.points.front() : p.points.back();
+  }
+  glm::vec2 entry(std::size_t pos) const { return entry_as(pos, flipped_[pos]); }
+  glm::vec2 exit(std::size_t pos) const { return exit_as(pos, flipped_[pos]); }
+
+  const std::vector<VectorPath>& paths_;
+  glm::vec2 start_;
+  std::vector<std::size_t> order_;
+  std::vector<char> flipped_;
+};
+
+}  // namespace
+
+void order_paths(std::vector<VectorPath>& paths, glm::vec2 start) {
+  std::erase_if(paths, [](const VectorPath& p) { return p.points.empty(); });
+  const std::size_t n = paths.size();
+  if (n == 0) return;
+  PathTour tour(paths, start);
+  tour.nearest_neighbour();
   // Bounded work: a pass of either kind costs about n^2 link checks.
   const std::size_t max_passes = n <= 1000 ? 20 : (n <= 4000 ? 4 : 1);
   for (std::size_t pass = 0; pass < max_passes; ++pass) {
-    const bool reversed = two_opt_pass();
-    const bool moved = or_opt_pass();
+    const bool reversed = tour.two_opt_pass();
+    const bool moved = tour.or_opt_pass();
     if (!reversed && !moved) break;
   }
-  std::vector<VectorPath> out;
-  out.reserve(n);
-  for (std::size_t pos = 0; pos < n; ++pos) {
-    VectorPath p = std::move(paths[order[pos]]);
-    if (flipped[pos] && !p.closed) std::reverse(p.points.begin(), p.points.end());
-    out.push_back(std::move(p));
-  }
-  paths = std::move(out);
+  paths = tour.take(paths);
 }
-
 }  // namespace airbrush
