@@ -27,28 +27,28 @@ glm::vec3 median_border_color(const Image& img) {
   return m;
 }
 
-}  // namespace
-
-Circle find_disk(const Image& img, const std::string& where) {
+// The pixels unlike the background `bg`: further from it than the border's spread around it allows (at
+// least 0.04 in linear). The median deviation, not a high percentile, since a sphere may touch the border
+// over part of it.
+std::vector<std::uint8_t> unlike_background(const Image& img, const glm::vec3& bg) {
   const int w = img.width, h = img.height;
-  if (w < 8 || h < 8) throw Error(where, "image is too small to hold a painted sphere");
-  const glm::vec3 bg = median_border_color(img);
-  // Spread of the border around its median: what counts as "the same background" (at least 0.04 in linear).
-  // The median deviation, not a high percentile, since a sphere may touch the border over part of it.
   std::vector<float> dev;
   for (int x = 0; x < w; ++x) dev.push_back(glm::length(glm::vec3(img.at(x, 0)) - bg));
   for (int y = 0; y < h; ++y) dev.push_back(glm::length(glm::vec3(img.at(0, y)) - bg));
   std::nth_element(dev.begin(), dev.begin() + dev.size() / 2, dev.end());
   const float threshold = std::max(0.04f, 4.0f * dev[dev.size() / 2]);
-
   std::vector<std::uint8_t> fg(std::size_t(w) * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const glm::vec4 c = img.at(x, y);
       fg[std::size_t(y) * w + x] = c.w > 0.5f && glm::length(glm::vec3(c) - bg) > threshold;
     }
-  // Background: flood from the border through non-foreground pixels. What is not reached is foreground, so
-  // a highlight that happens to match the background stays part of the sphere.
+  return fg;
+}
+
+// The background: flooded from the border through pixels that are not foreground. What is not reached is
+// foreground, so a highlight that happens to match the background stays part of the sphere.
+std::vector<std::uint8_t> flood_from_border(const std::vector<std::uint8_t>& fg, int w, int h) {
   std::vector<std::uint8_t> outside(fg.size(), 0);
   std::vector<int> stack;
   auto push = [&](int x, int y) {
@@ -66,11 +66,18 @@ Circle find_disk(const Image& img, const std::string& where) {
     if (y > 0) push(x, y - 1);
     if (y + 1 < h) push(x, y + 1);
   }
-  // Largest 4-connected blob of what is left.
-  std::vector<int> label(fg.size(), -1);
+  return outside;
+}
+
+// The largest 4-connected blob of what is not `outside`: each pixel's blob id in `label` (-1 outside);
+// returns the largest one's id and size (-1 and 0 for none).
+std::pair<int, std::size_t> largest_blob(const std::vector<std::uint8_t>& outside, int w, int h,
+                                         std::vector<int>& label) {
+  label.assign(outside.size(), -1);
   int best = -1;
   std::size_t best_size = 0;
-  for (std::size_t start = 0; start < fg.size(); ++start) {
+  std::vector<int> stack;
+  for (std::size_t start = 0; start < outside.size(); ++start) {
     if (outside[start] || label[start] >= 0) continue;
     const int id = static_cast<int>(start);
     std::size_t size = 0;
@@ -90,17 +97,18 @@ Circle find_disk(const Image& img, const std::string& where) {
     }
     if (size > best_size) best_size = size, best = id;
   }
-  if (best < 0 || best_size < 50) {
-    if (w == h) return Circle{0.5f * w, 0.5f * h, 0.5f * w};
-    throw Error(where, "no painted sphere found against the background");
-  }
+  return {best, best_size};
+}
 
-  // Outline: blob pixels with a background 4-neighbour. Fit x^2 + y^2 + D x + E y + F = 0 (Kasa).
+// The circle through the outline of blob `blob` (its pixels with a background 4-neighbour), fitted as
+// x^2 + y^2 + D x + E y + F = 0 by least squares (Kasa).
+Circle fit_outline(const std::vector<int>& label, int blob, const std::vector<std::uint8_t>& outside, int w,
+                   int h, const std::string& where) {
   double sxx = 0, sxy = 0, syy = 0, sx = 0, sy = 0, n = 0, sxz = 0, syz = 0, sz = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const std::size_t i = std::size_t(y) * w + x;
-      if (label[i] != best) continue;
+      if (label[i] != blob) continue;
       const bool edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || outside[i - 1] || outside[i + 1] ||
                         outside[i - w] || outside[i + w];
       if (!edge) continue;
@@ -125,13 +133,27 @@ Circle find_disk(const Image& img, const std::string& where) {
            det;
   };
   const double D = solve(0), E = solve(1), F = solve(2);
-  Circle c;
-  c.cx = static_cast<float>(-D / 2);
-  c.cy = static_cast<float>(-E / 2);
   const double r2 = D * D / 4 + E * E / 4 - F;
   if (r2 <= 0) throw Error(where, "the sphere's outline is degenerate");
   // Outline pixel centres lie half a pixel inside the true edge, on average.
-  c.r = static_cast<float>(std::sqrt(r2) + 0.5);
+  return Circle{static_cast<float>(-D / 2), static_cast<float>(-E / 2),
+                static_cast<float>(std::sqrt(r2) + 0.5)};
+}
+
+}  // namespace
+
+Circle find_disk(const Image& img, const std::string& where) {
+  const int w = img.width, h = img.height;
+  if (w < 8 || h < 8) throw Error(where, "image is too small to hold a painted sphere");
+  const std::vector<std::uint8_t> outside =
+      flood_from_border(unlike_background(img, median_border_color(img)), w, h);
+  std::vector<int> label;
+  const auto [blob, size] = largest_blob(outside, w, h, label);
+  if (blob < 0 || size < 50) {
+    if (w == h) return Circle{0.5f * w, 0.5f * h, 0.5f * w};
+    throw Error(where, "no painted sphere found against the background");
+  }
+  const Circle c = fit_outline(label, blob, outside, w, h, where);
   // A full-frame matcap (Blender's, say) has no uniform background to find its disk against: where the fit
   // reaches well outside a square image, the disk is the one inscribed in it.
   const bool overreaches =
