@@ -2,6 +2,7 @@
 #include "airbrush/core/parallel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -166,6 +167,67 @@ void trilinear_weights(const float4& t, float w[8]) {
   for (int k = 0; k < 4; ++k) w[2 * k] = yz[k] * (1.0f - t[0]), w[2 * k + 1] = yz[k] * t[0];
 }
 
+// The eight voxels of a cell, as offsets from its first, in trilinear_weights' order.
+std::array<std::size_t, 8> corner_offsets(const Grid& g) {
+  std::array<std::size_t, 8> offset;
+  for (int k = 0; k < 8; ++k) offset[k] = (k & 1) + ((k >> 1) & 1) * g.stride[1] + (k >> 2) * g.stride[2];
+  return offset;
+}
+
+// The splat: each texel adds color times solid angle, and the weight, into the eight voxels around its
+// normal. Texels go layer by layer, the even layers in parallel and then the odd ones: a texel writes its
+// layer and the next, so no two tasks touch a voxel, and each voxel adds its texels in one order on any
+// number of threads.
+void splat(Grid& g, const DiskLayout& disk, const Workspace& ws, const SphereMap& map) {
+  const std::array<std::size_t, 8> corner_offset = corner_offsets(g);
+  for (int parity = 0; parity < 2; ++parity)
+    parallel_for(0, (g.n[2] - parity + 1) / 2, [&](int half) {
+      // Neighbouring texels mostly share a cell: a run of them adds up in registers before the cell's
+      // voxels are read and written once.
+      const int layer = 2 * half + parity;
+      std::uint32_t run_cell = ~0u;
+      float4 acc[8] = {};
+      const auto flush = [&] {
+        if (run_cell == ~0u) return;
+        for (int c = 0; c < 8; ++c) add4(g.v[run_cell + corner_offset[c]], acc[c]);
+      };
+      for (std::uint32_t k = ws.layer_start[layer]; k < ws.layer_start[layer + 1]; ++k) {
+        if (ws.cell[k] != run_cell) {
+          flush();
+          run_cell = ws.cell[k];
+          for (float4& a : acc) a = float4{};
+        }
+        const std::uint32_t i = ws.order[k];
+        const glm::vec4 c = map.image.pixels[disk.inside[i]];
+        const float w = disk.solid_angle[i] * c.w;
+        const float4 s = {c.x * w, c.y * w, c.z * w, w};
+        float tw[8];
+        trilinear_weights(ws.weight[k], tw);
+        for (int c8 = 0; c8 < 8; ++c8) acc[c8] += tw[c8] * s;
+      }
+      flush();
+    });
+}
+
+// Read back: each texel takes the normalised trilinear blend of its cell's voxels.
+void read_back(const Grid& g, const DiskLayout& disk, const Workspace& ws, SphereMap& map) {
+  const std::array<std::size_t, 8> corner_offset = corner_offsets(g);
+  parallel_for_ranges(std::size_t{0}, disk.inside.size(), 4096, [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k != last; ++k) {
+      const glm::vec4* cell = g.v + ws.cell[k];
+      float tw[8];
+      trilinear_weights(ws.weight[k], tw);
+      float4 part[4];
+      for (int c = 0; c < 4; ++c)
+        part[c] = tw[2 * c] * load4(cell[corner_offset[2 * c]]) +
+                  tw[2 * c + 1] * load4(cell[corner_offset[2 * c + 1]]);
+      const float4 acc = (part[0] + part[1]) + (part[2] + part[3]);
+      glm::vec4& out = map.image.pixels[disk.inside[ws.order[k]]];
+      if (acc[3] > 0.0f) out = glm::vec4(acc[0] / acc[3], acc[1] / acc[3], acc[2] / acc[3], out.w);
+    }
+  });
+}
+
 }  // namespace
 
 void blur_on_sphere(SphereMap& map, float sigma_degrees) {
@@ -195,10 +257,7 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
   const float width_z = std::sqrt(3.0f) * h;
   const float width_y = width_z + (radius + 1) * h, width_x = width_y + (radius + 1) * h;
 
-  // Clear the splat's band (the x blur reads nothing else), then splat: each texel adds color times
-  // solid angle, and the weight, into the eight voxels around its normal. Texels go layer by layer, the
-  // even layers in parallel and then the odd ones: a texel writes its layer and the next, so no two tasks
-  // touch a voxel, and each voxel adds its texels in one order on any number of threads.
+  // Clear the splat's band (the x blur reads nothing else), then splat.
   for_each_band_line(g, 0, width_z, [&](const Runs& runs, float, std::size_t base, std::size_t) {
     for (int r = 0; r < runs.count; ++r)
       std::fill(g.v + base + runs.lo[r], g.v + base + runs.hi[r] + 1, glm::vec4(0.0f));
@@ -208,59 +267,14 @@ void blur_on_sphere(SphereMap& map, float sigma_degrees) {
     plan_splat(g, disk, ws);
     ws.disk = &disk, ws.sigma = sigma;
   }
-  // The eight voxels of a cell, as offsets from its first.
-  std::size_t corner_offset[8];
-  for (int k = 0; k < 8; ++k)
-    corner_offset[k] = (k & 1) + ((k >> 1) & 1) * g.stride[1] + (k >> 2) * g.stride[2];
-  for (int parity = 0; parity < 2; ++parity)
-    parallel_for(0, (g.n[2] - parity + 1) / 2, [&](int half) {
-      // Neighbouring texels mostly share a cell: a run of them adds up in registers before the cell's
-      // voxels are read and written once.
-      const int layer = 2 * half + parity;
-      std::uint32_t run_cell = ~0u;
-      float4 acc[8] = {};
-      const auto flush = [&] {
-        if (run_cell == ~0u) return;
-        for (int c = 0; c < 8; ++c) add4(g.v[run_cell + corner_offset[c]], acc[c]);
-      };
-      for (std::uint32_t k = ws.layer_start[layer]; k < ws.layer_start[layer + 1]; ++k) {
-        if (ws.cell[k] != run_cell) {
-          flush();
-          run_cell = ws.cell[k];
-          for (float4& a : acc) a = float4{};
-        }
-        const std::uint32_t i = ws.order[k];
-        const glm::vec4 c = map.image.pixels[disk.inside[i]];
-        const float w = disk.solid_angle[i] * c.w;
-        const float4 s = {c.x * w, c.y * w, c.z * w, w};
-        float tw[8];
-        trilinear_weights(ws.weight[k], tw);
-        for (int c8 = 0; c8 < 8; ++c8) acc[c8] += tw[c8] * s;
-      }
-      flush();
-    });
-
+  splat(g, disk, ws, map);
   if (radius > 0) {
     blur_axis(g, 0, width_x, width_z, kernel);
     blur_axis(g, 1, width_y, 0.0f, kernel);
     blur_axis(g, 2, width_z, 0.0f, kernel);
   }
 
-  // Read back: each texel takes the normalised trilinear blend of its cell's voxels.
-  parallel_for_ranges(std::size_t{0}, disk.inside.size(), 4096, [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k != last; ++k) {
-      const glm::vec4* cell = g.v + ws.cell[k];
-      float tw[8];
-      trilinear_weights(ws.weight[k], tw);
-      float4 part[4];
-      for (int c = 0; c < 4; ++c)
-        part[c] = tw[2 * c] * load4(cell[corner_offset[2 * c]]) +
-                  tw[2 * c + 1] * load4(cell[corner_offset[2 * c + 1]]);
-      const float4 acc = (part[0] + part[1]) + (part[2] + part[3]);
-      glm::vec4& out = map.image.pixels[disk.inside[ws.order[k]]];
-      if (acc[3] > 0.0f) out = glm::vec4(acc[0] / acc[3], acc[1] / acc[3], acc[2] / acc[3], out.w);
-    }
-  });
+  read_back(g, disk, ws, map);
   finish_disk(map);
 }
 
