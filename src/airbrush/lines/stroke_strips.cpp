@@ -28,13 +28,17 @@ glm::vec2 perpendicular(const glm::vec2& d) {
   return {-d.y, d.x};
 }
 
-}  // namespace
-
-std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
-                                std::vector<StripVertex>& out) {
-  // The distinct points (repeats would have no direction) as (x, y, fade, warm), and a width factor each.
+// A stroke's distinct points (repeats would have no direction) as (x, y, fade, warm), with a width factor
+// each (by depth, then by curvature), and whether it is drawn closed.
+struct StripPoints {
   std::vector<glm::vec4> p;
   std::vector<float> width_factor;
+  bool closed = false;
+};
+
+StripPoints strip_points(const Stroke& stroke, const StrokeStyle& style) {
+  StripPoints sp;
+  std::vector<glm::vec4>& p = sp.p;
   p.reserve(stroke.points.size());
   for (std::size_t i = 0; i < stroke.points.size(); ++i) {
     const glm::vec4 q = stroke.points[i];
@@ -45,33 +49,45 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     p.push_back({q.x, q.y, fade, q.w});
     // Nearer strokes wider: (reference depth / depth) ^ width_by_depth.
     const bool by_depth = style.width_by_depth > 0.0f && q.z > 0.0f && style.depth_reference > 0.0f;
-    width_factor.push_back(
+    sp.width_factor.push_back(
         by_depth ? std::clamp(std::pow(style.depth_reference / q.z, style.width_by_depth), 0.25f, 4.0f)
                  : 1.0f);
   }
   // A closed stroke may come back to its first point's position (a contour through a vertex where g is 0).
   while (stroke.closed && p.size() > 1 && glm::length(glm::vec2(p.front()) - glm::vec2(p.back())) <= 1e-3f)
-    p.pop_back(), width_factor.pop_back();
-  const bool closed = stroke.closed && p.size() >= 3;
+    p.pop_back(), sp.width_factor.pop_back();
+  sp.closed = stroke.closed && p.size() >= 3;
+  // Width by curvature: thinner where the stroke turns tightly on screen, as a brush does. The turning
+  // angle at a point over the mean length of its two segments is the curvature (1 / pixels).
+  const std::size_t n = p.size();
+  if (style.width_by_curvature > 0.0f && n >= 2)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool inner = sp.closed || (i > 0 && i + 1 < n);
+      if (!inner) continue;
+      const glm::vec2 a(p[i > 0 ? i - 1 : n - 1]), b(p[i]), c(p[i + 1 < n ? i + 1 : 0]);
+      const float la = glm::length(b - a), lc = glm::length(c - b);
+      const float cosine = glm::dot(b - a, c - b) / (la * lc);
+      const float curvature = std::acos(std::clamp(cosine, -1.0f, 1.0f)) / (0.5f * (la + lc));
+      sp.width_factor[i] *=
+          std::max(0.25f, 1.0f / (1.0f + style.width_by_curvature * kCurvatureRadius * curvature));
+    }
+  return sp;
+}
+
+}  // namespace
+
+std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
+                                std::vector<StripVertex>& out) {
+  const StripPoints points = strip_points(stroke, style);
+  const std::vector<glm::vec4>& p = points.p;
+  const std::vector<float>& width_factor = points.width_factor;
+  const bool closed = points.closed;
   if (p.size() < 2) return 0;
   const std::size_t n = p.size();
   std::vector<float> arc(n, 0.0f);
   for (std::size_t i = 1; i < n; ++i)
     arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
   const float total = arc.back();
-  // Width by curvature: thinner where the stroke turns tightly on screen, as a brush does. The turning
-  // angle at a point over the mean length of its two segments is the curvature (1 / pixels).
-  if (style.width_by_curvature > 0.0f)
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool inner = closed || (i > 0 && i + 1 < n);
-      if (!inner) continue;
-      const glm::vec2 a(p[i > 0 ? i - 1 : n - 1]), b(p[i]), c(p[i + 1 < n ? i + 1 : 0]);
-      const float la = glm::length(b - a), lc = glm::length(c - b);
-      const float cosine = glm::dot(b - a, c - b) / (la * lc);
-      const float curvature = std::acos(std::clamp(cosine, -1.0f, 1.0f)) / (0.5f * (la + lc));
-      width_factor[i] *=
-          std::max(0.25f, 1.0f / (1.0f + style.width_by_curvature * kCurvatureRadius * curvature));
-    }
   auto direction = [&](std::size_t a, std::size_t b) {
     return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
   };
