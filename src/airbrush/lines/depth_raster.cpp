@@ -72,6 +72,86 @@ void raster_triangle(const Corner& a, const Corner& b, const Corner& c, int row_
   }
 }
 
+// The screen of a width x height raster cut into bands of kBandRows rows.
+struct Screen {
+  int width, height, bands;
+  Screen(int w, int h) : width(w), height(h), bands((h + kBandRows - 1) / kBandRows) {}
+  // The pixel corner of a clip-space point in front of the near plane, with eye depth `depth`.
+  Corner corner(const glm::vec4& p, float depth) const {
+    const float inv_w = 1.0f / p.w;
+    return Corner{(p.x * inv_w * 0.5f + 0.5f) * float(width), (0.5f - p.y * inv_w * 0.5f) * float(height),
+                  inv_w, depth * inv_w};
+  }
+  // The bands of rows a triangle with corners at these heights may cover (none when y < x).
+  glm::ivec2 bands_of(float y0, float y1, float y2) const {
+    const float min_y = std::min({y0, y1, y2}), max_y = std::max({y0, y1, y2});
+    if (!(max_y >= 0.0f && min_y <= float(height))) return glm::ivec2(0, -1);  // off screen, or not a number
+    return glm::ivec2(std::max(0, int(min_y) / kBandRows), std::min(bands - 1, int(max_y) / kBandRows));
+  }
+};
+
+// A triangle made by clipping a face at the near plane.
+struct ClippedTriangle {
+  Corner c[3];
+  glm::ivec2 bands;
+  std::uint32_t part;
+};
+
+// The faces that cross the near plane, clipped into triangles in front of it (a quad becomes two), in face
+// order; those on screen only.
+std::vector<ClippedTriangle> clipped_at_near(const std::vector<glm::uvec3>& triangles,
+                                             const std::vector<std::uint8_t>& crosses_near,
+                                             const std::vector<glm::vec4>& clip,
+                                             const std::vector<float>& eye_depth, const Screen& screen,
+                                             const std::vector<std::uint32_t>* face_part) {
+  std::vector<ClippedTriangle> out;
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    if (!crosses_near[f]) continue;
+    const glm::uvec3 t = triangles[f];
+    const std::array<glm::vec4, 3> in{clip[t.x], clip[t.y], clip[t.z]};
+    const std::array<float, 3> depth{eye_depth[t.x], eye_depth[t.y], eye_depth[t.z]};
+    glm::vec4 poly[4];
+    float poly_depth[4];
+    const int n = clip_near(in, depth, poly, poly_depth);
+    for (int k = 2; k < n; ++k) {
+      ClippedTriangle e{{screen.corner(poly[0], poly_depth[0]), screen.corner(poly[k - 1], poly_depth[k - 1]),
+                         screen.corner(poly[k], poly_depth[k])},
+                        {},
+                        face_part ? (*face_part)[f] + 1 : 0u};
+      e.bands = screen.bands_of(e.c[0].y, e.c[1].y, e.c[2].y);
+      if (e.bands.y >= e.bands.x) out.push_back(e);
+    }
+  }
+  return out;
+}
+
+// Each band's triangles: the faces (by index), then the clipped triangles (numbered from the face count),
+// band b's in members[start[b] .. start[b + 1]).
+struct BandLists {
+  std::vector<std::uint32_t> start, members;
+};
+
+BandLists band_lists(const std::vector<glm::ivec2>& face_bands, const std::vector<ClippedTriangle>& clipped,
+                     int bands) {
+  BandLists l;
+  l.start.assign(bands + 1, 0);
+  auto count = [&](const glm::ivec2& r) {
+    for (int b = r.x; b <= r.y; ++b) ++l.start[b + 1];
+  };
+  for (const glm::ivec2& r : face_bands) count(r);
+  for (const ClippedTriangle& e : clipped) count(e.bands);
+  for (int b = 0; b < bands; ++b) l.start[b + 1] += l.start[b];
+  l.members.resize(l.start[bands]);
+  std::vector<std::uint32_t> fill(l.start.begin(), l.start.end() - 1);
+  const std::size_t nf = face_bands.size();
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int b = face_bands[f].x; b <= face_bands[f].y; ++b) l.members[fill[b]++] = std::uint32_t(f);
+  for (std::size_t i = 0; i < clipped.size(); ++i)
+    for (int b = clipped[i].bands.x; b <= clipped[i].bands.y; ++b)
+      l.members[fill[b]++] = std::uint32_t(nf + i);
+  return l;
+}
+
 }  // namespace
 
 void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
@@ -85,92 +165,48 @@ void rasterize_depth(const std::vector<glm::vec3>& positions, const std::vector<
     out.part.clear();
   const auto part_of = [&](std::size_t f) { return face_part ? (*face_part)[f] + 1 : 0u; };
   if (width <= 0 || height <= 0) return;
+  const Screen screen(width, height);
   // Every vertex once: its clip position, eye depth and, in front of the near plane, its screen corner.
   const std::size_t nv = positions.size(), nf = triangles.size();
   std::vector<glm::vec4> clip(nv);
   std::vector<float> eye_depth(nv);
   std::vector<Corner> corner(nv);
-  auto to_corner = [&](const glm::vec4& p, float depth) {
-    const float inv_w = 1.0f / p.w;
-    return Corner{(p.x * inv_w * 0.5f + 0.5f) * float(width), (0.5f - p.y * inv_w * 0.5f) * float(height),
-                  inv_w, depth * inv_w};
-  };
   parallel_for_ranges(std::size_t{0}, nv, 1 << 14, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
       const glm::vec4 e = view * glm::vec4(positions[v], 1.0f);
       eye_depth[v] = -e.z;
       clip[v] = projection * e;
-      corner[v] = to_corner(clip[v], eye_depth[v]);
+      corner[v] = screen.corner(clip[v], eye_depth[v]);
     }
   });
   auto in_front = [&](std::uint32_t v) { return clip[v].z + clip[v].w >= 0.0f && clip[v].w > 0.0f; };
-  // The bands of rows each face may cover (none when last < first); faces that cross the near plane are
-  // clipped into `extra` triangles instead (a quad becomes two).
-  const int bands = (height + kBandRows - 1) / kBandRows;
-  auto band_range = [&](float y0, float y1, float y2, glm::ivec2& range) {
-    const float min_y = std::min({y0, y1, y2}), max_y = std::max({y0, y1, y2});
-    range = glm::ivec2(0, -1);
-    if (!(max_y >= 0.0f && min_y <= float(height))) return;  // off screen, or not a number
-    range = glm::ivec2(std::max(0, int(min_y) / kBandRows), std::min(bands - 1, int(max_y) / kBandRows));
-  };
+  // The bands of rows each face may cover; faces that cross the near plane are clipped instead.
   std::vector<glm::ivec2> face_bands(nf);
   std::vector<std::uint8_t> crosses_near(nf, 0);
   parallel_for_ranges(std::size_t{0}, nf, 1 << 14, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const glm::uvec3 t = triangles[f];
       if (in_front(t.x) && in_front(t.y) && in_front(t.z)) {
-        band_range(corner[t.x].y, corner[t.y].y, corner[t.z].y, face_bands[f]);
+        face_bands[f] = screen.bands_of(corner[t.x].y, corner[t.y].y, corner[t.z].y);
       } else {
         face_bands[f] = glm::ivec2(0, -1);
         crosses_near[f] = 1;
       }
     }
   });
-  struct Extra {
-    Corner c[3];
-    glm::ivec2 bands;
-    std::uint32_t part;
-  };
-  std::vector<Extra> extra;
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (!crosses_near[f]) continue;
-    const glm::uvec3 t = triangles[f];
-    const std::array<glm::vec4, 3> in{clip[t.x], clip[t.y], clip[t.z]};
-    const std::array<float, 3> depth{eye_depth[t.x], eye_depth[t.y], eye_depth[t.z]};
-    glm::vec4 poly[4];
-    float poly_depth[4];
-    const int n = clip_near(in, depth, poly, poly_depth);
-    for (int k = 2; k < n; ++k) {
-      Extra e{{to_corner(poly[0], poly_depth[0]), to_corner(poly[k - 1], poly_depth[k - 1]),
-               to_corner(poly[k], poly_depth[k])},
-              {},
-              part_of(f)};
-      band_range(e.c[0].y, e.c[1].y, e.c[2].y, e.bands);
-      if (e.bands.y >= e.bands.x) extra.push_back(e);
-    }
-  }
-  // Each band's faces (then its extra triangles, numbered from nf), so that a band walks only its own.
-  std::vector<std::uint32_t> start(bands + 1, 0);
-  auto count = [&](const glm::ivec2& r) {
-    for (int b = r.x; b <= r.y; ++b) ++start[b + 1];
-  };
-  for (const glm::ivec2& r : face_bands) count(r);
-  for (const Extra& e : extra) count(e.bands);
-  for (int b = 0; b < bands; ++b) start[b + 1] += start[b];
-  std::vector<std::uint32_t> members(start[bands]), fill(start.begin(), start.end() - 1);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int b = face_bands[f].x; b <= face_bands[f].y; ++b) members[fill[b]++] = std::uint32_t(f);
-  for (std::size_t i = 0; i < extra.size(); ++i)
-    for (int b = extra[i].bands.x; b <= extra[i].bands.y; ++b) members[fill[b]++] = std::uint32_t(nf + i);
-  parallel_for(0, bands, [&](int band) {
+  const std::vector<ClippedTriangle> clipped =
+      clipped_at_near(triangles, crosses_near, clip, eye_depth, screen, face_part);
+  // Each band walks only its own triangles.
+  const BandLists lists = band_lists(face_bands, clipped, screen.bands);
+  parallel_for(0, screen.bands, [&](int band) {
     const int row_begin = band * kBandRows, row_end = std::min(height, row_begin + kBandRows);
-    for (std::uint32_t k = start[band]; k < start[band + 1]; ++k) {
-      const std::uint32_t m = members[k];
+    for (std::uint32_t k = lists.start[band]; k < lists.start[band + 1]; ++k) {
+      const std::uint32_t m = lists.members[k];
       if (m < nf) {
         const glm::uvec3 t = triangles[m];
         raster_triangle(corner[t.x], corner[t.y], corner[t.z], row_begin, row_end, part_of(m), out);
       } else {
-        const Extra& e = extra[m - nf];
+        const ClippedTriangle& e = clipped[m - nf];
         raster_triangle(e.c[0], e.c[1], e.c[2], row_begin, row_end, e.part, out);
       }
     }
