@@ -115,31 +115,54 @@ class BodyReader {
   std::size_t pos_ = 0;
 };
 
-}  // namespace
+// A PLY header: the body's format, its elements and where the body starts.
+struct PlyHeader {
+  Format format = Format::ascii;
+  std::vector<Element> elements;
+  std::size_t body_start = 0;
+};
 
-Mesh read_ply(std::string_view bytes, const std::string& where) {
+// A property line's type and name ("property float x", "property list uchar int vertex_indices").
+Property read_property(TextScanner& header, const std::string& where) {
+  Property p;
+  auto type = header.next_word().value_or("");
+  if (type == "list") {
+    p.is_list = true;
+    auto ct = parse_scalar(header.next_word().value_or(""));
+    auto it = parse_scalar(header.next_word().value_or(""));
+    if (!ct || !it) throw Error(where, "bad PLY list property type");
+    p.count_type = *ct;
+    p.type = *it;
+  } else {
+    auto t = parse_scalar(type);
+    if (!t) throw Error(where, "unknown PLY property type '" + std::string(type) + "'");
+    p.type = *t;
+  }
+  p.name = std::string(header.next_word().value_or(""));
+  return p;
+}
+
+PlyHeader read_header(std::string_view bytes, const std::string& where) {
   const std::size_t header_end = bytes.find("end_header");
   if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos)
     throw Error(where, "not a PLY file (no 'ply' magic or no end_header)");
-  std::size_t body_start = bytes.find('\n', header_end);
-  if (body_start == std::string_view::npos) throw Error(where, "file is truncated after end_header");
-  ++body_start;
-
+  PlyHeader h;
+  h.body_start = bytes.find('\n', header_end);
+  if (h.body_start == std::string_view::npos) throw Error(where, "file is truncated after end_header");
+  ++h.body_start;
   TextScanner header(bytes.substr(3, header_end - 3), where);
-  Format format = Format::ascii;
   bool have_format = false;
-  std::vector<Element> elements;
   while (auto word = header.next_word()) {
     if (*word == "comment" || *word == "obj_info") {
       header.skip_line();
     } else if (*word == "format") {
       const auto f = header.next_word().value_or("");
       if (f == "ascii")
-        format = Format::ascii;
+        h.format = Format::ascii;
       else if (f == "binary_little_endian")
-        format = Format::binary_le;
+        h.format = Format::binary_le;
       else if (f == "binary_big_endian")
-        format = Format::binary_be;
+        h.format = Format::binary_be;
       else
         throw Error(where, "unknown PLY format '" + std::string(f) + "'");
       header.skip_line();
@@ -152,120 +175,134 @@ Mesh read_ply(std::string_view bytes, const std::string& where) {
         throw Error(where, "element '" + e.name + "' has an impossible count (a whole number up to " +
                                std::to_string(kMaxMeshElements) + ")");
       e.count = static_cast<std::size_t>(count);
-      elements.push_back(std::move(e));
+      h.elements.push_back(std::move(e));
     } else if (*word == "property") {
-      if (elements.empty()) throw Error(where, "PLY property before any element");
-      Property p;
-      auto type = header.next_word().value_or("");
-      if (type == "list") {
-        p.is_list = true;
-        auto ct = parse_scalar(header.next_word().value_or(""));
-        auto it = parse_scalar(header.next_word().value_or(""));
-        if (!ct || !it) throw Error(where, "bad PLY list property type");
-        p.count_type = *ct;
-        p.type = *it;
-      } else {
-        auto t = parse_scalar(type);
-        if (!t) throw Error(where, "unknown PLY property type '" + std::string(type) + "'");
-        p.type = *t;
-      }
-      p.name = std::string(header.next_word().value_or(""));
-      elements.back().properties.push_back(std::move(p));
+      if (h.elements.empty()) throw Error(where, "PLY property before any element");
+      h.elements.back().properties.push_back(read_property(header, where));
     } else {
       throw Error(where, "unexpected PLY header keyword '" + std::string(*word) + "'");
     }
   }
   if (!have_format) throw Error(where, "PLY header has no format line");
+  return h;
+}
 
-  // Refuse counts the body cannot possibly hold before allocating anything for them.
-  // A binary record takes at least the sum of its scalar sizes, an ASCII one at least two bytes a property.
-  const std::size_t body_size = bytes.size() - body_start;
+// Refuses counts the body cannot possibly hold, before anything is allocated for them: a binary record takes
+// at least the sum of its scalar sizes, an ASCII one at least two bytes a property.
+void check_counts_fit(const PlyHeader& h, std::size_t body_size, const std::string& where) {
   std::size_t min_body = 0;
-  for (const Element& e : elements) {
+  for (const Element& e : h.elements) {
     std::size_t min_record = 0;
     for (const Property& p : e.properties)
-      min_record += format == Format::ascii ? 2 : scalar_size(p.is_list ? p.count_type : p.type);
+      min_record += h.format == Format::ascii ? 2 : scalar_size(p.is_list ? p.count_type : p.type);
     if (min_record > 0 && e.count > (body_size - std::min(min_body, body_size)) / min_record + 1)
       throw Error(where, "file is truncated: element '" + e.name + "' claims " + std::to_string(e.count) +
                              " records");
     min_body += e.count * min_record;
   }
+}
 
+// A list's count, checked to be a whole number up to a million; `error` says which list (made only when the
+// count is bad, so that a million faces cost no strings).
+template <class ErrorText>
+std::size_t list_count(BodyReader& body, const Property& p, const char* what, ErrorText&& error,
+                       const std::string& where) {
+  const double count = body.read(p.count_type, what);
+  if (!is_whole_in(count, 1.0e6)) throw Error(where, error());
+  return static_cast<std::size_t>(count);
+}
+
+void read_vertices(const Element& e, BodyReader& body, Mesh& mesh, const std::string& where) {
+  int ix = -1, iy = -1, iz = -1;
+  for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+    const auto& n = e.properties[i].name;
+    if (n == "x") ix = i;
+    if (n == "y") iy = i;
+    if (n == "z") iz = i;
+  }
+  if (ix < 0 || iy < 0 || iz < 0) throw Error(where, "PLY vertex element lacks x, y or z");
+  mesh.positions.resize(e.count);
+  for (std::size_t v = 0; v < e.count; ++v) {
+    float xyz[3] = {0, 0, 0};
+    for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+      const Property& p = e.properties[i];
+      if (p.is_list) {
+        const std::size_t n = list_count(
+            body, p, "a vertex list", [&] { return "vertex " + std::to_string(v) + " has a bad list count"; },
+            where);
+        for (std::size_t k = 0; k < n; ++k) body.read(p.type, "a vertex list");
+        continue;
+      }
+      const double value = body.read(p.type, "vertex data");
+      if (i == ix) xyz[0] = static_cast<float>(value);
+      if (i == iy) xyz[1] = static_cast<float>(value);
+      if (i == iz) xyz[2] = static_cast<float>(value);
+    }
+    mesh.positions[v] = {xyz[0], xyz[1], xyz[2]};
+  }
+}
+
+void read_faces(const Element& e, BodyReader& body, Mesh& mesh, const std::string& where) {
+  const std::size_t nv = mesh.positions.size();
+  mesh.triangles.reserve(e.count);
+  std::vector<std::uint32_t> poly;
+  for (std::size_t f = 0; f < e.count; ++f) {
+    for (const Property& p : e.properties) {
+      if (!p.is_list) {
+        body.read(p.type, "face data");
+        continue;
+      }
+      const std::size_t n = list_count(
+          body, p, "a face", [&] { return "face " + std::to_string(f) + " has a bad vertex count"; }, where);
+      const bool is_index = p.name == "vertex_indices" || p.name == "vertex_index";
+      poly.clear();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double idx = body.read(p.type, "a face");
+        if (!is_index) continue;
+        if (!is_whole_in(idx, static_cast<double>(nv) - 1))
+          throw Error(where, "face " + std::to_string(f) + " has an out-of-range vertex index");
+        poly.push_back(static_cast<std::uint32_t>(idx));
+      }
+      if (!is_index) continue;
+      if (poly.size() < 3) {
+        ++mesh.skipped_primitives;
+        continue;
+      }
+      for (std::size_t k = 1; k + 1 < poly.size(); ++k)
+        mesh.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+    }
+  }
+}
+
+void skip_element(const Element& e, BodyReader& body, const std::string& where) {
+  for (std::size_t r = 0; r < e.count; ++r)
+    for (const Property& p : e.properties) {
+      const std::size_t n = p.is_list
+                                ? list_count(
+                                      body, p, e.name.c_str(),
+                                      [&] { return "element '" + e.name + "' has a bad list count"; }, where)
+                                : 1;
+      for (std::size_t k = 0; k < n; ++k) body.read(p.type, e.name.c_str());
+    }
+}
+
+}  // namespace
+
+Mesh read_ply(std::string_view bytes, const std::string& where) {
+  const PlyHeader header = read_header(bytes, where);
+  check_counts_fit(header, bytes.size() - header.body_start, where);
   Mesh mesh;
-  BodyReader body(bytes.substr(body_start), format, where);
+  BodyReader body(bytes.substr(header.body_start), header.format, where);
   bool have_vertices = false;
-  for (const Element& e : elements) {
+  for (const Element& e : header.elements) {
     if (e.name == "vertex") {
-      int ix = -1, iy = -1, iz = -1;
-      for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
-        const auto& n = e.properties[i].name;
-        if (n == "x") ix = i;
-        if (n == "y") iy = i;
-        if (n == "z") iz = i;
-      }
-      if (ix < 0 || iy < 0 || iz < 0) throw Error(where, "PLY vertex element lacks x, y or z");
-      mesh.positions.resize(e.count);
-      for (std::size_t v = 0; v < e.count; ++v) {
-        float xyz[3] = {0, 0, 0};
-        for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
-          const Property& p = e.properties[i];
-          if (p.is_list) {
-            const double count = body.read(p.count_type, "a vertex list");
-            if (!is_whole_in(count, 1.0e6))
-              throw Error(where, "vertex " + std::to_string(v) + " has a bad list count");
-            const auto n = static_cast<std::size_t>(count);
-            for (std::size_t k = 0; k < n; ++k) body.read(p.type, "a vertex list");
-            continue;
-          }
-          const double value = body.read(p.type, "vertex data");
-          if (i == ix) xyz[0] = static_cast<float>(value);
-          if (i == iy) xyz[1] = static_cast<float>(value);
-          if (i == iz) xyz[2] = static_cast<float>(value);
-        }
-        mesh.positions[v] = {xyz[0], xyz[1], xyz[2]};
-      }
+      read_vertices(e, body, mesh, where);
       have_vertices = true;
     } else if (e.name == "face") {
       if (!have_vertices) throw Error(where, "PLY faces come before vertices");
-      const std::size_t nv = mesh.positions.size();
-      mesh.triangles.reserve(e.count);
-      std::vector<std::uint32_t> poly;
-      for (std::size_t f = 0; f < e.count; ++f) {
-        for (const Property& p : e.properties) {
-          if (!p.is_list) {
-            body.read(p.type, "face data");
-            continue;
-          }
-          const double count = body.read(p.count_type, "a face");
-          if (!is_whole_in(count, 1.0e6))
-            throw Error(where, "face " + std::to_string(f) + " has a bad vertex count");
-          const auto n = static_cast<std::size_t>(count);
-          const bool is_index = p.name == "vertex_indices" || p.name == "vertex_index";
-          poly.clear();
-          for (std::size_t k = 0; k < n; ++k) {
-            const double idx = body.read(p.type, "a face");
-            if (!is_index) continue;
-            if (!is_whole_in(idx, static_cast<double>(nv) - 1))
-              throw Error(where, "face " + std::to_string(f) + " has an out-of-range vertex index");
-            poly.push_back(static_cast<std::uint32_t>(idx));
-          }
-          if (!is_index) continue;
-          if (poly.size() < 3) {
-            ++mesh.skipped_primitives;
-            continue;
-          }
-          for (std::size_t k = 1; k + 1 < poly.size(); ++k)
-            mesh.triangles.push_back({poly[0], poly[k], poly[k + 1]});
-        }
-      }
+      read_faces(e, body, mesh, where);
     } else {
-      for (std::size_t r = 0; r < e.count; ++r)
-        for (const Property& p : e.properties) {
-          const double count = p.is_list ? body.read(p.count_type, e.name.c_str()) : 1.0;
-          if (!is_whole_in(count, 1.0e6)) throw Error(where, "element '" + e.name + "' has a bad list count");
-          const auto n = static_cast<std::size_t>(count);
-          for (std::size_t k = 0; k < n; ++k) body.read(p.type, e.name.c_str());
-        }
+      skip_element(e, body, where);
     }
   }
   if (!have_vertices) throw Error(where, "PLY file has no vertex element");
