@@ -322,32 +322,82 @@ void update_geometry(MeshTopology& t) {
   });
 }
 
+namespace {
+
+// Each part a surface of its own: a vertex two parts share becomes one for each, so no edge (and no crease
+// or contour) runs from one part into another. Fills `positions` and `vertex_part` with the copies and
+// rewrites `triangles` to them.
+void split_parts(const Mesh& mesh, const std::vector<MeshPart>& parts, std::vector<glm::vec3>& positions,
+                 std::vector<std::uint32_t>& vertex_part, std::vector<glm::uvec3>& triangles) {
+  triangles = mesh.triangles;
+  std::vector<std::uint32_t> copy_of(mesh.positions.size()), stamp(mesh.positions.size(), 0);
+  for (std::uint32_t p = 0; p < parts.size(); ++p)
+    for (std::uint32_t f = parts[p].first_face; f < parts[p].end_face(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = triangles[f][k];
+        if (stamp[v] != p + 1) {
+          stamp[v] = p + 1, copy_of[v] = static_cast<std::uint32_t>(positions.size());
+          positions.push_back(mesh.positions[v]);
+          vertex_part.push_back(p);
+        }
+        triangles[f][k] = copy_of[v];
+      }
+}
+
+// Closed components (no boundary or non-manifold edge) are turned so that they enclose positive volume;
+// `flip` (faces to turn so that each component is consistent) gains those turns, and every face it marks is
+// turned.
+void orient_closed_outwards(MeshTopology& t, std::vector<std::uint8_t>& flip, bool keep_orientation) {
+  std::vector<std::uint8_t> open(t.component_count, 0);
+  for (std::size_t e = 0; e < t.edge_count(); ++e)
+    if (t.edge_faces[e].y >= kNonmanifoldEdge) open[t.face_component[t.edge_faces[e].x]] = 1;
+  t.closed_component_count = std::count(open.begin(), open.end(), 0);
+  if (keep_orientation) return;
+  std::vector<double> volume(t.component_count, 0.0);
+  for (std::size_t f = 0; f < t.face_count(); ++f) {
+    const glm::dvec3 a(t.positions[t.triangles[f].x]), b(t.positions[t.triangles[f].y]),
+        c(t.positions[t.triangles[f].z]);
+    const double v = glm::dot(a, glm::cross(b, c));
+    volume[t.face_component[f]] += flip[f] ? -v : v;
+  }
+  for (std::size_t f = 0; f < t.face_count(); ++f)
+    if (!open[t.face_component[f]] && volume[t.face_component[f]] < 0) flip[f] ^= 1;
+  for (std::size_t f = 0; f < t.face_count(); ++f)
+    if (flip[f]) {
+      std::swap(t.triangles[f].y, t.triangles[f].z);
+      ++t.flipped_faces;
+    }
+}
+
+// Each vertex's part, and each part's radius about the centre of its bounding box.
+void find_part_extents(MeshTopology& t) {
+  t.vertex_part.assign(t.vertex_count(), 0);
+  std::vector<Bounds> box(t.parts.size(), Bounds{glm::vec3(1e30f), glm::vec3(-1e30f)});
+  for (std::uint32_t p = 0; p < t.parts.size(); ++p)
+    for (std::uint32_t f = t.parts[p].first_face; f < t.parts[p].end_face(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = t.triangles[f][k];
+        t.vertex_part[v] = p;
+        box[p].min = glm::min(box[p].min, t.positions[v]), box[p].max = glm::max(box[p].max, t.positions[v]);
+      }
+  t.part_radius.assign(t.parts.size(), 0.0f);
+  for (std::uint32_t v = 0; v < t.vertex_count(); ++v) {
+    const std::uint32_t p = t.vertex_part[v];
+    t.part_radius[p] = std::max(t.part_radius[p], glm::length(t.positions[v] - box[p].center()));
+  }
+}
+
+}  // namespace
+
 MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
   MeshTopology t;
   t.source_triangles = mesh.triangles.size();
   t.parts = parts_of(mesh, part_stem(mesh.source));
-  // Each part is a surface of its own: a vertex two parts share becomes one for each, so no edge (and no
-  // crease or contour) runs from one part into another.
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> vertex_part;
   std::vector<glm::uvec3> split_triangles;
-  if (t.parts.size() > 1) {
-    split_triangles = mesh.triangles;
-    std::vector<glm::uvec3>& triangles = split_triangles;
-    std::vector<std::uint32_t> copy_of(mesh.positions.size()), stamp(mesh.positions.size(), 0);
-    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
-      for (std::uint32_t f = t.parts[p].first_face; f < t.parts[p].end_face(); ++f)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t v = triangles[f][k];
-          if (stamp[v] != p + 1) {
-            stamp[v] = p + 1, copy_of[v] = static_cast<std::uint32_t>(positions.size());
-            positions.push_back(mesh.positions[v]);
-            vertex_part.push_back(p);
-          }
-          triangles[f][k] = copy_of[v];
-        }
-  }
   const bool split = t.parts.size() > 1;
+  if (split) split_parts(mesh, t.parts, positions, vertex_part, split_triangles);
   const std::vector<glm::uvec3>& triangles = split ? split_triangles : mesh.triangles;
   const std::vector<std::uint32_t> remap =
       weld_by_position(split ? positions : mesh.positions, vertex_part, t.positions);
@@ -370,48 +420,9 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
   std::vector<std::uint8_t> forward;
   build_edges(t, forward);
   std::vector<std::uint8_t> flip = orient(t, forward, options.keep_orientation);
-
-  // Closed components (no boundary or non-manifold edge) are turned so that they enclose positive volume.
-  std::vector<std::uint8_t> open(t.component_count, 0);
-  for (std::size_t e = 0; e < t.edge_count(); ++e)
-    if (t.edge_faces[e].y >= kNonmanifoldEdge) open[t.face_component[t.edge_faces[e].x]] = 1;
-  t.closed_component_count = std::count(open.begin(), open.end(), 0);
-  if (!options.keep_orientation) {
-    std::vector<double> volume(t.component_count, 0.0);
-    for (std::size_t f = 0; f < t.face_count(); ++f) {
-      const glm::dvec3 a(t.positions[t.triangles[f].x]), b(t.positions[t.triangles[f].y]),
-          c(t.positions[t.triangles[f].z]);
-      const double v = glm::dot(a, glm::cross(b, c));
-      volume[t.face_component[f]] += flip[f] ? -v : v;
-    }
-    for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (!open[t.face_component[f]] && volume[t.face_component[f]] < 0) flip[f] ^= 1;
-    for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (flip[f]) {
-        std::swap(t.triangles[f].y, t.triangles[f].z);
-        ++t.flipped_faces;
-      }
-  }
-
-  if (t.parts.size() > 1) {
-    t.vertex_part.assign(t.vertex_count(), 0);
-    std::vector<Bounds> box(t.parts.size(), Bounds{glm::vec3(1e30f), glm::vec3(-1e30f)});
-    for (std::uint32_t p = 0; p < t.parts.size(); ++p)
-      for (std::uint32_t f = t.parts[p].first_face; f < t.parts[p].end_face(); ++f)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t v = t.triangles[f][k];
-          t.vertex_part[v] = p;
-          box[p].min = glm::min(box[p].min, t.positions[v]),
-          box[p].max = glm::max(box[p].max, t.positions[v]);
-        }
-    t.part_radius.assign(t.parts.size(), 0.0f);
-    for (std::uint32_t v = 0; v < t.vertex_count(); ++v) {
-      const std::uint32_t p = t.vertex_part[v];
-      t.part_radius[p] = std::max(t.part_radius[p], glm::length(t.positions[v] - box[p].center()));
-    }
-  }
+  orient_closed_outwards(t, flip, options.keep_orientation);
+  if (split) find_part_extents(t);
   update_geometry(t);
   return t;
 }
-
 }  // namespace airbrush
