@@ -115,6 +115,77 @@ FaceFrame face_frame(const MeshTopology& t, std::size_t f) {
   return ff;
 }
 
+// The face's second fundamental form in its frame, fitted to the change of the corners' normals along its
+// edges (Rusinkiewicz 2004), or zero where the fit is singular.
+Tensor2 second_fundamental_form(const MeshTopology& t, const glm::uvec3& tri, const FaceFrame& ff) {
+  const vec3 n[3] = {t.vertex_normals[tri.x], t.vertex_normals[tri.y], t.vertex_normals[tri.z]};
+  std::array<std::array<double, 3>, 3> m{};
+  std::array<double, 3> r{};
+  for (int i = 0; i < 3; ++i) {
+    const vec3 dn = n[(i + 2) % 3] - n[(i + 1) % 3];  // along e[i], from corner i+1 to corner i+2
+    const double eu = glm::dot(ff.e[i], ff.u), ev = glm::dot(ff.e[i], ff.v);
+    const double nu = glm::dot(dn, ff.u), nvv = glm::dot(dn, ff.v);
+    // a eu + b ev = nu; b eu + c ev = nv
+    m[0][0] += eu * eu, m[0][1] += eu * ev, m[1][1] += ev * ev + eu * eu, m[1][2] += eu * ev,
+        m[2][2] += ev * ev;
+    r[0] += eu * nu, r[1] += ev * nu + eu * nvv, r[2] += ev * nvv;
+  }
+  m[1][0] = m[0][1], m[2][1] = m[1][2];
+  std::array<double, 3> x{};
+  Tensor2 ii;
+  if (solve<3>(m, r, x)) ii = {float(x[0]), float(x[1]), float(x[2])};
+  return ii;
+}
+
+// The derivative of the curvature tensor over the face (C111, C112, C122, C222 in its frame), fitted to the
+// change of the vertices' principal tensors along its edges; zero where the fit is singular.
+glm::vec4 curvature_derivative(const glm::uvec3& tri, const FaceFrame& ff, const MeshCurvature& out) {
+  Tensor2 ii[3];  // each vertex's tensor in the face frame
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t vtx = tri[k];
+    vec3 u = out.dir1[vtx], v = out.dir2[vtx];
+    rotate_frame(u, v, ff.n);
+    ii[k] = reframe(Tensor2{out.k1[vtx], 0.0f, out.k2[vtx]}, u, v, ff.u, ff.v);
+  }
+  std::array<std::array<double, 4>, 4> m{};
+  std::array<double, 4> r{};
+  for (int i = 0; i < 3; ++i) {
+    const Tensor2 &from = ii[(i + 1) % 3], &to = ii[(i + 2) % 3];
+    const double du = to.a - from.a, duv = to.b - from.b, dv = to.c - from.c;
+    const double eu = glm::dot(ff.e[i], ff.u), ev = glm::dot(ff.e[i], ff.v);
+    // C111 eu + C112 ev = du; C112 eu + C122 ev = duv; C122 eu + C222 ev = dv
+    m[0][0] += eu * eu, m[0][1] += eu * ev;
+    m[1][1] += ev * ev + eu * eu, m[1][2] += eu * ev;
+    m[2][2] += ev * ev + eu * eu, m[2][3] += eu * ev;
+    m[3][3] += ev * ev;
+    r[0] += eu * du, r[1] += ev * du + eu * duv, r[2] += ev * duv + eu * dv, r[3] += ev * dv;
+  }
+  m[1][0] = m[0][1], m[2][1] = m[1][2], m[3][2] = m[2][3];
+  std::array<double, 4> x{};
+  glm::vec4 c(0.0f);
+  if (solve<4>(m, r, x)) c = glm::vec4(float(x[0]), float(x[1]), float(x[2]), float(x[3]));
+  return c;
+}
+
+// Vertex i's principal curvatures (k1 >= k2) and directions from its summed tensor `s` (weight, a, b, c in
+// the frame fu, fv about normal n).
+void principal_curvatures(const glm::vec4& s, const vec3& n, const vec3& fu, const vec3& fv,
+                          MeshCurvature& out, std::size_t i) {
+  const float a = s.y / s.x, b = s.z / s.x, c = s.w / s.x;
+  const float mean = 0.5f * (a + c), h = std::sqrt(0.25f * (a - c) * (a - c) + b * b);
+  out.k1[i] = mean + h, out.k2[i] = mean - h;
+  // The eigenvector of the larger eigenvalue: (b, k1 - a) or (k1 - c, b).
+  float x = b, y = out.k1[i] - a;
+  if (std::abs(a - out.k1[i]) < std::abs(c - out.k1[i])) x = out.k1[i] - c, y = b;
+  const float len = std::hypot(x, y);
+  if (len > 1e-12f)
+    x /= len, y /= len;
+  else
+    x = 1.0f, y = 0.0f;
+  out.dir1[i] = glm::normalize(x * fu + y * fv);
+  out.dir2[i] = glm::cross(n, out.dir1[i]);
+}
+
 }  // namespace
 
 std::size_t MeshCurvature::memory_bytes() const {
@@ -146,22 +217,7 @@ MeshCurvature estimate_curvature(const MeshTopology& t) {
       const glm::uvec3 tri = t.triangles[f];
       const FaceFrame ff = face_frame(t, f);
       areas[f] = corner_areas(t.positions[tri.x], t.positions[tri.y], t.positions[tri.z]);
-      const vec3 n[3] = {t.vertex_normals[tri.x], t.vertex_normals[tri.y], t.vertex_normals[tri.z]};
-      std::array<std::array<double, 3>, 3> m{};
-      std::array<double, 3> r{};
-      for (int i = 0; i < 3; ++i) {
-        const vec3 dn = n[(i + 2) % 3] - n[(i + 1) % 3];  // along e[i], from corner i+1 to corner i+2
-        const double eu = glm::dot(ff.e[i], ff.u), ev = glm::dot(ff.e[i], ff.v);
-        const double nu = glm::dot(dn, ff.u), nvv = glm::dot(dn, ff.v);
-        // a eu + b ev = nu; b eu + c ev = nv
-        m[0][0] += eu * eu, m[0][1] += eu * ev, m[1][1] += ev * ev + eu * eu, m[1][2] += eu * ev,
-            m[2][2] += ev * ev;
-        r[0] += eu * nu, r[1] += ev * nu + eu * nvv, r[2] += ev * nvv;
-      }
-      m[1][0] = m[0][1], m[2][1] = m[1][2];
-      std::array<double, 3> x{};
-      Tensor2 ii;
-      if (solve<3>(m, r, x)) ii = {float(x[0]), float(x[1]), float(x[2])};
+      const Tensor2 ii = second_fundamental_form(t, tri, ff);
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t vtx = tri[k];
         vec3 u = fu[vtx], v = fv[vtx];
@@ -187,19 +243,7 @@ MeshCurvature estimate_curvature(const MeshTopology& t) {
         out.dir1[i] = fu[i], out.dir2[i] = fv[i];
         continue;
       }
-      const float a = s.y / s.x, b = s.z / s.x, c = s.w / s.x;
-      const float mean = 0.5f * (a + c), h = std::sqrt(0.25f * (a - c) * (a - c) + b * b);
-      out.k1[i] = mean + h, out.k2[i] = mean - h;
-      // The eigenvector of the larger eigenvalue: (b, k1 - a) or (k1 - c, b).
-      float x = b, y = out.k1[i] - a;
-      if (std::abs(a - out.k1[i]) < std::abs(c - out.k1[i])) x = out.k1[i] - c, y = b;
-      const float len = std::hypot(x, y);
-      if (len > 1e-12f)
-        x /= len, y /= len;
-      else
-        x = 1.0f, y = 0.0f;
-      out.dir1[i] = glm::normalize(x * fu[i] + y * fv[i]);
-      out.dir2[i] = glm::cross(n, out.dir1[i]);
+      principal_curvatures(s, n, fu[i], fv[i], out, i);
     }
   });
 
@@ -210,30 +254,7 @@ MeshCurvature estimate_curvature(const MeshTopology& t) {
     for (std::size_t f = begin; f < end; ++f) {
       const glm::uvec3 tri = t.triangles[f];
       const FaceFrame ff = face_frame(t, f);
-      Tensor2 ii[3];  // each vertex's tensor in the face frame
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t vtx = tri[k];
-        vec3 u = out.dir1[vtx], v = out.dir2[vtx];
-        rotate_frame(u, v, ff.n);
-        ii[k] = reframe(Tensor2{out.k1[vtx], 0.0f, out.k2[vtx]}, u, v, ff.u, ff.v);
-      }
-      std::array<std::array<double, 4>, 4> m{};
-      std::array<double, 4> r{};
-      for (int i = 0; i < 3; ++i) {
-        const Tensor2 &from = ii[(i + 1) % 3], &to = ii[(i + 2) % 3];
-        const double du = to.a - from.a, duv = to.b - from.b, dv = to.c - from.c;
-        const double eu = glm::dot(ff.e[i], ff.u), ev = glm::dot(ff.e[i], ff.v);
-        // C111 eu + C112 ev = du; C112 eu + C122 ev = duv; C122 eu + C222 ev = dv
-        m[0][0] += eu * eu, m[0][1] += eu * ev;
-        m[1][1] += ev * ev + eu * eu, m[1][2] += eu * ev;
-        m[2][2] += ev * ev + eu * eu, m[2][3] += eu * ev;
-        m[3][3] += ev * ev;
-        r[0] += eu * du, r[1] += ev * du + eu * duv, r[2] += ev * duv + eu * dv, r[3] += ev * dv;
-      }
-      m[1][0] = m[0][1], m[2][1] = m[1][2], m[3][2] = m[2][3];
-      std::array<double, 4> x{};
-      glm::vec4 c(0.0f);
-      if (solve<4>(m, r, x)) c = glm::vec4(float(x[0]), float(x[1]), float(x[2]), float(x[3]));
+      const glm::vec4 c = curvature_derivative(tri, ff, out);
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t vtx = tri[k];
         vec3 u = out.dir1[vtx], v = out.dir2[vtx];
