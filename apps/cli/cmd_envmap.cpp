@@ -116,16 +116,45 @@ std::vector<ColorStop> parse_stops(const std::string& text) {
   return stops;
 }
 
-}  // namespace
+struct PaletteOptions : CommonOptions {
+  std::string cool, mid, warm, stops, preset, highlight;
+  float shininess = -1;
+};
 
-void add_envmap_command(CLI::App& app) {
-  CLI::App* envmap = app.add_subcommand("envmap", "Make a lit-sphere (matcap) shading map");
-  envmap->require_subcommand(1);
+// The palette `envmap palette`'s options ask for (a preset, then three colors or stops, the highlight).
+PaletteParams palette_params(const PaletteOptions& o) {
+  PaletteParams p;
+  if (!o.preset.empty()) p = preset_palette(o.preset, "--preset");
+  const bool three = !o.cool.empty() || !o.mid.empty() || !o.warm.empty();
+  if (three && !o.stops.empty())
+    throw Error("palette", "give either --cool/--mid/--warm or --stops, not both");
+  if (three) {
+    if (o.cool.empty() || o.mid.empty() || o.warm.empty())
+      throw Error("palette", "--cool, --mid and --warm go together");
+    p.stops = {{parse_hex_color(o.cool, "--cool"), 0.0f},
+               {parse_hex_color(o.mid, "--mid"), 0.5f},
+               {parse_hex_color(o.warm, "--warm"), 1.0f}};
+  } else if (!o.stops.empty()) {
+    p.stops = parse_stops(o.stops);
+  } else if (o.preset.empty()) {
+    throw Error("palette", "give --cool/--mid/--warm, --stops or --preset");
+  }
+  if (o.highlight == "none") {
+    p.highlight.reset();
+  } else if (!o.highlight.empty()) {
+    Highlight h = p.highlight.value_or(Highlight{});
+    h.color = parse_hex_color(o.highlight, "--highlight");
+    p.highlight = h;
+  }
+  if (o.shininess > 0) {
+    if (!p.highlight) throw Error("--shininess", "needs a highlight (--highlight HEX)");
+    p.highlight->shininess = o.shininess;
+  }
+  return p;
+}
 
-  struct PaletteOptions : CommonOptions {
-    std::string cool, mid, warm, stops, preset, highlight;
-    float shininess = -1;
-  };
+// envmap palette: a map from cool-to-warm color stops.
+void add_palette_command(CLI::App* envmap) {
   auto pal = std::make_shared<PaletteOptions>();
   CLI::App* palette =
       envmap->add_subcommand("palette", "From cool-to-warm color stops (a multi-color Gooch model)");
@@ -140,38 +169,15 @@ void add_envmap_command(CLI::App& app) {
   add_common(palette, *pal);
   palette->callback([pal] {
     const auto start = std::chrono::steady_clock::now();
-    PaletteParams p;
-    if (!pal->preset.empty()) p = preset_palette(pal->preset, "--preset");
-    const bool three = !pal->cool.empty() || !pal->mid.empty() || !pal->warm.empty();
-    if (three && !pal->stops.empty())
-      throw Error("palette", "give either --cool/--mid/--warm or --stops, not both");
-    if (three) {
-      if (pal->cool.empty() || pal->mid.empty() || pal->warm.empty())
-        throw Error("palette", "--cool, --mid and --warm go together");
-      p.stops = {{parse_hex_color(pal->cool, "--cool"), 0.0f},
-                 {parse_hex_color(pal->mid, "--mid"), 0.5f},
-                 {parse_hex_color(pal->warm, "--warm"), 1.0f}};
-    } else if (!pal->stops.empty()) {
-      p.stops = parse_stops(pal->stops);
-    } else if (pal->preset.empty()) {
-      throw Error("palette", "give --cool/--mid/--warm, --stops or --preset");
-    }
-    if (pal->highlight == "none") {
-      p.highlight.reset();
-    } else if (!pal->highlight.empty()) {
-      Highlight h = p.highlight.value_or(Highlight{});
-      h.color = parse_hex_color(pal->highlight, "--highlight");
-      p.highlight = h;
-    }
-    if (pal->shininess > 0) {
-      if (!p.highlight) throw Error("--shininess", "needs a highlight (--highlight HEX)");
-      p.highlight->shininess = pal->shininess;
-    }
+    const PaletteParams p = palette_params(*pal);
     finish(
         from_palette(p, light_of(*pal), pal->size, parse_parameterization(pal->param, "--param"), "palette"),
         *pal, start);
   });
+}
 
+// envmap sphere: a map from a painted or scanned lit sphere.
+void add_sphere_command(CLI::App* envmap) {
   struct SphereOptions : CommonOptions {
     std::string image, circle;
   };
@@ -197,7 +203,10 @@ void add_envmap_command(CLI::App& app) {
                            sph->image),
            *sph, start);
   });
+}
 
+// envmap regions: a map captured from triangles of an artwork.
+void add_regions_command(CLI::App* envmap) {
   struct RegionOptions : CommonOptions {
     std::string spec;
   };
@@ -215,7 +224,10 @@ void add_envmap_command(CLI::App& app) {
         regions->count("--param") ? parse_parameterization(reg->param, "--param") : spec.parameterization;
     finish(from_regions(art, spec.regions, size, p), *reg, start);
   });
+}
 
+// envmap convert: a map in another parameterization.
+void add_convert_command(CLI::App* envmap) {
   struct ConvertOptions : CommonOptions {
     std::string in, from = "orthographic", to;
   };
@@ -235,6 +247,17 @@ void add_envmap_command(CLI::App& app) {
     finish_disk(map);
     finish(resample(map, parse_parameterization(conv->to, "--to"), map.size()), *conv, start);
   });
+}
+
+}  // namespace
+
+void add_envmap_command(CLI::App& app) {
+  CLI::App* envmap = app.add_subcommand("envmap", "Make a lit-sphere (matcap) shading map");
+  envmap->require_subcommand(1);
+  add_palette_command(envmap);
+  add_sphere_command(envmap);
+  add_regions_command(envmap);
+  add_convert_command(envmap);
 }
 
 }  // namespace airbrush::cli
