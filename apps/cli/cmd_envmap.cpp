@@ -12,6 +12,7 @@
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
+#include "airbrush/shading/palette_request.h"
 #include "airbrush/shading/post.h"
 #include "airbrush/shading/regions_builder.h"
 #include "cli_common.h"
@@ -121,36 +122,15 @@ struct PaletteOptions : CommonOptions {
   float shininess = -1;
 };
 
-// The palette `envmap palette`'s options ask for (a preset, then three colors or stops, the highlight).
+// The palette `envmap palette`'s options ask for (palette_request.h).
 PaletteParams palette_params(const PaletteOptions& o) {
-  PaletteParams p;
-  if (!o.preset.empty()) p = preset_palette(o.preset, "--preset");
-  const bool three = !o.cool.empty() || !o.mid.empty() || !o.warm.empty();
-  if (three && !o.stops.empty())
-    throw Error("palette", "give either --cool/--mid/--warm or --stops, not both");
-  if (three) {
-    if (o.cool.empty() || o.mid.empty() || o.warm.empty())
-      throw Error("palette", "--cool, --mid and --warm go together");
-    p.stops = {{parse_hex_color(o.cool, "--cool"), 0.0f},
-               {parse_hex_color(o.mid, "--mid"), 0.5f},
-               {parse_hex_color(o.warm, "--warm"), 1.0f}};
-  } else if (!o.stops.empty()) {
-    p.stops = parse_stops(o.stops);
-  } else if (o.preset.empty()) {
-    throw Error("palette", "give --cool/--mid/--warm, --stops or --preset");
-  }
-  if (o.highlight == "none") {
-    p.highlight.reset();
-  } else if (!o.highlight.empty()) {
-    Highlight h = p.highlight.value_or(Highlight{});
-    h.color = parse_hex_color(o.highlight, "--highlight");
-    p.highlight = h;
-  }
-  if (o.shininess > 0) {
-    if (!p.highlight) throw Error("--shininess", "needs a highlight (--highlight HEX)");
-    p.highlight->shininess = o.shininess;
-  }
-  return p;
+  const auto given = [](const std::string& v) { return v.empty() ? std::nullopt : std::optional(v); };
+  PaletteRequest r;
+  r.cool = given(o.cool), r.mid = given(o.mid), r.warm = given(o.warm);
+  r.preset = given(o.preset), r.highlight = given(o.highlight);
+  if (!o.stops.empty()) r.stops = parse_stops(o.stops);
+  if (o.shininess > 0) r.shininess = o.shininess;
+  return palette_of(r);
 }
 
 // envmap palette: a map from cool-to-warm color stops.

@@ -11,6 +11,7 @@
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
+#include "airbrush/shading/palette_request.h"
 #include "airbrush/shading/post.h"
 #include "airbrush/shading/regions_builder.h"
 #include "bindings.h"
@@ -64,11 +65,8 @@ PostKeywords post_keywords(std::optional<py::object> light, const std::string& r
   return {std::move(light), rim, blur, rotate, std::move(recolor)};
 }
 
-}  // namespace
-
-void register_envmap(py::module_& root) {
-  py::module_ m =
-      root.def_submodule("envmap", "Lit-sphere (matcap) shading models, (H, W, 4) float32 linear");
+// envmap.palette, .sphere, .regions and .convert: each as its `airbrush envmap` subcommand.
+void def_palette(py::module_& m) {
   m.def(
       "palette",
       [](std::optional<std::string> cool, std::optional<std::string> mid, std::optional<std::string> warm,
@@ -76,33 +74,14 @@ void register_envmap(py::module_& root) {
          std::optional<std::string> highlight, std::optional<float> shininess, int size,
          const std::string& param, std::optional<py::object> light, const std::string& rim, float blur,
          float rotate, std::optional<std::string> recolor) {
-        PaletteParams p;
-        if (preset) p = preset_palette(*preset, "preset");
-        const bool three = cool || mid || warm;
-        if (three && stops) throw Error("palette", "give either cool/mid/warm or stops, not both");
-        if (three) {
-          if (!cool || !mid || !warm) throw Error("palette", "cool, mid and warm go together");
-          p.stops = {{parse_hex_color(*cool, "cool"), 0.0f},
-                     {parse_hex_color(*mid, "mid"), 0.5f},
-                     {parse_hex_color(*warm, "warm"), 1.0f}};
-        } else if (stops) {
-          p.stops.clear();
-          for (const auto& [hex, t] : *stops) p.stops.push_back({parse_hex_color(hex, "stops"), t});
-        } else if (!preset) {
-          throw Error("palette", "give cool/mid/warm, stops or preset");
+        PaletteRequest r{cool, mid, warm, std::nullopt, preset, highlight, shininess};
+        if (stops) {
+          r.stops.emplace();
+          for (const auto& [hex, t] : *stops)
+            r.stops->push_back(
+                {parse_field("stops", [&](const std::string& key) { return parse_hex_color(hex, key); }), t});
         }
-        if (highlight && *highlight == "none") {
-          p.highlight.reset();
-        } else if (highlight) {
-          Highlight h = p.highlight.value_or(Highlight{});
-          h.color = parse_hex_color(*highlight, "highlight");
-          p.highlight = h;
-        }
-        if (shininess) {
-          if (!p.highlight) throw Error("shininess", "needs a highlight");
-          if (!(*shininess >= 1.0f && *shininess <= 10000.0f)) throw Error("shininess", "must be 1..10000");
-          p.highlight->shininess = *shininess;
-        }
+        const PaletteParams p = palette_of(r);
         const PostKeywords k = post_keywords(light, rim, blur, rotate, recolor);
         const glm::vec3 key = light_of(k);
         SphereMap map = [&] {
@@ -121,6 +100,9 @@ void register_envmap(py::module_& root) {
       R"(A multi-color Gooch cool-to-warm map, as `airbrush envmap palette`: cool/mid/warm (#rrggbb), stops
 [(hex, t), ...], or preset "monk-1".."monk-10"; then highlight, light (eye space), rim none|soft|strong, blur
 (degrees on the sphere), rotate (degrees), recolor (#rrggbb or monk-N).)");
+}
+
+void def_sphere(py::module_& m) {
   m.def(
       "sphere",
       [](const py::object& image, std::optional<std::tuple<float, float, float>> circle, int size,
@@ -143,6 +125,9 @@ void register_envmap(py::module_& root) {
       py::arg("blur") = 0.0f, py::arg("rotate") = 0.0f, py::arg("recolor") = py::none(),
       R"(A map from a painted or scanned lit sphere (a path, or an (H, W, 3|4) array: float linear or uint8
 sRGB), as `airbrush envmap sphere`; circle (cx, cy, r) in pixels, found automatically when None.)");
+}
+
+void def_regions(py::module_& m) {
   m.def(
       "regions",
       [](const py::object& spec, std::optional<int> size, std::optional<std::string> param) {
@@ -164,6 +149,9 @@ sRGB), as `airbrush envmap sphere`; circle (cx, cy, r) in pixels, found automati
       py::arg("spec"), py::kw_only(), py::arg("size") = py::none(), py::arg("param") = py::none(),
       R"(A map from triangles of an artwork placed on the sphere: a regions spec file or dict (see
 docs/SHADING.md), as `airbrush envmap regions`.)");
+}
+
+void def_convert(py::module_& m) {
   m.def(
       "convert",
       [](const py::object& source, const std::string& to, const std::string& from) {
@@ -183,6 +171,17 @@ docs/SHADING.md), as `airbrush envmap regions`.)");
       "A map converted between parameterizations (orthographic, equal-angle, equal-area), as `airbrush "
       "envmap "
       "convert`.");
+}
+
+}  // namespace
+
+void register_envmap(py::module_& root) {
+  py::module_ m =
+      root.def_submodule("envmap", "Lit-sphere (matcap) shading models, (H, W, 4) float32 linear");
+  def_palette(m);
+  def_sphere(m);
+  def_regions(m);
+  def_convert(m);
 }
 
 }  // namespace airbrush::python
