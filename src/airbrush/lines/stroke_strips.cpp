@@ -74,32 +74,19 @@ StripPoints strip_points(const Stroke& stroke, const StrokeStyle& style) {
   return sp;
 }
 
-}  // namespace
+// Writes a strip's vertex pairs: each point's pair across the line (or, one-sided, from just outside it to
+// its full width on the surface's side), with the style's width, opacity and softness at its warmth.
+struct StripWriter {
+  const StrokeStyle& style;
+  const StripPoints& points;
+  bool one_sided;
+  float inside_sign;  ///< the surface's side: +normal when it lies on the stroke's right (inside = -1)
+  float dash;
+  std::vector<StripVertex>& out;
 
-std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
-                                std::vector<StripVertex>& out) {
-  const StripPoints points = strip_points(stroke, style);
-  const std::vector<glm::vec4>& p = points.p;
-  const std::vector<float>& width_factor = points.width_factor;
-  const bool closed = points.closed;
-  if (p.size() < 2) return 0;
-  const std::size_t n = p.size();
-  std::vector<float> arc(n, 0.0f);
-  for (std::size_t i = 1; i < n; ++i)
-    arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
-  const float total = arc.back();
-  auto direction = [&](std::size_t a, std::size_t b) {
-    return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
-  };
-
-  const std::size_t first = out.size();
-  // The strip's normal is the left of the direction in y-up terms, which on a y-down screen is the right:
-  // the surface's side is +normal when it lies on the stroke's right (inside = -1).
-  const bool one_sided = style.one_sided && stroke.inside != 0;
-  const float dash = style.dash_pixels > 0.0f ? style.dash_pixels : 0.0f;
-  const float inside_sign = stroke.inside < 0 ? 1.0f : -1.0f;
-  auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper,
-                  float s) {
+  void emit(const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper, float s) {
+    const std::vector<glm::vec4>& p = points.p;
+    const std::vector<float>& width_factor = points.width_factor;
     const glm::vec4 q = p[i];
     const float w = q.w;
     const float half = 0.5f * (style.cool_width + (style.warm_width - style.cool_width) * w) *
@@ -118,7 +105,35 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     for (float side : {-1.0f, 1.0f})
       out.push_back(
           {at + normal * (side * reach * mitre), side * reach, half, softness, opacity, w, 0.0f, s, dash});
+  }
+};
+
+}  // namespace
+
+std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
+                                std::vector<StripVertex>& out) {
+  const StripPoints points = strip_points(stroke, style);
+  const std::vector<glm::vec4>& p = points.p;
+  const bool closed = points.closed;
+  if (p.size() < 2) return 0;
+  const std::size_t n = p.size();
+  std::vector<float> arc(n, 0.0f);
+  for (std::size_t i = 1; i < n; ++i)
+    arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
+  const float total = arc.back();
+  auto direction = [&](std::size_t a, std::size_t b) {
+    return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
   };
+
+  const std::size_t first = out.size();
+  // The strip's normal is the left of the direction in y-up terms, which on a y-down screen is the right:
+  // the surface's side is +normal when it lies on the stroke's right (inside = -1).
+  const bool one_sided = style.one_sided && stroke.inside != 0;
+  const float dash = style.dash_pixels > 0.0f ? style.dash_pixels : 0.0f;
+  const float inside_sign = stroke.inside < 0 ? 1.0f : -1.0f;
+  StripWriter writer{style, points, one_sided, inside_sign, dash, out};
+  const auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper,
+                        float s) { writer.emit(at, normal, mitre, i, taper, s); };
   auto taper_at = [&](float s) {
     if (closed || !(style.taper_pixels > 0.0f)) return 1.0f;
     // Ends where the stroke goes behind something meet the occluder untapered.
