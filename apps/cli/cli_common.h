@@ -41,6 +41,12 @@ struct ReportedFailure {
   int code = 2;
 };
 
+/// Adds option `name` (storing into `value`) whose --help shows its default value.
+template <class T>
+CLI::Option* add_defaulted(CLI::App& cmd, const std::string& name, T& value, const std::string& help) {
+  return cmd.add_option(name, value, help)->capture_default_str();
+}
+
 // Each subcommand registers itself on the app.
 void add_info_command(CLI::App& app);
 void add_lines_command(CLI::App& app);

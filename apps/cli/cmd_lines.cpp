@@ -57,28 +57,30 @@ void add_line_settings(CLI::App& cmd, LinesOptions& o) {
                "Print the visible strokes of the view as screen-space polylines (with --json: "
                "{\"strokes\": [{\"kind\", \"closed\", \"points\": [[x, y, depth, warm], ...]}]}), the "
                "strokes `render` draws for the same options");
-  cmd.add_option("--kinds", o.kinds,
-                 "--strokes: kinds to find, comma-separated: contour (smooth), silhouette (polygonal), "
-                 "boundary, nonmanifold, ridge, valley (dihedral creases), suggestive, curvature_ridge, "
-                 "curvature_valley (default: the look's)")
-      ->capture_default_str();
-  cmd.add_option("--crease-low", o.crease_low,
-                 "--strokes: creases go on along edges of at least this angle once they reached --crease "
-                 "(hysteresis; default: the look's, at most --crease)")
-      ->capture_default_str();
-  cmd.add_option("--min-length", o.min_length, "--strokes: drop visible strokes shorter than this (pixels)")
-      ->capture_default_str();
-  cmd.add_option("--suggestive-threshold", o.suggestive_threshold,
-                 "--strokes: suggestive contours where D_w kr / (n . v) times the bounding radius squared is "
-                 "at least this (faded in up to twice it)")
-      ->capture_default_str();
-  cmd.add_option("--curvature-threshold", o.curvature_threshold,
-                 "--strokes: curvature lines start where |k| times the bounding radius reaches this")
-      ->capture_default_str();
-  cmd.add_option("--curvature-low", o.curvature_low,
-                 "--strokes: ... and go on while it is at least this (default: the look's, at most "
-                 "--curvature-threshold)")
-      ->capture_default_str();
+  add_defaulted(cmd, "--kinds", o.kinds,
+                "--strokes: kinds to find, comma-separated: contour (smooth), silhouette (polygonal), "
+                "boundary, nonmanifold, ridge, valley (dihedral creases), suggestive, curvature_ridge, "
+                "curvature_valley (default: the look's)");
+  // The stroke thresholds, each defaulting to the look's.
+  const struct {
+    const char* name;
+    float* value;
+    const char* help;
+  } thresholds[] = {
+      {"--crease-low", &o.crease_low,
+       "--strokes: creases go on along edges of at least this angle once they reached --crease (hysteresis; "
+       "default: the look's, at most --crease)"},
+      {"--min-length", &o.min_length, "--strokes: drop visible strokes shorter than this (pixels)"},
+      {"--suggestive-threshold", &o.suggestive_threshold,
+       "--strokes: suggestive contours where D_w kr / (n . v) times the bounding radius squared is at least "
+       "this (faded in up to twice it)"},
+      {"--curvature-threshold", &o.curvature_threshold,
+       "--strokes: curvature lines start where |k| times the bounding radius reaches this"},
+      {"--curvature-low", &o.curvature_low,
+       "--strokes: ... and go on while it is at least this (default: the look's, at most "
+       "--curvature-threshold)"},
+  };
+  for (const auto& t : thresholds) add_defaulted(cmd, t.name, *t.value, t.help);
   cmd.add_flag("--hidden", o.hidden, "--strokes: also print the hidden parts (\"visible\": false)");
 }
 
@@ -178,7 +180,8 @@ nlohmann::json edges_json(const MeshData& mesh, const Camera& cam, const LinePar
     nlohmann::json lists, parts;
     for (std::size_t k = 0; k < kLineKindCount; ++k) {
       nlohmann::json list = nlohmann::json::array(), part_of = nlohmann::json::array();
-      for (const auto& e : lines.edges[k]) list.push_back({e.x, e.y}), part_of.push_back(t.part_of_vertex(e.x));
+      for (const auto& e : lines.edges[k])
+        list.push_back({e.x, e.y}), part_of.push_back(t.part_of_vertex(e.x));
       const std::string kind(line_kind_name(static_cast<LineKind>(k)));
       lists[kind] = std::move(list);
       parts[kind] = std::move(part_of);

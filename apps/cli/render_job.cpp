@@ -42,23 +42,19 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
   cmd.add_flag("--bare", o.bare,
                "The floor: the same geometry, one constant color, depth test, nothing else");
-  cmd.add_option("-o,--output", o.out,
-                 "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
-                 ".pdf)")
-      ->capture_default_str();
-  cmd.add_option("--vector-shading", o.vector_shading,
-                 "SVG/PDF: embed (the shaded picture under the lines, as a PNG) or none (lines alone)")
-      ->capture_default_str();
-  cmd.add_option("--vector-strokes", o.vector_strokes,
-                 "SVG/PDF: outline (filled, tapered outlines, as rendered) or centerline (polylines with a "
-                 "width, merged end to end and ordered for pen plotters)")
-      ->capture_default_str();
+  add_defaulted(cmd, "-o,--output", o.out,
+                "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
+                ".pdf)");
+  add_defaulted(cmd, "--vector-shading", o.vector_shading,
+                "SVG/PDF: embed (the shaded picture under the lines, as a PNG) or none (lines alone)");
+  add_defaulted(cmd, "--vector-strokes", o.vector_strokes,
+                "SVG/PDF: outline (filled, tapered outlines, as rendered) or centerline (polylines with a "
+                "width, merged end to end and ordered for pen plotters)");
   cmd.add_flag("--vector-hidden", o.vector_hidden,
                "SVG/PDF: add the hidden lines, dashed, in a layer of their own");
-  cmd.add_option("--vector-merge", o.vector_merge,
-                 "SVG/PDF centerline: join strokes whose ends are this close, pixels")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
+  add_defaulted(cmd, "--vector-merge", o.vector_merge,
+                "SVG/PDF centerline: join strokes whose ends are this close, pixels")
+      ->check(CLI::Range(0.0f, 100.0f));
 }
 
 std::string frame_path(const std::string& out, int i) {

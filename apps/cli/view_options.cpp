@@ -1,6 +1,7 @@
 #include "view_options.h"
 
 #include "airbrush/core/error.h"
+#include "cli_common.h"
 #include "cli_parse.h"
 
 namespace airbrush::cli {
@@ -11,10 +12,9 @@ std::string ViewOptions::default_size() {
 }
 
 void add_view_options(CLI::App& cmd, ViewOptions& o) {
-  cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  add_defaulted(cmd, "--size", o.size, "Image size WxH");
   cmd.add_flag("--ortho", o.ortho, "Orthographic projection (default: perspective)");
-  cmd.add_option("--fov", o.fov, "Perspective field of view across the shorter side, degrees (1 to 170)")
-      ->capture_default_str();
+  add_defaulted(cmd, "--fov", o.fov, "Perspective field of view across the shorter side, degrees (1 to 170)");
   auto* vd = cmd.add_option("--view-dir", o.view_dir,
                             "The direction the camera looks, X,Y,Z; it backs off along it until the mesh "
                             "fills the frame (default 0,0,-1)");
@@ -22,13 +22,10 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
   vd->excludes(eye);
   cmd.add_option("--target", o.target, "The point looked at (default: the centre of the bounding box)");
   cmd.add_option("--up", o.up, "The up direction (default 0,1,0)");
-  cmd.add_option(
-         "--framing", o.framing,
-         "fit (what is shown fills the frame less the margin) or sphere (its bounding sphere does, as "
-         "before airbrush 0.2)")
-      ->capture_default_str();
-  cmd.add_option("--margin", o.margin, "Room around what is framed, a fraction of its size (0 to 10)")
-      ->capture_default_str();
+  add_defaulted(cmd, "--framing", o.framing,
+                "fit (what is shown fills the frame less the margin) or sphere (its bounding sphere does, as "
+                "before airbrush 0.2)");
+  add_defaulted(cmd, "--margin", o.margin, "Room around what is framed, a fraction of its size (0 to 10)");
   cmd.add_option("--light", o.light,
                  "Direction towards the key light in eye space X,Y,Z (x right, y up, z towards the viewer; "
                  "default: the look's, upper left front)");

@@ -2,6 +2,8 @@
 from os import PathLike
 from typing import Any, Literal, Sequence, TypedDict, overload
 
+from typing_extensions import Unpack
+
 import numpy as np
 import numpy.typing as npt
 
@@ -11,6 +13,25 @@ Vec3 = Sequence[float]
 StrPath = str | PathLike[str]
 
 Globs = str | Sequence[str]  # "joint-*,helper-*" or ["joint-*", "helper-*"]
+
+class RenderOptions(TypedDict, total=False):
+    """Renderer.render's keywords beside `linear`, as `airbrush render`'s options."""
+    view_dir: Vec3 | None
+    eye: Vec3 | None
+    target: Vec3 | None
+    up: Vec3 | None
+    ortho: bool
+    fov: float | None
+    margin: float | None
+    framing: Literal["fit", "sphere"] | None
+    light: Vec3 | None
+    parts: Globs | None
+    hide: Globs | None
+    matcap: StrPath | npt.ArrayLike | None
+    background: str | None
+    line_method: Literal["strokes", "cpu", "stencil", "geometry"] | None
+    lines: bool
+    blur: bool
 
 class Part(TypedDict):
     name: str
@@ -104,21 +125,11 @@ class Renderer:
     def gl(self) -> str: ...
     @overload
     def render(
-        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, view_dir: Vec3 | None = None,
-        eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
-        fov: float | None = None, margin: float | None = None, framing: Literal["fit", "sphere"] | None = None,
-        light: Vec3 | None = None, parts: Globs | None = None, hide: Globs | None = None,
-        matcap: StrPath | npt.ArrayLike | None = None, background: str | None = None,
-        line_method: Literal["strokes", "cpu", "stencil", "geometry"] | None = None, lines: bool = True,
-        blur: bool = True, linear: Literal[False] = False,
+        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, linear: Literal[False] = False,
+        **options: Unpack[RenderOptions],
     ) -> npt.NDArray[np.uint8]: ...
     @overload
     def render(
-        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, view_dir: Vec3 | None = None,
-        eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None, ortho: bool = False,
-        fov: float | None = None, margin: float | None = None, framing: Literal["fit", "sphere"] | None = None,
-        light: Vec3 | None = None, parts: Globs | None = None, hide: Globs | None = None,
-        matcap: StrPath | npt.ArrayLike | None = None, background: str | None = None,
-        line_method: Literal["strokes", "cpu", "stencil", "geometry"] | None = None, lines: bool = True,
-        blur: bool = True, linear: Literal[True] = ...,
+        self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, linear: Literal[True],
+        **options: Unpack[RenderOptions],
     ) -> npt.NDArray[np.float32]: ...

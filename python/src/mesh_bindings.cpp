@@ -93,6 +93,15 @@ py::list parts_of(const PyMesh& m) {
   return out;
 }
 
+// A read-only (N, 3) NumPy view of a topology array of 3-vectors, kept alive by the mesh object.
+template <class Vec3>
+py::cpp_function topology_view(const std::vector<Vec3> MeshTopology::*array) {
+  return py::cpp_function([array](py::object self) {
+    const std::vector<Vec3>& a = self.cast<const PyMesh&>().data->topology().*array;
+    return view_of(&a[0].x, a.size(), 3, self);
+  });
+}
+
 }  // namespace
 
 std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter) {
@@ -114,20 +123,10 @@ name or material, as a string "a,b" or a list: keep only these, drop these), kee
       .def_property_readonly("parts", &parts_of,
                              R"(The parts in order: [{"name", "material", "first_face", "face_count"}], each
 a run of faces.)")
-      .def_property_readonly(
-          "vertices",
-          [](py::object self) {
-            const PyMesh& m = self.cast<const PyMesh&>();
-            return view_of(&m.data->topology().positions[0].x, m.data->topology().vertex_count(), 3, self);
-          },
-          "The (#V, 3) float32 positions (read-only, no copy).")
-      .def_property_readonly(
-          "faces",
-          [](py::object self) {
-            const PyMesh& m = self.cast<const PyMesh&>();
-            return view_of(&m.data->topology().triangles[0].x, m.data->topology().face_count(), 3, self);
-          },
-          "The (#F, 3) uint32 vertex indices (read-only, no copy).")
+      .def_property_readonly("vertices", topology_view(&MeshTopology::positions),
+                             "The (#V, 3) float32 positions (read-only, no copy).")
+      .def_property_readonly("faces", topology_view(&MeshTopology::triangles),
+                             "The (#F, 3) uint32 vertex indices (read-only, no copy).")
       .def(
           "info",
           [](const PyMesh& m) {

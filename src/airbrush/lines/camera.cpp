@@ -23,6 +23,23 @@ glm::vec3 Camera::eye_to_mesh(const glm::vec3& eye_dir) const {
   return glm::normalize(glm::transpose(glm::mat3(view)) * eye_dir);
 }
 
+namespace {
+
+// An orthographic camera looking along `forward` at `target` (from params.eye where given, else backed off
+// by 3r), its frame half_w x half_h, its clip planes 2r either side of the target (r: the framed radius).
+void place_orthographic(Camera& cam, const CameraParams& params, const glm::vec3& target,
+                        const glm::vec3& forward, const glm::vec3& up, float r, float half_w, float half_h) {
+  const float back = params.eye ? glm::length(target - *params.eye) : 3.0f * r;
+  cam.eye = params.eye ? *params.eye : target - forward * back;
+  cam.view = glm::lookAt(cam.eye, target, up);
+  const float depth = glm::length(target - cam.eye);
+  cam.near_plane = std::max(depth - 2.0f * r, -4.0f * r);
+  cam.far_plane = depth + 2.0f * r;
+  cam.projection = glm::ortho(-half_w, half_w, -half_h, half_h, cam.near_plane, cam.far_plane);
+}
+
+}  // namespace
+
 Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int width, int height) {
   Camera cam;
   cam.width = width;
@@ -43,14 +60,8 @@ Camera frame_camera(const CameraParams& p, const BoundingSphere& sphere, int wid
   cam.radius = std::max(sphere.radius, 1e-6f);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   if (p.orthographic) {
-    const float half_w = aspect >= 1 ? r * aspect : r, half_h = aspect >= 1 ? r : r / aspect;
-    const float back = p.eye ? glm::length(target - *p.eye) : 3.0f * r;
-    cam.eye = p.eye ? *p.eye : target - forward * back;
-    cam.view = glm::lookAt(cam.eye, target, up);
-    const float depth = glm::length(target - cam.eye);
-    cam.near_plane = std::max(depth - 2.0f * r, -4.0f * r);
-    cam.far_plane = depth + 2.0f * r;
-    cam.projection = glm::ortho(-half_w, half_w, -half_h, half_h, cam.near_plane, cam.far_plane);
+    place_orthographic(cam, p, target, forward, up, r, aspect >= 1 ? r * aspect : r,
+                       aspect >= 1 ? r : r / aspect);
     return cam;
   }
   const float half_fov = 0.5f * std::clamp(p.fov_degrees, 1.0f, 170.0f) * 3.14159265f / 180.0f;
@@ -131,14 +142,8 @@ Camera frame_camera(const CameraParams& p, const FrameBounds& bounds, int width,
   cam.radius = std::max(sphere.radius, 1e-6f);
   const float r = cam.radius * grow;
   if (p.orthographic) {
-    const float half_h = std::max(half_y, half_x / aspect), half_w = half_h * aspect;
-    const float back = p.eye ? glm::length(target - *p.eye) : 3.0f * r;
-    cam.eye = p.eye ? *p.eye : target - forward * back;
-    cam.view = glm::lookAt(cam.eye, target, axes.up);
-    const float depth = glm::length(target - cam.eye);
-    cam.near_plane = std::max(depth - 2.0f * r, -4.0f * r);
-    cam.far_plane = depth + 2.0f * r;
-    cam.projection = glm::ortho(-half_w, half_w, -half_h, half_h, cam.near_plane, cam.far_plane);
+    const float half_h = std::max(half_y, half_x / aspect);
+    place_orthographic(cam, p, target, forward, axes.up, r, half_h * aspect, half_h);
     return cam;
   }
   // The field of view is across the shorter side; each point must lie inside it, less the margin.

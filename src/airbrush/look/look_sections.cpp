@@ -75,6 +75,23 @@ void read_stops(const nlohmann::json& stops, JsonObject& p, PaletteParams& palet
     throw Error(p.where(), p.path_of("stops") + ": needs at least two color stops");
 }
 
+// An object that may be null: null clears `value`; an object is read by `read` over `value`'s current
+// contents (or the defaults), every key checked.
+template <class T, class Read>
+void read_nullable(JsonObject& parent, const char* key, std::optional<T>& value, Read&& read) {
+  const nlohmann::json* raw = parent.optional_raw(key);
+  if (!raw) return;
+  if (raw->is_null()) {
+    value.reset();
+    return;
+  }
+  JsonObject child(*raw, parent.where(), parent.path_of(key));
+  T v = value.value_or(T{});
+  read(child, v);
+  child.finish();
+  value = v;
+}
+
 void read_palette(JsonObject& p, Look& look) {
   if (p.has("preset")) {
     const std::string preset = p.required_string("preset");
@@ -84,38 +101,22 @@ void read_palette(JsonObject& p, Look& look) {
   // Where version 1 kept the key light; still read, as the look's one light.
   look.light = read_vec3(p, "light", look.light);
   if (glm::length(look.light) == 0.0f) throw Error(p.where(), p.path_of("light") + ": must not be zero");
-  if (const nlohmann::json* h = p.optional_raw("highlight")) {
-    if (h->is_null()) {
-      look.palette.highlight.reset();
-    } else {
-      JsonObject ho(*h, p.where(), p.path_of("highlight"));
-      Highlight hl = look.palette.highlight.value_or(Highlight{});
-      hl.color = read_color(ho, "color", hl.color);
-      hl.shininess = read_range(ho, "shininess", hl.shininess, 1.0f, 10000.0f);
-      hl.strength = read_range(ho, "strength", hl.strength, 0.0f, 1.0f);
-      ho.finish();
-      look.palette.highlight = hl;
-    }
-  }
+  read_nullable(p, "highlight", look.palette.highlight, [](JsonObject& ho, Highlight& hl) {
+    hl.color = read_color(ho, "color", hl.color);
+    hl.shininess = read_range(ho, "shininess", hl.shininess, 1.0f, 10000.0f);
+    hl.strength = read_range(ho, "strength", hl.strength, 0.0f, 1.0f);
+  });
   p.finish();
 }
 
 void read_post(JsonObject& s, Look& look) {
-  if (const nlohmann::json* rim = s.optional_raw("rim")) {
-    if (rim->is_null()) {
-      look.post.rim.reset();
-    } else {
-      JsonObject r(*rim, s.where(), s.path_of("rim"));
-      RimParams rp = look.post.rim.value_or(RimParams{});
-      rp.width_degrees = read_range(r, "width_degrees", rp.width_degrees, 0.0f, 90.0f);
-      rp.softness = read_range(r, "softness", rp.softness, 0.0f, 1.0f);
-      rp.strength = read_range(r, "strength", rp.strength, 0.0f, 1.0f);
-      rp.warm = read_color(r, "warm", rp.warm);
-      rp.cool = read_color(r, "cool", rp.cool);
-      r.finish();
-      look.post.rim = rp;
-    }
-  }
+  read_nullable(s, "rim", look.post.rim, [](JsonObject& r, RimParams& rp) {
+    rp.width_degrees = read_range(r, "width_degrees", rp.width_degrees, 0.0f, 90.0f);
+    rp.softness = read_range(r, "softness", rp.softness, 0.0f, 1.0f);
+    rp.strength = read_range(r, "strength", rp.strength, 0.0f, 1.0f);
+    rp.warm = read_color(r, "warm", rp.warm);
+    rp.cool = read_color(r, "cool", rp.cool);
+  });
   look.post.blur_degrees = read_range(s, "blur_degrees", look.post.blur_degrees, 0.0f, 45.0f);
   look.post.rotate_degrees = s.optional_float("rotate_degrees", look.post.rotate_degrees);
   if (const nlohmann::json* rc = s.optional_raw("recolor")) {
