@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/check.h"
 #include "airbrush/geometry/topology.h"
 
 namespace airbrush {
@@ -54,6 +55,7 @@ class TriangleBvh {
   template <class Visit>
   void overlapping_pairs(std::uint32_t node, const TriangleBvh& other, Visit&& visit) const {
     if (nodes_.empty() || other.nodes_.empty()) return;
+    AIRBRUSH_DCHECK(node < nodes_.size());
     std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{node, 0}};
     while (!stack.empty()) {
       const auto [a, b] = stack.back();

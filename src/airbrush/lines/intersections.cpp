@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "airbrush/core/check.h"
 #include "airbrush/core/parallel.h"
 #include "airbrush/geometry/triangle_bvh.h"
 
@@ -191,6 +192,9 @@ std::vector<SpaceCurve> intersection_curves(const MeshTopology& t, bool self, In
   // A tree per part (a mesh of one part: the whole mesh), built side by side.
   std::vector<MeshPart> parts = t.parts;
   if (parts.empty()) parts.push_back({"", "", 0, static_cast<std::uint32_t>(t.face_count())});
+  // The curve lies on the lower part's face: parts are runs of faces in increasing order.
+  for (std::size_t p = 1; p < parts.size(); ++p)
+    AIRBRUSH_DCHECK(parts[p].first_face >= parts[p - 1].end_face());
   std::vector<TriangleBvh> trees(parts.size());
   parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
     std::vector<std::uint32_t> faces(parts[p].face_count);
