@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "airbrush: air-brushed portrait rendering of 3-D meshes (lit-sphere shading, soft warm/cool lines)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "airbrush 0.1.0");
+  app.set_version_flag("--version", "airbrush " AIRBRUSH_VERSION);
   airbrush::cli::add_info_command(app);
   airbrush::cli::add_lines_command(app);
   airbrush::cli::add_envmap_command(app);

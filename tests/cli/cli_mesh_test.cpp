@@ -151,6 +151,12 @@ TEST(CliErrors, BadInputIsOneLineExitTwo) {
   }
 }
 
+TEST(CliHelp, VersionIsTheProjects) {
+  const auto r = run_cli("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "airbrush 0.2.0\n");
+}
+
 TEST(CliHelp, EveryCommandHasHelp) {
   // Every subcommand the top-level help lists, so a new command is covered as soon as it exists.
   const auto top = run_cli("--help");
