@@ -45,14 +45,17 @@ static std::string slurp(const std::filesystem::path& p) {
 }
 
 CliResult run_cli(const std::string& args, int timeout_s) {
+  return run_command("'" + std::string(AIRBRUSH_CLI) + "' " + args, timeout_s);
+}
+
+CliResult run_command(const std::string& command, int timeout_s) {
   static int counter = 0;
   const auto dir = std::filesystem::path(AIRBRUSH_TEST_OUTPUT) / "cli";
   std::filesystem::create_directories(dir);
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out = dir / ("out_" + tag), err = dir / ("err_" + tag);
   const std::string limit = timeout_s > 0 ? "timeout -s KILL " + std::to_string(timeout_s) + " " : "";
-  const std::string cmd = limit + "'" + AIRBRUSH_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
+  const std::string cmd = limit + command + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -25,6 +25,8 @@ struct CliResult {
 /// Runs the airbrush CLI with `args` (shell-quoted by the caller), capturing stdout and stderr; killed after
 /// `timeout_s` seconds when that is positive (exit code 124: a hang).
 CliResult run_cli(const std::string& args, int timeout_s = 0);
+/// Runs the shell command `command` the same way (stdin empty, stdout and stderr captured).
+CliResult run_command(const std::string& command, int timeout_s = 0);
 
 /// Writes `text` to `path` (binary), creating folders.
 void write_file(const std::filesystem::path& path, const std::string& text);

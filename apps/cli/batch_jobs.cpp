@@ -10,6 +10,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
+#include "airbrush/core/json_object.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/look/look.h"
 
@@ -76,6 +77,8 @@ std::vector<JobLine> read_job_lines(const std::string& path) {
 
 RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
   nlohmann::json j;
+  check_json_depth(text,
+                   "");  // a hostile line must not recurse the parser (or an error message) off the stack
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {

@@ -44,9 +44,13 @@ void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
                   "Direction towards the light in eye space X,Y,Z (default: upper left front)");
   cmd->add_option("--rim", o.rim, "Bake in a warm/cool silhouette rim: none, soft or strong")
       ->capture_default_str();
-  cmd->add_option("--rim-width", o.rim_width, "Rim band width in degrees from the silhouette");
-  cmd->add_option("--rim-softness", o.rim_softness, "Rim softness, 0 (hard) .. 1 (a ramp over the band)");
-  cmd->add_option("--rim-strength", o.rim_strength, "How far the silhouette moves to the rim color, 0..1");
+  // The ranges a look's rim takes (look files, the studio and Python read it with the same ones).
+  cmd->add_option("--rim-width", o.rim_width, "Rim band width in degrees from the silhouette (0 to 90)")
+      ->check(CLI::Range(0.0f, 90.0f));
+  cmd->add_option("--rim-softness", o.rim_softness, "Rim softness, 0 (hard) .. 1 (a ramp over the band)")
+      ->check(CLI::Range(0.0f, 1.0f));
+  cmd->add_option("--rim-strength", o.rim_strength, "How far the silhouette moves to the rim color, 0..1")
+      ->check(CLI::Range(0.0f, 1.0f));
   cmd->add_option("--rim-warm", o.rim_warm, "Rim color on the side facing the light (#rrggbb)");
   cmd->add_option("--rim-cool", o.rim_cool, "Rim color on the side away from the light (#rrggbb)");
   cmd->add_option("--blur", o.blur,

@@ -25,6 +25,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A first word that is no command: name it and the commands there are, rather than CLI11's "A subcommand
+    // is required" (or "The following arguments were not expected").
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string commands;
+      for (const CLI::App* sub : app.get_subcommands({}))
+        commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "airbrush: " << airbrush::printable_line(argv[1]) << ": no such command (the commands are "
+                << commands << "; see --help)" << std::endl;
+      return 2;
+    }
     // One line, like every other error: CLI11's message names the option.
     std::cerr << "airbrush: " << airbrush::printable_line(e.what()) << " (see --help)" << std::endl;
     return 2;

@@ -20,17 +20,22 @@ int main(int argc, char** argv) {
   app.add_option("--height", options.height, "Window height")->check(CLI::Range(480, 8192));
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    // One line, as the CLI's are.
+    std::cerr << "airbrush-studio: " << airbrush::printable_line(e.what()) << " (see --help)" << std::endl;
+    return 2;
   }
   try {
+    airbrush::studio::check_inputs(options);  // before a window: bad input is an error without a display too
     airbrush::studio::StudioApp studio(options);
     return studio.run();
   } catch (const airbrush::Error& e) {
-    std::cerr << "airbrush-studio: " << e.what() << std::endl;
+    std::cerr << "airbrush-studio: " << airbrush::printable_line(e.what()) << std::endl;
     return e.exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "airbrush-studio: internal error: " << e.what() << std::endl;
+    std::cerr << "airbrush-studio: internal error: " << airbrush::printable_line(e.what()) << std::endl;
     return 1;
   }
 }

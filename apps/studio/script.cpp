@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/json_object.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "studio_app.h"
 
@@ -80,7 +81,8 @@ void ScriptRunner::run(StudioApp& app, const std::string& line) {
   } else if (verb == "show_part") {
     app.show_part(a, b != "off");
   } else if (verb == "set") {
-    app.set_look_value(a, nlohmann::json::parse(line.substr(line.find(a) + a.size())));
+    const std::string value = line.substr(line.find(a) + a.size());
+    app.set_look_value(a, parse_json_text(value, "set " + a));
   } else if (verb == "drop") {
     app.open_dropped(a, parse_pair(b));
   } else if (verb == "undo") {

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 #include "airbrush/core/error.h"
@@ -49,8 +50,25 @@ void StudioApp::open_mesh(const std::string& path) {
   reporting_errors([&] { load_mesh_file(path); });
 }
 
+void check_inputs(StudioOptions& options) {
+  if (!options.look.empty()) {
+    const Look look = load_look(options.look);
+    if (look.source == ShadingSource::regions) load_regions_spec(look.regions_path);
+  }
+  options.preloaded = load_mesh_data(options.mesh);
+  if (!options.script.empty()) ScriptRunner check(options.script);
+  if (!options.screenshot.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(options.screenshot).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      throw Error(options.screenshot, "no such folder to save the screenshot in", Error::Kind::not_found);
+  }
+}
+
 void StudioApp::load_mesh_file(const std::string& path) {
-  viewport_.set_mesh(load_mesh_data(path));  // throws for a mesh whose every face is degenerate
+  // The command line's mesh was loaded before the window opened (check_inputs); any other is loaded here.
+  std::shared_ptr<const MeshData> mesh = std::move(options_.preloaded);
+  if (!mesh || path != options_.mesh) mesh = load_mesh_data(path);  // throws for a mesh of no faces
+  viewport_.set_mesh(std::move(mesh));
   map_.invalidate();
   parts_panel_.selected.reset();
   session_.doc().mesh = path;

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <glm/vec2.hpp>
@@ -37,7 +38,15 @@ struct StudioOptions {
   std::string script;      ///< run these actions, one a frame (script.h), then exit
   std::string recovery = default_recovery_path();
   int width = 1400, height = 900;
+  /// `mesh`, loaded by check_inputs before any window opens (and used by StudioApp instead of loading it
+  /// again).
+  std::shared_ptr<const MeshData> preloaded;
 };
+
+/// Checks everything the command line names before a window is opened, as the CLI checks its inputs: the
+/// look (and its capture) and the mesh load (the mesh is kept in options.preloaded), the script is readable,
+/// the screenshot's folder exists. Throws Error naming the file.
+void check_inputs(StudioOptions& options);
 
 class StudioApp {
  public:

@@ -21,12 +21,21 @@ StudioWindow* window_of(GLFWwindow* w) {
   return static_cast<StudioWindow*>(glfwGetWindowUserPointer(w));
 }
 
+// GLFW's last complaint: before the window is open, said in the one line of the error that follows it;
+// afterwards printed as it comes.
+std::string last_glfw_error;
+bool window_open = false;
+
 }  // namespace
 
 StudioWindow::StudioWindow(int width, int height, bool vsync) {
-  glfwSetErrorCallback([](int, const char* what) { std::cerr << "airbrush-studio: GLFW: " << what << "\n"; });
+  glfwSetErrorCallback([](int, const char* what) {
+    last_glfw_error = what ? what : "";
+    if (window_open) std::cerr << "airbrush-studio: GLFW: " << last_glfw_error << "\n";
+  });
   if (!glfwInit())
-    throw Error("airbrush-studio", "cannot open a window (is DISPLAY set? try xvfb-run)",
+    throw Error("display",
+                "cannot open a window (" + last_glfw_error + "; without a display, run it under xvfb-run)",
                 Error::Kind::internal);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -34,8 +43,10 @@ StudioWindow::StudioWindow(int width, int height, bool vsync) {
   window_ = glfwCreateWindow(width, height, "airbrush studio", nullptr, nullptr);
   if (!window_) {
     glfwTerminate();
-    throw Error("airbrush-studio", "cannot create an OpenGL 3.3 window", Error::Kind::internal);
+    throw Error("display", "cannot create an OpenGL 3.3 window (" + last_glfw_error + ")",
+                Error::Kind::internal);
   }
+  window_open = true;
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(vsync ? 1 : 0);
   glfwSetWindowUserPointer(window_, this);

@@ -1,5 +1,6 @@
 // airbrush.envmap: the three ways to make a lit-sphere shading model, and conversion between
 // parameterizations, as the CLI's `airbrush envmap` subcommands; maps are (H, W, 4) float32 in linear light.
+#include <cmath>
 #include <filesystem>
 
 #include <pybind11/stl.h>
@@ -39,6 +40,7 @@ py::array_t<float> finish(SphereMap map, const PostKeywords& k) {
   if (k.recolor) post.recolor = recolor_target(*k.recolor, "recolor");
   if (!(k.blur >= 0.0f && k.blur <= 45.0f)) throw Error("blur", "must be 0..45 degrees");
   post.blur_degrees = k.blur;
+  if (!std::isfinite(k.rotate)) throw Error::in_field("rotate", "must be a finite number of degrees");
   post.rotate_degrees = k.rotate;
   if (k.rim != "none") post.rim = rim_preset(k.rim, "rim");
   const glm::vec3 light = light_of(k);

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/json_object.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
@@ -66,7 +67,15 @@ py::object json_to_python(const nlohmann::json& j) {
 }
 
 nlohmann::json json_from_python(const py::handle& value, const std::string& where) {
-  const std::string text = py::str(py::module_::import("json").attr("dumps")(value));
+  std::string text;
+  try {
+    text = py::str(py::module_::import("json").attr("dumps")(value));
+  } catch (py::error_already_set& e) {
+    // json.dumps recurses as deep as the value nests: a hostile dict is a bad value, not a RecursionError.
+    if (!e.matches(PyExc_RecursionError)) throw;
+    throw Error(where, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  }
+  check_json_depth(text, where);
   try {
     return nlohmann::json::parse(text);
   } catch (const std::exception& e) {

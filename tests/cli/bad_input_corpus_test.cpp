@@ -136,10 +136,31 @@ TEST(BadInputCorpus, HostileCommandLinesAreOneLineErrors) {
       {"envmap palette --preset monk-3 --rotate 1e39" + o, "--rotate"},
       {"render --size " + long_token + o, "..."},
       {"info $(printf 'bad\\001\\033[2J.obj')", "\\x01\\x1b"},
+      {"frobnicate", "frobnicate: no such command"},
+      {"head.obj" + o, "head.obj: no such command"},
+      {"envmap palette --preset monk-3 --rim soft --rim-strength 50" + o, "--rim-strength"},
+      {"envmap palette --preset monk-3 --rim-width 91" + o, "--rim-width"},
   };
   for (const auto& [command, message] : cases)
     expect_one_line_error(run_cli(command, 60), 2, message, "", command.substr(0, 80));
   EXPECT_TRUE(fs::is_empty(out)) << "nothing written";
+}
+
+// JSON nested 100,000 deep (a 200 KB line) in a jobs file and in a look: one line naming the file (and the
+// job's line), never a crash; the jobs after it still render.
+TEST(BadInputCorpus, JsonNestedHundredThousandDeepIsOneLineError) {
+  const fs::path dir = test::output_dir("bad_input_deep_json");
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  test::write_file(dir / "jobs.jsonl",
+                   "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"a.png\", \"x\": " + deep +
+                       "}\n{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"b.png\"}\n");
+  const auto batch = run_cli("batch '" + (dir / "jobs.jsonl").string() + "'", 60);
+  expect_one_line_error(batch, 2, "jobs.jsonl:1: nested deeper than 64 levels", "", "a deep jobs line");
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  EXPECT_TRUE(fs::exists(dir / "b.png")) << "the next job still renders";
+  test::write_file(dir / "look.json", "{\"lines\": " + deep + "}");
+  expect_one_line_error(run_cli("look --check '" + (dir / "look.json").string() + "'", 60), 2,
+                        "nested deeper than 64 levels", "", "a deep look");
 }
 
 }  // namespace

@@ -37,6 +37,17 @@ def test_palette_equals_the_cli(out):
         airbrush.envmap.palette(preset="monk-11")
     with pytest.raises(ValueError, match="cool, mid and warm go together"):
         airbrush.envmap.palette(cool="#000000")
+    for bad in (float("inf"), float("nan")):
+        with pytest.raises(ValueError, match="^rotate:"):
+            airbrush.envmap.palette(preset="monk-3", rotate=bad)
+
+
+def test_a_dict_nested_a_hundred_thousand_deep_is_a_value_error():
+    deep = {}
+    for _ in range(100000):
+        deep = {"x": deep}
+    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+        airbrush.Look.from_dict(deep)
 
 
 def test_sphere_accepts_a_path_or_an_array_and_convert_round_trips(out, shared):

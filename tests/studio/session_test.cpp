@@ -68,6 +68,37 @@ int run_with_xdotool(const std::string& args, const fs::path& dir, const std::st
   return std::system(cmd.c_str());
 }
 
+// Without a display, whatever the command line names is checked before a window is asked for: a bad
+// argument, mesh, look, script or screenshot folder is the CLI's one line with exit 2; a good command line
+// without a display is one line saying so, exit 1.
+TEST(StudioCommandLine, BadInputIsOneLineBeforeAnyWindow) {
+  const auto dir = test::output_dir("studio_command_line");
+  test::write_file(dir / "broken.json", "{");
+  const std::string studio = std::string("env -u DISPLAY -u WAYLAND_DISPLAY '") + AIRBRUSH_STUDIO + "' ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"/nonexistent/mesh.obj", "airbrush-studio: /nonexistent/mesh.obj: no such file"},
+      {"--width 10", "airbrush-studio: --width: "},
+      {"--bogus", "airbrush-studio: "},
+      {"builtin:sphere --look '" + (dir / "broken.json").string() + "'", "broken.json: not valid JSON"},
+      {"builtin:sphere --script /nonexistent/script.txt", "/nonexistent/script.txt: cannot read the script"},
+      {"builtin:sphere --screenshot /nonexistent/dir/shot.png", "/nonexistent/dir/shot.png: no such folder"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = test::run_command(studio + args + " --recovery '" + (dir / "r.json").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("airbrush-studio: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find("airbrush-studio: airbrush-studio"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
+  const auto no_display =
+      test::run_command(studio + "builtin:sphere --recovery '" + (dir / "r.json").string() + "'");
+  EXPECT_EQ(no_display.exit_code, 1) << no_display.err;
+  EXPECT_EQ(std::count(no_display.err.begin(), no_display.err.end(), '\n'), 1) << no_display.err;
+  EXPECT_NE(no_display.err.find("cannot open a window"), std::string::npos) << no_display.err;
+  EXPECT_NE(no_display.err.find("xvfb-run"), std::string::npos) << no_display.err;
+}
+
 TEST(StudioSession, UndoAndRedoBringTheMeshBack) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const auto dir = test::output_dir("studio_undo_mesh");

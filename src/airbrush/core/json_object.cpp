@@ -16,9 +16,8 @@ nlohmann::json read_json_file(const std::string& path, const char* what) {
   return parse_json_text(read_file_bytes(path, what), path);
 }
 
-nlohmann::json parse_json_text(std::string_view text, const std::string& path) {
-  // Depth first, so that a hostile file cannot recurse the parser off the stack. (Brackets inside strings
-  // are skipped.)
+void check_json_depth(std::string_view text, const std::string& where) {
+  // Brackets inside strings are skipped.
   int depth = 0;
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -32,11 +31,16 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& path) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
-        throw Error(path, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        throw Error(where, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     } else if (c == ']' || c == '}') {
       --depth;
     }
   }
+}
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& path) {
+  // Depth first, so that a hostile file cannot recurse the parser off the stack.
+  check_json_depth(text, path);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::out_of_range&) {

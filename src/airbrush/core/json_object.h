@@ -21,6 +21,9 @@ namespace airbrush {
 nlohmann::json read_json_file(const std::string& path, const char* what);
 /// Parses JSON text with the same depth limit and messages; `where` names its file.
 nlohmann::json parse_json_text(std::string_view text, const std::string& where);
+/// Throws Error naming `where` when JSON text nests deeper than kMaxJsonDepth (without parsing it, and
+/// without recursion): the check every JSON reader makes before it parses.
+void check_json_depth(std::string_view text, const std::string& where);
 
 class JsonObject {
  public:
