@@ -5,7 +5,9 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <set>
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
@@ -34,6 +36,45 @@ void make_output_folders(const RenderJob& job) {
     throw Error(job.options.out, "cannot make its folder (" + ec.message() + ")");
 }
 
+// A file as one name, however it is spelt ("out/../a.png", "./a.png"), for telling whether two jobs write
+// the same file or a job writes a file it reads.
+std::string same_file_key(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return ec ? path : p.string();
+}
+
+// The jobs file's line that first writes each file, over every job of the file (every shard's): so that a job
+// which would overwrite another job's output is refused, whichever shard runs it. Unparseable lines write
+// nothing.
+std::map<std::string, int> first_writers(const std::vector<JobLine>& lines, const fs::path& base_dir) {
+  std::map<std::string, int> writers;
+  for (const JobLine& l : lines) try {
+      for (const std::string& f : parse_job(l.text, base_dir).outputs())
+        writers.emplace(same_file_key(f), l.line);
+    } catch (const Error&) {
+    }
+  return writers;
+}
+
+// Throws Error when `job` (on line `line`) would write over the jobs file, a file it reads, or a file an
+// earlier job of the file writes.
+void check_job_outputs(const RenderJob& job, int line, const std::string& jobs_file,
+                       const std::map<std::string, int>& writers) {
+  std::set<std::string> reads = {same_file_key(jobs_file)};
+  for (const std::string& m : job.options.mesh.meshes)
+    if (m.rfind("builtin:", 0) != 0) reads.insert(same_file_key(m));
+  for (const std::string* input : {&job.options.look, &job.options.matcap})
+    if (!input->empty()) reads.insert(same_file_key(*input));
+  for (const std::string& f : job.outputs()) {
+    const std::string key = same_file_key(f);
+    if (key == same_file_key(jobs_file)) throw Error(f, "the job would write over its own jobs file");
+    if (reads.count(key)) throw Error(f, "the job would write over a file it reads");
+    if (const auto w = writers.find(key); w != writers.end() && w->second != line)
+      throw Error(f, "line " + std::to_string(w->second) + " writes this file too");
+  }
+}
+
 int run_batch(const BatchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const Shard shard = parse_shard(o.shard);
@@ -43,6 +84,7 @@ int run_batch(const BatchOptions& o) {
   for (const JobLine& l : lines)
     if (l.index % shard.count == shard.index) mine.push_back(&l);
 
+  const std::map<std::string, int> writers = first_writers(lines, base_dir);
   RenderSession session;
   int done = 0, skipped = 0, failed = 0, frames = 0, exit_code = 0;
   const int total = static_cast<int>(mine.size());
@@ -54,6 +96,7 @@ int run_batch(const BatchOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       const RenderJob job = parse_job(l.text, base_dir);
+      check_job_outputs(job, l.line, o.jobs, writers);
       const std::vector<std::string> files = job.outputs();
       const bool all_exist = std::all_of(files.begin(), files.end(), [](const std::string& f) {
         std::error_code ec;

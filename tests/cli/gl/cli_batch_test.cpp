@@ -229,6 +229,37 @@ TEST(CliBatch, JobsChooseAndCombinePartsAsTheCommandLineDoes) {
   EXPECT_FALSE(bytes_of(dir / "hide.png") == bytes_of(dir / "parts.png")) << "left kept, then right kept";
 }
 
+// A job never writes over its jobs file, a file it reads, or a file another line of the file writes (the
+// error names both lines); the other jobs go on.
+TEST(CliBatch, AJobWritesOverNoInputAndNoOtherJobsOutput) {
+  const fs::path dir = test::output_dir("batch_overwrites");
+  const auto r = run_cli("render builtin:sphere --size 16x16 -o " + q(dir / "matcap.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string matcap = test::read_file(dir / "matcap.png");
+  const std::string jobs =
+      "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"a.png\"}\n"
+      "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"sub/../a.png\"}\n"
+      "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"jobs.png\"}\n"
+      "{\"mesh\": \"builtin:cube\", \"matcap\": \"matcap.png\", \"size\": \"24x24\", \"out\": "
+      "\"matcap.png\"}\n"
+      "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"b.png\"}\n";
+  test::write_file(dir / "jobs.png", jobs);  // a jobs file whose name an output could take
+  const auto b = run_cli("batch " + q(dir / "jobs.png"));
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("jobs.png:2: " + (dir / "sub/../a.png").lexically_normal().string() +
+                       ": line 1 writes this file too"),
+            std::string::npos)
+      << b.err;
+  EXPECT_NE(b.err.find("jobs.png:3: "), std::string::npos);
+  EXPECT_NE(b.err.find("would write over its own jobs file"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("jobs.png:4: "), std::string::npos);
+  EXPECT_NE(b.err.find("would write over a file it reads"), std::string::npos) << b.err;
+  EXPECT_EQ(test::read_file(dir / "jobs.png"), jobs) << "the jobs file is untouched";
+  EXPECT_EQ(test::read_file(dir / "matcap.png"), matcap) << "the input is untouched";
+  EXPECT_TRUE(fs::exists(dir / "a.png"));
+  EXPECT_TRUE(fs::exists(dir / "b.png")) << "the other jobs go on";
+}
+
 TEST(CliBatch, BadCommandLinesAreOneLineErrors) {
   const fs::path dir = test::output_dir("batch_args");
   const fs::path jobs = write_cube_jobs(dir);
