@@ -60,12 +60,16 @@ PyMesh mesh_from_arrays(const py::object& V_in, const py::object& F_in) {
 std::vector<std::string> paths_of(const py::object& source) {
   const py::object fspath = py::module_::import("os").attr("fspath");
   if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) return {py::str(fspath(source))};
+  const auto wrong_type = [&] {
+    return py::type_error("Mesh.load(): path: expected a path or a list of paths, not " +
+                          std::string(py::str(py::type::handle_of(source).attr("__name__"))));
+  };
+  if (!py::isinstance<py::sequence>(source)) throw wrong_type();
   std::vector<std::string> out;
   try {
     for (const py::handle item : source.cast<py::sequence>()) out.push_back(py::str(fspath(item)));
   } catch (const py::error_already_set&) {
-    throw py::type_error("Mesh.load(): path: expected a path or a list of paths, not " +
-                         std::string(py::str(py::type::handle_of(source).attr("__name__"))));
+    throw wrong_type();
   }
   if (out.empty()) throw Error::in_field("path", "no mesh given");
   return out;

@@ -1,6 +1,8 @@
 // airbrush.Renderer: headless renders (EGL) as NumPy arrays, through the same PortraitRenderer as `airbrush
 // render` (portrait.h), so the same keywords give the CLI's picture. One GL context per Renderer; the mesh's
 // GPU copy and the map are kept while consecutive calls share them.
+#include <algorithm>
+#include <limits>
 #include <mutex>
 
 #include <pybind11/stl.h>
@@ -95,7 +97,25 @@ void register_renderer(py::module_& m) {
   py::class_<PyRenderer>(m, "Renderer",
                          R"(Headless renders of width x height (OpenGL through EGL, no display):
 reusable across many frames and meshes.)")
-      .def(py::init<int, int>(), py::arg("width"), py::arg("height"))
+      .def(py::init([](const py::handle& width, const py::handle& height) {
+             // Whole numbers only (not bools): a one-line TypeError naming the argument, not pybind11's
+             // signature listing; one too large for an int is out of range like any other (ValueError).
+             const auto pixels = [](const char* name, const py::handle& v) {
+               if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v))
+                 throw py::type_error(std::string("Renderer(): ") + name +
+                                      ": expected a whole number of pixels, not " +
+                                      std::string(py::str(py::type::handle_of(v).attr("__name__"))));
+               long long n = std::numeric_limits<long long>::max();
+               try {
+                 n = v.cast<long long>();
+               } catch (const py::cast_error&) {
+               }
+               return static_cast<int>(std::clamp<long long>(n, std::numeric_limits<int>::min(),
+                                                             std::numeric_limits<int>::max()));
+             };
+             return std::make_unique<PyRenderer>(pixels("width", width), pixels("height", height));
+           }),
+           py::arg("width"), py::arg("height"))
       .def_property_readonly("width", &PyRenderer::width)
       .def_property_readonly("height", &PyRenderer::height)
       .def_property_readonly("gl", &PyRenderer::gl_description, "The OpenGL renderer and version in use.")

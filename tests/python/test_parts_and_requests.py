@@ -88,6 +88,14 @@ def test_keywords_misspelt_or_of_the_wrong_type_are_one_line_errors(out):
         r.render(mesh, framing="tight")
     with pytest.raises(TypeError, match="^look: expected a Look, a path to a look file or a dict, not int$"):
         r.render(mesh, 3)
+    with pytest.raises(TypeError, match=r"^Mesh.load\(\): path: expected a path or a list of paths, not int$"):
+        airbrush.Mesh.load(3)
+    with pytest.raises(TypeError, match=r"^Renderer\(\): width: expected a whole number of pixels, not str$"):
+        airbrush.Renderer("wide", 32)
+    with pytest.raises(TypeError, match=r"^Renderer\(\): height: expected a whole number of pixels, not bool$"):
+        airbrush.Renderer(32, True)
+    with pytest.raises(ValueError, match=r"^size: "):
+        airbrush.Renderer(10**12, 32)
 
 
 # Every request the CLI and Python must read alike: the CLI's options and Python's keywords.
