@@ -67,8 +67,9 @@ class Mesh:
 
 class Look:
     """A look: shading source and map, key light, line styles and strokes, blur, background. Its fields
-    (as in its JSON file: background, blur_pixels, light, lines, shading, version) read and write as
-    attributes; nested ones as dicts, assigned back whole. Every value is checked as in a look file."""
+    (as in its JSON file: background, blur_pixels, light, lines, shading, parts) read and write as
+    attributes; nested ones as dicts, assigned back whole. Every value is checked as in a look file.
+    `version` reads only: a look is always the current version (older files are read with their meaning)."""
 
     @staticmethod
     def default() -> Look: ...

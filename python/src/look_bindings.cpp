@@ -29,7 +29,8 @@ Look look_argument(const py::handle& look) {
 void register_look(py::module_& m) {
   py::class_<PyLook>(m, "Look", R"(A look: the shading source and its map, the key light, line styles and
 strokes, blur and background. Fields read and write as attributes (look.blur_pixels = 1.2); nested ones
-(lines, shading) as dicts, assigned back whole. Every value is checked as in a look file.)")
+(lines, shading, parts) as dicts and lists, assigned back whole. Every value is checked as in a look file.
+`version` reads only: a look is always the current version.)")
       .def_static(
           "default", [] { return PyLook{default_look()}; }, "The default look (airbrush look --default).")
       .def_static(
@@ -57,8 +58,10 @@ strokes, blur and background. Fields read and write as attributes (look.blur_pix
           "__setattr__",
           [](PyLook& l, const std::string& name, const py::object& value) {
             nlohmann::json j = to_json(l.look);
-            if (!j.contains(name) || name == "version")
-              throw py::attribute_error("Look has no field '" + name + "'");
+            if (name == "version")
+              throw py::attribute_error("Look.version is read-only: a look is always the current version (" +
+                                        j["version"].dump() + "); older files are read with their meaning");
+            if (!j.contains(name)) throw py::attribute_error("Look has no field '" + name + "'");
             j[name] = json_from_python(value, "look." + name);
             l.look = parse_look(j, "look", std::filesystem::current_path().string());
           },

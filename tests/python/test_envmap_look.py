@@ -42,6 +42,13 @@ def test_palette_equals_the_cli(out):
             airbrush.envmap.palette(preset="monk-3", rotate=bad)
 
 
+def test_a_looks_version_reads_only_and_says_why():
+    look = airbrush.Look.default()
+    assert look.version == 3
+    with pytest.raises(AttributeError, match="read-only"):
+        look.version = 2
+
+
 def test_a_dict_nested_a_hundred_thousand_deep_is_a_value_error():
     deep = {}
     for _ in range(100000):
