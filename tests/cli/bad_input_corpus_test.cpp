@@ -147,17 +147,16 @@ TEST(BadInputCorpus, HostileCommandLinesAreOneLineErrors) {
 }
 
 // JSON nested 100,000 deep (a 200 KB line) in a jobs file and in a look: one line naming the file (and the
-// job's line), never a crash; the jobs after it still render.
+// job's line), never a crash. (That the jobs after such a line still render is CliBatch's, with GL.)
 TEST(BadInputCorpus, JsonNestedHundredThousandDeepIsOneLineError) {
   const fs::path dir = test::output_dir("bad_input_deep_json");
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  test::write_file(dir / "jobs.jsonl",
-                   "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"a.png\", \"x\": " + deep +
-                       "}\n{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"b.png\"}\n");
+  test::write_file(
+      dir / "jobs.jsonl",
+      "{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"a.png\", \"x\": " + deep + "}\n");
   const auto batch = run_cli("batch '" + (dir / "jobs.jsonl").string() + "'", 60);
   expect_one_line_error(batch, 2, "jobs.jsonl:1: nested deeper than 64 levels", "", "a deep jobs line");
   EXPECT_FALSE(fs::exists(dir / "a.png"));
-  EXPECT_TRUE(fs::exists(dir / "b.png")) << "the next job still renders";
   test::write_file(dir / "look.json", "{\"lines\": " + deep + "}");
   expect_one_line_error(run_cli("look --check '" + (dir / "look.json").string() + "'", 60), 2,
                         "nested deeper than 64 levels", "", "a deep look");

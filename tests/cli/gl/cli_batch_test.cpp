@@ -260,6 +260,19 @@ TEST(CliBatch, AJobWritesOverNoInputAndNoOtherJobsOutput) {
   EXPECT_TRUE(fs::exists(dir / "b.png")) << "the other jobs go on";
 }
 
+// A line nested 100,000 deep fails alone: the shard goes on to the next job.
+TEST(CliBatch, ADeeplyNestedLineFailsAloneAndTheNextJobRenders) {
+  const fs::path dir = test::output_dir("batch_deep_line");
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  test::write_file(dir / "jobs.jsonl",
+                   "{\"mesh\": \"builtin:cube\", \"out\": \"a.png\", \"x\": " + deep +
+                       "}\n{\"mesh\": \"builtin:cube\", \"size\": \"24x24\", \"out\": \"b.png\"}\n");
+  const auto r = run_cli("batch " + q(dir / "jobs.jsonl"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("jobs.jsonl:1: nested deeper than 64 levels"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "b.png")) << r.err;
+}
+
 TEST(CliBatch, BadCommandLinesAreOneLineErrors) {
   const fs::path dir = test::output_dir("batch_args");
   const fs::path jobs = write_cube_jobs(dir);
