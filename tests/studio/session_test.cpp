@@ -219,6 +219,16 @@ TEST(StudioSession, ScreenshotShowsThePortraitAndBadFilesAreNotACrash) {
   std::stringstream log;
   log << std::ifstream(dir / "studio.log").rdbuf();
   EXPECT_NE(log.str().find("/nonexistent/mesh.obj: no such file"), std::string::npos) << log.str();
+  // A script's `set` of a key the look has not, or of a value out of its range, is an error naming it.
+  for (const auto& [line, message] : std::vector<std::pair<std::string, std::string>>{
+           {"set /lines/no_such_kind 5", "/lines/no_such_kind: no such key"},
+           {"set /lines/crease_degrees 500", "crease_degrees"},
+           {"set /lines/ridge/width [[", "set /lines/ridge/width: not valid JSON"}}) {
+    test::write_file(dir / "set.txt", line + "\nquit\n");
+    EXPECT_EQ(run_studio("builtin:sphere --script set.txt", dir), 2) << line;
+    const std::string err = test::read_file(dir / "studio.log");
+    EXPECT_NE(err.find(message), std::string::npos) << line << "\n" << err;
+  }
   // A missing mesh or a broken look on the command line is a one-line error and exit 2, as the CLI's are.
   test::write_file(dir / "broken.json", "{");
   for (const std::string args : {"/nonexistent/mesh.obj --screenshot none.png",
