@@ -3,7 +3,7 @@ file(GLOB AIRBRUSH_CORE_BENCH CONFIGURE_DEPENDS core_*.cpp)
 foreach(src ${AIRBRUSH_CORE_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
-  target_link_libraries(bench_${name} PRIVATE airbrush_core benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE airbrush_core benchmark::benchmark ZLIB::ZLIB)
   target_compile_definitions(bench_${name} PRIVATE AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 endforeach()
 

@@ -158,6 +158,37 @@ TEST_F(LoadMesh, GzipCompressedFiles) {
   EXPECT_NE(error_of(file("cut.off.gz", gz.substr(0, gz.size() / 2))).find("gzip"), std::string::npos);
 }
 
+TEST_F(LoadMesh, ObjBlankLinesCommentsAndCrlfAreSkippedAndLineNumbersStayTheFiles) {
+  // 100,001 empty lines (not a multiple of the eight skipped at a time), indented and CRLF lines, comments.
+  const std::string pad(100'001, '\n');
+  const Mesh m = load_mesh(file("padded.obj", "# head\r\n" + pad + "  v 0 0 0\r\n\t v 1 0 0\n \r\n" + pad +
+                                                  "v 0 1 0 # third\n#f 9 9 9\nf 1 2 3\r\n" + pad));
+  ASSERT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.positions[2], glm::vec3(0, 1, 0));
+  const std::string e = error_of(file("padded_nan.obj", "v 0 0 0\n\n\n# c\n   \r\n" + pad + "v 1 nan 0\n"));
+  EXPECT_NE(e.find("line " + std::to_string(6 + pad.size()) + ":"), std::string::npos) << e;
+}
+
+TEST_F(LoadMesh, GzipThatInflatesPastItsRatioLimitIsRefusedEarly) {
+  // 80 MB of empty lines after a triangle: about 80 KB compressed, a thousand times smaller.
+  const auto obj = file("pad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" + std::string(80'000'000, '\n'));
+  ASSERT_EQ(std::system(("gzip -kf9 '" + obj + "'").c_str()), 0);
+  fs::remove(obj);
+  const std::string e = error_of(obj + ".gz");
+  EXPECT_NE(e.find("100 times its size"), std::string::npos) << e;
+  EXPECT_NE(e.find("gzip bomb"), std::string::npos) << e;
+  // The trailer's stated size only sizes the first buffer: one that lies (tiny, or 4 GiB) is found out by
+  // zlib's length check, after inflating no more than the limits allow.
+  const auto tri = file("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  ASSERT_EQ(std::system(("gzip -kf '" + tri + "'").c_str()), 0);
+  std::ifstream in(tri + ".gz", std::ios::binary);
+  std::string gz((std::istreambuf_iterator<char>(in)), {});
+  for (const char stated : {'\x01', '\xff'}) {
+    gz.replace(gz.size() - 4, 4, std::string(4, stated));
+    EXPECT_NE(error_of(file("lies.obj.gz", gz)).find("corrupt"), std::string::npos);
+  }
+}
+
 TEST_F(LoadMesh, BadInputsGiveOneLineErrorsNamingTheFile) {
   EXPECT_NE(error_of((dir / "nope.obj").string()).find("no such file"), std::string::npos);
   EXPECT_NE(error_of(dir.string()).find("directory"), std::string::npos);

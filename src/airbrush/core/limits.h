@@ -11,6 +11,11 @@ namespace airbrush {
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{2} << 30;  // 2 GiB
 /// A gzip-compressed mesh may inflate to at most this much; checked while inflating.
 inline constexpr std::size_t kMaxInflatedBytes = std::size_t{1} << 30;  // 1 GiB
+/// Past this much inflated output, a gzip file may inflate to at most kMaxInflationRatio times its own size.
+/// Meshes compress 2 to 10 times; deflate's limit is about 1032 times, which is what a bomb (a file padded
+/// with millions of empty lines or zeros) reaches. Refusing it early answers in milliseconds, not minutes.
+inline constexpr std::size_t kInflationRatioAppliesPast = std::size_t{64} << 20;  // 64 MiB
+inline constexpr std::size_t kMaxInflationRatio = 100;
 /// A mesh may have at most this many vertices and triangles (checked from a file's counts before reading).
 inline constexpr std::size_t kMaxMeshElements = 20'000'000;
 /// A JSON file (look, spec, glTF) may nest at most this deep.

@@ -40,15 +40,20 @@ std::string read_file_bytes(const std::string& path, const char* what, std::size
   std::size_t done = 0;
   for (;;) {
     if (done == bytes.size()) {
-      if (bytes.size() >= max_bytes) {  // at the cap: one more byte means the file is over it
-        char probe;
-        ssize_t more;
-        do more = ::read(fd, &probe, 1);
-        while (more < 0 && errno == EINTR);
-        if (more > 0) throw Error(path, cap_message());
-        break;
-      }
+      // Full: one byte more says whether the file has grown since the stat (growing the buffer first would
+      // double the memory of every read).
+      char probe;
+      ssize_t more;
+      do more = ::read(fd, &probe, 1);
+      while (more < 0 && errno == EINTR);
+      if (more < 0)
+        throw Error(path, std::string("read failed (") + std::strerror(errno) + ")",
+                    Error::Kind::cannot_read);
+      if (more == 0) break;
+      if (bytes.size() >= max_bytes) throw Error(path, cap_message());
       bytes.resize(std::min(max_bytes, std::max<std::size_t>(2 * bytes.size(), 1 << 16)));
+      bytes[done++] = probe;
+      continue;
     }
     const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -25,38 +26,54 @@ bool is_gzip(const std::string& bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
+// The inflated size a gzip member states in its trailer (ISIZE, modulo 4 GiB), to size the output once; it
+// is only a hint (the file may lie or hold several members).
+std::size_t stated_inflated_size(const std::string& bytes) {
+  if (bytes.size() < 18) return 0;
+  std::uint32_t size = 0;
+  for (int k = 0; k < 4; ++k)
+    size |= std::uint32_t{static_cast<unsigned char>(bytes[bytes.size() - 4 + k])} << (8 * k);
+  return size;
+}
+
+[[noreturn]] void refuse_gzip(z_stream& zs, const std::string& where, const std::string& why) {
+  inflateEnd(&zs);
+  throw Error(where, why);
+}
+
 std::string gunzip(const std::string& bytes, const std::string& where) {
   z_stream zs{};
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK)
     throw Error(where, "zlib initialisation failed", Error::Kind::internal);
+  const std::size_t ratio_limit = std::max(kInflationRatioAppliesPast, bytes.size() * kMaxInflationRatio);
+  const std::size_t limit = std::min(kMaxInflatedBytes, ratio_limit);
   std::string out;
-  out.resize(std::min(kMaxInflatedBytes, std::max<std::size_t>(bytes.size() * 4, 1 << 16)));
+  out.resize(std::clamp(stated_inflated_size(bytes), std::size_t{1} << 16, limit));
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
   zs.avail_in = static_cast<uInt>(bytes.size());
   int rc = Z_OK;
   std::size_t produced = 0;
   while (rc != Z_STREAM_END) {
     if (produced == out.size()) {
-      if (out.size() >= kMaxInflatedBytes) {
-        inflateEnd(&zs);
-        throw Error(where, "decompresses to more than the limit of " +
-                               std::to_string(kMaxInflatedBytes >> 20) + " MiB (a gzip bomb?)");
-      }
-      out.resize(std::min(out.size() * 2, kMaxInflatedBytes));
+      if (out.size() >= kMaxInflatedBytes)
+        refuse_gzip(zs, where,
+                    "decompresses to more than the limit of " + std::to_string(kMaxInflatedBytes >> 20) +
+                        " MiB (a gzip bomb?)");
+      if (out.size() >= ratio_limit)
+        refuse_gzip(zs, where,
+                    "decompresses to more than " + std::to_string(kMaxInflationRatio) +
+                        " times its size (a gzip bomb?); gunzip it first if it is a real mesh");
+      out.resize(std::min(out.size() * 2, limit));
     }
     zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
     zs.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
     rc = inflate(&zs, Z_NO_FLUSH);
     produced = static_cast<std::size_t>(reinterpret_cast<char*>(zs.next_out) - out.data());
     if (rc == Z_STREAM_END) break;
-    if (rc == Z_BUF_ERROR && zs.avail_in == 0) {
-      inflateEnd(&zs);
-      throw Error(where, "gzip stream is truncated");
-    }
-    if (rc != Z_OK && rc != Z_BUF_ERROR) {
-      inflateEnd(&zs);
-      throw Error(where, std::string("gzip data is corrupt (") + (zs.msg ? zs.msg : "inflate failed") + ")");
-    }
+    if (rc == Z_BUF_ERROR && zs.avail_in == 0) refuse_gzip(zs, where, "gzip stream is truncated");
+    if (rc != Z_OK && rc != Z_BUF_ERROR)
+      refuse_gzip(zs, where,
+                  std::string("gzip data is corrupt (") + (zs.msg ? zs.msg : "inflate failed") + ")");
   }
   inflateEnd(&zs);
   out.resize(produced);

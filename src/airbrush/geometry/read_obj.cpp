@@ -4,7 +4,10 @@
 // fan-triangulated here, after their indices are range-checked.
 #include <tiny_obj_loader.h>
 
-#include <sstream>
+#include <cstdint>
+#include <cstring>
+#include <istream>
+#include <streambuf>
 
 #include "airbrush/core/error.h"
 #include "airbrush/geometry/internal/mesh_readers.h"
@@ -16,25 +19,49 @@
 namespace airbrush::detail {
 namespace {
 
-// tinyobjloader reads "nan", "inf" and garbage coordinates as 0 without a word, so vertex lines are checked
-// here first: every "v" line must hold at least three finite numbers. Returns how many line ("l") and point
-// ("p") statements the file holds, which a triangle mesh skips.
-std::size_t check_lines(std::string_view text, const std::string& where) {
-  std::size_t others = 0;
-  std::size_t line_no = 0, pos = 0;
+// The bytes from `pos` on that are blank (newlines, spaces, tabs, carriage returns), skipped eight at a time
+// while they are newlines, as a file padded with millions of empty lines is; `lines` counts the newlines.
+std::size_t skip_blank(std::string_view text, std::size_t pos, std::size_t& lines) {
+  constexpr std::uint64_t kNewlines = 0x0a0a0a0a0a0a0a0aull;
   while (pos < text.size()) {
+    if (pos + 8 <= text.size()) {
+      std::uint64_t word;
+      std::memcpy(&word, text.data() + pos, 8);
+      if (word == kNewlines) {
+        pos += 8;
+        lines += 8;
+        continue;
+      }
+    }
+    const char c = text[pos];
+    if (c == '\n')
+      ++lines;
+    else if (c != ' ' && c != '\t' && c != '\r')
+      break;
+    ++pos;
+  }
+  return pos;
+}
+
+// One pass over the file before tinyobjloader sees it. tinyobjloader reads "nan", "inf" and garbage
+// coordinates as 0 without a word, so every "v" line must hold at least three finite numbers here. Blank
+// lines and comments are left out of `kept`, the text tinyobjloader parses (it would skip them one
+// getline at a time: minutes for a file of a billion empty lines); line numbers in errors are the file's.
+// Returns how many line ("l") and point ("p") statements the file holds, which a triangle mesh skips.
+std::size_t check_and_compact(std::string_view text, const std::string& where, std::string& kept) {
+  std::size_t others = 0;
+  std::size_t line_no = 1, pos = 0;
+  while ((pos = skip_blank(text, pos, line_no)) < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos || first + 1 >= line.size() ||
-        (line[first + 1] != ' ' && line[first + 1] != '\t'))
-      continue;
-    if (line[first] == 'l' || line[first] == 'p') ++others;
-    if (line[first] != 'v') continue;
-    TextScanner s(line.substr(first + 1), where);
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end;
+    if (line[0] == '#') continue;
+    kept.append(line).push_back('\n');
+    if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
+    if (line[0] == 'l' || line[0] == 'p') ++others;
+    if (line[0] != 'v') continue;
+    TextScanner s(line.substr(1), where);
     for (int k = 0; k < 3; ++k) {
       double value = 0.0;
       try {
@@ -49,6 +76,11 @@ std::size_t check_lines(std::string_view text, const std::string& where) {
   }
   return others;
 }
+
+// An input stream over text in memory, without the copy std::istringstream makes.
+struct TextStreambuf : std::streambuf {
+  explicit TextStreambuf(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
+};
 
 // The state of a read as tinyobjloader's callbacks report it, line by line.
 struct ObjRead {
@@ -130,7 +162,8 @@ extern "C" void obj_material(void* user, const char* name, int) {
 }  // namespace
 
 Mesh read_obj(std::string_view bytes, const std::string& where) {
-  const std::size_t other_primitives = check_lines(bytes, where);
+  std::string kept;
+  const std::size_t other_primitives = check_and_compact(bytes, where, kept);
   ObjRead read{where, {}, {}, {}, {}, {}, 0, false, 0, {}};
   tinyobj::callback_t callbacks;
   callbacks.vertex_cb = obj_vertex;
@@ -138,7 +171,8 @@ Mesh read_obj(std::string_view bytes, const std::string& where) {
   callbacks.group_cb = obj_group;
   callbacks.object_cb = obj_object;
   callbacks.usemtl_cb = obj_material;
-  std::istringstream in{std::string(bytes)};
+  TextStreambuf text(kept);
+  std::istream in(&text);
   std::string warn, err;
   // No material reader: no .mtl is ever opened; usemtl's names are all a part needs.
   if (!tinyobj::LoadObjWithCallback(in, callbacks, &read, nullptr, &warn, &err)) {
