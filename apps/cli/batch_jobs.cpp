@@ -13,6 +13,7 @@
 #include "airbrush/core/json_object.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/look/look.h"
+#include "cli_common.h"
 
 namespace airbrush::cli {
 namespace {
@@ -92,6 +93,7 @@ RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
   RenderOptions o;
   CLI::App app("job");
   add_render_options(app, o);
+  require_finite_numbers(app);  // the command line's rules, whichever door a value comes in by
   std::vector<std::string> args{"job"};
   std::vector<std::string> meshes;
   for (const auto& [key, value] : j.items()) {
@@ -130,7 +132,13 @@ RenderJob parse_job(const std::string& text, const fs::path& base_dir) {
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError& e) {
-    throw Error("", e.what());
+    // "--vector-merge: expected ..." is about the job's key "vector_merge": named as the jobs file names it.
+    const std::string message = e.what();
+    const std::size_t colon = message.find(": ");
+    if (message.rfind("--", 0) != 0 || colon == std::string::npos) throw Error("", message);
+    std::string key = message.substr(2, colon - 2);
+    std::replace(key.begin(), key.end(), '-', '_');
+    throw Error::in_field(key == "output" ? "out" : key, message.substr(colon + 2));
   }
   if (o.out == "-") throw Error("out", "a batch job writes files; '-' is not one");
   return check_render_job(o);

@@ -27,7 +27,14 @@ void add_look_command(CLI::App& app) {
     const Look look = opt->print_default ? default_look() : load_look(opt->check);
     // Build its map too, so that --check accepts exactly the looks render accepts (a missing painting, a bad
     // regions spec, a palette the map cannot be made from).
-    if (!opt->print_default) build_map(look);
+    if (!opt->print_default) {
+      build_map(look);
+      Look base = look;
+      base.parts.clear();
+      for (std::size_t r = 0; r < look.parts.size(); ++r)
+        if (!look.parts[r].shading.is_null())
+          build_map(apply_rule(base, look.parts[r], look_name(look), "parts[" + std::to_string(r) + "]"));
+    }
     if (!opt->out.empty()) {
       save_look(look, opt->out);
       std::cerr << "airbrush: wrote " << opt->out << "\n";

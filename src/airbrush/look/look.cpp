@@ -66,6 +66,11 @@ std::vector<PartRule> read_part_rules(const nlohmann::json& rules, const Look& l
 
 }  // namespace
 
+const std::string& look_name(const Look& look) {
+  static const std::string fallback = "look";
+  return look.read_from.where.empty() ? fallback : look.read_from.where;
+}
+
 Look apply_rule(const Look& look, const PartRule& rule, const std::string& where, const std::string& path) {
   Look ruled = look;
   ruled.parts.clear();
@@ -119,6 +124,7 @@ Look default_look() {
 
 Look parse_look(const nlohmann::json& j, const std::string& where, const std::string& base_dir) {
   Look look = default_look();
+  look.read_from = {where};
   JsonObject root(j, where, "");
   const int version = root.optional_int("version", Look::kVersion);
   if (version < 1 || version > Look::kVersion)

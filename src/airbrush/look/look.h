@@ -36,6 +36,17 @@ struct PartRule {
   bool operator==(const PartRule&) const = default;
 };
 
+/// Where a look named a file ("look.json: parts[1].shading.image.path"), so that an error reading the file
+/// can say which look and key named it. Not part of the look's value: any two compare equal.
+struct NamedIn {
+  std::string where;
+  bool operator==(const NamedIn&) const { return true; }
+};
+
+/// The name a look's errors start with: the file it was read from, or "look".
+struct Look;
+const std::string& look_name(const Look& look);
+
 /// A look is what it draws with (DrawStyle: the line and stroke styles, the blur and the background) and
 /// how its lit-sphere map is made (the rest).
 struct Look : DrawStyle {
@@ -50,6 +61,8 @@ struct Look : DrawStyle {
   std::string image_path;              ///< source image: a painted lit sphere or matcap
   std::optional<Circle> image_circle;  ///< its disk; found automatically when absent
   std::string regions_path;            ///< source regions: a spec file (see regions.h)
+  NamedIn map_file_named_in;           ///< where image_path or regions_path was read from, if from a file
+  NamedIn read_from;                   ///< the file (or "look") the look was parsed from, for its errors
   int map_size = 512;
   Parameterization parameterization = Parameterization::orthographic;
   PostParams post;

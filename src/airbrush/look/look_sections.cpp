@@ -155,6 +155,7 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
   if (auto p = s.optional_object("palette")) read_palette(*p, look);
   if (auto im = s.optional_object("image")) {
     look.image_path = resolve(im->required_string("path"), base_dir);
+    look.map_file_named_in = {s.where() + ": " + im->path_of("path")};
     // An image comes with its own disk: one the object does not give is found anew, not kept from the
     // image a part rule's overrides replace.
     look.image_circle.reset();
@@ -168,6 +169,7 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
   }
   if (auto rg = s.optional_object("regions")) {
     look.regions_path = resolve(rg->required_string("spec"), base_dir);
+    look.map_file_named_in = {s.where() + ": " + rg->path_of("spec")};
     rg->finish();
   }
   if (look.source == ShadingSource::image && look.image_path.empty())

@@ -18,7 +18,7 @@ PartLooks part_looks(const Look& look, const std::vector<MeshPart>& parts) {
   out.looks.push_back(base);
   std::vector<std::uint32_t> look_of_rule(look.parts.size(), 0);
   for (std::size_t r = 0; r < look.parts.size(); ++r) {
-    const Look ruled = apply_rule(base, look.parts[r], "look", "parts[" + std::to_string(r) + "]");
+    const Look ruled = apply_rule(base, look.parts[r], look_name(look), "parts[" + std::to_string(r) + "]");
     std::size_t d = 0;
     while (d < out.looks.size() && !(out.looks[d] == ruled)) ++d;
     if (d == out.looks.size()) out.looks.push_back(ruled);

@@ -43,7 +43,7 @@ std::optional<std::size_t> rule_of_part(const Look& look, const MeshPart& part) 
 Look look_of_part(const Look& look, const MeshPart& part) {
   const std::optional<std::size_t> r = rule_of_part(look, part);
   if (!r) return without_rules(look);
-  return apply_rule(look, look.parts[*r], "look", "parts[" + std::to_string(*r) + "]");
+  return apply_rule(look, look.parts[*r], look_name(look), "parts[" + std::to_string(*r) + "]");
 }
 
 bool part_visible(const Look& look, const MeshPart& part) {
