@@ -11,6 +11,12 @@ import sys as _sys
 from . import _native
 from ._native import Look, Mesh, Renderer, envmap, lines, strokes
 
+from . import _one_line_errors
+
+# A call that does not fit a signature: one line naming the argument, not pybind11's list of signatures.
+_one_line_errors.install(_native, [_native, envmap])
+from ._native import lines, strokes  # noqa: E402 (the wrapped functions)
+
 # `import airbrush.envmap` as well as `airbrush.envmap`.
 _sys.modules[__name__ + ".envmap"] = envmap
 

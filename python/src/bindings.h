@@ -35,6 +35,11 @@ struct PyLook {
 /// file's keys.
 Look look_argument(const py::handle& look);
 
+/// The path `value` names (a str or an os.PathLike), or nullopt for anything else.
+std::optional<std::string> path_of(const py::handle& value);
+/// The name of `value`'s type as Python writes it ("str", "NoneType"), for messages.
+std::string type_name(const py::handle& value);
+
 /// The mesh with only the parts `filter` keeps (the mesh itself for an empty filter).
 std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter);
 

@@ -56,10 +56,15 @@ int checked_size(int size) {
   return size;
 }
 
-Image image_or_path(const py::object& source, const std::string& where) {
-  if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__"))
-    return read_image(py::str(py::module_::import("os").attr("fspath")(source)));
-  return image_of(source.cast<py::array>(), where);
+// `function` and `where` name the call and the argument in a TypeError ("sphere", "image").
+Image image_or_path(const py::object& source, const char* function, const std::string& where) {
+  if (const auto path = path_of(source)) return read_image(*path);
+  const bool arraylike = py::isinstance<py::sequence>(source) || py::isinstance<py::array>(source);
+  const py::array array = arraylike ? py::array::ensure(source) : py::array();
+  if (!arraylike || !array)  // ensure() gives a null handle for what NumPy cannot read
+    throw py::type_error(std::string(function) + "(): " + where +
+                         ": expected a path or an (H, W, 3|4) array, not " + type_name(source));
+  return image_of(array, where);
 }
 
 PostKeywords post_keywords(std::optional<py::object> light, const std::string& rim, float blur, float rotate,
@@ -110,7 +115,7 @@ void def_sphere(py::module_& m) {
       [](const py::object& image, std::optional<std::tuple<float, float, float>> circle, int size,
          const std::string& param, std::optional<py::object> light, const std::string& rim, float blur,
          float rotate, std::optional<std::string> recolor) {
-        const Image painting = image_or_path(image, "image");
+        const Image painting = image_or_path(image, "sphere", "image");
         std::optional<Circle> disk;
         if (circle) disk = Circle{std::get<0>(*circle), std::get<1>(*circle), std::get<2>(*circle)};
         const Parameterization pm = parse_parameterization(param, "param");
@@ -137,8 +142,10 @@ void def_regions(py::module_& m) {
         if (py::isinstance<py::dict>(spec))
           s = parse_regions_spec(json_from_python(spec, "spec"), "spec",
                                  std::filesystem::current_path().string());
+        else if (const auto path = path_of(spec))
+          s = load_regions_spec(*path);
         else
-          s = load_regions_spec(py::str(py::module_::import("os").attr("fspath")(spec)));
+          throw py::type_error("regions(): spec: expected a path or a dict, not " + type_name(spec));
         const Image art = read_image(s.art_path);
         const int n = size ? checked_size(*size) : s.size;
         const Parameterization pm = param ? parse_parameterization(*param, "param") : s.parameterization;
@@ -157,7 +164,7 @@ void def_convert(py::module_& m) {
   m.def(
       "convert",
       [](const py::object& source, const std::string& to, const std::string& from) {
-        SphereMap map{image_or_path(source, "map"), parse_parameterization(from, "from_")};
+        SphereMap map{image_or_path(source, "convert", "map"), parse_parameterization(from, "from_")};
         if (map.image.width != map.image.height)
           throw Error("map", "a map must be square, this is " + std::to_string(map.image.width) + "x" +
                                  std::to_string(map.image.height));

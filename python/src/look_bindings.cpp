@@ -19,11 +19,9 @@ Look look_from(const py::handle& dict, const std::string& where) {
 Look look_argument(const py::handle& look) {
   if (look.is_none()) return default_look();
   if (py::isinstance<PyLook>(look)) return look.cast<const PyLook&>().look;
-  if (py::isinstance<py::str>(look) || py::hasattr(look, "__fspath__"))
-    return load_look(py::str(py::module_::import("os").attr("fspath")(look)));
+  if (const auto path = path_of(look)) return load_look(*path);
   if (py::isinstance<py::dict>(look)) return look_from(look, "look");
-  throw py::type_error("look: expected a Look, a path to a look file or a dict, not " +
-                       std::string(py::str(py::type::handle_of(look).attr("__name__"))));
+  throw py::type_error("look: expected a Look, a path to a look file or a dict, not " + type_name(look));
 }
 
 void register_look(py::module_& m) {

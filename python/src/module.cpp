@@ -20,6 +20,15 @@
 
 namespace airbrush::python {
 
+std::optional<std::string> path_of(const py::handle& value) {
+  if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__")) return std::nullopt;
+  return py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+}
+
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__"));
+}
+
 glm::vec3 vec3_of(const py::handle& value, const std::string& where) {
   try {
     const auto v = value.cast<std::vector<double>>();

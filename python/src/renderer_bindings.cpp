@@ -3,6 +3,7 @@
 // GPU copy and the map are kept while consecutive calls share them.
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <mutex>
 
 #include <pybind11/stl.h>
@@ -13,6 +14,7 @@
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
 #include "bindings.h"
+#include "fork_safety.h"
 #include "keywords.h"
 
 namespace airbrush::python {
@@ -24,11 +26,17 @@ class PyRenderer {
     ViewRequest size;
     size.width = width, size.height = height;
     checked(size);
+    check_not_forked("Renderer()");
+    note_gl_started();
     py::gil_scoped_release release;
-    portrait_.gl();
+    portrait_->gl();
+  }
+  ~PyRenderer() {
+    if (forked_after_gl()) (void)portrait_.release();  // the parent's context (fork_safety.h)
   }
 
   py::array render(const PyMesh& mesh, const py::object& look_arg, const py::kwargs& kwargs) {
+    check_not_forked("Renderer.render()");
     const Keywords k(kwargs, "render",
                      joined(joined(kViewKeywords, kPartKeywords),
                             {"matcap", "lines", "blur", "linear", "background", "line_method"}));
@@ -53,8 +61,10 @@ class PyRenderer {
     }
     std::optional<SphereMap> matcap_map;  // an array: an orthographic matcap, as is
     if (const auto matcap = k.get("matcap")) {
-      if (py::isinstance<py::str>(*matcap) || py::hasattr(*matcap, "__fspath__"))
-        request.matcap = py::str(py::module_::import("os").attr("fspath")(*matcap));
+      if (const auto path = path_of(*matcap))
+        request.matcap = *path;
+      else if (!py::isinstance<py::array>(*matcap) && !py::isinstance<py::sequence>(*matcap))
+        k.throw_type_error("matcap", *matcap, "a path or an (S, S, 3|4) array");
       else
         matcap_map = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
     }
@@ -72,28 +82,32 @@ class PyRenderer {
       if (matcap_map) finish_disk(*matcap_map);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
-      portrait_.render_into(drawn, base, request, linear ? image : frame_,
-                            matcap_map ? &*matcap_map : nullptr);
+      portrait_->render_into(drawn, base, request, linear ? image : frame_,
+                             matcap_map ? &*matcap_map : nullptr);
       if (px) pack_srgb8(frame_, px);  // as the PNG writer encodes
     }
     if (srgb) return std::move(*srgb);
     return array_of(std::move(image));  // the rendered pixels themselves
   }
 
-  std::string gl_description() { return portrait_.gl().description(); }
+  std::string gl_description() {
+    check_not_forked("Renderer.gl");
+    return portrait_->gl().description();
+  }
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
   int width_, height_;
   std::mutex mutex_;
-  PortraitRenderer portrait_;
+  std::unique_ptr<PortraitRenderer> portrait_ = std::make_unique<PortraitRenderer>();
   Image frame_;  ///< the last sRGB call's linear frame, its memory reused
 };
 
 }  // namespace
 
 void register_renderer(py::module_& m) {
+  install_fork_handlers();
   py::class_<PyRenderer>(m, "Renderer",
                          R"(Headless renders of width x height (OpenGL through EGL, no display):
 reusable across many frames and meshes.)")

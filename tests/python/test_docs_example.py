@@ -20,3 +20,18 @@ def test_the_worked_example_runs(out):
     assert (out / "spin_0011.png").is_file()
     # The turntable turns: the first and a quarter-turn frame differ.
     assert np.abs(scope["frames"][0].astype(int) - scope["frames"][3]).mean() > 1
+
+
+def test_the_processes_example_runs_as_a_script(out):
+    """spawn needs a script its workers can import: the example is run as one, as a user would."""
+    import subprocess
+    import sys
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text()
+    code = re.search(r"## Processes: fork and multiprocessing.*?```python\n(.*?)```", doc, re.S).group(1)
+    script = out / "frames.py"
+    script.write_text(code + "        print(len(frames), frames[0].shape, frames[0].dtype)\n")
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=out,
+                         env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split() == ["3", "(320,", "256,", "4)", "uint8"]
