@@ -1,5 +1,6 @@
-// Image reading (PNG, JPEG, EXR and whatever else stb_image knows), through a file in /dev/shm (OpenEXR reads
-// files by name); an image that reads is also found as a lit sphere.
+// Image decoding (PNG, JPEG, EXR and whatever else stb_image knows), through a file in /dev/shm (OpenEXR
+// reads files by name), of images up to 512x512 pixels: a header claiming more is refused as read_image
+// refuses one over its limit, so that each input is fast. Finding the disk is fuzz_lit_sphere's.
 #include <unistd.h>
 
 #include <cstdint>
@@ -8,7 +9,6 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/image/image_io.h"
-#include "airbrush/shading/lit_sphere.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/dev/shm/airbrush_fuzz_image_" + std::to_string(::getpid());
@@ -17,8 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    const airbrush::Image img = airbrush::read_image(path);
-    if (img.width * img.height <= 256 * 256) airbrush::find_disk(img, "fuzz");
+    airbrush::read_image(path, 512 * 512);
   } catch (const airbrush::Error&) {
   }
   return 0;

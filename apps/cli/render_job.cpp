@@ -19,44 +19,6 @@ namespace airbrush::cli {
 
 namespace fs = std::filesystem;
 
-void add_render_options(CLI::App& cmd, RenderOptions& o) {
-  add_mesh_options(cmd, o.mesh);
-  cmd.add_option("--look", o.look, "The look (JSON; see 'airbrush look --default')");
-  cmd.add_option("--matcap", o.matcap,
-                 "Shade with this image as an orthographic lit sphere (overrides the look)");
-  add_view_options(cmd, o.view);
-  cmd.add_flag("--no-lines", o.no_lines, "Draw no lines");
-  cmd.add_flag("--no-blur", o.no_blur, "Skip the image-space blur");
-  cmd.add_option("--line-method", o.line_method,
-                 "Line method: strokes (chained, tapered; every kind), cpu (edge by edge), stencil "
-                 "(polygonal silhouettes only) or geometry (silhouettes, boundaries and creases on the GPU)")
-      ->capture_default_str();
-  cmd.add_option("--background", o.background, "Background #rrggbb or transparent (default: the look's)");
-  cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")
-      ->check(CLI::Range(1, 100000));
-  cmd.add_option(
-      "--frames", o.frames,
-      "With --turntable N: only frames A:B (inclusive, 0-based), named and drawn as in the full run");
-  cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
-      ->check(CLI::Range(1, 100000));
-  cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
-  cmd.add_flag("--bare", o.bare,
-               "The floor: the same geometry, one constant color, depth test, nothing else");
-  add_defaulted(cmd, "-o,--output", o.out,
-                "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
-                ".pdf)");
-  add_defaulted(cmd, "--vector-shading", o.vector_shading,
-                "SVG/PDF: embed (the shaded picture under the lines, as a PNG) or none (lines alone)");
-  add_defaulted(cmd, "--vector-strokes", o.vector_strokes,
-                "SVG/PDF: outline (filled, tapered outlines, as rendered) or centerline (polylines with a "
-                "width, merged end to end and ordered for pen plotters)");
-  cmd.add_flag("--vector-hidden", o.vector_hidden,
-               "SVG/PDF: add the hidden lines, dashed, in a layer of their own");
-  add_defaulted(cmd, "--vector-merge", o.vector_merge,
-                "SVG/PDF centerline: join strokes whose ends are this close, pixels")
-      ->check(CLI::Range(0.0f, 100.0f));
-}
-
 std::string frame_path(const std::string& out, int i) {
   const fs::path p(out);
   char index[16];

@@ -19,26 +19,9 @@
 #include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
 #include "cli_parse.h"
-#include "mesh_options.h"
-#include "view_options.h"
+#include "render_options.h"
 
 namespace airbrush::cli {
-
-/// render's options as given, before any checking.
-struct RenderOptions {
-  MeshOptions mesh;
-  std::string look, matcap;
-  ViewOptions view;
-  std::string line_method = "strokes", background, frames, out = "portrait.png";
-  std::string vector_shading = "embed", vector_strokes = "outline";
-  bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
-  float vector_merge = 1.5f;
-  int turntable = 0, repeat = 0;
-};
-
-/// Registers render's positional mesh and its options on `cmd`, bound to `o`. `render` and each job of
-/// `batch` parse through it, so both take exactly the same options.
-void add_render_options(CLI::App& cmd, RenderOptions& o);
 
 /// The file of turntable frame `i`: OUT_0007.png beside OUT.png, as a full turntable names it.
 std::string frame_path(const std::string& out, int i);

@@ -24,21 +24,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void check_size(long long w, long long h, const std::string& path) {
+void check_size(long long w, long long h, const std::string& path, long long max_pixels) {
+  max_pixels = std::min(max_pixels, kMaxImagePixels);
   if (w <= 0 || h <= 0) throw Error(path, "image has zero size");
-  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels)
+  if (w > kMaxImageSide || h > kMaxImageSide || w * h > max_pixels)
     throw Error(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
-                          std::to_string(kMaxImageSide) + " a side and " + std::to_string(kMaxImagePixels) +
+                          std::to_string(kMaxImageSide) + " a side and " + std::to_string(max_pixels) +
                           " pixels");
 }
 
-Image read_exr(const std::string& path) {
+Image read_exr(const std::string& path, long long max_pixels) {
   try {
     Imf::RgbaInputFile file(path.c_str());
     const Imath::Box2i dw = file.dataWindow();
     const long long w = static_cast<long long>(dw.max.x) - dw.min.x + 1;
     const long long h = static_cast<long long>(dw.max.y) - dw.min.y + 1;
-    check_size(w, h, path);
+    check_size(w, h, path, max_pixels);
     // A data window larger than the pixels the file holds: OpenEXR would leave the missing lines unread.
     if (!file.isComplete())
       throw Error(path, "EXR file is incomplete: it holds fewer pixels than its header claims");
@@ -102,12 +103,12 @@ std::string encode_png(const std::vector<png_byte>& rgba, int width, int height,
 
 }  // namespace
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, long long max_pixels) {
   const std::string bytes = read_file_bytes(path, "an image");
   if (bytes.size() >= 4 && static_cast<unsigned char>(bytes[0]) == 0x76 &&
       static_cast<unsigned char>(bytes[1]) == 0x2f && static_cast<unsigned char>(bytes[2]) == 0x31 &&
       static_cast<unsigned char>(bytes[3]) == 0x01)
-    return read_exr(path);
+    return read_exr(path, max_pixels);
 
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int len = static_cast<int>(std::min<std::size_t>(bytes.size(), 0x7fffffff));
@@ -121,11 +122,11 @@ Image read_image(const std::string& path) {
                (static_cast<unsigned char>(bytes[at + 1]) << 16) |
                (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
       };
-      check_size(be32(16), be32(20), path);
+      check_size(be32(16), be32(20), path, max_pixels);
     }
     throw Error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
   }
-  check_size(w, h, path);
+  check_size(w, h, path, max_pixels);
   Image img(w, h);
   if (stbi_is_16_bit_from_memory(data, len)) {
     stbi_us* px = stbi_load_16_from_memory(data, len, &w, &h, &channels, 4);

@@ -13,8 +13,9 @@ inline constexpr long long kMaxImagePixels = 64LL << 20;
 
 /// Reads PNG, JPEG (and the other formats stb_image knows) or OpenEXR into linear RGBA. 8- and 16-bit files
 /// are taken as sRGB; EXR as linear. Gray is spread to RGB and a missing alpha is 1.
-/// Throws Error(path, reason) for a missing, empty, truncated or garbage file, or one over the size limits.
-Image read_image(const std::string& path);
+/// Throws Error(path, reason) for a missing, empty, truncated or garbage file, or one over the size limits
+/// (`max_pixels`, at most kMaxImagePixels: a caller may read only smaller images, as the fuzz target does).
+Image read_image(const std::string& path, long long max_pixels = kMaxImagePixels);
 
 /// Writes `image` by the extension of `path`: .png (sRGB, 8-bit RGBA) or .exr (linear, half RGBA).
 /// The file is replaced atomically.

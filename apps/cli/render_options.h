@@ -1,0 +1,31 @@
+// What `airbrush render` takes on its command line, as given, and the one place its options are
+// registered: `render`, each line of a `batch` jobs file and the fuzz target of the jobs parser go through
+// it. No GL: render_job.h checks these and renders them.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "mesh_options.h"
+#include "view_options.h"
+
+namespace airbrush::cli {
+
+/// render's options as given, before any checking.
+struct RenderOptions {
+  MeshOptions mesh;
+  std::string look, matcap;
+  ViewOptions view;
+  std::string line_method = "strokes", background, frames, out = "portrait.png";
+  std::string vector_shading = "embed", vector_strokes = "outline";
+  bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
+  float vector_merge = 1.5f;
+  int turntable = 0, repeat = 0;
+};
+
+/// Registers render's positional mesh and its options on `cmd`, bound to `o`. `render` and each job of
+/// `batch` parse through it, so both take exactly the same options.
+void add_render_options(CLI::App& cmd, RenderOptions& o);
+
+}  // namespace airbrush::cli
