@@ -151,7 +151,15 @@ def diagnose(name, message, args, kwargs, native):
     for pname, _, has_default, _ in params:
         if pname not in bound and not has_default and pname != "self":
             return f"{name}(): missing the argument '{pname}'"
-    return f"{name}(): the arguments do not fit {name}({_SIGNATURE.search(message).group(1)})"
+    for pname, kind, _, _ in params:
+        value = bound.get(pname)
+        if kind.endswith("int]") or kind == "int":
+            if hasattr(value, "__index__") and not -2**31 <= value.__index__() < 2**31:
+                return f"{name}(): {pname}: {value.__index__()} is out of range"
+    signature = _SIGNATURE.search(message).group(1)
+    if len(signature) > 120:
+        signature = signature[:117] + "..."
+    return f"{name}(): the arguments do not fit {name}({signature})"
 
 
 def _wrapped(function, name, native, owner=""):

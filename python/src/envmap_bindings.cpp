@@ -38,9 +38,10 @@ glm::vec3 light_of(const PostKeywords& k) {
 py::array_t<float> finish(SphereMap map, const PostKeywords& k) {
   PostParams post;
   if (k.recolor) post.recolor = recolor_target(*k.recolor, "recolor");
+  if (!std::isfinite(k.blur)) throw Error::in_field("blur", "expected a finite number");
   if (!(k.blur >= 0.0f && k.blur <= 45.0f)) throw Error("blur", "must be 0..45 degrees");
   post.blur_degrees = k.blur;
-  if (!std::isfinite(k.rotate)) throw Error::in_field("rotate", "must be a finite number of degrees");
+  if (!std::isfinite(k.rotate)) throw Error::in_field("rotate", "expected a finite number");
   post.rotate_degrees = k.rotate;
   if (k.rim != "none") post.rim = rim_preset(k.rim, "rim");
   const glm::vec3 light = light_of(k);

@@ -78,11 +78,14 @@ py::object json_to_python(const nlohmann::json& j) {
 nlohmann::json json_from_python(const py::handle& value, const std::string& where) {
   std::string text;
   try {
-    text = py::str(py::module_::import("json").attr("dumps")(value));
+    text = py::str(py::module_::import("json").attr("dumps")(value, py::arg("allow_nan") = false));
   } catch (py::error_already_set& e) {
     // json.dumps recurses as deep as the value nests: a hostile dict is a bad value, not a RecursionError.
-    if (!e.matches(PyExc_RecursionError)) throw;
-    throw Error(where, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (e.matches(PyExc_RecursionError))
+      throw Error(where, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    // allow_nan=False: NaN and infinities raise ValueError, as a look file cannot hold them either.
+    if (e.matches(PyExc_ValueError)) throw Error(where, "expected finite numbers (no NaN or infinity)");
+    throw;
   }
   check_json_depth(text, where);
   try {

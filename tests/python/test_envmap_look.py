@@ -42,6 +42,18 @@ def test_palette_equals_the_cli(out):
             airbrush.envmap.palette(preset="monk-3", rotate=bad)
 
 
+def test_non_finite_values_are_refused_as_the_cli_refuses_them():
+    look = airbrush.Look.default()
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(ValueError, match=r"^look\.blur_pixels: expected finite numbers"):
+            look.blur_pixels = bad
+        with pytest.raises(ValueError, match=r"^look\.lines: expected finite numbers"):
+            look.lines = {"ridge": {"width": bad}}
+        for key in ("blur", "rotate", "shininess"):
+            with pytest.raises(ValueError, match=f"^{key}: expected a finite number$"):
+                airbrush.envmap.palette(preset="monk-3", **{key: bad})
+
+
 def test_a_looks_version_reads_only_and_says_why():
     look = airbrush.Look.default()
     assert look.version == 3
@@ -55,6 +67,31 @@ def test_a_dict_nested_a_hundred_thousand_deep_is_a_value_error():
         deep = {"x": deep}
     with pytest.raises(ValueError, match="nested deeper than 64 levels"):
         airbrush.Look.from_dict(deep)
+
+
+def test_a_look_file_nested_a_hundred_thousand_deep_is_a_value_error_naming_it(out):
+    path = out / "deep.json"
+    path.write_text('{"lines": ' + "[" * 100000 + "]" * 100000 + "}")
+    with pytest.raises(ValueError, match=r"deep\.json: .*nested deeper than 64 levels"):
+        airbrush.Look.load(path)
+    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+        airbrush.Renderer(8, 8).render(airbrush.Mesh.load("builtin:cube"), look=path)
+    spec = {}
+    for _ in range(100000):
+        spec = {"x": spec}
+    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+        airbrush.envmap.regions(spec)
+
+
+def test_a_missing_painting_names_the_look_and_the_key_that_named_it(out):
+    look = out / "look.json"
+    look.write_text('{"version": 3, "parts": [{"match": "*", "shading": {"source": "image", '
+                    '"image": {"path": "no_such_matcap.png"}}}]}')
+    head = airbrush.Mesh.load("builtin:head")
+    with pytest.raises(FileNotFoundError, match=r"look\.json: parts\[0\]\.shading\.image\.path: .*no_such_matcap\.png: no such file$"):
+        airbrush.Renderer(16, 20).render(head, look=look)
+    with pytest.raises(FileNotFoundError, match=r"^look: shading\.image\.path: .*nope\.png: no such file$"):
+        airbrush.Renderer(16, 20).render(head, look={"shading": {"source": "image", "image": {"path": "nope.png"}}})
 
 
 def test_sphere_accepts_a_path_or_an_array_and_convert_round_trips(out, shared):

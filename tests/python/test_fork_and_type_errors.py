@@ -61,6 +61,7 @@ def test_type_errors_name_the_argument_and_the_type_given():
         (lambda: airbrush.Look.from_dict(), r"^Look\.from_dict\(\): missing the argument 'd'$"),
         (lambda: airbrush.Mesh(np.zeros((3, 3))), r"^Mesh\(\): missing the argument 'F'$"),
         (lambda: mesh.info(3), r"^Mesh\.info\(\): takes no arguments \(1 given\)$"),
+        (lambda: airbrush.envmap.palette(size=2**40), r"^palette\(\): size: 1099511627776 is out of range$"),
         (lambda: airbrush.strokes(mesh, 8, 8, None, 1, 2), r"^strokes\(\): takes at most 4 positional arguments \(6 given\)$"),
     ]
     for call, message in cases:

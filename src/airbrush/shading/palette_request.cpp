@@ -1,5 +1,7 @@
 #include "airbrush/shading/palette_request.h"
 
+#include <cmath>
+
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
 
@@ -32,6 +34,7 @@ PaletteParams palette_of(const PaletteRequest& r) {
   }
   if (r.shininess) {
     if (!p.highlight) throw Error::in_field("shininess", "needs a highlight");
+    if (!std::isfinite(*r.shininess)) throw Error::in_field("shininess", "expected a finite number");
     if (!(*r.shininess >= 1.0f && *r.shininess <= 10000.0f))
       throw Error::in_field("shininess", "must be from 1 to 10000");
     p.highlight->shininess = *r.shininess;
