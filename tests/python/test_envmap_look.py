@@ -61,26 +61,24 @@ def test_a_looks_version_reads_only_and_says_why():
         look.version = 2
 
 
-def test_a_dict_nested_a_hundred_thousand_deep_is_a_value_error():
+def _nested(depth):
     deep = {}
-    for _ in range(100000):
+    for _ in range(depth):
         deep = {"x": deep}
+    return deep
+
+
+def test_json_nested_a_hundred_thousand_deep_is_a_value_error_through_every_door(out):
     with pytest.raises(ValueError, match="nested deeper than 64 levels"):
-        airbrush.Look.from_dict(deep)
-
-
-def test_a_look_file_nested_a_hundred_thousand_deep_is_a_value_error_naming_it(out):
+        airbrush.Look.from_dict(_nested(100000))
+    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+        airbrush.envmap.regions(_nested(100000))
     path = out / "deep.json"
     path.write_text('{"lines": ' + "[" * 100000 + "]" * 100000 + "}")
     with pytest.raises(ValueError, match=r"deep\.json: .*nested deeper than 64 levels"):
         airbrush.Look.load(path)
     with pytest.raises(ValueError, match="nested deeper than 64 levels"):
         airbrush.Renderer(8, 8).render(airbrush.Mesh.load("builtin:cube"), look=path)
-    spec = {}
-    for _ in range(100000):
-        spec = {"x": spec}
-    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
-        airbrush.envmap.regions(spec)
 
 
 def test_a_missing_painting_names_the_look_and_the_key_that_named_it(out):
