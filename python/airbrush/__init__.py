@@ -9,7 +9,7 @@ See docs/python.md for the whole API and a worked example.
 import sys as _sys
 
 from . import _native
-from ._native import Look, Mesh, Renderer, envmap, lines, strokes
+from ._native import Look, Mesh, Renderer, __version__, envmap, lines, strokes
 
 from . import _one_line_errors
 
@@ -20,4 +20,4 @@ from ._native import lines, strokes  # noqa: E402 (the wrapped functions)
 # `import airbrush.envmap` as well as `airbrush.envmap`.
 _sys.modules[__name__ + ".envmap"] = envmap
 
-__all__ = ["Mesh", "Look", "Renderer", "envmap", "lines", "strokes"]
+__all__ = ["Mesh", "Look", "Renderer", "envmap", "lines", "strokes", "__version__"]

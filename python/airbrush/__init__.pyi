@@ -9,6 +9,8 @@ import numpy.typing as npt
 
 from . import envmap as envmap
 
+__version__: str  # the project's one version, as `airbrush --version` prints it
+
 Vec3 = Sequence[float]
 StrPath = str | PathLike[str]
 
@@ -43,9 +45,11 @@ class Mesh:
     """A triangle mesh as airbrush draws it: a figure of named parts, each welded by exact position,
     degenerate faces dropped, each component oriented consistently."""
 
-    def __init__(self, V: npt.ArrayLike, F: npt.ArrayLike) -> None:
+    def __init__(self, V: npt.ArrayLike | None = None, F: npt.ArrayLike | None = None, *,
+                 vertices: npt.ArrayLike | None = None, faces: npt.ArrayLike | None = None) -> None:
         """From an (N, 3) array of positions and an (M, 3) array of integer vertex indices, checked
-        (ValueError for a wrong shape or dtype, a non-finite position or an index out of range)."""
+        (ValueError for a wrong shape or dtype, a non-finite position or an index out of range): Mesh(V, F)
+        or, with trimesh's names, Mesh(vertices=V, faces=F)."""
     @staticmethod
     def load(path: StrPath | Sequence[StrPath], *, parts: Globs | None = None, hide: Globs | None = None,
              keep_orientation: bool = False) -> Mesh:

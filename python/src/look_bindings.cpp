@@ -5,6 +5,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/json_object.h"
 #include "bindings.h"
 
 namespace airbrush::python {
@@ -73,6 +74,11 @@ strokes, blur and background. Fields read and write as attributes (look.blur_pix
              return names;
            })
       .def("__eq__", [](const PyLook& a, const PyLook& b) { return to_json(a.look) == to_json(b.look); })
+      // Pickled as its look file's text, so multiprocessing can send it and copy.deepcopy copies it.
+      .def(py::pickle([](const PyLook& l) { return look_text(l.look); },
+                      [](const std::string& text) {
+                        return PyLook{parse_look(parse_json_text(text, "pickled look"), "look", "")};
+                      }))
       .def("__repr__", [](const PyLook& l) {
         const nlohmann::json j = to_json(l.look);
         return "<airbrush.Look version " + j["version"].dump() + ", shading " +

@@ -117,8 +117,24 @@ void register_mesh(py::module_& m) {
   py::class_<PyMesh>(m, "Mesh",
                      R"(A triangle mesh as airbrush draws it: a figure of named parts, each welded by
 exact position, degenerate faces dropped, each component oriented consistently.)")
-      .def(py::init(&mesh_from_arrays), py::arg("V"), py::arg("F"),
-           "From an (N, 3) array of positions and an (M, 3) array of vertex indices, checked.")
+      .def(
+          py::init([](const py::object& V, const py::object& F, const py::object& vertices,
+                      const py::object& faces) {
+            // V and F as libigl and this module's docs name them, or vertices= and faces= as trimesh does.
+            const auto pick = [](const py::object& short_name, const py::object& long_name, const char* a,
+                                 const char* b) {
+              if (!short_name.is_none() && !long_name.is_none())
+                throw py::type_error(std::string("Mesh(): give ") + a + " or " + b + ", not both");
+              if (short_name.is_none() && long_name.is_none())
+                throw py::type_error(std::string("Mesh(): missing the argument '") + a + "' (or " + b + "=)");
+              return short_name.is_none() ? long_name : short_name;
+            };
+            return mesh_from_arrays(pick(V, vertices, "V", "vertices"), pick(F, faces, "F", "faces"));
+          }),
+          py::arg("V") = py::none(), py::arg("F") = py::none(), py::kw_only(),
+          py::arg("vertices") = py::none(), py::arg("faces") = py::none(),
+          "From an (N, 3) array of positions and an (M, 3) array of vertex indices, checked: Mesh(V, F) or "
+          "Mesh(vertices=V, faces=F).")
       .def_static(
           "load", &load, py::arg("path"),
           R"(Loads a mesh file (OBJ, PLY, OFF, STL, glTF/GLB, optionally .gz) or builtin:NAME[:RES], or a

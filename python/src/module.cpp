@@ -135,6 +135,7 @@ PYBIND11_MODULE(_native, m) {
   m.doc() = "airbrush: air-brushed portrait rendering of meshes (native part; import airbrush)";
   translate_errors();
 
+  m.attr("__version__") = AIRBRUSH_VERSION;  // the project's one version, as airbrush --version prints it
   register_mesh(m);
   register_lines(m);
   register_look(m);

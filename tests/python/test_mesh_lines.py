@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import airbrush
-from conftest import run_cli
+from conftest import CLI, run_cli
 
 
 def test_arrays_round_trip_without_copies():
@@ -87,3 +87,33 @@ def test_strokes_of_a_sphere_are_one_closed_circular_contour():
     assert ((p[:, 3] >= 0) & (p[:, 3] <= 1)).all()
     with pytest.raises(ValueError, match="^size: expected 1x1 to 8192x8192 pixels, got 0x10"):
         airbrush.strokes(sphere, 0, 10)
+
+
+def test_mesh_takes_trimeshs_names_and_the_module_has_the_projects_version():
+    import re
+
+    v, f = np.eye(3), np.array([[0, 1, 2]])
+    assert np.array_equal(airbrush.Mesh(vertices=v, faces=f).faces, airbrush.Mesh(v, f).faces)
+    assert np.array_equal(airbrush.Mesh(vertices=v, faces=f).vertices, v)
+    with pytest.raises(TypeError, match=r"^Mesh\(\): give V or vertices, not both$"):
+        airbrush.Mesh(v, f, vertices=v)
+    with pytest.raises(TypeError, match=r"^Mesh\(\): missing the argument 'V' \(or vertices=\)$"):
+        airbrush.Mesh(faces=f)
+    assert re.fullmatch(r"\d+\.\d+\.\d+", airbrush.__version__)
+    if CLI:
+        import subprocess
+
+        printed = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
+        assert printed.split() == ["airbrush", airbrush.__version__]
+
+
+def test_a_look_pickles_and_deep_copies_to_an_equal_look():
+    import copy
+    import pickle
+
+    look = airbrush.Look.default()
+    look.blur_pixels = 2.5
+    look.parts = [{"match": "eye*", "lines": {"ridge": {"width": 0.5}}}]
+    for again in (pickle.loads(pickle.dumps(look)), copy.deepcopy(look)):
+        assert again == look and again is not look
+        assert again.blur_pixels == 2.5 and again.parts == look.parts
