@@ -135,6 +135,9 @@ PYBIND11_MODULE(_native, m) {
   m.doc() = "airbrush: air-brushed portrait rendering of meshes (native part; import airbrush)";
   translate_errors();
 
+  // NumPy's C API is set up once, here, while import holds the GIL: left to the first call that makes an
+  // array, two threads could each wait for the other (one in the set-up's static guard, one for the GIL).
+  (void)py::array_t<float>(0);
   m.attr("__version__") = AIRBRUSH_VERSION;  // the project's one version, as airbrush --version prints it
   register_mesh(m);
   register_lines(m);

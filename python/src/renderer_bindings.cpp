@@ -11,6 +11,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/srgb8.h"
+#include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
 #include "bindings.h"
@@ -19,6 +20,19 @@
 
 namespace airbrush::python {
 namespace {
+
+// The renderer's context current on the calling thread for one call, and released after it, so that the next
+// call may come from any thread (a context is current on one thread at a time).
+class ContextOnThisThread {
+ public:
+  explicit ContextOnThisThread(const HeadlessGl& gl) : gl_(gl) { gl_.make_current(); }
+  ~ContextOnThisThread() { gl_.release_current(); }
+  ContextOnThisThread(const ContextOnThisThread&) = delete;
+  ContextOnThisThread& operator=(const ContextOnThisThread&) = delete;
+
+ private:
+  const HeadlessGl& gl_;
+};
 
 class PyRenderer {
  public:
@@ -29,7 +43,7 @@ class PyRenderer {
     check_not_forked("Renderer()");
     note_gl_started();
     py::gil_scoped_release release;
-    portrait_->gl();
+    portrait_->gl().release_current();  // made current here; each call makes it current on its own thread
   }
   ~PyRenderer() {
     if (forked_after_gl()) (void)portrait_.release();  // the parent's context (fork_safety.h)
@@ -79,6 +93,7 @@ class PyRenderer {
     {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
+      const ContextOnThisThread on_this_thread(portrait_->gl());
       if (matcap_map) finish_disk(*matcap_map);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
@@ -92,6 +107,9 @@ class PyRenderer {
 
   std::string gl_description() {
     check_not_forked("Renderer.gl");
+    py::gil_scoped_release release;  // before the lock: a render holding it takes the GIL back to return
+    std::lock_guard lock(mutex_);
+    const ContextOnThisThread on_this_thread(portrait_->gl());
     return portrait_->gl().description();
   }
   int width() const { return width_; }

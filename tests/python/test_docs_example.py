@@ -35,3 +35,13 @@ def test_the_processes_example_runs_as_a_script(out):
                          env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
     assert run.returncode == 0, run.stderr
     assert run.stdout.split() == ["3", "(320,", "256,", "4)", "uint8"]
+
+
+def test_the_threads_example_runs_as_written():
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text()
+    code = re.search(r"## Threads.*?```python\n(.*?)```", doc, re.S).group(1)
+    scope = {}
+    exec(compile(code, "docs/python.md", "exec"), scope)
+    frames = scope["frames"]
+    assert len(frames) == 3 and frames[0].shape == (320, 256, 4)
+    assert np.abs(frames[0].astype(int) - frames[2]).mean() > 1  # three views, not one

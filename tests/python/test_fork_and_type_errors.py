@@ -59,7 +59,7 @@ def test_type_errors_name_the_argument_and_the_type_given():
         (lambda: airbrush.envmap.palette(1), r"^palette\(\): takes keyword arguments only \(1 positional given\)$"),
         (lambda: airbrush.Look.load(3), r"^Look\.load\(\): path: expected a path, not int$"),
         (lambda: airbrush.Look.from_dict(), r"^Look\.from_dict\(\): missing the argument 'd'$"),
-        (lambda: airbrush.Mesh(np.zeros((3, 3))), r"^Mesh\(\): missing the argument 'F'$"),
+        (lambda: airbrush.Mesh(np.zeros((3, 3))), r"^Mesh\(\): missing the argument 'F' \(or faces=\)$"),
         (lambda: mesh.info(3), r"^Mesh\.info\(\): takes no arguments \(1 given\)$"),
         (lambda: airbrush.envmap.palette(size=2**40), r"^palette\(\): size: 1099511627776 is out of range$"),
         (lambda: airbrush.strokes(mesh, 8, 8, None, 1, 2), r"^strokes\(\): takes at most 4 positional arguments \(6 given\)$"),

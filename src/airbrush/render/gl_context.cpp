@@ -4,8 +4,11 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "airbrush/core/error.h"
@@ -21,10 +24,22 @@ bool has_extension(const char* list, const char* name) {
   return false;
 }
 
-// Initialises `dpy` and makes a core context current on it; returns nullptr on failure.
-EGLContext try_context(EGLDisplay dpy) {
-  EGLint major = 0, minor = 0;
-  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) return nullptr;
+// The calling thread's last EGL error, as "0x3002".
+std::string egl_error_name() {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(eglGetError()));
+  return hex;
+}
+
+// EGL initialises a display once however often eglInitialize is called, and one eglTerminate ends every
+// context on it; the contexts of a process share their display (EGL hands out one per device). So the
+// contexts on each display are counted, and the last one to go terminates it. The mutex also makes contexts
+// one at a time, whichever threads make them.
+std::mutex display_mutex;
+std::map<EGLDisplay, int> display_users;
+
+// A core context on the initialised `dpy`, current on this thread; nullptr on failure.
+EGLContext core_context(EGLDisplay dpy) {
   if (!eglBindAPI(EGL_OPENGL_API)) return nullptr;
   const char* ext = eglQueryString(dpy, EGL_EXTENSIONS);
   EGLConfig config = nullptr;
@@ -47,13 +62,26 @@ EGLContext try_context(EGLDisplay dpy) {
     if (eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) return ctx;
     eglDestroyContext(dpy, ctx);
   }
-  eglTerminate(dpy);
   return nullptr;
+}
+
+// Initialises `dpy` and makes a core context current on it, counted as a user of the display; nullptr on
+// failure (the display terminated again if nothing else uses it). With display_mutex held.
+EGLContext try_context(EGLDisplay dpy) {
+  EGLint major = 0, minor = 0;
+  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) return nullptr;
+  EGLContext ctx = core_context(dpy);
+  if (ctx)
+    ++display_users[dpy];
+  else if (display_users[dpy] == 0)
+    eglTerminate(dpy);
+  return ctx;
 }
 
 }  // namespace
 
 std::unique_ptr<HeadlessGl> HeadlessGl::create() {
+  const std::lock_guard lock(display_mutex);
   std::unique_ptr<HeadlessGl> gl(new HeadlessGl);
   const char* forced = std::getenv("AIRBRUSH_EGL");
   const std::string want = forced ? forced : "";
@@ -95,15 +123,26 @@ std::unique_ptr<HeadlessGl> HeadlessGl::create() {
 }
 
 HeadlessGl::~HeadlessGl() {
+  const std::lock_guard lock(display_mutex);
   auto dpy = static_cast<EGLDisplay>(display_);
   eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(dpy, static_cast<EGLContext>(context_));
-  eglTerminate(dpy);
+  if (--display_users[dpy] == 0) eglTerminate(dpy);
 }
 
 void HeadlessGl::make_current() const {
-  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
-                 static_cast<EGLContext>(context_));
+  if (eglGetCurrentContext() == static_cast<EGLContext>(context_)) return;
+  if (!eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                      static_cast<EGLContext>(context_)))
+    throw Error("OpenGL",
+                "the renderer's context cannot be made current on this thread (EGL error " +
+                    egl_error_name() + "; is another thread drawing with it?)",
+                Error::Kind::internal);
+}
+
+void HeadlessGl::release_current() const {
+  if (eglGetCurrentContext() == static_cast<EGLContext>(context_))
+    eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
 std::string HeadlessGl::description() const {

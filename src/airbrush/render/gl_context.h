@@ -8,9 +8,10 @@ namespace airbrush {
 
 class HeadlessGl {
  public:
-  /// Creates a context and makes it current on this thread. Tries the EGL device platform (hardware devices
-  /// first: the one to use on NVIDIA), then Mesa's surfaceless platform. AIRBRUSH_EGL=device|surfaceless
-  /// forces one. Throws Error (internal) naming what failed when no context can be made.
+  /// Creates a context and makes it current on this thread (thread-safe; contexts share their display). Tries
+  /// the EGL device platform (hardware devices first: the one to use on NVIDIA), then Mesa's surfaceless
+  /// platform. AIRBRUSH_EGL=device|surfaceless forces one. Throws Error (internal) naming what failed when no
+  /// context can be made.
   static std::unique_ptr<HeadlessGl> create();
   ~HeadlessGl();
   HeadlessGl(const HeadlessGl&) = delete;
@@ -18,8 +19,11 @@ class HeadlessGl {
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6", for logs.
   std::string description() const;
-  /// Makes the context current on the calling thread.
+  /// Makes the context current on the calling thread (nothing to do if it is). A context is current on one
+  /// thread at a time: throws Error (internal) if it is current on another.
   void make_current() const;
+  /// Makes the context no longer current on the calling thread, if it is, so another thread may use it.
+  void release_current() const;
 
  private:
   HeadlessGl() = default;
