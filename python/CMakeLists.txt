@@ -16,7 +16,7 @@ pybind11_add_module(airbrush_python MODULE NO_EXTRAS ${AIRBRUSH_PYTHON_SOURCES})
 set_target_properties(airbrush_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${AIRBRUSH_PYTHON_DIR})
 target_link_libraries(airbrush_python PRIVATE airbrush_render)
 target_compile_definitions(airbrush_python PRIVATE AIRBRUSH_VERSION="${PROJECT_VERSION}")
-foreach(file __init__.py _one_line_errors.py __init__.pyi envmap.pyi py.typed)
+foreach(file __init__.py _live_fields.py _one_line_errors.py __init__.pyi envmap.pyi py.typed)
   configure_file(airbrush/${file} ${AIRBRUSH_PYTHON_DIR}/${file} COPYONLY)
 endforeach()
 # For the tests (tests/CMakeLists.txt runs pytest with this interpreter).

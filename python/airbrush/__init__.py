@@ -11,7 +11,10 @@ import sys as _sys
 from . import _native
 from ._native import Look, Mesh, Renderer, __version__, envmap, lines, strokes
 
-from . import _one_line_errors
+from . import _live_fields, _one_line_errors
+
+# look.lines["ridge"]["width"] = 5 changes the look (checked), not a copy of its field.
+_live_fields.install(Look)
 
 # A call that does not fit a signature: one line naming the argument, not pybind11's list of signatures.
 _one_line_errors.install(_native, [_native, envmap])

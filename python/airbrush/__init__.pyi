@@ -72,7 +72,8 @@ class Mesh:
 class Look:
     """A look: shading source and map, key light, line styles and strokes, blur, background. Its fields
     (as in its JSON file: background, blur_pixels, light, lines, shading, parts) read and write as
-    attributes; nested ones as dicts, assigned back whole. Every value is checked as in a look file.
+    attributes; nested ones as live dicts and lists (look.lines["ridge"]["width"] = 5 changes the look).
+    Every value is checked as in a look file.
     `version` reads only: a look is always the current version (older files are read with their meaning)."""
 
     @staticmethod

@@ -28,7 +28,8 @@ Look look_argument(const py::handle& look) {
 void register_look(py::module_& m) {
   py::class_<PyLook>(m, "Look", R"(A look: the shading source and its map, the key light, line styles and
 strokes, blur and background. Fields read and write as attributes (look.blur_pixels = 1.2); nested ones
-(lines, shading, parts) as dicts and lists, assigned back whole. Every value is checked as in a look file.
+(lines, shading, parts, light) as live dicts and lists: look.lines["ridge"]["width"] = 5 changes the look.
+Every value is checked as in a look file.
 `version` reads only: a look is always the current version.)")
       .def_static(
           "default", [] { return PyLook{default_look()}; }, "The default look (airbrush look --default).")

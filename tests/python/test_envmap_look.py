@@ -146,3 +146,27 @@ def test_looks_round_trip_with_attribute_access(out):
                 look.save(out / "readonly" / "look.json")
     finally:
         (out / "readonly").chmod(0o700)
+
+
+def test_nested_look_fields_are_live_and_checked():
+    look = airbrush.Look.default()
+    look.lines["ridge"]["width"] = 5
+    assert look.lines["ridge"]["width"] == 5 and look.to_dict()["lines"]["ridge"]["width"] == 5
+    ridge = look.lines["ridge"]
+    ridge["width"] = 2
+    assert look.lines["ridge"]["width"] == 2
+    with pytest.raises(ValueError, match=r"lines\.ridge\.width: must be from"):
+        ridge["width"] = -3
+    assert ridge["width"] == 2 and look.lines["ridge"]["width"] == 2  # refused: nothing changed
+    look.shading["palette"]["stops"][0]["color"] = "#112233"
+    assert look.to_dict()["shading"]["palette"]["stops"][0]["color"] == "#112233"
+    look.parts.append({"match": "eye*", "lines": {"ridge": {"width": 0.5}}})
+    parts = look.parts
+    parts += [{"match": "hair"}]
+    assert [p["match"] for p in look.parts] == ["eye*", "hair"]
+    with pytest.raises(ValueError, match=r"parts\[2\]\.match"):
+        look.parts.append({"match": 3})
+    del look.parts[0]
+    assert [p["match"] for p in look.parts] == ["hair"]
+    look.light[0] = 0.5
+    assert look.light[0] == pytest.approx(0.5)
