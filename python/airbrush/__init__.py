@@ -9,7 +9,7 @@ See docs/python.md for the whole API and a worked example.
 import sys as _sys
 
 from . import _native
-from ._native import Look, Mesh, Renderer, __version__, envmap, lines, strokes
+from ._native import Look, Mesh, Renderer, __version__, camera, envmap, lines, project, strokes
 
 from . import _live_fields, _one_line_errors
 
@@ -18,9 +18,9 @@ _live_fields.install(Look)
 
 # A call that does not fit a signature: one line naming the argument, not pybind11's list of signatures.
 _one_line_errors.install(_native, [_native, envmap])
-from ._native import lines, strokes  # noqa: E402 (the wrapped functions)
+from ._native import camera, lines, project, strokes  # noqa: E402 (the wrapped functions)
 
 # `import airbrush.envmap` as well as `airbrush.envmap`.
 _sys.modules[__name__ + ".envmap"] = envmap
 
-__all__ = ["Mesh", "Look", "Renderer", "envmap", "lines", "strokes", "__version__"]
+__all__ = ["Mesh", "Look", "Renderer", "envmap", "lines", "strokes", "camera", "project", "__version__"]

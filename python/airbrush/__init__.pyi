@@ -139,3 +139,24 @@ class Renderer:
         self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, linear: Literal[True],
         **options: Unpack[RenderOptions],
     ) -> npt.NDArray[np.float32]: ...
+    def camera(self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, **view: Any) -> Camera:
+        """airbrush.camera at this renderer's size: the view and projection its render(mesh, **view) uses."""
+
+
+class Camera(TypedDict):
+    view: npt.NDArray[np.float64]
+    projection: npt.NDArray[np.float64]
+    viewport: tuple[int, int, int, int]
+    orthographic: bool
+    eye: tuple[float, float, float]
+
+
+def camera(mesh: Mesh, width: int = 1024, height: int = 1280, look: Look | StrPath | dict[str, Any] | None = None,
+           **view: Any) -> Camera:
+    """The camera a render or strokes() with the same keywords frames: view and projection (4x4 float64,
+    OpenGL's conventions), the viewport, orthographic and the eye point."""
+
+
+def project(points: npt.ArrayLike, camera: Camera) -> npt.NDArray[np.float64]:
+    """(N, 3) mesh points to (N, 3) (x, y, depth): pixels with y down, eye-space depth, as strokes() gives
+    them; NaN behind the eye."""

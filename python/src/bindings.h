@@ -60,5 +60,10 @@ void register_lines(py::module_& m);
 void register_look(py::module_& m);
 void register_envmap(py::module_& m);
 void register_renderer(py::module_& m);
+void register_camera(py::module_& m);
+/// The camera dict (airbrush.camera) of `mesh` in a width x height frame under the view keywords; errors
+/// name `function`'s keywords.
+py::dict camera_of(const PyMesh& mesh, int width, int height, const py::object& look,
+                   const py::kwargs& kwargs, const char* function);
 
 }  // namespace airbrush::python

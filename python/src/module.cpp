@@ -144,4 +144,5 @@ PYBIND11_MODULE(_native, m) {
   register_look(m);
   register_envmap(m);
   register_renderer(m);
+  register_camera(m);
 }

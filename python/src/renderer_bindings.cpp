@@ -151,6 +151,13 @@ reusable across many frames and meshes.)")
       .def_property_readonly("width", &PyRenderer::width)
       .def_property_readonly("height", &PyRenderer::height)
       .def_property_readonly("gl", &PyRenderer::gl_description, "The OpenGL renderer and version in use.")
+      .def(
+          "camera",
+          [](const PyRenderer& r, const PyMesh& mesh, const py::object& look, const py::kwargs& kwargs) {
+            return camera_of(mesh, r.width(), r.height(), look, kwargs, "camera");
+          },
+          py::arg("mesh"), py::arg("look") = py::none(),
+          "airbrush.camera at this renderer's size: the view and projection its render(mesh, **view) uses.")
       .def("render", &PyRenderer::render, py::arg("mesh"), py::arg("look") = py::none(),
            R"(Renders `mesh` with `look` (a Look, a look file's path or a dict; default: the default look) as
 `airbrush render` would with the options of the same names: an (H, W, 4) uint8 sRGB array, or float32 linear

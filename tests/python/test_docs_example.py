@@ -45,3 +45,13 @@ def test_the_threads_example_runs_as_written():
     frames = scope["frames"]
     assert len(frames) == 3 and frames[0].shape == (320, 256, 4)
     assert np.abs(frames[0].astype(int) - frames[2]).mean() > 1  # three views, not one
+
+
+def test_the_camera_example_runs_as_written():
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text()
+    code = re.search(r"## Camera and projection.*?```python\n(.*?)```", doc, re.S).group(1)
+    scope = {}
+    exec(compile(code, "docs/python.md", "exec"), scope)
+    x, y = scope["x"], scope["y"]
+    assert 0 <= x < 256 and 0 <= y < 320
+    assert scope["picture"][int(y), int(x), 3] == 255  # on the head, not the background

@@ -16,7 +16,7 @@ import airbrush
 
 def _public_callables():
     """(name, callable) for every function of the module and method of its classes."""
-    found = [(n, getattr(airbrush, n)) for n in ("lines", "strokes")]
+    found = [(n, getattr(airbrush, n)) for n in ("lines", "strokes", "camera", "project")]
     found += [(f"envmap.{n}", getattr(airbrush.envmap, n)) for n in dir(airbrush.envmap) if not n.startswith("_")]
     mesh, renderer, look = airbrush.Mesh.load("builtin:cube"), airbrush.Renderer(8, 8), airbrush.Look.default()
     for obj in (mesh, renderer, look):
