@@ -139,6 +139,10 @@ class Renderer:
         self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, *, linear: Literal[True],
         **options: Unpack[RenderOptions],
     ) -> npt.NDArray[np.float32]: ...
+    def export(self, mesh: Mesh, path: StrPath, look: Look | StrPath | dict[str, Any] | None = None,
+               **options: Any) -> None:
+        """Writes the SVG or PDF drawing `airbrush render -o PATH` writes at this size: render()'s keywords and
+        vector_shading, vector_strokes, vector_hidden, vector_merge."""
     def camera(self, mesh: Mesh, look: Look | StrPath | dict[str, Any] | None = None, **view: Any) -> Camera:
         """airbrush.camera at this renderer's size: the view and projection its render(mesh, **view) uses."""
 

@@ -14,6 +14,7 @@
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/sphere_map.h"
+#include "airbrush/vector/vector_file.h"
 #include "bindings.h"
 #include "fork_safety.h"
 #include "keywords.h"
@@ -34,6 +35,53 @@ class ContextOnThisThread {
   const HeadlessGl& gl_;
 };
 
+// What render() and export() take alike: the view, the parts, the matcap, lines, blur, background and the
+// line method, read by the CLI's rules.
+const std::vector<std::string> kCallKeywords =
+    joined(joined(kViewKeywords, kPartKeywords), {"matcap", "lines", "blur", "background", "line_method"});
+
+struct Call {
+  PortraitRequest request;
+  std::optional<SphereMap> matcap;  ///< an array given as matcap=: an orthographic matcap, as is
+  Look look;
+  std::shared_ptr<const MeshData> drawn;
+};
+
+Call read_call(const PyMesh& mesh, const py::object& look_arg, const Keywords& k, int width, int height) {
+  Call call;
+  PortraitRequest& request = call.request;
+  static_cast<ViewRequest&>(request) = view_request(width, height, k);
+  request.lines = k.value<bool>("lines", true);
+  request.blur = k.value<bool>("blur", true);
+  if (const auto bg = k.get("background")) {
+    if (!py::isinstance<py::str>(*bg))
+      k.throw_type_error("background", *bg, "\"#rrggbb\" or \"transparent\"");
+    const std::string text = bg->cast<std::string>();
+    request.background =
+        text == "transparent"
+            ? std::nullopt
+            : std::optional<glm::vec3>(parse_field(
+                  "background", [&](const std::string& key) { return parse_hex_color(text, key); }));
+  }
+  if (const auto method = k.get("line_method")) {
+    if (!py::isinstance<py::str>(*method)) k.throw_type_error("line_method", *method, "a string");
+    request.method = parse_line_method(method->cast<std::string>(), "line_method");
+  }
+  if (const auto matcap = k.get("matcap")) {
+    if (const auto path = path_of(*matcap))
+      request.matcap = *path;
+    else if (!py::isinstance<py::array>(*matcap) && !py::isinstance<py::sequence>(*matcap))
+      k.throw_type_error("matcap", *matcap, "a path or an (S, S, 3|4) array");
+    else
+      call.matcap = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
+  }
+  if (call.matcap && call.matcap->image.width != call.matcap->image.height)
+    throw Error::in_field("matcap", "a matcap must be square");
+  call.look = look_argument(look_arg);
+  call.drawn = with_parts(mesh, part_filter(k));
+  return call;
+}
+
 class PyRenderer {
  public:
   PyRenderer(int width, int height) : width_(width), height_(height) {
@@ -51,41 +99,9 @@ class PyRenderer {
 
   py::array render(const PyMesh& mesh, const py::object& look_arg, const py::kwargs& kwargs) {
     check_not_forked("Renderer.render()");
-    const Keywords k(kwargs, "render",
-                     joined(joined(kViewKeywords, kPartKeywords),
-                            {"matcap", "lines", "blur", "linear", "background", "line_method"}));
-    PortraitRequest request;
-    static_cast<ViewRequest&>(request) = view_request(width_, height_, k);
-    request.lines = k.value<bool>("lines", true);
-    request.blur = k.value<bool>("blur", true);
+    const Keywords k(kwargs, "render", joined(kCallKeywords, {"linear"}));
+    Call call = read_call(mesh, look_arg, k, width_, height_);
     const bool linear = k.value<bool>("linear", false);
-    if (const auto bg = k.get("background")) {
-      if (!py::isinstance<py::str>(*bg))
-        k.throw_type_error("background", *bg, "\"#rrggbb\" or \"transparent\"");
-      const std::string text = bg->cast<std::string>();
-      request.background =
-          text == "transparent"
-              ? std::nullopt
-              : std::optional<glm::vec3>(parse_field(
-                    "background", [&](const std::string& key) { return parse_hex_color(text, key); }));
-    }
-    if (const auto method = k.get("line_method")) {
-      if (!py::isinstance<py::str>(*method)) k.throw_type_error("line_method", *method, "a string");
-      request.method = parse_line_method(method->cast<std::string>(), "line_method");
-    }
-    std::optional<SphereMap> matcap_map;  // an array: an orthographic matcap, as is
-    if (const auto matcap = k.get("matcap")) {
-      if (const auto path = path_of(*matcap))
-        request.matcap = *path;
-      else if (!py::isinstance<py::array>(*matcap) && !py::isinstance<py::sequence>(*matcap))
-        k.throw_type_error("matcap", *matcap, "a path or an (S, S, 3|4) array");
-      else
-        matcap_map = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
-    }
-    if (matcap_map && matcap_map->image.width != matcap_map->image.height)
-      throw Error::in_field("matcap", "a matcap must be square");
-    const Look base = look_argument(look_arg);
-    const std::shared_ptr<const MeshData> drawn = with_parts(mesh, part_filter(k));
     Image image;
     std::optional<py::array_t<std::uint8_t>> srgb;
     std::uint8_t* px = nullptr;
@@ -94,15 +110,47 @@ class PyRenderer {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
       const ContextOnThisThread on_this_thread(portrait_->gl());
-      if (matcap_map) finish_disk(*matcap_map);
+      if (call.matcap) finish_disk(*call.matcap);
       // sRGB: through a buffer kept between calls (fresh pages cost more than the work on some machines);
       // linear: a fresh one, handed to NumPy.
-      portrait_->render_into(drawn, base, request, linear ? image : frame_,
-                             matcap_map ? &*matcap_map : nullptr);
+      portrait_->render_into(call.drawn, call.look, call.request, linear ? image : frame_,
+                             call.matcap ? &*call.matcap : nullptr);
       if (px) pack_srgb8(frame_, px);  // as the PNG writer encodes
     }
     if (srgb) return std::move(*srgb);
     return array_of(std::move(image));  // the rendered pixels themselves
+  }
+
+  void export_drawing(const PyMesh& mesh, const py::object& path_arg, const py::object& look_arg,
+                      const py::kwargs& kwargs) {
+    check_not_forked("Renderer.export()");
+    const Keywords k(
+        kwargs, "export",
+        joined(kCallKeywords, {"vector_shading", "vector_strokes", "vector_hidden", "vector_merge"}));
+    const auto path = path_of(path_arg);
+    if (!path) k.throw_type_error("path", path_arg, "a path");
+    if (!is_vector_path(*path))
+      throw Error::in_field("path", "expected an .svg or .pdf file (render() gives pictures), not " + *path);
+    Call call = read_call(mesh, look_arg, k, width_, height_);
+    if (call.request.method != LineMethod::strokes)
+      throw Error::in_field("line_method", "an SVG or PDF drawing is made of strokes (use strokes)");
+    VectorOptions options;
+    const std::string shading = k.value<std::string>("vector_shading", "embed");
+    if (shading != "embed" && shading != "none")
+      throw Error::in_field("vector_shading", "must be embed or none, not '" + printable_line(shading) + "'");
+    options.strokes =
+        parse_vector_strokes(k.value<std::string>("vector_strokes", "outline"), "vector_strokes");
+    options.hidden = k.value<bool>("vector_hidden", false);
+    options.merge_pixels = k.number("vector_merge").value_or(options.merge_pixels);
+    if (!(options.merge_pixels >= 0.0f && options.merge_pixels <= 100.0f))
+      throw Error::in_field("vector_merge", "must be from 0 to 100 pixels");
+    py::gil_scoped_release release;
+    std::lock_guard lock(mutex_);
+    const ContextOnThisThread on_this_thread(portrait_->gl());
+    if (call.matcap) finish_disk(*call.matcap);
+    write_vector_file(portrait_->render_vector(call.drawn, call.look, call.request, options,
+                                               shading == "embed", call.matcap ? &*call.matcap : nullptr),
+                      *path);
   }
 
   std::string gl_description() {
@@ -151,6 +199,13 @@ reusable across many frames and meshes.)")
       .def_property_readonly("width", &PyRenderer::width)
       .def_property_readonly("height", &PyRenderer::height)
       .def_property_readonly("gl", &PyRenderer::gl_description, "The OpenGL renderer and version in use.")
+      .def(
+          "export", &PyRenderer::export_drawing, py::arg("mesh"), py::arg("path"),
+          py::arg("look") = py::none(),
+          R"(Writes `mesh` drawn with `look` as an SVG or PDF drawing (by the path's extension), as `airbrush render
+-o PATH` at this renderer's size with the options of the same names: render()'s keywords (but not linear), and
+vector_shading ("embed" or "none"), vector_strokes ("outline" or "centerline"), vector_hidden, vector_merge
+(pixels). The file is written atomically; the GIL is released meanwhile.)")
       .def(
           "camera",
           [](const PyRenderer& r, const PyMesh& mesh, const py::object& look, const py::kwargs& kwargs) {
