@@ -50,6 +50,12 @@ class Mesh:
         """From an (N, 3) array of positions and an (M, 3) array of integer vertex indices, checked
         (ValueError for a wrong shape or dtype, a non-finite position or an index out of range): Mesh(V, F)
         or, with trimesh's names, Mesh(vertices=V, faces=F)."""
+    @property
+    def input_face_index(self) -> npt.NDArray[np.uint32]:
+        """(#F,) for each face, its row in the F it was made from (a file's: its triangles grouped by part)."""
+    @property
+    def input_vertex_index(self) -> npt.NDArray[np.uint32]:
+        """(#V,) for each vertex, a row of the V it was made from at its position (the first)."""
     @staticmethod
     def load(path: StrPath | Sequence[StrPath], *, parts: Globs | None = None, hide: Globs | None = None,
              keep_orientation: bool = False) -> Mesh:

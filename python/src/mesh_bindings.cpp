@@ -106,6 +106,16 @@ py::cpp_function topology_view(const std::vector<Vec3> MeshTopology::*array) {
   });
 }
 
+// A read-only (N,) NumPy view of a topology array of indices, kept alive by the mesh object.
+py::cpp_function index_view(const std::vector<std::uint32_t> MeshTopology::*array) {
+  return py::cpp_function([array](py::object self) {
+    const std::vector<std::uint32_t>& a = self.cast<const PyMesh&>().data->topology().*array;
+    py::array out(py::dtype::of<std::uint32_t>(), {a.size()}, {sizeof(std::uint32_t)}, a.data(), self);
+    py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return out;
+  });
+}
+
 }  // namespace
 
 std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter) {
@@ -147,6 +157,14 @@ a run of faces.)")
                              "The (#V, 3) float32 positions (read-only, no copy).")
       .def_property_readonly("faces", topology_view(&MeshTopology::triangles),
                              "The (#F, 3) uint32 vertex indices (read-only, no copy).")
+      .def_property_readonly(
+          "input_face_index", index_view(&MeshTopology::source_face),
+          R"((#F,) uint32: for each face of `faces`, its row in the F given to Mesh(V, F), or its
+index among the loaded file's triangles (polygons fan-triangulated, faces grouped by part), so per-face data of
+the caller's joins the reordered mesh: data[mesh.input_face_index].)")
+      .def_property_readonly("input_vertex_index", index_view(&MeshTopology::source_vertex),
+                             R"((#V,) uint32: for each vertex of `vertices`, a row of V (the first) at its
+position, or the loaded file's vertex: data[mesh.input_vertex_index].)")
       .def(
           "info",
           [](const PyMesh& m) {

@@ -2,6 +2,8 @@
 // faces' adjacency built from it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 #include "airbrush/geometry/face_adjacency.h"
@@ -58,6 +60,34 @@ TEST(Topology, DropsRepeatedIndexAndZeroAreaFaces) {
   const MeshTopology t = build_topology(m);
   EXPECT_EQ(t.face_count(), 1u);
   EXPECT_EQ(t.dropped_faces, 3u);
+}
+
+TEST(Topology, SourceIndicesMapEveryFaceAndVertexBackThroughWeldingDroppingAndReordering) {
+  for (const char* spec : {"builtin:torus:12", "builtin:sphere:130"}) {  // in order, and Morton-sorted
+    Mesh mesh = make_builtin(spec);
+    mesh.triangles.push_back({0, 0, 1});  // dropped: not mapped
+    const std::size_t seam = mesh.positions.size();
+    mesh.positions.push_back(mesh.positions[mesh.triangles[0].x]);  // a second vertex at a position
+    mesh.triangles[0].x = static_cast<std::uint32_t>(seam);
+    const MeshTopology t = build_topology(mesh);
+    ASSERT_EQ(t.source_face.size(), t.face_count()) << spec;
+    ASSERT_EQ(t.source_vertex.size(), t.vertex_count()) << spec;
+    std::vector<int> seen(mesh.triangles.size(), 0);
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const glm::uvec3 src = mesh.triangles[t.source_face[f]];
+      ++seen[t.source_face[f]];
+      for (int k = 0; k < 3; ++k) {  // the same corners, in some order (orientation may turn a face)
+        const glm::vec3 p = t.positions[t.triangles[f][k]];
+        EXPECT_TRUE(p == mesh.positions[src.x] || p == mesh.positions[src.y] || p == mesh.positions[src.z]);
+      }
+    }
+    EXPECT_EQ(seen.back(), 0) << "the dropped face maps nowhere";
+    EXPECT_EQ(std::count(seen.begin(), seen.end() - 1, 1), static_cast<long>(mesh.triangles.size() - 1));
+    for (std::size_t v = 0; v < t.vertex_count(); ++v)
+      EXPECT_EQ(t.positions[v], mesh.positions[t.source_vertex[v]]);
+    EXPECT_EQ(std::count(t.source_vertex.begin(), t.source_vertex.end(), std::uint32_t(seam)), 0)
+        << "the lowest source vertex at a position stands for it";
+  }
 }
 
 TEST(Topology, BoundaryAndNonManifoldCounts) {

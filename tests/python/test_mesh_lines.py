@@ -117,3 +117,35 @@ def test_a_look_pickles_and_deep_copies_to_an_equal_look():
     for again in (pickle.loads(pickle.dumps(look)), copy.deepcopy(look)):
         assert again == look and again is not look
         assert again.blur_pixels == 2.5 and again.parts == look.parts
+
+
+def _same_corners(mesh, V, F):
+    """Whether each face of `mesh` has the corners of the input face it names (orientation aside)."""
+    mine = np.sort(mesh.vertices[mesh.faces].reshape(len(mesh.faces), -1), axis=1)
+    theirs = np.sort(V[F[mesh.input_face_index]].reshape(len(mesh.faces), -1), axis=1)
+    return np.array_equal(mine, theirs)
+
+
+def test_the_reordering_of_a_large_welded_mesh_maps_back_to_the_callers_indices():
+    base = airbrush.Mesh.load("builtin:sphere:130")  # 67k faces: reordered along a space-filling curve
+    V = np.concatenate([base.vertices, base.vertices])  # every position twice: welded into one
+    F = base.faces[np.random.default_rng(7).permutation(len(base.faces))]
+    F[::2] += len(base.vertices)
+    mesh = airbrush.Mesh(V, F)
+    assert len(mesh.faces) == len(F) >= 65536 and len(mesh.vertices) == len(base.vertices)
+    assert np.array_equal(mesh.vertices, V[mesh.input_vertex_index])
+    assert sorted(mesh.input_face_index) == list(range(len(F)))
+    assert _same_corners(mesh, V, F)
+    face_data = np.arange(len(F)) * 3  # per-face data of the caller's, joined to the mesh's faces
+    assert np.array_equal(face_data[mesh.input_face_index], mesh.input_face_index * 3)
+
+
+def test_a_file_of_several_parts_maps_back_to_its_triangles(out):
+    path = out / "two.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\n"
+                    "g a\nf 1 2 3\ng b\nf 2 4 3\ng a\nf 2 5 4\n")
+    mesh = airbrush.Mesh.load(path)
+    assert [p["name"] for p in mesh.parts] == ["a", "b"]
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [2, 0, 0]], np.float32)
+    assert np.array_equal(mesh.vertices, V[mesh.input_vertex_index])
+    assert len(mesh.input_face_index) == 3 and len(set(mesh.input_face_index)) == 3

@@ -243,24 +243,31 @@ void order_spatially(MeshTopology& t) {
     });
   parallel_sort(keys.begin(), keys.end());
   std::vector<glm::uvec3> faces(t.triangles.size());
+  std::vector<std::uint32_t> source_face(t.triangles.size()), source_vertex;
   std::vector<std::uint32_t> renumber(t.positions.size(), 0xFFFFFFFFu);
   std::vector<glm::vec3> positions;
   positions.reserve(t.positions.size());
+  source_vertex.reserve(t.positions.size());
+  const auto keep_vertex = [&](std::uint32_t v) {
+    positions.push_back(t.positions[v]);
+    source_vertex.push_back(t.source_vertex[v]);
+  };
   for (std::size_t i = 0; i < keys.size(); ++i) {
     glm::uvec3 tri = t.triangles[keys[i].second];
     for (int k = 0; k < 3; ++k) {
       std::uint32_t& r = renumber[tri[k]];
-      if (r == 0xFFFFFFFFu)
-        r = static_cast<std::uint32_t>(positions.size()), positions.push_back(t.positions[tri[k]]);
+      if (r == 0xFFFFFFFFu) r = static_cast<std::uint32_t>(positions.size()), keep_vertex(tri[k]);
       tri[k] = r;
     }
     faces[i] = tri;
+    source_face[i] = t.source_face[keys[i].second];
   }
-  for (std::size_t v = 0; v < renumber.size(); ++v)
-    if (renumber[v] == 0xFFFFFFFFu)
-      positions.push_back(t.positions[v]);  // unused vertices keep a place at the end
+  for (std::uint32_t v = 0; v < renumber.size(); ++v)
+    if (renumber[v] == 0xFFFFFFFFu) keep_vertex(v);  // unused vertices keep a place at the end
   t.triangles.swap(faces);
   t.positions.swap(positions);
+  t.source_face.swap(source_face);
+  t.source_vertex.swap(source_vertex);
 }
 
 }  // namespace
@@ -274,7 +281,7 @@ std::size_t MeshTopology::memory_bytes() const {
   return bytes(positions) + bytes(triangles) + bytes(face_normals) + bytes(face_offsets) +
          bytes(vertex_normals) + bytes(face_component) + bytes(edge_vertices) + bytes(edge_faces) +
          bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces) +
-         bytes(vertex_part) + bytes(part_radius);
+         bytes(vertex_part) + bytes(part_radius) + bytes(source_face) + bytes(source_vertex);
 }
 
 void update_geometry(MeshTopology& t) {
@@ -328,7 +335,8 @@ namespace {
 // or contour) runs from one part into another. Fills `positions` and `vertex_part` with the copies and
 // rewrites `triangles` to them.
 void split_parts(const Mesh& mesh, const std::vector<MeshPart>& parts, std::vector<glm::vec3>& positions,
-                 std::vector<std::uint32_t>& vertex_part, std::vector<glm::uvec3>& triangles) {
+                 std::vector<std::uint32_t>& vertex_part, std::vector<glm::uvec3>& triangles,
+                 std::vector<std::uint32_t>& source_vertex) {
   triangles = mesh.triangles;
   std::vector<std::uint32_t> copy_of(mesh.positions.size()), stamp(mesh.positions.size(), 0);
   for (std::uint32_t p = 0; p < parts.size(); ++p)
@@ -339,6 +347,7 @@ void split_parts(const Mesh& mesh, const std::vector<MeshPart>& parts, std::vect
           stamp[v] = p + 1, copy_of[v] = static_cast<std::uint32_t>(positions.size());
           positions.push_back(mesh.positions[v]);
           vertex_part.push_back(p);
+          source_vertex.push_back(v);
         }
         triangles[f][k] = copy_of[v];
       }
@@ -396,12 +405,19 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> vertex_part;
   std::vector<glm::uvec3> split_triangles;
+  std::vector<std::uint32_t> split_source;  // per copy made by split_parts, the source vertex
   const bool split = t.parts.size() > 1;
-  if (split) split_parts(mesh, t.parts, positions, vertex_part, split_triangles);
+  if (split) split_parts(mesh, t.parts, positions, vertex_part, split_triangles, split_source);
   const std::vector<glm::uvec3>& triangles = split ? split_triangles : mesh.triangles;
   const std::vector<std::uint32_t> remap =
       weld_by_position(split ? positions : mesh.positions, vertex_part, t.positions);
+  t.source_vertex.assign(t.positions.size(), 0xFFFFFFFFu);
+  for (std::uint32_t i = 0; i < remap.size(); ++i) {
+    const std::uint32_t source = split ? split_source[i] : i;
+    t.source_vertex[remap[i]] = std::min(t.source_vertex[remap[i]], source);
+  }
   t.triangles.reserve(triangles.size());
+  t.source_face.reserve(triangles.size());
   for (MeshPart& part : t.parts) {
     const std::uint32_t first = static_cast<std::uint32_t>(t.triangles.size());
     for (std::uint32_t f = part.first_face; f < part.end_face(); ++f) {
@@ -411,6 +427,7 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
         continue;
       }
       t.triangles.push_back(w);
+      t.source_face.push_back(f);
     }
     part.first_face = first;
     part.face_count = static_cast<std::uint32_t>(t.triangles.size()) - first;

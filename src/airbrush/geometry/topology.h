@@ -30,6 +30,10 @@ struct MeshTopology {
   /// #F triangles over `positions`, with repeated-index and zero-area faces dropped, consistently oriented;
   /// in source order, or along a Morton curve for meshes of 65536 faces or more (for cache locality).
   std::vector<glm::uvec3> triangles;
+  /// #F the index in the source mesh (Mesh::triangles) of each face, and #V the index of a source vertex at
+  /// each welded position (the lowest of those welded into it): how a caller joins per-face or per-vertex
+  /// data of its own to the reordered, welded mesh.
+  std::vector<std::uint32_t> source_face, source_vertex;
   /// #F unit face normals (counter-clockwise), and #F plane offsets dot(normal, any point of the face).
   std::vector<glm::vec3> face_normals;
   std::vector<float> face_offsets;
