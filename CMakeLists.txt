@@ -66,6 +66,7 @@ if(NOT AIRBRUSH_FUZZ)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)  # GL and EGL, both through libepoxy
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 if(AIRBRUSH_FUZZ)
   add_subdirectory(fuzz)
@@ -80,6 +81,12 @@ add_subdirectory(apps)
 if(AIRBRUSH_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+# cmake --install build --prefix P: the CLI and the studio in P/bin, the Python package where Debian's python
+# looks under P (P/lib/python3.X/dist-packages: found as is for P=/usr/local, else on PYTHONPATH), the Slurm
+# recipe in P/share/airbrush and the docs in P/share/doc/airbrush.
+install(PROGRAMS scripts/farm/airbrush-array.sbatch DESTINATION ${CMAKE_INSTALL_DATADIR}/airbrush)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(AIRBRUSH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -51,6 +51,14 @@ add_test(NAME farm.slurm_array
           ${CMAKE_BINARY_DIR}/test-output/slurm)
 set_tests_properties(farm.slurm_array PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 400)
 
+# cmake --install into a fresh prefix, and the programs and the Python package used from there (labels gl and
+# python; it installs the Release build, so the sanitizer pass leaves it out with them).
+if(AIRBRUSH_BUILD_PYTHON)
+  add_test(NAME install.prefix
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/install)
+  set_tests_properties(install.prefix PROPERTIES LABELS "gl;python" TIMEOUT 120)
+endif()
+
 # The Python module's tests (pytest), on the module in build/python and the CLI beside it (labels gl and
 # python: they render through EGL).
 if(AIRBRUSH_BUILD_PYTHON)
