@@ -48,7 +48,7 @@ endif()
 # farm; it uses the Release CLI, so the sanitizer pass leaves it out).
 add_test(NAME farm.slurm_array
   COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:airbrush> ${CMAKE_SOURCE_DIR}
-          ${CMAKE_BINARY_DIR}/test-output/slurm)
+          ${CMAKE_BINARY_DIR}/test-output/slurm ${CMAKE_BINARY_DIR})
 set_tests_properties(farm.slurm_array PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 400)
 
 # cmake --install into a fresh prefix, and the programs and the Python package used from there (labels gl and

@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# The Slurm recipe on a real cluster: starts a single-node Slurm (munged, slurmctld, slurmd, with a generated
-# slurm.conf) under OUT, submits scripts/farm/airbrush-array.sbatch as a 4-task array over a 24-frame batch,
-# waits for it, and checks that every frame exists and is byte-identical to the same turntable rendered by
-# one `airbrush render` process. Stops every daemon it started, by the process ids it started.
+# The README's farm recipes, run as printed: starts a single-node Slurm (munged, slurmctld, slurmd, with a
+# generated slurm.conf) under OUT, installs airbrush into a prefix there (cmake --install BUILD_DIR) and puts it
+# on the PATH as the README says, then runs the README's sbatch line and its GNU parallel line verbatim over a
+# 24-frame batch in farm/jobs.jsonl, and checks that every frame exists and is byte-identical to the same
+# turntable rendered by one `airbrush render` process. Stops every daemon it started, by the process ids it
+# started.
 #
-#   slurm_farm_test.sh AIRBRUSH SOURCE_DIR OUT
+#   slurm_farm_test.sh AIRBRUSH SOURCE_DIR OUT BUILD_DIR
 # Exit 0 on success, 77 (skipped) when Slurm or munge is not installed, anything else on failure.
 set -euo pipefail
 
 airbrush=$(realpath "$1")
 src=$(realpath "$2")
 out=$3
-frames=24 tasks=4 size=96x120
+build=$(realpath "$4")
+frames=24 size=96x120
 
 for tool in munged slurmctld slurmd sbatch sinfo; do
   if ! command -v "$tool" >/dev/null; then
@@ -127,18 +130,31 @@ done
 [ "$state" = idle ] || fail "the node is not idle after 60 s (state '$state')"
 echo "slurm up in $(($(date +%s) - started)) s (ports $port, $((port + 1)))"
 
-# The batch: the demo head's 24-frame turntable in jobs of 3 frames, so each of the 4 tasks takes two jobs.
-jobs=$out/work/jobs.jsonl
+# The README's recipes, as printed (the sbatch line and the GNU parallel line, taken from README.md), run in a
+# folder that holds farm/jobs.jsonl and the repository's scripts/, with the installed airbrush on the PATH.
+readme_line() { grep -m1 -E "$1" "$src/README.md" || fail "README.md has no line matching $1"; }
+sbatch_line=$(readme_line '^JOBS=.* sbatch --array=')
+parallel_line=$(readme_line '^parallel .* airbrush batch ')
+cmake --install "$build" --prefix "$out/prefix" >"$out/log/install.log" || fail "cmake --install failed"
+export PATH="$out/prefix/bin:$PATH"
+unset AIRBRUSH
+ln -s "$src/scripts" "$out/work/scripts"
+tasks=$(echo "$sbatch_line" | grep -o -- '--array=0-[0-9]*' | grep -o '[0-9]*$')
+tasks=$((tasks + 1))
+
+# The batch: the demo head's 24-frame turntable in jobs of 3 frames.
+mkdir -p "$out/work/farm"
+jobs=$out/work/farm/jobs.jsonl
 : >"$jobs"
 for ((first = 0; first < frames; first += 3)); do
   printf '{"mesh": "builtin:head", "size": "%s", "turntable": %d, "frames": "%d:%d", "out": "frames/head.png"}\n' \
     "$size" "$frames" "$first" $((first + 2)) >>"$jobs"
 done
+njobs=$((frames / 3))
 
-job=$(sbatch --parsable --array=0-$((tasks - 1)) --chdir="$out/work" --output="$out/log/task-%a.log" \
-  --export=ALL,JOBS="$jobs",AIRBRUSH="$airbrush" "$src/scripts/farm/airbrush-array.sbatch") ||
-  fail "sbatch refused the array"
-job=${job%%;*}
+submitted=$(cd "$out/work" && bash -c "$sbatch_line") || fail "the README's sbatch line failed: $sbatch_line"
+job=$(echo "$submitted" | grep -o '[0-9]*$')
+[ -n "$job" ] || fail "sbatch said '$submitted', not the job's id"
 # Wait for every task to end (sbatch --wait polls in steps of up to 30 s; this asks twice a second).
 states=""
 for _ in $(seq 600); do
@@ -149,30 +165,33 @@ done
 [ "$(scontrol -o show job "$job" | grep -c 'JobState=COMPLETED')" -eq "$tasks" ] ||
   fail "the array's tasks did not all complete: $states"
 [ "$(scontrol -o show job "$job" | grep -c 'ExitCode=0:0')" -eq "$tasks" ] || fail "a task exited with an error"
-echo "array job $job done in $(($(date +%s) - started)) s"
+echo "array job $job ($tasks tasks) done in $(($(date +%s) - started)) s"
 
 # The same frames from one process, rendered the plain way.
 "$airbrush" render builtin:head --size "$size" --turntable "$frames" -o "$out/ref/head.png" 2>/dev/null
 
 for ((i = 0; i < frames; i++)); do
   name=$(printf 'head_%04d.png' "$i")
-  [ -f "$out/work/frames/$name" ] || fail "frame $name is missing"
-  cmp -s "$out/work/frames/$name" "$out/ref/$name" || fail "frame $name differs from the single-process run"
+  [ -f "$out/work/farm/frames/$name" ] || fail "frame $name is missing"
+  cmp -s "$out/work/farm/frames/$name" "$out/ref/$name" || fail "frame $name differs from the single-process run"
 done
 for ((k = 0; k < tasks; k++)); do
-  grep -q "shard $k/$tasks: 2 jobs, 2 done, 0 skipped, 0 failed" "$out/log/task-$k.log" ||
-    fail "task $k did not run shard $k/$tasks's two jobs"
+  mine=$(( (njobs - k + tasks - 1) / tasks ))  # jobs k, k + tasks, ...
+  ((mine >= 0)) || mine=0
+  log=$(ls "$out/work"/airbrush-"$job"_"$k".log 2>/dev/null) || fail "task $k left no log"
+  grep -q "shard $k/$tasks: $mine jobs, $mine done, 0 skipped, 0 failed" "$log" ||
+    fail "task $k did not run shard $k/$tasks's $mine jobs: $(tail -1 "$log")"
 done
 
-# The README's GNU parallel one-liner over the same jobs gives the same frames.
+# The README's GNU parallel line over the same jobs file, with the first job's frames gone: it renders that job
+# again and skips the others (--skip-existing), and the frames are the same.
 if command -v parallel >/dev/null; then
-  mkdir -p "$out/parallel"
-  sed 's#"frames/head.png"#"parallel/head.png"#' "$jobs" >"$out/work/jobs_parallel.jsonl"
-  parallel -j 2 "$airbrush" batch "$out/work/jobs_parallel.jsonl" --shard {}/4 --skip-existing ::: 0 1 2 3 \
-    2>"$out/log/parallel.log" || fail "the GNU parallel run failed"
+  rm "$out/work/farm/frames"/head_000[0-2].png
+  (cd "$out/work" && bash -c "$parallel_line") 2>"$out/log/parallel.log" || fail "the README's parallel line failed"
+  [ "$(grep -c ' done, ' "$out/log/parallel.log")" -ge 1 ] || fail "parallel ran no shard: $(tail -2 "$out/log/parallel.log")"
   for ((i = 0; i < frames; i++)); do
     name=$(printf 'head_%04d.png' "$i")
-    cmp -s "$out/work/parallel/$name" "$out/ref/$name" || fail "GNU parallel's frame $name differs"
+    cmp -s "$out/work/farm/frames/$name" "$out/ref/$name" || fail "GNU parallel's frame $name differs"
   done
   echo "GNU parallel: the same $frames frames"
 fi
