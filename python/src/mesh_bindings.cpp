@@ -1,6 +1,8 @@
 // airbrush.Mesh: a mesh (a figure of named parts) as airbrush draws it, from a file or from arrays.
 #include <cmath>
 
+#include <cstring>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -116,6 +118,54 @@ py::cpp_function index_view(const std::vector<std::uint32_t> MeshTopology::*arra
   });
 }
 
+// A mesh pickled: its name, the arrays as airbrush keeps them (welded, oriented, in its order), its parts and
+// the source maps, so that multiprocessing can send it and input_face_index survives the trip.
+py::tuple mesh_state(const PyMesh& m) {
+  const MeshTopology& t = m.data->topology();
+  py::list parts;
+  for (const MeshPart& p : t.parts)
+    parts.append(py::make_tuple(p.name, p.material, p.first_face, p.face_count));
+  const auto copy = [](const auto& v, std::size_t columns, auto element) {
+    using T = decltype(element);
+    py::array_t<T> a(columns ? std::vector<py::ssize_t>{py::ssize_t(v.size()), py::ssize_t(columns)}
+                             : std::vector<py::ssize_t>{py::ssize_t(v.size())});
+    if (!v.empty()) std::memcpy(a.mutable_data(), v.data(), v.size() * sizeof(v[0]));
+    return a;
+  };
+  return py::make_tuple(m.data->name(), copy(t.positions, 3, 0.0f), copy(t.triangles, 3, std::uint32_t{}),
+                        parts, copy(t.source_face, 0, std::uint32_t{}),
+                        copy(t.source_vertex, 0, std::uint32_t{}));
+}
+
+PyMesh mesh_from_state(const py::tuple& state) {
+  if (state.size() != 6) throw Error("pickled mesh", "not a pickled airbrush.Mesh");
+  const std::string name = state[0].cast<std::string>();
+  const auto positions = state[1].cast<py::array_t<float, py::array::c_style | py::array::forcecast>>();
+  const auto triangles =
+      state[2].cast<py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>>();
+  Mesh mesh;
+  mesh.source = name;
+  mesh.positions.resize(static_cast<std::size_t>(positions.size() / 3));
+  std::memcpy(mesh.positions.data(), positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  mesh.triangles.resize(static_cast<std::size_t>(triangles.size() / 3));
+  std::memcpy(mesh.triangles.data(), triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+  for (const py::handle p : state[3].cast<py::list>()) {
+    const auto part = p.cast<std::tuple<std::string, std::string, std::uint32_t, std::uint32_t>>();
+    mesh.parts.push_back({std::get<0>(part), std::get<1>(part), std::get<2>(part), std::get<3>(part)});
+  }
+  TopologyOptions keep;
+  keep.keep_orientation = true;  // already oriented: as it was
+  LoadedMesh loaded = topology_of(mesh, name, keep);
+  MeshTopology& t = loaded.topology;
+  // Built again from what it was built into, the topology is the same; the source maps come with it.
+  if (t.positions != mesh.positions || t.triangles != mesh.triangles)
+    throw Error(name, "the pickled mesh does not rebuild as it was (pickled by another airbrush version?)",
+                Error::Kind::internal);
+  t.source_face = state[4].cast<std::vector<std::uint32_t>>();
+  t.source_vertex = state[5].cast<std::vector<std::uint32_t>>();
+  return {std::make_shared<const MeshData>(std::move(loaded), name)};
+}
+
 }  // namespace
 
 std::shared_ptr<const MeshData> with_parts(const PyMesh& mesh, const PartFilter& filter) {
@@ -172,6 +222,7 @@ position, or the loaded file's vertex: data[mesh.input_vertex_index].)")
                 mesh_info(m.data->topology(), m.data->name(), m.data->load_ms(), m.data->topology_ms()));
           },
           "The same keys and values as `airbrush info --json`.")
+      .def(py::pickle(&mesh_state, &mesh_from_state))
       .def("__repr__", [](const PyMesh& m) {
         return "<airbrush.Mesh " + m.data->name() + ": " + std::to_string(m.data->topology().vertex_count()) +
                " vertices, " + std::to_string(m.data->topology().face_count()) + " triangles, " +

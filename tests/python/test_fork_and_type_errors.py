@@ -136,14 +136,16 @@ def test_a_child_forked_after_a_render_draws_strokes_refuses_to_render_and_exits
     assert np.array_equal(renderer.render(mesh), picture)
 
 
-def _render_in_spawned_worker(size):
+def _render_in_spawned_worker(mesh, look, size):
     import airbrush as ab
 
-    return ab.Renderer(*size).render(ab.Mesh.load("builtin:head"))
+    return ab.Renderer(*size).render(mesh, look=look)
 
 
-def test_multiprocessing_spawn_renders_the_parents_picture():
-    expected = airbrush.Renderer(48, 60).render(airbrush.Mesh.load("builtin:head"))
+def test_multiprocessing_spawn_renders_the_parents_picture_of_the_mesh_and_look_it_sends():
+    mesh, look = airbrush.Mesh.load("builtin:head"), airbrush.Look.default()
+    look.blur_pixels = 2.0
+    expected = airbrush.Renderer(48, 60).render(mesh, look=look)
     with multiprocessing.get_context("spawn").Pool(2) as pool:
-        for picture in pool.map(_render_in_spawned_worker, [(48, 60)] * 2, chunksize=1):
+        for picture in pool.starmap(_render_in_spawned_worker, [(mesh, look, (48, 60))] * 2, chunksize=1):
             assert np.array_equal(picture, expected)

@@ -149,3 +149,22 @@ def test_a_file_of_several_parts_maps_back_to_its_triangles(out):
     V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [2, 0, 0]], np.float32)
     assert np.array_equal(mesh.vertices, V[mesh.input_vertex_index])
     assert len(mesh.input_face_index) == 3 and len(set(mesh.input_face_index)) == 3
+
+
+def test_a_mesh_pickles_and_deep_copies_to_the_same_mesh(out):
+    import copy
+    import pickle
+
+    path = out / "two.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\ng a\nf 1 2 3\ng b\nf 2 4 3\ng a\nf 2 5 4\n")
+    base = airbrush.Mesh.load("builtin:sphere:130")
+    V = np.concatenate([base.vertices, base.vertices])
+    F = base.faces[np.random.default_rng(3).permutation(len(base.faces))]
+    F[::2] += len(base.vertices)
+    for mesh in (airbrush.Mesh.load("builtin:head"), airbrush.Mesh.load(path), airbrush.Mesh(V, F),
+                 airbrush.Mesh.load(path, keep_orientation=True)):
+        for again in (pickle.loads(pickle.dumps(mesh)), copy.deepcopy(mesh)):
+            assert again is not mesh and again.parts == mesh.parts
+            for field in ("vertices", "faces", "input_face_index", "input_vertex_index"):
+                assert np.array_equal(getattr(again, field), getattr(mesh, field)), field
+            assert again.info()["components"] == mesh.info()["components"]
