@@ -14,10 +14,13 @@
 namespace airbrush::python {
 namespace {
 
-// A read-only NumPy view of `data` (rows of `columns` values), kept alive by `owner`.
+// A read-only NumPy view of `data` (rows of `columns` values; columns 0: a flat array of `rows`), kept alive
+// by `owner`.
 template <class T>
 py::array view_of(const T* data, std::size_t rows, std::size_t columns, py::handle owner) {
-  py::array a(py::dtype::of<T>(), {rows, columns}, {columns * sizeof(T), sizeof(T)}, data, owner);
+  py::array a =
+      columns ? py::array(py::dtype::of<T>(), {rows, columns}, {columns * sizeof(T), sizeof(T)}, data, owner)
+              : py::array(py::dtype::of<T>(), {rows}, {sizeof(T)}, data, owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }
@@ -112,9 +115,7 @@ py::cpp_function topology_view(const std::vector<Vec3> MeshTopology::*array) {
 py::cpp_function index_view(const std::vector<std::uint32_t> MeshTopology::*array) {
   return py::cpp_function([array](py::object self) {
     const std::vector<std::uint32_t>& a = self.cast<const PyMesh&>().data->topology().*array;
-    py::array out(py::dtype::of<std::uint32_t>(), {a.size()}, {sizeof(std::uint32_t)}, a.data(), self);
-    py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-    return out;
+    return view_of(a.data(), a.size(), 0, self);
   });
 }
 
