@@ -56,14 +56,28 @@ set_tests_properties(farm.slurm_array PROPERTIES LABELS farm SKIP_RETURN_CODE 77
 if(AIRBRUSH_BUILD_PYTHON)
   add_test(NAME install.prefix
     COMMAND ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/install)
-  set_tests_properties(install.prefix PROPERTIES LABELS "gl;python" TIMEOUT 120)
+  set_tests_properties(install.prefix PROPERTIES LABELS "gl;python" TIMEOUT 120 RESOURCE_LOCK build_folder)
+  # Every shell block of the README and docs/*.md, as printed, in a folder that looks like a fresh clone
+  # (tests/docs/run_doc_commands.py says how blocks are marked; it installs and pip-installs this build).
+  add_test(NAME docs.shell_blocks
+    COMMAND ${AIRBRUSH_PYTHON} ${CMAKE_SOURCE_DIR}/tests/docs/run_doc_commands.py ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/docs ${CMAKE_SOURCE_DIR}/../shared/data)
+  set_tests_properties(docs.shell_blocks PROPERTIES LABELS "gl;python" TIMEOUT 600 RESOURCE_LOCK build_folder)
 endif()
 
-# The Python module's tests (pytest), on the module in build/python and the CLI beside it (labels gl and
-# python: they render through EGL).
+# The Python module's tests (pytest), on the package pip installs into a fresh virtual environment
+# (python.pip_install, reusing this build folder) and the CLI installed with it, run from outside the source
+# tree (labels gl and python: they render through EGL).
 if(AIRBRUSH_BUILD_PYTHON)
+  set(AIRBRUSH_TEST_VENV ${CMAKE_BINARY_DIR}/test-output/python-venv)
+  add_test(NAME python.pip_install
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/install/pip_install_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+            ${AIRBRUSH_TEST_VENV} ${AIRBRUSH_PYTHON})
+  set_tests_properties(python.pip_install PROPERTIES LABELS "gl;python" TIMEOUT 300 FIXTURES_SETUP python_venv
+    RESOURCE_LOCK build_folder)
   add_test(NAME python.pytest
-    COMMAND ${AIRBRUSH_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
-  set_tests_properties(python.pytest PROPERTIES LABELS "gl;python" TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AIRBRUSH_CLI=$<TARGET_FILE:airbrush>;AIRBRUSH_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data;AIRBRUSH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output;AIRBRUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    COMMAND ${AIRBRUSH_TEST_VENV}/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python
+    WORKING_DIRECTORY ${AIRBRUSH_TEST_VENV})
+  set_tests_properties(python.pytest PROPERTIES LABELS "gl;python" TIMEOUT 600 FIXTURES_REQUIRED python_venv
+    ENVIRONMENT "AIRBRUSH_CLI=${AIRBRUSH_TEST_VENV}/bin/airbrush;AIRBRUSH_EXPECTED_PACKAGE_DIR=${AIRBRUSH_TEST_VENV};AIRBRUSH_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data;AIRBRUSH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output;AIRBRUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()

@@ -1,5 +1,6 @@
-"""Shared fixtures for the Python module's tests: the module from the build tree, the CLI beside it, the
-shared data (tests that need it skip, with a message, where it is absent) and an output folder."""
+"""Shared fixtures for the Python module's tests: the module (ctest runs them on the package pip installed
+into a virtual environment, from outside the source tree), the CLI, the shared data (tests that need it
+skip, with a message, where it is absent) and an output folder."""
 import json
 import os
 import subprocess
@@ -10,6 +11,10 @@ import pytest
 import airbrush
 
 CLI = os.environ.get("AIRBRUSH_CLI", "")
+# ctest names the folder the module must come from, so a stray copy on the path cannot pass for it.
+EXPECTED_PACKAGE_DIR = os.environ.get("AIRBRUSH_EXPECTED_PACKAGE_DIR")
+if EXPECTED_PACKAGE_DIR and not Path(airbrush.__file__).is_relative_to(EXPECTED_PACKAGE_DIR):
+    raise pytest.UsageError(f"airbrush was imported from {airbrush.__file__}, not from {EXPECTED_PACKAGE_DIR}")
 SHARED = Path(os.environ.get("AIRBRUSH_SHARED_DATA", Path(__file__).resolve().parents[3] / "shared" / "data"))
 
 
