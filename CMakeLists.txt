@@ -17,6 +17,8 @@ option(AIRBRUSH_BUILD_STUDIO "Build the interactive studio (GLFW + Dear ImGui)" 
 option(AIRBRUSH_TSAN "Build with ThreadSanitizer (parallel passes then run on std::threads: see core/parallel.h)" OFF)
 option(AIRBRUSH_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
 option(AIRBRUSH_FUZZ "Build only the core library and the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# scripts/build --asan: one build for the sanitized suite and the fuzz smoke.
+option(AIRBRUSH_WITH_FUZZ_TARGETS "With AIRBRUSH_SANITIZE and clang: the libFuzzer targets too (all code instrumented for coverage)" OFF)
 
 if(AIRBRUSH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -31,6 +33,12 @@ endif()
 if(AIRBRUSH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(AIRBRUSH_WITH_FUZZ_TARGETS)
+  if(NOT AIRBRUSH_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AIRBRUSH_WITH_FUZZ_TARGETS needs AIRBRUSH_SANITIZE and clang (CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(AIRBRUSH_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
@@ -66,9 +74,20 @@ if(NOT AIRBRUSH_FUZZ)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)  # GL and EGL, both through libepoxy
 endif()
 
+# Precompiled headers: the heavy third-party headers that most files of a target parse (CLI11,
+# nlohmann/json, GoogleTest, pybind11), parsed once per target instead of once per file. Turn them off
+# for tools that read compile_commands.json with another compiler (clang-tidy over a gcc build).
+option(AIRBRUSH_PCH "Precompile the heavy third-party headers of each target" ON)
+function(airbrush_precompile_headers target)
+  if(AIRBRUSH_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 include(GNUInstallDirs)
 add_subdirectory(src)
 if(AIRBRUSH_FUZZ)
+  add_subdirectory(apps/cli)  # its option parsers only (airbrush_cli_options), which fuzz targets drive
   add_subdirectory(fuzz)
   return()
 endif()
@@ -78,6 +97,9 @@ airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/apps/cli NO_GL)
 airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/apps/studio)
 airbrush_check_public_includes(${PROJECT_SOURCE_DIR}/python/src NO_GL)
 add_subdirectory(apps)
+if(AIRBRUSH_WITH_FUZZ_TARGETS)
+  add_subdirectory(fuzz)
+endif()
 if(AIRBRUSH_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -1,11 +1,6 @@
 # libFuzzer targets (configure with -DAIRBRUSH_FUZZ=ON and clang; fuzz/run.sh does it all). Each target does
 # one thing fast, so that a campaign reaches millions of inputs: parsing apart from what a mesh becomes,
 # decoding apart from finding a disk.
-set(cli ${PROJECT_SOURCE_DIR}/apps/cli)
-add_library(airbrush_fuzz_job_options STATIC ${cli}/job_options.cpp ${cli}/render_options.cpp
-  ${cli}/mesh_options.cpp ${cli}/view_options.cpp ${cli}/cli_common.cpp ${cli}/cli_parse.cpp)
-target_include_directories(airbrush_fuzz_job_options PUBLIC ${cli})
-target_link_libraries(airbrush_fuzz_job_options PUBLIC airbrush_core CLI11::CLI11)
 
 set(AIRBRUSH_FUZZ_TARGETS fuzz_mesh fuzz_mesh_lines fuzz_image fuzz_lit_sphere fuzz_json_formats
   fuzz_json_depth fuzz_jobs fuzz_cli_parsers)
@@ -14,6 +9,6 @@ foreach(t ${AIRBRUSH_FUZZ_TARGETS})
   target_link_libraries(${t} PRIVATE airbrush_core)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
-target_link_libraries(fuzz_json_depth PRIVATE airbrush_fuzz_job_options)
-target_link_libraries(fuzz_jobs PRIVATE airbrush_fuzz_job_options)
-target_link_libraries(fuzz_cli_parsers PRIVATE airbrush_fuzz_job_options)
+target_link_libraries(fuzz_json_depth PRIVATE airbrush_cli_options)
+target_link_libraries(fuzz_jobs PRIVATE airbrush_cli_options)
+target_link_libraries(fuzz_cli_parsers PRIVATE airbrush_cli_options)

@@ -5,6 +5,8 @@
 #   fuzz/run.sh --smoke              # each target for about 4 seconds: what scripts/test runs
 #   fuzz/run.sh --runs N --time S    # each target for N executions or S seconds
 #   fuzz/run.sh fuzz_mesh ...        # only these targets
+#   fuzz/run.sh --build-dir DIR      # the targets of a build configured with -DAIRBRUSH_WITH_FUZZ_TARGETS=ON
+#                                    # (scripts/build --asan's build-asan, -O1: what scripts/test runs them in)
 #
 # Seeds: ../shared/data (meshes, images and art under 256 KB, looks and specs), tests/bad_inputs and the
 # examples; the working corpus is kept in build-fuzz/corpus/TARGET and grows across runs. A crash leaves its
@@ -12,9 +14,10 @@
 # stays fixed. The last lines of each run's log (build-fuzz/TARGET.log) give its executions and speed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=10000000 seconds=3600 seed=0 targets=()
+runs=10000000 seconds=3600 seed=0 targets=() dir=build-fuzz
 while (($#)); do
   case "$1" in
+    --build-dir) dir=$2; shift ;;
     --smoke) runs=100000000 seconds=4 seed=1 ;;
     --runs) runs=$2; shift ;;
     --time) seconds=$2; shift ;;
@@ -36,7 +39,10 @@ max_len() {
   esac
 }
 
-dir=build-fuzz
+if [ "$dir" != build-fuzz ] && ! grep -q '^AIRBRUSH_WITH_FUZZ_TARGETS:BOOL=ON' "$dir/CMakeCache.txt" 2>/dev/null; then
+  echo "fuzz: --build-dir $dir: not a build configured with -DAIRBRUSH_WITH_FUZZ_TARGETS=ON (scripts/build --asan)" >&2
+  exit 2
+fi
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   generator=()
   command -v ninja >/dev/null && generator=(-G Ninja)

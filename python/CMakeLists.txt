@@ -15,6 +15,8 @@ file(GLOB AIRBRUSH_PYTHON_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 pybind11_add_module(airbrush_python MODULE NO_EXTRAS ${AIRBRUSH_PYTHON_SOURCES})
 set_target_properties(airbrush_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${AIRBRUSH_PYTHON_DIR})
 target_link_libraries(airbrush_python PRIVATE airbrush_render)
+# Not pybind11/stl.h: a file that includes it converts STL types by value, which not every file wants.
+airbrush_precompile_headers(airbrush_python <pybind11/pybind11.h> <pybind11/numpy.h> <nlohmann/json.hpp> <string>)
 target_compile_definitions(airbrush_python PRIVATE AIRBRUSH_VERSION="${PROJECT_VERSION}")
 set(AIRBRUSH_PYTHON_FILES __init__.py _cli.py _live_fields.py _one_line_errors.py __init__.pyi envmap.pyi py.typed)
 foreach(file ${AIRBRUSH_PYTHON_FILES})

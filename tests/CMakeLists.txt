@@ -7,6 +7,7 @@ function(airbrush_add_test_suite name)
   cmake_parse_arguments(ARG "" "TIMEOUT;LABEL" "SOURCES;LIBS;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} test_support.cpp part_meshes.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  airbrush_precompile_headers(${name} <gtest/gtest.h> <nlohmann/json.hpp> <string> <vector>)
   target_compile_definitions(${name} PRIVATE
     AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
     AIRBRUSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

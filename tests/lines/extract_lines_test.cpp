@@ -145,6 +145,18 @@ TEST(ExtractLines, BoundaryAndNonManifoldAreViewIndependent) {
   }
 }
 
+// Found by fuzz_mesh_lines (clang's UBSan): every triangle collapses, so the topology has no faces.
+TEST(ExtractLines, AMeshWhoseTrianglesAllCollapseHasNoLines) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}};
+  m.triangles = {{0, 0, 1}, {0, 2, 1}, {1, 1, 1}};
+  const MeshTopology t = build_topology(m);
+  ASSERT_EQ(t.face_count(), 0u);
+  for (const View& v : {View::ortho({0, 0, -1}), View::perspective({3, -2, 1})})
+    for (LineKind k : {LineKind::boundary, LineKind::silhouette_warm, LineKind::ridge})
+      EXPECT_EQ(lines_of(t, v).count(k), 0u);
+}
+
 TEST(ExtractLines, ParallelEqualsSerialAndReusesScratch) {
   const MeshTopology t = build_topology(make_head(64));
   LineParams p;

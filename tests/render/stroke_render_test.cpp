@@ -48,8 +48,11 @@ Image render(Renderer& r, const MeshTopology& t, const CameraParams& cp, int siz
   return r.render(f);
 }
 
-// How much the lines darken each pixel.
-std::vector<float> darkness(const Image& with, const Image& without) {
+// How much the lines darken each pixel: the view rendered without lines, then with them (in that order,
+// so that the renderer's stats are the frame with lines).
+std::vector<float> darkness_of_lines(Renderer& r, const MeshTopology& t, const CameraParams& cp, int size) {
+  const Image without = render(r, t, cp, size, false);
+  const Image with = render(r, t, cp, size, true);
   std::vector<float> d(with.pixels.size());
   for (std::size_t i = 0; i < d.size(); ++i) d[i] = luminance(without.pixels[i]) - luminance(with.pixels[i]);
   return d;
@@ -64,8 +67,7 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   CameraParams cp;
   cp.orthographic = true;
   const int size = 512;
-  const std::vector<float> d =
-      darkness(render(r, sphere->topology(), cp, size, true), render(r, sphere->topology(), cp, size, false));
+  const std::vector<float> d = darkness_of_lines(r, sphere->topology(), cp, size);
   EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::contour)], 1u);
   // The darkness summed over 10-degree wedges of the annulus around the contour.
   const float c = 0.5f * size, radius = c / 1.15f;  // the default margin
@@ -102,8 +104,7 @@ TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
   auto offset = [&](bool one_sided) {
     look.strokes.one_sided_contours = one_sided;
     r.set_style(look);
-    const std::vector<float> d = darkness(render(r, sphere->topology(), cp, size, true),
-                                          render(r, sphere->topology(), cp, size, false));
+    const std::vector<float> d = darkness_of_lines(r, sphere->topology(), cp, size);
     double sum = 0.0, weight = 0.0;
     for (int y = 0; y < size; ++y)
       for (int x = 0; x < size; ++x) {
@@ -151,8 +152,7 @@ TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
   CameraParams cp;
   cp.orthographic = true;
   const int size = 400;
-  const std::vector<float> d =
-      darkness(render(r, sheet->topology(), cp, size, true), render(r, sheet->topology(), cp, size, false));
+  const std::vector<float> d = darkness_of_lines(r, sheet->topology(), cp, size);
   EXPECT_EQ(r.stats().strokes_per_kind[static_cast<std::size_t>(StrokeKind::ridge)], 1u);
   // Column sums of the darkness over the rows around the ridge.
   std::vector<double> column(size, 0.0);
@@ -215,8 +215,7 @@ TEST(StrokeRender, HiddenLinesAreDrawnFaintOrDashedOnRequest) {
     look.strokes.hidden_opacity = hidden_opacity;
     look.strokes.hidden_dash_pixels = dash;
     r.set_style(look);
-    const std::vector<float> d =
-        darkness(render(r, torus->topology(), cp, 256, true), render(r, torus->topology(), cp, 256, false));
+    const std::vector<float> d = darkness_of_lines(r, torus->topology(), cp, 256);
     double sum = 0;
     for (float v : d) sum += std::max(v, 0.0f);
     return sum;

@@ -42,7 +42,7 @@ void extract_lines(const MeshTopology& t, const View& view, const LineParams& pa
   // a by-reference capture would be reloaded on every iteration (it costs 2x here). (Packing the flags into
   // bits, to keep the edge pass's random reads in L2, measured slower here.)
   const glm::vec3* normals = t.face_normals.data();
-  const float* n = &t.face_normals[0].x;
+  const float* n = nf ? &normals[0].x : nullptr;  // a mesh whose triangles all collapsed has no faces
   const float* offsets = t.face_offsets.data();
   std::uint8_t* front = scratch.front.data();
   const glm::vec3 w = view_point(view);

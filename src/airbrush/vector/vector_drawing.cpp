@@ -164,11 +164,11 @@ void add_outlines(const Stroke& stroke, const StrokeStyle& style, const DrawStyl
 // A stroke's centerline, cut where it crosses from cool to warm when its kind has a layer for each.
 void add_centerlines(const Stroke& stroke, const DrawStyle& draw, const LayerIndex& index,
                      const Image* picture, std::vector<VectorLayer>& layers) {
-  const auto [cool, warm] = stroke_line_styles(draw, stroke.kind);
+  const auto styles = stroke_line_styles(draw, stroke.kind);  // (cool, warm); named, as lambdas take them
   const auto& sides = index.of[static_cast<std::size_t>(stroke.kind)];
   auto emit = [&](std::vector<glm::vec2> points, bool closed, int side) {
     if (points.size() < 2) return;
-    const LineStyle& s = side ? warm : cool;
+    const LineStyle& s = side ? styles.second : styles.first;
     VectorPath path;
     path.points = std::move(points);
     path.closed = closed;
