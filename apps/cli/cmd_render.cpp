@@ -27,11 +27,21 @@ void run_timed(const RenderJob& job) {
                           {"line_method", line_method_name(job.method)},
                           {"bare", job.options.bare},
                           {"gl", session.gl().description()}};
-  if (job.vector_output)
+  if (job.vector_output) {
+    nlohmann::json layers = nlohmann::json::array();
+    for (const PenTravel::Layer& l : timing.pen.layers)
+      layers.push_back({{"layer", l.label},
+                        {"paths", l.paths},
+                        {"points", l.points},
+                        {"pen_up_px", l.pen_up_px},
+                        {"pen_down_px", l.pen_down_px}});
     stats.update({{"vector_strokes", vector_strokes_name(job.vector.strokes)},
                   {"paths", timing.pen.paths},
+                  {"points", timing.pen.points},
                   {"pen_up_px", timing.pen.pen_up_px},
-                  {"pen_down_px", timing.pen.pen_down_px}});
+                  {"pen_down_px", timing.pen.pen_down_px},
+                  {"layers", std::move(layers)}});
+  }
   print_json(stats);
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -34,6 +35,29 @@ std::vector<std::string> RenderJob::outputs() const {
   return files;
 }
 
+namespace {
+
+// The --vector-* options: checked, defaulted, and an error where the output is not a drawing (or, for
+// --vector-merge, not one of centerlines), so that none is silently ignored.
+void check_vector_options(const RenderOptions& o, RenderJob& job) {
+  const std::pair<const char*, bool> given[] = {{"vector_shading", !o.vector_shading.empty()},
+                                                {"vector_strokes", !o.vector_strokes.empty()},
+                                                {"vector_hidden", o.vector_hidden},
+                                                {"vector_merge", o.vector_merge >= 0.0f}};
+  if (!job.vector_output)
+    for (const auto& [key, set] : given)
+      if (set)
+        throw Error::in_field(key, "is for SVG and PDF output; " +
+                                       (o.out == "-" ? std::string("'-' writes no file")
+                                                     : "'" + printable_line(o.out) + "' is an image") +
+                                       " (it would change nothing)");
+  VectorRequest request{o.vector_shading, o.vector_strokes, o.vector_hidden, std::nullopt};
+  if (o.vector_merge >= 0.0f) request.merge_pixels = o.vector_merge;
+  std::tie(job.vector, job.embed_shading) = check_vector_request(request);
+}
+
+}  // namespace
+
 RenderJob check_render_job(const RenderOptions& o) {
   RenderJob job;
   job.options = o;
@@ -58,14 +82,7 @@ RenderJob check_render_job(const RenderOptions& o) {
     if (ext != ".png" && ext != ".exr" && !job.vector_output)
       throw Error(o.out, "unsupported output format '" + ext + "' (use .png, .exr, .svg or .pdf)");
   }
-  if (o.vector_shading != "embed" && o.vector_shading != "none")
-    throw Error::in_field("vector_shading",
-                          "must be embed or none, not '" + printable_line(o.vector_shading) + "'");
-  job.embed_shading = o.vector_shading == "embed";
-  job.vector.strokes = parse_field(
-      "vector_strokes", [&](const std::string& key) { return parse_vector_strokes(o.vector_strokes, key); });
-  job.vector.hidden = o.vector_hidden;
-  job.vector.merge_pixels = o.vector_merge;
+  check_vector_options(o, job);
   if (job.vector_output && job.method != LineMethod::strokes)
     throw Error::in_field("line_method", std::string("an SVG or PDF drawing is made of strokes; '") +
                                              line_method_name(job.method) +

@@ -30,15 +30,17 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   add_defaulted(cmd, "-o,--output", o.out,
                 "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
                 ".pdf)");
-  add_defaulted(cmd, "--vector-shading", o.vector_shading,
-                "SVG/PDF: embed (the shaded picture under the lines, as a PNG) or none (lines alone)");
-  add_defaulted(cmd, "--vector-strokes", o.vector_strokes,
-                "SVG/PDF: outline (filled, tapered outlines, as rendered) or centerline (polylines with a "
-                "width, merged end to end and ordered for pen plotters)");
+  cmd.add_option("--vector-shading", o.vector_shading,
+                 "SVG/PDF: embed (the shaded picture under the lines, as a PNG; the default) or none (lines "
+                 "alone)");
+  cmd.add_option("--vector-strokes", o.vector_strokes,
+                 "SVG/PDF: outline (filled, tapered outlines, as rendered; the default) or centerline "
+                 "(polylines with a width, merged end to end and ordered for pen plotters)");
   cmd.add_flag("--vector-hidden", o.vector_hidden,
                "SVG/PDF: add the hidden lines, dashed, in a layer of their own");
-  add_defaulted(cmd, "--vector-merge", o.vector_merge,
-                "SVG/PDF centerline: join strokes whose ends are this close, pixels")
+  cmd.add_option("--vector-merge", o.vector_merge,
+                 "SVG/PDF with --vector-strokes centerline: join strokes whose ends are this close, pixels "
+                 "(default: 1.5)")
       ->check(CLI::Range(0.0f, 100.0f));
 }
 

@@ -18,9 +18,11 @@ struct RenderOptions {
   std::string look, matcap;
   ViewOptions view;
   std::string line_method = "strokes", background, frames, out = "portrait.png";
-  std::string vector_shading = "embed", vector_strokes = "outline";
+  // The --vector-* options are unset ("", false, negative) until given, so that a drawing's options given
+  // for an image are an error; check_render_job fills in their defaults (embed, outline, 1.5).
+  std::string vector_shading, vector_strokes;
   bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
-  float vector_merge = 1.5f;
+  float vector_merge = -1.0f;
   int turntable = 0, repeat = 0;
 };
 

@@ -24,15 +24,29 @@ namespace {
 
 // The renderer's context current on the calling thread for one call, and released after it, so that the next
 // call may come from any thread (a context is current on one thread at a time).
+// Mesa's software rasterizers (llvmpipe 22.3 on Debian 12) can crash when contexts on several threads draw
+// at once: tests/python/test_threads.py's four renderers drawing in parallel crashed inside swrast_dri.so in
+// about one run in three, with LP_NUM_THREADS=1 too. So on a software rasterizer, which spreads each frame
+// over all cores itself, renderers take turns across the process, from their creation to their
+// destruction; on a GPU they draw in parallel.
+std::mutex& software_gl_turns() {
+  static std::mutex turns;
+  return turns;
+}
+
 class ContextOnThisThread {
  public:
-  explicit ContextOnThisThread(const HeadlessGl& gl) : gl_(gl) { gl_.make_current(); }
-  ~ContextOnThisThread() { gl_.release_current(); }
+  explicit ContextOnThisThread(const HeadlessGl& gl) : gl_(gl) {
+    if (gl_.software()) turn_ = std::unique_lock(software_gl_turns());
+    gl_.make_current();
+  }
+  ~ContextOnThisThread() { gl_.release_current(); }  // then turn_ lets the next renderer draw
   ContextOnThisThread(const ContextOnThisThread&) = delete;
   ContextOnThisThread& operator=(const ContextOnThisThread&) = delete;
 
  private:
   const HeadlessGl& gl_;
+  std::unique_lock<std::mutex> turn_;
 };
 
 // What render() and export() take alike: the view, the parts, the matcap, lines, blur, background and the
@@ -91,10 +105,17 @@ class PyRenderer {
     check_not_forked("Renderer()");
     note_gl_started();
     py::gil_scoped_release release;
+    const std::lock_guard turn(software_gl_turns());  // whether it is software is known once it is made
     portrait_->gl().release_current();  // made current here; each call makes it current on its own thread
   }
   ~PyRenderer() {
-    if (forked_after_gl()) (void)portrait_.release();  // the parent's context (fork_safety.h)
+    if (forked_after_gl()) {
+      (void)portrait_.release();  // the parent's context (fork_safety.h)
+      return;
+    }
+    std::unique_lock turn(software_gl_turns(), std::defer_lock);
+    if (portrait_->gl().software()) turn.lock();
+    portrait_.reset();  // its GL objects go in its context, made current here
   }
 
   py::array render(const PyMesh& mesh, const py::object& look_arg, const py::kwargs& kwargs) {
@@ -134,22 +155,15 @@ class PyRenderer {
     Call call = read_call(mesh, look_arg, k, width_, height_);
     if (call.request.method != LineMethod::strokes)
       throw Error::in_field("line_method", "an SVG or PDF drawing is made of strokes (use strokes)");
-    VectorOptions options;
-    const std::string shading = k.value<std::string>("vector_shading", "embed");
-    if (shading != "embed" && shading != "none")
-      throw Error::in_field("vector_shading", "must be embed or none, not '" + printable_line(shading) + "'");
-    options.strokes =
-        parse_vector_strokes(k.value<std::string>("vector_strokes", "outline"), "vector_strokes");
-    options.hidden = k.value<bool>("vector_hidden", false);
-    options.merge_pixels = k.number("vector_merge").value_or(options.merge_pixels);
-    if (!(options.merge_pixels >= 0.0f && options.merge_pixels <= 100.0f))
-      throw Error::in_field("vector_merge", "must be from 0 to 100 pixels");
+    const auto [options, embed] = check_vector_request(
+        {k.value<std::string>("vector_shading", ""), k.value<std::string>("vector_strokes", ""),
+         k.value<bool>("vector_hidden", false), k.number("vector_merge")});
     py::gil_scoped_release release;
     std::lock_guard lock(mutex_);
     const ContextOnThisThread on_this_thread(portrait_->gl());
     if (call.matcap) finish_disk(*call.matcap);
-    write_vector_file(portrait_->render_vector(call.drawn, call.look, call.request, options,
-                                               shading == "embed", call.matcap ? &*call.matcap : nullptr),
+    write_vector_file(portrait_->render_vector(call.drawn, call.look, call.request, options, embed,
+                                               call.matcap ? &*call.matcap : nullptr),
                       *path);
   }
 

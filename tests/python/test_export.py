@@ -1,6 +1,5 @@
-"""Renderer.export writes the CLI's drawing for the same request: SVG byte for byte, PDF but for its
-creation date; its own keywords are checked as the CLI's options are."""
-import re
+"""Renderer.export writes the CLI's drawing for the same request, byte for byte (PDF too, with the same
+SOURCE_DATE_EPOCH); its own keywords are checked as the CLI's options are."""
 
 import pytest
 
@@ -19,11 +18,16 @@ def test_an_svg_export_is_the_clis_byte_for_byte(out, keywords, options):
     assert (out / "py.svg").read_bytes() == (out / "cli.svg").read_bytes()
 
 
-def test_a_pdf_export_is_the_clis_but_for_its_date(out):
+def test_a_pdf_export_is_the_clis_byte_for_byte_with_source_date_epoch(out, monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1766273400")  # the CLI inherits it
     airbrush.Renderer(120, 150).export(airbrush.Mesh.load("builtin:head:24"), out / "py.pdf", vector_shading="none")
     run_cli("render", "builtin:head:24", "--size", "120x150", "--vector-shading", "none", "-o", out / "cli.pdf")
-    undated = [re.sub(rb"/CreationDate \(D:[^)]*\)", b"", (out / f).read_bytes()) for f in ("py.pdf", "cli.pdf")]
-    assert undated[0] == undated[1] and undated[0].startswith(b"%PDF")
+    assert (out / "py.pdf").read_bytes() == (out / "cli.pdf").read_bytes()
+    assert b"/CreationDate (20251220233000Z)" in (out / "py.pdf").read_bytes()
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "tomorrow")
+    with pytest.raises(ValueError, match=r"^SOURCE_DATE_EPOCH: expected whole seconds since 1970"):
+        airbrush.Renderer(32, 40).export(airbrush.Mesh.load("builtin:cube"), out / "bad.pdf")
+    assert not (out / "bad.pdf").exists()
 
 
 def test_export_checks_its_keywords_as_the_cli_does(out):
@@ -33,6 +37,7 @@ def test_export_checks_its_keywords_as_the_cli_does(out):
         (lambda: renderer.export(head, out / "x.svg", vector_merge=float("nan")), ValueError,
          r"^vector_merge: expected a finite number$"),
         (lambda: renderer.export(head, out / "x.svg", vector_merge=101), ValueError, r"^vector_merge: must be from"),
+        (lambda: renderer.export(head, out / "x.svg", vector_merge=2), ValueError, r"^vector_merge: joins centerlines"),
         (lambda: renderer.export(head, out / "x.svg", vector_shading="tones"), ValueError, r"^vector_shading:"),
         (lambda: renderer.export(head, out / "x.svg", line_method="cpu"), ValueError, r"^line_method: an SVG or PDF"),
         (lambda: renderer.export(head, out / "x.svg", linear=True), TypeError, r"^export\(\): unexpected keyword"),

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -116,6 +117,12 @@ TEST(VectorExport, SvgLayersParseAndTheBrowserShowsTheRender) {
   ASSERT_GE(layers.size(), 4u);
   EXPECT_EQ(layers[0]["label"], "0 shading");
   EXPECT_EQ(layers[0]["images"], 1);
+  std::stringstream text;
+  text << std::ifstream(dir / "head.svg").rdbuf();
+  const std::string svg = text.str();
+  for (const char* attribute : {"fill-opacity=\"", "stroke-opacity=\""})
+    for (std::size_t at = svg.find(attribute); at != std::string::npos; at = svg.find(attribute, at + 1))
+      EXPECT_GE(std::stod(svg.substr(at + std::strlen(attribute), 8)), 0.02) << "no invisible path";
   std::size_t paths = 0;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const std::string label = layers[i]["label"];
@@ -226,6 +233,26 @@ TEST(VectorExport, CenterlinesMergeAndKeepPenTravelShort) {
   }
   EXPECT_EQ(paths, merged["paths"].get<std::size_t>());
   EXPECT_NEAR(travel, merged["pen_up_px"].get<double>(), 1.0) << "the reported travel is the file's";
+  // --stats per layer, as the file has them; and no path doubles back or repeats a point, merged or not.
+  std::vector<std::string> labels;
+  for (const auto& layer : j["layers"])
+    if (layer["images"].get<int>() == 0) labels.push_back(layer["label"]);  // not the picture's layer
+  std::vector<std::string> stat_labels;
+  std::size_t stat_paths = 0;
+  for (const auto& layer : merged["layers"])
+    stat_labels.push_back(layer["layer"]), stat_paths += layer["paths"].get<std::size_t>();
+  EXPECT_EQ(stat_labels, labels);
+  EXPECT_EQ(stat_paths, merged["paths"].get<std::size_t>());
+  EXPECT_GT(merged["lines"].get<int>(), 0) << "the strokes' points, as for a PNG";
+  for (const fs::path& svg : {dir / "merged.svg", dir / "unmerged.svg"}) {
+    int reversals = 0, repeats = 0;
+    const nlohmann::json file = svg_layers(svg);  // kept: a loop over a temporary's member dangles
+    for (const auto& layer : file["layers"])
+      for (const auto& p : layer["paths"])
+        reversals += p["reversals"].get<int>(), repeats += p["repeats"].get<int>();
+    EXPECT_EQ(reversals, 0) << svg;
+    EXPECT_EQ(repeats, 0) << svg;
+  }
   std::cout << "[ pen up ] ours " << travel << " px, nearest neighbour " << nn << " px\n";
   EXPECT_LE(travel, nn + 1.0) << "no longer than a plain nearest-neighbour order";
 }
@@ -268,6 +295,13 @@ TEST(VectorExport, TurntablesWriteOneFilePerFrameAndErrorsAreOneLine) {
   one_line_error("--vector-strokes dotted -o " + q(kept), "--vector-strokes:");
   one_line_error("--vector-shading maybe -o " + q(kept), "--vector-shading:");
   one_line_error("--vector-merge -1 -o " + q(kept), "--vector-merge:");
+  // Options that would change nothing are errors naming them: a drawing's for an image, merging outlines.
+  const fs::path png = dir / "image.png";
+  one_line_error("--vector-merge 2 -o " + q(png), "--vector-merge: is for SVG and PDF output");
+  one_line_error("--vector-hidden -o " + q(png), "--vector-hidden: is for SVG and PDF output");
+  one_line_error("--vector-shading none --stats -o -", "--vector-shading: is for SVG and PDF output");
+  one_line_error("--vector-merge 2 -o " + q(kept), "--vector-merge: joins centerlines");
+  EXPECT_FALSE(fs::exists(png));
   one_line_error("-o /nonexistent-folder/x.svg", "/nonexistent-folder/x.svg:");
   one_line_error("-o " + q(dir / "x.eps"), (dir / "x.eps").string() + ":");
   std::stringstream still;

@@ -1,4 +1,4 @@
-// Merging and ordering polylines for pen plotters.
+// Merging, cleaning and ordering polylines for pen plotters.
 #include "airbrush/vector/pen_paths.h"
 
 #include <gtest/gtest.h>
@@ -72,6 +72,53 @@ TEST(MergePaths, NothingWithinToleranceStaysAsItIsAndALoopCloses) {
   ASSERT_EQ(square.size(), 1u);
   EXPECT_TRUE(square[0].closed);
   EXPECT_NEAR(path_length(square[0]), 40.0, 1.5);
+}
+
+// Every turn of every path, and whether a point repeats the one before it (closed paths round the seam).
+void expect_no_reversal_or_repeat(const std::vector<VectorPath>& paths) {
+  for (const VectorPath& path : paths) {
+    const std::vector<glm::vec2>& p = path.points;
+    ASSERT_GE(p.size(), 2u);
+    const std::size_t n = p.size();
+    for (std::size_t i = 1; i < n; ++i)
+      EXPECT_GT(glm::length(p[i] - p[i - 1]), 0.1f) << "repeated point " << i;
+    for (std::size_t i = path.closed ? 0 : 1; i < (path.closed ? n : n - 1); ++i)
+      EXPECT_FALSE(turns_back(p[(i + n - 1) % n], p[i], p[(i + 1) % n])) << "reversal at " << i;
+  }
+}
+
+TEST(CleanPolylines, SpursAreCutRepeatsDroppedAndLongReversalsSplit) {
+  VectorPath spurs;  // a spur at the start, a repeated point, a spur inside, a spur at the end
+  spurs.points = {{10, 2}, {10, 0}, {10, 0.05f}, {10, 20}, {10, 40}, {12, 37}, {10, 60}, {10, 80}, {10, 77}};
+  VectorPath back;  // out 30 px and back 20 px: split where it turns
+  back.points = {{0, 0}, {30, 0}, {10, 0.5f}};
+  VectorPath loop;  // a closed square with a 2 px spur on a corner, across the seam
+  loop.points = {{0, 0}, {-1.4f, -1.4f}, {0, 0.05f}, {20, 0}, {20, 20}, {0, 20}};
+  loop.closed = true;
+  std::vector<VectorPath> paths = {spurs, back, loop};
+  clean_polylines(paths);
+  expect_no_reversal_or_repeat(paths);
+  ASSERT_EQ(paths.size(), 4u);
+  EXPECT_EQ(paths[0].points.front(), glm::vec2(10, 0)) << "the start's spur cut off";
+  EXPECT_EQ(paths[0].points.back(), glm::vec2(10, 80)) << "the end's spur cut off";
+  EXPECT_EQ(paths[0].points.size(), 5u) << "inner spur and repeat gone";
+  EXPECT_EQ(paths[1].points, (std::vector<glm::vec2>{{0, 0}, {30, 0}}));
+  EXPECT_EQ(paths[2].points, (std::vector<glm::vec2>{{30, 0}, {10, 0.5f}}));
+  EXPECT_TRUE(paths[3].closed);
+  EXPECT_EQ(paths[3].points.size(), 4u) << "the square's corners";
+}
+
+TEST(CleanPolylines, AHairpinAtEveryPointLeavesASegmentAndStylesStay) {
+  VectorPath zigzag;
+  for (int i = 0; i < 40; ++i) zigzag.points.push_back({static_cast<float>(i % 2) * 3.0f, 0.01f * i});
+  zigzag.color = glm::vec3(0.2f, 0.3f, 0.4f), zigzag.width = 2.5f, zigzag.opacity = 0.7f;
+  std::vector<VectorPath> paths = {zigzag};
+  clean_polylines(paths);
+  expect_no_reversal_or_repeat(paths);
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_EQ(paths[0].color, zigzag.color);
+  EXPECT_EQ(paths[0].width, 2.5f);
+  EXPECT_EQ(paths[0].opacity, 0.7f);
 }
 
 TEST(OrderPaths, NeverLongerThanNearestNeighbourAndShorterWhereItIsPoor) {

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Reads an SVG written by `airbrush render -o X.svg` with a real XML parser and prints, as JSON, its size
 and its Inkscape layers: label, number of paths, whether dashed, whether it holds an image, and each path's
-first and last point and closed flag (for the pen-travel checks of the tests)."""
+first and last point and closed flag (for the pen-travel checks of the tests), its number of points, and
+its near-reversals (turns of more than 165 degrees) and repeated points as printed."""
 import json
+import math
 import re
 import sys
 import xml.etree.ElementTree as ET
@@ -16,6 +18,20 @@ def path_points(d):
     return list(zip(numbers[0::2], numbers[1::2])), d.rstrip().endswith("Z")
 
 
+def reversals_and_repeats(points, closed):
+    """Turns of more than 165 degrees, and points the same as the one before (closed: round the seam)."""
+    n = len(points)
+    repeats = sum(1 for i in range(1, n) if points[i] == points[i - 1])
+    reversals = 0
+    for i in (range(n) if closed else range(1, n - 1)):
+        a, b, c = points[(i - 1) % n], points[i], points[(i + 1) % n]
+        u, v = (b[0] - a[0], b[1] - a[1]), (c[0] - b[0], c[1] - b[1])
+        lu, lv = math.hypot(*u), math.hypot(*v)
+        if lu > 0 and lv > 0 and (u[0] * v[0] + u[1] * v[1]) < math.cos(math.radians(165)) * lu * lv:
+            reversals += 1
+    return reversals, repeats
+
+
 def main(path):
     root = ET.parse(path).getroot()
     layers = []
@@ -25,7 +41,9 @@ def main(path):
         paths = []
         for p in g.findall(SVG + "path"):
             points, closed = path_points(p.get("d", ""))
-            paths.append({"first": points[0], "last": points[-1], "closed": closed, "points": len(points)})
+            reversals, repeats = reversals_and_repeats(points, closed)
+            paths.append({"first": points[0], "last": points[-1], "closed": closed, "points": len(points),
+                          "reversals": reversals, "repeats": repeats})
         layers.append({
             "label": g.get(INKSCAPE + "label"),
             "id": g.get("id"),

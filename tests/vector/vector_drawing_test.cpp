@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "../test_support.h"
 #include "airbrush/image/color.h"
@@ -160,6 +161,26 @@ TEST(VectorDrawing, SvgAndPdfBytes) {
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   EXPECT_NE(pdf.find("/MediaBox [ 0 0 240 100 ]"), std::string::npos);
   EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
+}
+
+TEST(VectorDrawing, PdfsAreTheSameBytesWithSourceDateEpoch) {
+  const VectorDrawing d =
+      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {}, nullptr, true);
+  ASSERT_EQ(setenv("SOURCE_DATE_EPOCH", "1766273400", 1), 0);  // 2025-12-20 23:30:00 UTC
+  const std::string first = pdf_bytes(d, "a.pdf");
+  EXPECT_EQ(first, pdf_bytes(d, "a.pdf"));
+  EXPECT_NE(first.find("/CreationDate (20251220233000Z)"), std::string::npos);
+  for (const char* bad : {"", "soon", "-1", "12e3", "99999999999999999999"}) {
+    ASSERT_EQ(setenv("SOURCE_DATE_EPOCH", bad, 1), 0);
+    try {
+      pdf_bytes(d, "a.pdf");
+      ADD_FAILURE() << "SOURCE_DATE_EPOCH='" << bad << "' was taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.where(), "SOURCE_DATE_EPOCH") << e.what();
+    }
+  }
+  ASSERT_EQ(unsetenv("SOURCE_DATE_EPOCH"), 0);
+  EXPECT_NE(pdf_bytes(d, "a.pdf").find("/CreationDate (D:"), std::string::npos) << "dated now without it";
 }
 
 TEST(VectorDrawing, FilesReplaceTheOldFileRatherThanWritingIntoIt) {

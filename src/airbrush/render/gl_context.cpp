@@ -78,6 +78,13 @@ EGLContext try_context(EGLDisplay dpy) {
   return ctx;
 }
 
+// Whether the current context is Mesa's llvmpipe or softpipe.
+bool software_renderer_is_current() {
+  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string renderer = name ? name : "";
+  return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+}
+
 }  // namespace
 
 std::unique_ptr<HeadlessGl> HeadlessGl::create() {
@@ -104,6 +111,7 @@ std::unique_ptr<HeadlessGl> HeadlessGl::create() {
         EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, d, nullptr);
         if (EGLContext ctx = try_context(dpy)) {
           gl->display_ = dpy, gl->context_ = ctx, gl->platform_ = "EGL device";
+          gl->software_ = software_renderer_is_current();
           return gl;
         }
       }
@@ -113,6 +121,7 @@ std::unique_ptr<HeadlessGl> HeadlessGl::create() {
     EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (EGLContext ctx = try_context(dpy)) {
       gl->display_ = dpy, gl->context_ = ctx, gl->platform_ = "EGL surfaceless";
+      gl->software_ = software_renderer_is_current();
       return gl;
     }
   }

@@ -19,6 +19,9 @@ class HeadlessGl {
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6", for logs.
   std::string description() const;
+  /// Whether the context is Mesa's software rasterizer (llvmpipe or softpipe), which spreads each frame over
+  /// all cores itself.
+  bool software() const { return software_; }
   /// Makes the context current on the calling thread (nothing to do if it is). A context is current on one
   /// thread at a time: throws Error (internal) if it is current on another.
   void make_current() const;
@@ -30,6 +33,7 @@ class HeadlessGl {
   void* display_ = nullptr;
   void* context_ = nullptr;
   std::string platform_;
+  bool software_ = false;
 };
 
 }  // namespace airbrush

@@ -221,6 +221,11 @@ FrameTiming PortraitRenderer::time_vector(const std::shared_ptr<const MeshData>&
     timing.frame_ms.push_back(ms_since(start));
   }
   timing.stats = renderer_->stats();
+  // The strokes went into the drawing, not through the stroke pass: counted as that pass counts them.
+  timing.stats.lines_drawn = timing.stats.segments_drawn = 0;
+  for (const Stroke& s : renderer_->view_strokes())
+    if (s.visible || options.hidden)
+      timing.stats.lines_drawn += s.points.size(), ++timing.stats.segments_drawn;
   return timing;
 }
 

@@ -4,8 +4,14 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <memory>
+#include <optional>
 
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
@@ -50,9 +56,30 @@ void trace(cairo_t* cr, const VectorPath& p) {
   if (p.closed) cairo_close_path(cr);
 }
 
+// SOURCE_DATE_EPOCH as cairo's ISO 8601 date ("2026-12-20T23:29:00Z", which cairo 1.16 writes as the PDF
+// date "(20261220232900Z)"), or nothing where it is unset.
+std::optional<std::string> source_date() {
+  const char* text = std::getenv("SOURCE_DATE_EPOCH");
+  if (!text) return std::nullopt;
+  std::int64_t seconds = -1;
+  const char* end = text + std::strlen(text);
+  const auto [at, error] = std::from_chars(text, end, seconds);
+  // Up to the year 9999, which a PDF date can hold.
+  if (error != std::errc() || at != end || at == text || seconds < 0 || seconds > 253402300799LL)
+    throw Error("SOURCE_DATE_EPOCH",
+                "expected whole seconds since 1970 (UTC), not '" + std::string(text).substr(0, 40) + "'");
+  const std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return std::string(date);
+}
+
 }  // namespace
 
 std::string pdf_bytes(const VectorDrawing& d, const std::string& where) {
+  const std::optional<std::string> date = source_date();
   std::string out;
   {
     Surface pdf(cairo_pdf_surface_create_for_stream(
@@ -62,6 +89,7 @@ std::string pdf_bytes(const VectorDrawing& d, const std::string& where) {
         },
         &out, d.width, d.height));
     cairo_pdf_surface_set_metadata(pdf.get(), CAIRO_PDF_METADATA_CREATOR, "airbrush");
+    if (date) cairo_pdf_surface_set_metadata(pdf.get(), CAIRO_PDF_METADATA_CREATE_DATE, date->c_str());
     Context cr(cairo_create(pdf.get()));
     if (d.shading) {
       Surface picture = image_surface(*d.shading);

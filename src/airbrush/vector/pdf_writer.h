@@ -9,7 +9,10 @@
 
 namespace airbrush {
 
-/// The bytes of the PDF of `drawing`. Throws Error(where, reason) should cairo fail.
+/// The bytes of the PDF of `drawing`. Its creation date is now, or, where the environment sets
+/// SOURCE_DATE_EPOCH (reproducible-builds.org: seconds since 1970, UTC), that time, which makes the same
+/// drawing the same bytes. Throws Error(where, reason) should cairo fail, and
+/// Error("SOURCE_DATE_EPOCH", reason) where that is not a time.
 std::string pdf_bytes(const VectorDrawing& drawing, const std::string& where);
 
 }  // namespace airbrush

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace airbrush {
 namespace {
@@ -120,6 +121,85 @@ void merge_paths(std::vector<VectorPath>& paths, float tolerance) {
   for (std::size_t i = 0; i < open.size(); ++i)
     if (!used[i]) walk(2 * i);
   for (VectorPath& p : closed) paths.push_back(std::move(p));
+}
+
+bool turns_back(glm::vec2 a, glm::vec2 b, glm::vec2 c, float degrees) {
+  const glm::vec2 u = b - a, v = c - b;
+  const float lu = glm::length(u), lv = glm::length(v);
+  return lu > 0.0f && lv > 0.0f && glm::dot(u, v) < std::cos(glm::radians(degrees)) * lu * lv;
+}
+
+namespace {
+
+constexpr float kSamePointPixels = 0.1f, kSpurPixels = 4.0f;
+
+// The points of `p` without any within kSamePointPixels of the one kept before it (and, closed, of the
+// first).
+std::vector<glm::vec2> without_repeats(const VectorPath& p) {
+  std::vector<glm::vec2> kept;
+  for (glm::vec2 q : p.points)
+    if (kept.empty() || distance(kept.back(), q) > kSamePointPixels) kept.push_back(q);
+  while (p.closed && kept.size() > 1 && distance(kept.front(), kept.back()) <= kSamePointPixels)
+    kept.pop_back();
+  return kept;
+}
+
+// Erases point i of p, and the point after it too where the two around it now repeat each other.
+void erase_point(std::vector<glm::vec2>& p, std::size_t i, bool closed) {
+  p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+  const std::size_t n = p.size();
+  if (n < 2 || (!closed && (i == 0 || i >= n))) return;
+  const std::size_t before = (i + n - 1) % n, after = i % n;
+  if (distance(p[before], p[after]) <= kSamePointPixels)
+    p.erase(p.begin() + static_cast<std::ptrdiff_t>(after));
+}
+
+// Undoes a path's reversals one at a time, from the start (earlier turns are left as they were, so each
+// scan goes on from just before the last change); appends what is left to `out`, in pieces where a long
+// reversal split it.
+void clean_path(VectorPath path, std::vector<VectorPath>& out) {
+  std::vector<glm::vec2>& p = path.points;
+  p = without_repeats(path);
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t n = p.size();
+    if (n < 2) return;
+    if (path.closed && n < 3) path.closed = false;  // one segment, drawn once
+    const std::size_t first = path.closed ? 0 : 1, last = path.closed ? n : n - 1;
+    std::size_t at = n;
+    for (std::size_t i = std::max(first, from); i < last && at == n; ++i)
+      if (turns_back(p[(i + n - 1) % n], p[i], p[(i + 1) % n])) at = i;
+    if (at == n) break;
+    const float in = distance(p[(at + n - 1) % n], p[at]), on = distance(p[at], p[(at + 1) % n]);
+    from = at >= 2 ? at - 2 : 0;
+    if (!path.closed && at == 1 && in <= kSpurPixels && in <= on) {
+      p.erase(p.begin());  // a spur at the start: the path starts where it turns
+    } else if (!path.closed && at == n - 2 && on <= kSpurPixels && on <= in) {
+      p.pop_back();  // at the end
+    } else if (std::min(in, on) <= kSpurPixels) {
+      erase_point(p, at, path.closed);
+    } else if (path.closed) {
+      std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(at), p.end());
+      p.push_back(p.front());
+      path.closed = false, from = 0;
+    } else {
+      VectorPath head = path;
+      head.points.assign(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(at) + 1);
+      out.push_back(std::move(head));
+      p.erase(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(at));
+      from = 0;
+    }
+  }
+  out.push_back(std::move(path));
+}
+
+}  // namespace
+
+void clean_polylines(std::vector<VectorPath>& paths) {
+  std::vector<VectorPath> out;
+  out.reserve(paths.size());
+  for (VectorPath& path : paths) clean_path(std::move(path), out);
+  paths = std::move(out);
 }
 
 namespace {

@@ -15,6 +15,16 @@ namespace airbrush {
 /// keeps the style of its first piece (callers merge paths of one style). Order is not kept.
 void merge_paths(std::vector<VectorPath>& paths, float tolerance);
 
+/// Makes polylines fit for a pen: no point within 0.1 px of the one before it (they print as one point),
+/// and no reversal (a turn of more than 150 degrees, where the pen would go back over what it drew): a
+/// spur of up to 4 px at a reversal is cut off (at an end of an open path, the end itself), and a longer
+/// doubling back splits the path there, a closed one opening at that point. Paths left with fewer than two
+/// points are dropped; styles are kept.
+void clean_polylines(std::vector<VectorPath>& paths);
+
+/// Whether a, b, c turn back at b by more than `degrees` (both legs longer than zero).
+bool turns_back(glm::vec2 a, glm::vec2 b, glm::vec2 c, float degrees = 150.0f);
+
 /// Orders `paths`, turning open ones round where that helps, so that the pen-up travel from `start`
 /// through all of them is short: the nearest-neighbour tour (the nearest free end next), then 2-opt moves
 /// (reversing a run of paths) for as long as they shorten it. Never longer than the nearest-neighbour tour.

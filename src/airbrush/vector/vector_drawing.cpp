@@ -21,6 +21,9 @@ namespace {
 constexpr std::array<float, 3> kBandRatios = {1.0f / 6.0f, 0.5f, 5.0f / 6.0f};
 constexpr int kWarmSteps = 4;      // the color along a stroke in 5 steps from cool to warm
 constexpr int kOpacitySteps = 16;  // the opacity (taper, fade) in steps of 1/16
+// Below this a path changes what is under it by under 2% of the line's contrast (a level or two of 255):
+// it would be an invisible path in the file (the SVG writes opacities to two decimals).
+constexpr float kLeastVisibleOpacity = 0.02f;
 
 bool two_styles(StrokeKind k) {
   return k == StrokeKind::contour || k == StrokeKind::silhouette;
@@ -144,6 +147,8 @@ void add_outlines(const Stroke& stroke, const StrokeStyle& style, const DrawStyl
         path.closed = true;
         path.color = color;
         path.opacity = std::clamp(1.0f - (1.0f - target) / (1.0f - below), 0.0f, 1.0f);
+        // A band that would add too little to see is left out; the next band inside adds it instead.
+        if (path.opacity < kLeastVisibleOpacity) continue;
         below = target;
         path.points.reserve(2 * (end - begin + 1));
         for (std::size_t i = begin; i <= end; ++i) {
@@ -285,17 +290,41 @@ VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std:
   for (VectorLayer& layer : drawing.layers) {
     if (options.strokes != VectorStrokes::centerline && !layer.dashed) continue;
     merge_paths(layer.paths, options.merge_pixels);
+    clean_polylines(layer.paths);
     order_paths(layer.paths);
   }
   return drawing;
 }
 
+std::pair<VectorOptions, bool> check_vector_request(const VectorRequest& request) {
+  const std::string shading = request.shading.empty() ? "embed" : request.shading;
+  if (shading != "embed" && shading != "none")
+    throw Error::in_field("vector_shading", "must be embed or none, not '" + printable_line(shading) + "'");
+  VectorOptions options;
+  options.strokes = parse_field("vector_strokes", [&](const std::string& key) {
+    return parse_vector_strokes(request.strokes.empty() ? "outline" : request.strokes, key);
+  });
+  options.hidden = request.hidden;
+  if (request.merge_pixels) {
+    if (!(*request.merge_pixels >= 0.0f && *request.merge_pixels <= 100.0f))
+      throw Error::in_field("vector_merge", "must be from 0 to 100 pixels");
+    if (options.strokes != VectorStrokes::centerline)
+      throw Error::in_field("vector_merge",
+                            "joins centerlines; outline strokes are not merged (ask for centerline strokes)");
+    options.merge_pixels = *request.merge_pixels;
+  }
+  return {options, shading == "embed"};
+}
+
 PenTravel pen_travel(const VectorDrawing& drawing) {
   PenTravel t;
   for (const VectorLayer& layer : drawing.layers) {
-    t.pen_up_px += pen_up_travel(layer.paths);
-    for (const VectorPath& p : layer.paths) t.pen_down_px += path_length(p);
-    t.paths += layer.paths.size();
+    PenTravel::Layer& l = t.layers.emplace_back();
+    l.label = layer.label;
+    l.pen_up_px = pen_up_travel(layer.paths);
+    for (const VectorPath& p : layer.paths) l.pen_down_px += path_length(p), l.points += p.points.size();
+    l.paths = layer.paths.size();
+    t.pen_up_px += l.pen_up_px, t.pen_down_px += l.pen_down_px, t.paths += l.paths, t.points += l.points;
   }
   return t;
 }

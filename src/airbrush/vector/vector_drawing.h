@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -68,6 +69,18 @@ struct VectorOptions {
   float merge_pixels = 1.5f;  ///< centerline: ends closer than this join into one path
 };
 
+/// What a front end (the CLI, a jobs line, Python) asks of a drawing, as given: "" or nullopt where a
+/// value was not given.
+struct VectorRequest {
+  std::string shading, strokes;  ///< "embed" or "none"; "outline" or "centerline"
+  bool hidden = false;
+  std::optional<float> merge_pixels;  ///< 0 to 100, and only for centerlines (outlines are not merged)
+};
+/// The options and whether to embed the shading for `request`, with the defaults (embed, outline, 1.5 px)
+/// where it gives none. Throws Error::in_field naming the key (vector_shading, vector_strokes,
+/// vector_merge) of a value that is not one of these or does not apply.
+std::pair<VectorOptions, bool> check_vector_request(const VectorRequest& request);
+
 /// The drawing of `strokes` (one view's, in its pixels) as `draw` styles them, with `depth_reference` the
 /// eye-space depth that width by depth is relative to (as the renderer's). Every kind it draws gets
 /// its layer, empty or not, so that the frames of a turntable share their layers. Hidden strokes are only
@@ -90,11 +103,18 @@ VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std:
                                   int width, int height, const VectorOptions& options,
                                   const Image* picture = nullptr, bool embed = false);
 
-/// Pen travel over a drawing, layer by layer in path order, each layer from the origin (the pen's home).
+/// Pen travel over a drawing, layer by layer in path order, each layer from the origin (the pen's home),
+/// as vpype's `stat` counts it: in all, and for each layer.
 struct PenTravel {
   double pen_up_px = 0.0;    ///< moving between paths
   double pen_down_px = 0.0;  ///< along paths (a closed one back to its start)
-  std::size_t paths = 0;
+  std::size_t paths = 0, points = 0;
+  struct Layer {
+    std::string label;  ///< the layer's label ("4 contour warm")
+    double pen_up_px = 0.0, pen_down_px = 0.0;
+    std::size_t paths = 0, points = 0;
+  };
+  std::vector<Layer> layers;  ///< in drawing order, empty ones too
 };
 PenTravel pen_travel(const VectorDrawing& drawing);
 
