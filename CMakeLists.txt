@@ -75,9 +75,14 @@ if(NOT AIRBRUSH_FUZZ)
 endif()
 
 # Precompiled headers: the heavy third-party headers that most files of a target parse (CLI11,
-# nlohmann/json, GoogleTest, pybind11), parsed once per target instead of once per file. Turn them off
-# for tools that read compile_commands.json with another compiler (clang-tidy over a gcc build).
-option(AIRBRUSH_PCH "Precompile the heavy third-party headers of each target" ON)
+# nlohmann/json, GoogleTest, pybind11), parsed once per target instead of once per file. On by default
+# with clang, where they cut the sanitized build's heaviest files by a quarter (the CLI's: 14.6 to 11.0 s);
+# off with gcc, where a clean Release build took as long with them as without (469 against 452 s here).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  option(AIRBRUSH_PCH "Precompile the heavy third-party headers of each target" ON)
+else()
+  option(AIRBRUSH_PCH "Precompile the heavy third-party headers of each target" OFF)
+endif()
 function(airbrush_precompile_headers target)
   if(AIRBRUSH_PCH)
     target_precompile_headers(${target} PRIVATE ${ARGN})
