@@ -22,33 +22,6 @@
 namespace airbrush::python {
 namespace {
 
-// The renderer's context current on the calling thread for one call, and released after it, so that the next
-// call may come from any thread (a context is current on one thread at a time).
-// Mesa's software rasterizers (llvmpipe 22.3 on Debian 12) can crash when contexts on several threads draw
-// at once: tests/python/test_threads.py's four renderers drawing in parallel crashed inside swrast_dri.so in
-// about one run in three, with LP_NUM_THREADS=1 too. So on a software rasterizer, which spreads each frame
-// over all cores itself, renderers take turns across the process, from their creation to their
-// destruction; on a GPU they draw in parallel.
-std::mutex& software_gl_turns() {
-  static std::mutex turns;
-  return turns;
-}
-
-class ContextOnThisThread {
- public:
-  explicit ContextOnThisThread(const HeadlessGl& gl) : gl_(gl) {
-    if (gl_.software()) turn_ = std::unique_lock(software_gl_turns());
-    gl_.make_current();
-  }
-  ~ContextOnThisThread() { gl_.release_current(); }  // then turn_ lets the next renderer draw
-  ContextOnThisThread(const ContextOnThisThread&) = delete;
-  ContextOnThisThread& operator=(const ContextOnThisThread&) = delete;
-
- private:
-  const HeadlessGl& gl_;
-  std::unique_lock<std::mutex> turn_;
-};
-
 // What render() and export() take alike: the view, the parts, the matcap, lines, blur, background and the
 // line method, read by the CLI's rules.
 const std::vector<std::string> kCallKeywords =

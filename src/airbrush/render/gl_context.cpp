@@ -154,6 +154,20 @@ void HeadlessGl::release_current() const {
     eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
+std::mutex& software_gl_turns() {
+  static std::mutex turns;
+  return turns;
+}
+
+ContextOnThisThread::ContextOnThisThread(const HeadlessGl& gl) : gl_(gl) {
+  if (gl_.software()) turn_ = std::unique_lock(software_gl_turns());
+  gl_.make_current();
+}
+
+ContextOnThisThread::~ContextOnThisThread() {
+  gl_.release_current();
+}
+
 std::string HeadlessGl::description() const {
   auto str = [](GLenum e) {
     const auto* s = reinterpret_cast<const char*>(glGetString(e));

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace airbrush {
@@ -34,6 +35,28 @@ class HeadlessGl {
   void* context_ = nullptr;
   std::string platform_;
   bool software_ = false;
+};
+
+/// Mesa's software rasterizers (llvmpipe 22.3 on Debian 12) can crash when contexts on several threads draw
+/// at once: tests/python/test_threads.py's four renderers drawing in parallel crashed inside swrast_dri.so in
+/// about one run in three, with LP_NUM_THREADS=1 too. So software contexts take turns across the process
+/// (a software rasterizer spreads each frame over all cores itself): whoever uses, makes or destroys one on
+/// a thread that others may draw from holds this. GPU contexts draw in parallel.
+std::mutex& software_gl_turns();
+
+/// `gl` current on the calling thread for a scope and released after it, so that the next use may come from
+/// any thread (a context is current on one thread at a time); holding software_gl_turns() meanwhile where
+/// `gl` is software.
+class ContextOnThisThread {
+ public:
+  explicit ContextOnThisThread(const HeadlessGl& gl);
+  ~ContextOnThisThread();  // released, then the turn passed on
+  ContextOnThisThread(const ContextOnThisThread&) = delete;
+  ContextOnThisThread& operator=(const ContextOnThisThread&) = delete;
+
+ private:
+  const HeadlessGl& gl_;
+  std::unique_lock<std::mutex> turn_;
 };
 
 }  // namespace airbrush
