@@ -35,7 +35,10 @@ void run_timed(const RenderJob& job) {
                         {"points", l.points},
                         {"pen_up_px", l.pen_up_px},
                         {"pen_down_px", l.pen_down_px}});
-    stats.update({{"vector_strokes", vector_strokes_name(job.vector.strokes)},
+    stats.update({{"vector_shading", vector_shading_name(job.vector.shading)},
+                  {"region_paths", timing.pen.region_paths},
+                  {"region_points", timing.pen.region_points},
+                  {"vector_strokes", vector_strokes_name(job.vector.strokes)},
                   {"paths", timing.pen.paths},
                   {"points", timing.pen.points},
                   {"pen_up_px", timing.pen.pen_up_px},
@@ -66,7 +69,10 @@ void run_render(const RenderOptions& o) {
   std::cerr << "airbrush: wrote " << o.out << " (" << job.view.width << "x" << job.view.height << ", "
             << r.triangles << " triangles, ";
   if (job.vector_output)
-    std::cerr << r.pen.paths << " paths";
+    std::cerr << r.pen.paths << " paths"
+              << (r.pen.region_paths ? " over " + std::to_string(r.pen.region_paths) + " " +
+                                           vector_shading_name(job.vector.shading)
+                                     : std::string());
   else
     std::cerr << r.lines << " lines";
   std::cerr << ", " << static_cast<int>(ms_since(start)) << " ms)\n";

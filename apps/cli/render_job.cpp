@@ -43,7 +43,8 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
   const std::pair<const char*, bool> given[] = {{"vector_shading", !o.vector_shading.empty()},
                                                 {"vector_strokes", !o.vector_strokes.empty()},
                                                 {"vector_hidden", o.vector_hidden},
-                                                {"vector_merge", o.vector_merge >= 0.0f}};
+                                                {"vector_merge", o.vector_merge >= 0.0f},
+                                                {"vector_soften", o.vector_soften >= 0.0f}};
   if (!job.vector_output)
     for (const auto& [key, set] : given)
       if (set)
@@ -53,7 +54,9 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
                                        " (it would change nothing)");
   VectorRequest request{o.vector_shading, o.vector_strokes, o.vector_hidden, std::nullopt};
   if (o.vector_merge >= 0.0f) request.merge_pixels = o.vector_merge;
-  std::tie(job.vector, job.embed_shading) = check_vector_request(request);
+  if (o.vector_soften >= 0.0f) request.soften_pixels = o.vector_soften;
+  job.vector = check_vector_request(request);
+  check_vector_file_options(job.vector, o.out);
 }
 
 }  // namespace
@@ -132,7 +135,7 @@ FrameTiming RenderSession::time(const RenderJob& job, int frames) {
   const std::vector<std::string> files = job.outputs();
   const PortraitRequest request = job.request(job.frames.first);
   if (job.vector_output)
-    return portrait_.time_vector(mesh_, look_, request, job.vector, job.embed_shading, frames,
+    return portrait_.time_vector(mesh_, look_, request, job.vector, frames,
                                  [&](const VectorDrawing& drawing) {
                                    if (!files.empty()) write_vector_file(drawing, files.front());
                                  });
@@ -149,8 +152,7 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
   for (int i = job.frames.first; i <= job.frames.last; ++i) {
     const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
     if (job.vector_output) {
-      const VectorDrawing drawing =
-          portrait_.render_vector(mesh_, look_, job.request(i), job.vector, job.embed_shading);
+      const VectorDrawing drawing = portrait_.render_vector(mesh_, look_, job.request(i), job.vector);
       result.pen = pen_travel(drawing);
       if (!file.empty()) write_vector_file(drawing, file);
     } else {

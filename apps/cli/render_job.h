@@ -34,7 +34,6 @@ struct RenderJob {
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
   FrameRange frames;
   bool vector_output = false;  ///< -o names an .svg or .pdf
-  bool embed_shading = true;   ///< --vector-shading embed
   VectorOptions vector;
 
   /// Frame `index` of the job as a portrait request.

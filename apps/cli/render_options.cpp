@@ -31,8 +31,10 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                 "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
                 ".pdf)");
   cmd.add_option("--vector-shading", o.vector_shading,
-                 "SVG/PDF: embed (the shaded picture under the lines, as a PNG; the default) or none (lines "
-                 "alone)");
+                 "SVG/PDF: embed (the shaded picture under the lines, as a PNG; the default), none (lines "
+                 "alone), fills (the figure as closed regions split by its contours and parts, each of its "
+                 "mean color) or tones[:N] (each region in bands of N tones, default 8): paths to recolor")
+      ->type_name("MODE");
   cmd.add_option("--vector-strokes", o.vector_strokes,
                  "SVG/PDF: outline (filled, tapered outlines, as rendered; the default) or centerline "
                  "(polylines with a width, merged end to end and ordered for pen plotters)");
@@ -42,6 +44,10 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "SVG/PDF with --vector-strokes centerline: join strokes whose ends are this close, pixels "
                  "(default: 1.5)")
       ->check(CLI::Range(0.0f, 100.0f));
+  cmd.add_option("--vector-soften", o.vector_soften,
+                 "SVG with --vector-shading tones: blur the tone bands by this many pixels (a filter that "
+                 "stays editable), so that they read as airbrush")
+      ->check(CLI::Range(0.0f, 20.0f));
 }
 
 }  // namespace airbrush::cli

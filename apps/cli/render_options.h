@@ -22,7 +22,7 @@ struct RenderOptions {
   // for an image are an error; check_render_job fills in their defaults (embed, outline, 1.5).
   std::string vector_shading, vector_strokes;
   bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
-  float vector_merge = -1.0f;
+  float vector_merge = -1.0f, vector_soften = -1.0f;
   int turntable = 0, repeat = 0;
 };
 

@@ -145,7 +145,7 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
     PortraitRenderer& portrait = viewport_.portrait();
     if (is_vector_path(path)) {  // the strokes as paths over the shaded picture, as `render -o X.svg` does
       write_vector_file(portrait.render_vector(viewport_.mesh(), look, viewport_.request(width, height),
-                                               VectorOptions{}, true, map_.given()),
+                                               VectorOptions{}, map_.given()),
                         path);
       return;
     }

@@ -118,9 +118,9 @@ class PyRenderer {
   void export_drawing(const PyMesh& mesh, const py::object& path_arg, const py::object& look_arg,
                       const py::kwargs& kwargs) {
     check_not_forked("Renderer.export()");
-    const Keywords k(
-        kwargs, "export",
-        joined(kCallKeywords, {"vector_shading", "vector_strokes", "vector_hidden", "vector_merge"}));
+    const Keywords k(kwargs, "export",
+                     joined(kCallKeywords, {"vector_shading", "vector_strokes", "vector_hidden",
+                                            "vector_merge", "vector_soften"}));
     const auto path = path_of(path_arg);
     if (!path) k.throw_type_error("path", path_arg, "a path");
     if (!is_vector_path(*path))
@@ -128,14 +128,15 @@ class PyRenderer {
     Call call = read_call(mesh, look_arg, k, width_, height_);
     if (call.request.method != LineMethod::strokes)
       throw Error::in_field("line_method", "an SVG or PDF drawing is made of strokes (use strokes)");
-    const auto [options, embed] = check_vector_request(
+    const VectorOptions options = check_vector_request(
         {k.value<std::string>("vector_shading", ""), k.value<std::string>("vector_strokes", ""),
-         k.value<bool>("vector_hidden", false), k.number("vector_merge")});
+         k.value<bool>("vector_hidden", false), k.number("vector_merge"), k.number("vector_soften")});
+    check_vector_file_options(options, *path);
     py::gil_scoped_release release;
     std::lock_guard lock(mutex_);
     const ContextOnThisThread on_this_thread(portrait_->gl());
     if (call.matcap) finish_disk(*call.matcap);
-    write_vector_file(portrait_->render_vector(call.drawn, call.look, call.request, options, embed,
+    write_vector_file(portrait_->render_vector(call.drawn, call.look, call.request, options,
                                                call.matcap ? &*call.matcap : nullptr),
                       *path);
   }
@@ -191,8 +192,8 @@ reusable across many frames and meshes.)")
           py::arg("look") = py::none(),
           R"(Writes `mesh` drawn with `look` as an SVG or PDF drawing (by the path's extension), as `airbrush render
 -o PATH` at this renderer's size with the options of the same names: render()'s keywords (but not linear), and
-vector_shading ("embed" or "none"), vector_strokes ("outline" or "centerline"), vector_hidden, vector_merge
-(pixels). The file is written atomically; the GIL is released meanwhile.)")
+vector_shading ("embed", "none", "fills" or "tones[:N]"), vector_strokes ("outline" or "centerline"),
+vector_hidden, vector_merge (pixels), vector_soften (pixels, SVG tones only). The file is written atomically; the GIL is released meanwhile.)")
       .def(
           "camera",
           [](const PyRenderer& r, const PyMesh& mesh, const py::object& look, const py::kwargs& kwargs) {

@@ -17,39 +17,13 @@
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "render_support.h"
+#include "vector_test_support.h"
 
 namespace airbrush {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool have(const std::string& tool) {
-  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-// Runs a shell command; its stdout, or nullopt when it fails.
-std::optional<std::string> run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!pipe) return std::nullopt;
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  return pclose(pipe) == 0 ? std::optional(out) : std::nullopt;
-}
-
-// `p` single-quoted for the shell.
-std::string q(const fs::path& p) {
-  std::string quoted = "'";
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
-
-nlohmann::json svg_layers(const fs::path& svg) {
-  const auto out = run("/usr/bin/python3 '" AIRBRUSH_SOURCE_DIR "/tests/vector/svg_layers.py' " + q(svg));
-  EXPECT_TRUE(out.has_value()) << svg << " does not parse as XML";
-  return out ? nlohmann::json::parse(*out) : nlohmann::json();
-}
+using test::have, test::head_mesh, test::q, test::render, test::run, test::svg_layers;
 
 // Pixels where `a` differs from `base` by more than a tenth in some sRGB channel: the lines.
 std::vector<std::uint8_t> line_mask(const Image& a, const Image& base) {
@@ -67,16 +41,6 @@ double mean_difference(const Image& a, const Image& b) {
   for (std::size_t i = 0; i < a.pixels.size(); ++i)
     sum += glm::length(linear_to_srgb(glm::vec3(a.pixels[i])) - linear_to_srgb(glm::vec3(b.pixels[i])));
   return sum / double(a.pixels.size());
-}
-
-void render(const std::string& args) {
-  const test::CliResult r = test::run_cli("render " + args, 300);
-  ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;
-}
-
-std::string head_mesh() {
-  const fs::path p = test::shared_data() / "meshes/human/leeperrysmith_head.glb";
-  return test::shared_data().empty() || !fs::exists(p) ? "" : p.string();
 }
 
 TEST(VectorExport, TheDrawingsLinesMatchTheRasterRendersLines) {

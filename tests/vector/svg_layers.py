@@ -2,7 +2,8 @@
 """Reads an SVG written by `airbrush render -o X.svg` with a real XML parser and prints, as JSON, its size
 and its Inkscape layers: label, number of paths, whether dashed, whether it holds an image, and each path's
 first and last point and closed flag (for the pen-travel checks of the tests), its number of points, and
-its near-reversals (turns of more than 165 degrees) and repeated points as printed."""
+its near-reversals (turns of more than 165 degrees) and repeated points as printed, its rings (subpaths)
+and how many of them close, its fill and stroke; and the number of images in the whole file."""
 import json
 import math
 import re
@@ -42,16 +43,21 @@ def main(path):
         for p in g.findall(SVG + "path"):
             points, closed = path_points(p.get("d", ""))
             reversals, repeats = reversals_and_repeats(points, closed)
+            rings = [r for r in re.split(r"(?=M)", p.get("d", "")) if r.strip()]
             paths.append({"first": points[0], "last": points[-1], "closed": closed, "points": len(points),
-                          "reversals": reversals, "repeats": repeats})
+                          "reversals": reversals, "repeats": repeats, "rings": len(rings),
+                          "rings_closed": sum(1 for r in rings if r.rstrip().endswith("Z")),
+                          "fill": p.get("fill"), "stroke": p.get("stroke")})
         layers.append({
             "label": g.get(INKSCAPE + "label"),
             "id": g.get("id"),
             "dashed": g.get("stroke-dasharray") is not None,
             "images": len(g.findall(SVG + "image")),
+            "filter": g.get("filter"),
             "paths": paths,
         })
     print(json.dumps({"width": root.get("width"), "height": root.get("height"),
+                      "images": len(list(root.iter(SVG + "image"))),
                       "viewBox": root.get("viewBox"), "layers": layers}))
 
 

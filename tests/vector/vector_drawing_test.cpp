@@ -129,8 +129,9 @@ TEST(VectorDrawing, OpacityMatchesTheRenderersLinearBlendOverThePicture) {
   Image picture(240, 100, glm::vec4(0.6f, 0.5f, 0.45f, 1.0f));
   VectorOptions centerline;
   centerline.strokes = VectorStrokes::centerline;
+  centerline.shading = VectorShading::none;
   const VectorDrawing d =
-      make_vector_drawing({straight_stroke(0.0f, 0.0f)}, look, 3.0f, 240, 100, centerline, &picture, false);
+      make_vector_drawing({straight_stroke(0.0f, 0.0f)}, look, 3.0f, 240, 100, centerline, &picture);
   EXPECT_FALSE(d.shading.has_value()) << "not embedded";
   const VectorPath& p = layer_named(d, "contour-cool")->paths.at(0);
   const LineStyle& style = look.line(LineKind::silhouette_cool);
@@ -146,7 +147,7 @@ TEST(VectorDrawing, SvgAndPdfBytes) {
   const Look look = default_look();
   Image picture(240, 100, glm::vec4(0.6f, 0.5f, 0.45f, 1.0f));
   const VectorDrawing d =
-      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, look, 3.0f, 240, 100, {}, &picture, true);
+      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, look, 3.0f, 240, 100, {}, &picture);
   ASSERT_TRUE(d.shading.has_value());
   const std::string svg = svg_text(d);
   EXPECT_NE(svg.find("viewBox=\"0 0 240 100\""), std::string::npos);
@@ -165,7 +166,7 @@ TEST(VectorDrawing, SvgAndPdfBytes) {
 
 TEST(VectorDrawing, PdfsAreTheSameBytesWithSourceDateEpoch) {
   const VectorDrawing d =
-      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {}, nullptr, true);
+      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {});
   ASSERT_EQ(setenv("SOURCE_DATE_EPOCH", "1766273400", 1), 0);  // 2025-12-20 23:30:00 UTC
   const std::string first = pdf_bytes(d, "a.pdf");
   EXPECT_EQ(first, pdf_bytes(d, "a.pdf"));
@@ -186,7 +187,7 @@ TEST(VectorDrawing, PdfsAreTheSameBytesWithSourceDateEpoch) {
 TEST(VectorDrawing, FilesReplaceTheOldFileRatherThanWritingIntoIt) {
   const auto dir = test::output_dir("vector_replace");
   const VectorDrawing d =
-      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {}, nullptr, true);
+      make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {});
   for (const char* name : {"a.svg", "a.pdf"})
     test::expect_save_replaces(dir / name, [&] { write_vector_file(d, (dir / name).string()); });
 }

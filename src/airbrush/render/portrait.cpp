@@ -171,9 +171,9 @@ void PortraitRenderer::render_to(const std::shared_ptr<const MeshData>& mesh, co
 
 VectorDrawing PortraitRenderer::render_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                               const PortraitRequest& request, const VectorOptions& options,
-                                              bool embed_shading, GivenMap map) {
+                                              GivenMap map) {
   const FrameSettings frame = prepare(mesh, look, request, map);
-  return render_vector_drawing(*renderer_, frame, options, embed_shading);
+  return render_vector_drawing(*renderer_, frame, options);
 }
 
 const FrameStats& PortraitRenderer::stats() const {
@@ -205,12 +205,12 @@ FrameTiming PortraitRenderer::time_frames(const std::shared_ptr<const MeshData>&
 
 FrameTiming PortraitRenderer::time_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                                           const PortraitRequest& request, const VectorOptions& options,
-                                          bool embed_shading, int frames,
+                                          int frames,
                                           const std::function<void(const VectorDrawing&)>& write) {
   const FrameSettings frame = prepare(mesh, look, request);
   FrameTiming timing;
   auto export_once = [&] {
-    const VectorDrawing drawing = render_vector_drawing(*renderer_, frame, options, embed_shading);
+    const VectorDrawing drawing = render_vector_drawing(*renderer_, frame, options);
     write(drawing);
     timing.pen = pen_travel(drawing);
   };

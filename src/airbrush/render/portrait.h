@@ -101,7 +101,7 @@ class PortraitRenderer {
   /// prepare, then the picture as a vector drawing (render_vector.h).
   VectorDrawing render_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
                               const PortraitRequest& request, const VectorOptions& options,
-                              bool embed_shading, GivenMap map = {});
+                              GivenMap map = {});
 
   /// What the last frame drew (Renderer::stats).
   const FrameStats& stats() const;
@@ -119,8 +119,8 @@ class PortraitRenderer {
   /// The same for a vector drawing: each frame rendered, turned into paths and handed to `write` (a file
   /// written), all of it timed.
   FrameTiming time_vector(const std::shared_ptr<const MeshData>& mesh, const Look& look,
-                          const PortraitRequest& request, const VectorOptions& options, bool embed_shading,
-                          int frames, const std::function<void(const VectorDrawing&)>& write);
+                          const PortraitRequest& request, const VectorOptions& options, int frames,
+                          const std::function<void(const VectorDrawing&)>& write);
   /// The renderer's own context, made if it is not yet (PortraitContext::own_headless only; else Error).
   const HeadlessGl& gl();
   /// How often a map was built (not reused).

@@ -10,8 +10,8 @@ namespace airbrush {
 
 /// Renders `frame` with the strokes method (whatever frame.method says) and returns its drawing: the
 /// visible strokes (and the hidden parts with options.hidden) styled by the renderer's look, over the
-/// shaded picture when `embed_shading` (and with frame.lines false, the picture alone).
-VectorDrawing render_vector_drawing(Renderer& renderer, FrameSettings frame, const VectorOptions& options,
-                                    bool embed_shading);
+/// shading as options.shading asks (and with frame.lines false, the shading alone). Fills and tones are
+/// found in the rendered picture, split by the view's strokes and the pixels' parts.
+VectorDrawing render_vector_drawing(Renderer& renderer, FrameSettings frame, const VectorOptions& options);
 
 }  // namespace airbrush

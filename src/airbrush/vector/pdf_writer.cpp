@@ -51,9 +51,40 @@ Surface image_surface(const Image& image) {
 
 void trace(cairo_t* cr, const VectorPath& p) {
   cairo_new_path(cr);
+  std::size_t ring = 0;
   cairo_move_to(cr, p.points.front().x, p.points.front().y);
-  for (std::size_t i = 1; i < p.points.size(); ++i) cairo_line_to(cr, p.points[i].x, p.points[i].y);
+  for (std::size_t i = 1; i < p.points.size(); ++i) {
+    if (ring < p.ring_starts.size() && i == p.ring_starts[ring]) {
+      cairo_close_path(cr);
+      cairo_move_to(cr, p.points[i].x, p.points[i].y);
+      ++ring;
+      continue;
+    }
+    cairo_line_to(cr, p.points[i].x, p.points[i].y);
+  }
   if (p.closed) cairo_close_path(cr);
+}
+
+// The paths of a layer, dashed or not.
+void draw_paths(cairo_t* cr, const VectorLayer& layer) {
+  const double dashes[] = {4.0, 3.0};
+  cairo_set_dash(cr, dashes, layer.dashed ? 2 : 0, 0.0);
+  for (const VectorPath& p : layer.paths) {
+    if (p.points.size() < 2) continue;
+    const glm::vec3 c = linear_to_srgb(glm::clamp(p.color, 0.0f, 1.0f));
+    cairo_set_source_rgba(cr, c.x, c.y, c.z, p.opacity);
+    trace(cr, p);
+    if (p.width > 0.0f) {
+      cairo_set_line_width(cr, p.width);
+      cairo_stroke(cr);
+    } else if (p.edge) {
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, kRegionEdgeWidth);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
+  }
 }
 
 // SOURCE_DATE_EPOCH as cairo's ISO 8601 date ("2026-12-20T23:29:00Z", which cairo 1.16 writes as the PDF
@@ -104,22 +135,16 @@ std::string pdf_bytes(const VectorDrawing& d, const std::string& where) {
     }
     cairo_set_line_cap(cr.get(), CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr.get(), CAIRO_LINE_JOIN_ROUND);
-    for (const VectorLayer& layer : d.layers) {
-      const double dashes[] = {4.0, 3.0};
-      cairo_set_dash(cr.get(), dashes, layer.dashed ? 2 : 0, 0.0);
-      for (const VectorPath& p : layer.paths) {
-        if (p.points.size() < 2) continue;
-        const glm::vec3 c = linear_to_srgb(glm::clamp(p.color, 0.0f, 1.0f));
-        cairo_set_source_rgba(cr.get(), c.x, c.y, c.z, p.opacity);
-        trace(cr.get(), p);
-        if (p.width > 0.0f) {
-          cairo_set_line_width(cr.get(), p.width);
-          cairo_stroke(cr.get());
-        } else {
-          cairo_fill(cr.get());
-        }
+    if (d.regions) {
+      cairo_save(cr.get());
+      if (d.regions->clip) {
+        trace(cr.get(), *d.regions->clip);
+        cairo_clip(cr.get());
       }
+      draw_paths(cr.get(), *d.regions);
+      cairo_restore(cr.get());
     }
+    for (const VectorLayer& layer : d.layers) draw_paths(cr.get(), layer);
     cr.reset();
     cairo_surface_finish(pdf.get());
     if (cairo_surface_status(pdf.get()) != CAIRO_STATUS_SUCCESS)

@@ -80,14 +80,71 @@ std::string id_safe(const std::string& text) {
 
 void append_path_data(std::string& out, const VectorPath& path) {
   out += " d=\"";
+  std::size_t ring = 0, ring_start = 0;  // the ring being written, and where it starts
   for (std::size_t i = 0; i < path.points.size(); ++i) {
-    out += i == 0 ? 'M' : (i == 1 ? 'L' : ' ');
+    if (ring < path.ring_starts.size() && i == path.ring_starts[ring]) {
+      out += "Z";
+      ++ring, ring_start = i;
+    }
+    out += i == ring_start ? 'M' : (i == ring_start + 1 ? 'L' : ' ');
     append_number(out, path.points[i].x);
     out += ' ';
     append_number(out, path.points[i].y);
   }
   if (path.closed) out += 'Z';
   out += '"';
+}
+
+// The paths of `layer`, each on a line.
+void append_paths(std::string& out, const VectorLayer& layer) {
+  for (const VectorPath& p : layer.paths) {
+    if (p.points.size() < 2) continue;
+    out += "<path";
+    if (p.width > 0.0f) {
+      out += " stroke=\"" + to_hex_color(p.color) + "\" stroke-width=\"";
+      append_number(out, p.width);
+      out += "\" stroke-opacity=\"";
+    } else {
+      out += " fill=\"" + to_hex_color(p.color) + "\"";
+      if (p.edge) out += " stroke=\"" + to_hex_color(p.color) + "\"";
+      out += " fill-opacity=\"";
+    }
+    append_number(out, p.opacity);
+    out += '"';
+    append_path_data(out, p);
+    out += "/>\n";
+  }
+}
+
+// The fill or tone layer, under the strokes; softened by a blur that keeps to the figure: the bands
+// blurred, over the sharp bands (so that the figure's edge, where the blur is partly transparent, does not
+// fade), then cut to the figure's own coverage.
+void append_regions(std::string& out, const VectorLayer& layer, const std::string& w, const std::string& h) {
+  std::string edge;
+  append_number(edge, kRegionEdgeWidth);
+  out += "<defs>\n";
+  if (layer.clip) {
+    out += "<clipPath id=\"figure-outline\"><path";
+    append_path_data(out, *layer.clip);
+    out += "/></clipPath>\n";
+  }
+  if (layer.soften > 0.0f) {
+    out += "<filter id=\"soften\" filterUnits=\"userSpaceOnUse\" x=\"0\" y=\"0\" width=\"" + w +
+           "\" height=\"" + h + "\">\n<feGaussianBlur in=\"SourceGraphic\" stdDeviation=\"";
+    append_number(out, layer.soften);
+    out +=
+        "\" result=\"blurred\"/>\n<feMerge result=\"merged\"><feMergeNode in=\"SourceGraphic\"/>"
+        "<feMergeNode in=\"blurred\"/></feMerge>\n"
+        "<feComposite in=\"merged\" in2=\"SourceAlpha\" operator=\"in\"/>\n</filter>\n";
+  }
+  out += "</defs>\n";
+  out += "<g inkscape:groupmode=\"layer\" id=\"layer0-" + layer.name + "\" inkscape:label=\"" + layer.label +
+         "\" stroke-width=\"" + edge + "\" stroke-linejoin=\"round\"";
+  if (layer.soften > 0.0f) out += " filter=\"url(#soften)\"";
+  if (layer.clip) out += " clip-path=\"url(#figure-outline)\"";
+  out += ">\n";
+  append_paths(out, layer);
+  out += "</g>\n";
 }
 
 }  // namespace
@@ -110,6 +167,7 @@ std::string svg_text(const VectorDrawing& d) {
     append_base64(out, encode_png_srgb(*d.shading, "the embedded shading"));
     out += "\"/>\n</g>\n";
   }
+  if (d.regions) append_regions(out, *d.regions, w, h);
   std::size_t part_number = 0;
   for (std::size_t l = 0; l < d.layers.size(); ++l) {
     const VectorLayer& layer = d.layers[l];
@@ -124,21 +182,7 @@ std::string svg_text(const VectorDrawing& d) {
     if (stroked || layer.dashed) out += " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
     if (layer.dashed) out += " stroke-dasharray=\"4 3\"";
     out += ">\n";
-    for (const VectorPath& p : layer.paths) {
-      if (p.points.size() < 2) continue;
-      out += "<path";
-      if (p.width > 0.0f) {
-        out += " stroke=\"" + to_hex_color(p.color) + "\" stroke-width=\"";
-        append_number(out, p.width);
-        out += "\" stroke-opacity=\"";
-      } else {
-        out += " fill=\"" + to_hex_color(p.color) + "\" fill-opacity=\"";
-      }
-      append_number(out, p.opacity);
-      out += '"';
-      append_path_data(out, p);
-      out += "/>\n";
-    }
+    append_paths(out, layer);
     out += "</g>\n";
     if (!layer.part.empty() && (l + 1 == d.layers.size() || d.layers[l + 1].part != layer.part))
       out += "</g>\n";

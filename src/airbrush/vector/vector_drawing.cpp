@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -257,19 +258,17 @@ void add_stroke(const Stroke& s, const PartLayers& part, const VectorOptions& op
 
 VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const DrawStyle& draw,
                                   float depth_reference, int width, int height, const VectorOptions& options,
-                                  const Image* picture, bool embed) {
-  return make_vector_drawing(strokes, {draw}, {}, {}, depth_reference, width, height, options, picture,
-                             embed);
+                                  const Image* picture) {
+  return make_vector_drawing(strokes, {draw}, {}, {}, depth_reference, width, height, options, picture);
 }
 
 VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std::vector<DrawStyle>& styles,
                                   const std::vector<std::uint32_t>& style_of_part,
                                   const std::vector<std::string>& part_names, float depth_reference,
-                                  int width, int height, const VectorOptions& options, const Image* picture,
-                                  bool embed) {
+                                  int width, int height, const VectorOptions& options, const Image* picture) {
   VectorDrawing drawing;
   drawing.width = width, drawing.height = height;
-  if (picture && embed) drawing.shading = *picture;
+  if (picture && options.shading == VectorShading::embed) drawing.shading = *picture;
   // One set of layers per part (one for a figure of one part), numbered on through them.
   const std::size_t parts = std::max<std::size_t>(part_names.size(), 1);
   std::vector<PartLayers> layers(parts);
@@ -296,11 +295,32 @@ VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std:
   return drawing;
 }
 
-std::pair<VectorOptions, bool> check_vector_request(const VectorRequest& request) {
-  const std::string shading = request.shading.empty() ? "embed" : request.shading;
-  if (shading != "embed" && shading != "none")
-    throw Error::in_field("vector_shading", "must be embed or none, not '" + printable_line(shading) + "'");
+namespace {
+
+// "embed", "none", "fills", "tones" or "tones:N" into options.
+void parse_vector_shading(const std::string& text, VectorOptions& options) {
+  const std::string shading = text.empty() ? "embed" : text;
+  const std::string name = shading.substr(0, shading.find(':'));
+  const std::optional<VectorShading> kind = kVectorShadingNames.find(name);
+  if (!kind || (kind != VectorShading::tones && name.size() != shading.size()))
+    throw Error::in_field("vector_shading",
+                          "must be embed, none, fills or tones[:N], not '" + printable_line(shading) + "'");
+  options.shading = *kind;
+  if (name.size() == shading.size()) return;
+  const std::string levels = shading.substr(name.size() + 1);
+  int n = 0;
+  const auto [end, error] = std::from_chars(levels.data(), levels.data() + levels.size(), n);
+  if (error != std::errc() || end != levels.data() + levels.size() || n < 2 || n > 64)
+    throw Error::in_field("vector_shading",
+                          "tones:N takes 2 to 64 tones, not '" + printable_line(levels) + "'");
+  options.tone_levels = n;
+}
+
+}  // namespace
+
+VectorOptions check_vector_request(const VectorRequest& request) {
   VectorOptions options;
+  parse_vector_shading(request.shading, options);
   options.strokes = parse_field("vector_strokes", [&](const std::string& key) {
     return parse_vector_strokes(request.strokes.empty() ? "outline" : request.strokes, key);
   });
@@ -313,7 +333,14 @@ std::pair<VectorOptions, bool> check_vector_request(const VectorRequest& request
                             "joins centerlines; outline strokes are not merged (ask for centerline strokes)");
     options.merge_pixels = *request.merge_pixels;
   }
-  return {options, shading == "embed"};
+  if (request.soften_pixels) {
+    if (!(*request.soften_pixels >= 0.0f && *request.soften_pixels <= 20.0f))
+      throw Error::in_field("vector_soften", "must be from 0 to 20 pixels");
+    if (options.shading != VectorShading::tones)
+      throw Error::in_field("vector_soften", "blurs the tone bands (ask for --vector-shading tones)");
+    options.soften_pixels = *request.soften_pixels;
+  }
+  return options;
 }
 
 PenTravel pen_travel(const VectorDrawing& drawing) {
@@ -325,6 +352,10 @@ PenTravel pen_travel(const VectorDrawing& drawing) {
     for (const VectorPath& p : layer.paths) l.pen_down_px += path_length(p), l.points += p.points.size();
     l.paths = layer.paths.size();
     t.pen_up_px += l.pen_up_px, t.pen_down_px += l.pen_down_px, t.paths += l.paths, t.points += l.points;
+  }
+  if (drawing.regions) {
+    t.region_paths = drawing.regions->paths.size();
+    for (const VectorPath& p : drawing.regions->paths) t.region_points += p.points.size();
   }
   return t;
 }

@@ -13,6 +13,11 @@ bool is_vector_path(const std::string& path) {
   return ext == ".svg" || ext == ".pdf";
 }
 
+void check_vector_file_options(const VectorOptions& options, const std::string& path) {
+  if (options.soften_pixels > 0.0f && lower_extension(path) == ".pdf")
+    throw Error::in_field("vector_soften", "is an SVG filter, which a PDF cannot hold (write an .svg)");
+}
+
 void write_vector_file(const VectorDrawing& drawing, const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".svg") return write_file_atomically(path, svg_text(drawing));
