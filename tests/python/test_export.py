@@ -11,6 +11,8 @@ from conftest import run_cli
     ({}, []),
     ({"vector_strokes": "centerline", "vector_merge": 3, "vector_hidden": True, "view_dir": (0.3, 0.0, -1.0)},
      ["--vector-strokes", "centerline", "--vector-merge", "3", "--vector-hidden", "--view-dir", "0.3,0,-1"]),
+    ({"vector_shading": "tones:6", "vector_soften": 1.5}, ["--vector-shading", "tones:6", "--vector-soften", "1.5"]),
+    ({"vector_shading": "fills"}, ["--vector-shading", "fills"]),
 ])
 def test_an_svg_export_is_the_clis_byte_for_byte(out, keywords, options):
     airbrush.Renderer(120, 150).export(airbrush.Mesh.load("builtin:head:24"), out / "py.svg", **keywords)
@@ -38,7 +40,12 @@ def test_export_checks_its_keywords_as_the_cli_does(out):
          r"^vector_merge: expected a finite number$"),
         (lambda: renderer.export(head, out / "x.svg", vector_merge=101), ValueError, r"^vector_merge: must be from"),
         (lambda: renderer.export(head, out / "x.svg", vector_merge=2), ValueError, r"^vector_merge: joins centerlines"),
-        (lambda: renderer.export(head, out / "x.svg", vector_shading="tones"), ValueError, r"^vector_shading:"),
+        (lambda: renderer.export(head, out / "x.svg", vector_shading="tones:1"), ValueError,
+         r"^vector_shading: tones:N takes 2 to 64"),
+        (lambda: renderer.export(head, out / "x.svg", vector_shading="fills", vector_soften=1), ValueError,
+         r"^vector_soften: blurs the tone bands"),
+        (lambda: renderer.export(head, out / "x.pdf", vector_shading="tones", vector_soften=1), ValueError,
+         r"^vector_soften: is an SVG filter"),
         (lambda: renderer.export(head, out / "x.svg", line_method="cpu"), ValueError, r"^line_method: an SVG or PDF"),
         (lambda: renderer.export(head, out / "x.svg", linear=True), TypeError, r"^export\(\): unexpected keyword"),
         (lambda: renderer.export(head, 3), TypeError, r"^export\(\): path: expected a path, not int$"),

@@ -265,6 +265,11 @@ TEST(VectorExport, TurntablesWriteOneFilePerFrameAndErrorsAreOneLine) {
   one_line_error("--vector-hidden -o " + q(png), "--vector-hidden: is for SVG and PDF output");
   one_line_error("--vector-shading none --stats -o -", "--vector-shading: is for SVG and PDF output");
   one_line_error("--vector-merge 2 -o " + q(kept), "--vector-merge: joins centerlines");
+  one_line_error("--vector-shading tones:99 -o " + q(kept), "--vector-shading: tones:N takes 2 to 64");
+  one_line_error("--vector-soften 1 -o " + q(kept), "--vector-soften: blurs the tone bands");
+  one_line_error("--vector-shading tones --vector-soften 1 -o " + q(dir / "x.pdf"),
+                 "--vector-soften: is an SVG");
+  one_line_error("--vector-soften 2 -o " + q(png), "--vector-soften: is for SVG and PDF output");
   EXPECT_FALSE(fs::exists(png));
   one_line_error("-o /nonexistent-folder/x.svg", "/nonexistent-folder/x.svg:");
   one_line_error("-o " + q(dir / "x.eps"), (dir / "x.eps").string() + ":");

@@ -139,5 +139,18 @@ TEST(VectorRegions, SoftenedTonesReproduceTheRenderOnThreeMeshes) {
   }
 }
 
+TEST(VectorRegions, APdfOfTonesShowsTheRender) {
+  if (!have("pdftoppm")) GTEST_SKIP() << "poppler-utils is not installed";
+  const fs::path dir = test::output_dir("vector_tones_pdf");
+  const std::string view = "builtin:head --size 240x300 --background transparent --no-lines";
+  render(view + " -o " + q(dir / "head.png"));
+  render(view + " --vector-shading tones -o " + q(dir / "head.pdf"));
+  ASSERT_TRUE(run("pdftoppm -png -r 72 -singlefile " + q(dir / "head.pdf") + " " + q(dir / "page")));
+  const Image page = read_image((dir / "page.png").string()), png = read_image((dir / "head.png").string());
+  ASSERT_EQ(page.width, png.width);
+  // poppler paints the page white: compare inside the figure, where the bands cover it.
+  EXPECT_LE(mean_error_inside(png, page), 6.0) << "tones:8, unsoftened, in 1/255 of sRGB";
+}
+
 }  // namespace
 }  // namespace airbrush

@@ -203,5 +203,66 @@ TEST(VectorDrawing, StrokeStylesParse) {
   }
 }
 
+// The key an Error::in_field names, or "" when `request` is taken.
+std::string refused_key(const VectorRequest& request) {
+  try {
+    check_vector_request(request);
+    return "";
+  } catch (const Error& e) {
+    return e.where();
+  }
+}
+
+TEST(VectorDrawing, ShadingRequestsParseAndWhatDoesNotApplyIsRefused) {
+  EXPECT_EQ(check_vector_request({}).shading, VectorShading::embed);
+  EXPECT_EQ(check_vector_request({"fills"}).shading, VectorShading::fills);
+  const VectorOptions tones = check_vector_request({"tones"});
+  EXPECT_EQ(tones.shading, VectorShading::tones);
+  EXPECT_EQ(tones.tone_levels, 8) << "the default";
+  EXPECT_EQ(check_vector_request({"tones:12"}).tone_levels, 12);
+  VectorRequest soft{"tones:4"};
+  soft.soften_pixels = 1.5f;
+  EXPECT_FLOAT_EQ(check_vector_request(soft).soften_pixels, 1.5f);
+  for (const char* bad : {"tones:1", "tones:65", "tones:", "tones:8x", "fills:3", "embed:2", "tone", "Fills"})
+    EXPECT_EQ(refused_key({bad}), "vector_shading") << bad;
+  VectorRequest hard{"fills"};
+  hard.soften_pixels = 1.0f;
+  EXPECT_EQ(refused_key(hard), "vector_soften") << "soften is for tones";
+  soft.soften_pixels = 21.0f;
+  EXPECT_EQ(refused_key(soft), "vector_soften");
+  soft.soften_pixels = 2.0f;
+  EXPECT_NO_THROW(check_vector_file_options(check_vector_request(soft), "a.svg"));
+  EXPECT_THROW(check_vector_file_options(check_vector_request(soft), "a.PDF"), Error)
+      << "a PDF has no filters";
+}
+
+TEST(VectorDrawing, RegionsAreWrittenUnderTheStrokesAsClosedRingsInSvgAndPdf) {
+  VectorDrawing d = make_vector_drawing({straight_stroke(0.0f, 1.0f)}, default_look(), 3.0f, 240, 100, {});
+  d.shading.reset();
+  VectorLayer regions;
+  regions.label = "0 tones", regions.name = "tones", regions.soften = 1.5f;
+  VectorPath square;  // a square with a square hole
+  square.closed = square.edge = true;
+  square.color = glm::vec3(0.5f);
+  square.points = {{10, 10}, {90, 10}, {90, 90}, {10, 90}, {30, 30}, {30, 70}, {70, 70}, {70, 30}};
+  square.ring_starts = {4};
+  regions.paths.push_back(square);
+  regions.clip = square;
+  d.regions = regions;
+  const std::string svg = svg_text(d);
+  const std::size_t layer = svg.find("id=\"layer0-tones\" inkscape:label=\"0 tones\"");
+  ASSERT_NE(layer, std::string::npos);
+  EXPECT_LT(layer, svg.find("inkscape:label=\"1 ")) << "under the strokes";
+  EXPECT_NE(svg.find("d=\"M10 10L90 10 90 90 10 90ZM30 30L30 70 70 70 70 30Z\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("filter=\"url(#soften)\" clip-path=\"url(#figure-outline)\""), std::string::npos);
+  EXPECT_NE(svg.find("<feGaussianBlur in=\"SourceGraphic\" stdDeviation=\"1.5\""), std::string::npos);
+  EXPECT_EQ(svg.find("<image"), std::string::npos);
+  const std::string pdf = pdf_bytes(d, "t.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  const PenTravel pen = pen_travel(d);
+  EXPECT_EQ(pen.region_paths, 1u);
+  EXPECT_EQ(pen.region_points, 8u);
+}
+
 }  // namespace
 }  // namespace airbrush
