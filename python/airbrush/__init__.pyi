@@ -104,8 +104,8 @@ def lines(
     framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
     hide: Globs | None = None, crease: float | None = None,
 ) -> Lines:
-    """The feature edges of the view render frames for the same keywords, by kind (silhouette, boundary,
-    nonmanifold, ridge, valley), as (N, 2) vertex index arrays into mesh.vertices, as
+    """The feature edges of the view render frames for the same keywords, by kind (contour_warm,
+    contour_cool, boundary, nonmanifold, ridge, valley), as (N, 2) vertex index arrays into mesh.vertices, as
     `airbrush lines --json --edges`. A misspelt keyword is a one-line TypeError."""
 
 class Stroke(TypedDict):

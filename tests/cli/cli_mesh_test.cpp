@@ -61,10 +61,10 @@ TEST(CliLines, CubeFromACornerAsJsonWithEdges) {
   const auto r = run_cli("lines builtin:cube --eye 4,4,4 --json --edges --repeat 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"silhouette_warm", "silhouette_cool", "boundary", "nonmanifold", "ridge", "valley",
+  for (const char* key : {"contour_warm", "contour_cool", "boundary", "nonmanifold", "ridge", "valley",
                           "triangles", "edges", "extract_ms_median"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j["silhouette_warm"].get<int>() + j["silhouette_cool"].get<int>(), 6);
+  EXPECT_EQ(j["contour_warm"].get<int>() + j["contour_cool"].get<int>(), 6);
   EXPECT_EQ(j["ridge"], 3);
   EXPECT_EQ(j["edge_lists"]["ridge"].size(), 3u);
 }
@@ -78,7 +78,7 @@ TEST(CliLines, EachLineHasItsPart) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["part_names"], nlohmann::json::array({"left", "right"}));
-  for (const char* kind : {"silhouette_warm", "silhouette_cool"}) {
+  for (const char* kind : {"contour_warm", "contour_cool"}) {
     const int left = j["parts"]["left"].value(kind, 0), right = j["parts"]["right"].value(kind, 0);
     EXPECT_EQ(left + right, j[kind].get<int>()) << kind;
     EXPECT_GT(left, 0) << kind;
@@ -87,8 +87,8 @@ TEST(CliLines, EachLineHasItsPart) {
     const auto& parts = j["edge_parts"][kind];
     EXPECT_EQ(std::count(parts.begin(), parts.end(), 0), left) << kind;
   }
-  const int both = j["silhouette_warm"].get<int>() + j["silhouette_cool"].get<int>();
-  EXPECT_EQ(j["parts"]["left"].value("silhouette_warm", 0) + j["parts"]["left"].value("silhouette_cool", 0),
+  const int both = j["contour_warm"].get<int>() + j["contour_cool"].get<int>();
+  EXPECT_EQ(j["parts"]["left"].value("contour_warm", 0) + j["parts"]["left"].value("contour_cool", 0),
             both / 2)
       << "two equal spheres seen from the middle";
   const auto hidden = run_cli("lines " + mesh + " --eye 0,0,12 --json --hide right");
@@ -125,13 +125,13 @@ TEST(CliLines, SearchesAgreeAndReportWhatTheyVisited) {
 
 TEST(CliLines, LightDefaultsTowardsTheEyeAndCanFlip) {
   const auto toward = nlohmann::json::parse(run_cli("lines builtin:sphere --view-dir 0,0,-1 --json").out);
-  EXPECT_GT(toward["silhouette_cool"].get<int>() + toward["silhouette_warm"].get<int>(), 0);
+  EXPECT_GT(toward["contour_cool"].get<int>() + toward["contour_warm"].get<int>(), 0);
   const auto side =
       nlohmann::json::parse(run_cli("lines builtin:sphere --view-dir 0,0,-1 --light 1,0,0 --json").out);
   const auto flip =
       nlohmann::json::parse(run_cli("lines builtin:sphere --view-dir 0,0,-1 --light -1,0,0 --json").out);
-  EXPECT_EQ(side["silhouette_warm"], flip["silhouette_cool"]);
-  EXPECT_GT(side["silhouette_warm"].get<int>(), 0);
+  EXPECT_EQ(side["contour_warm"], flip["contour_cool"]);
+  EXPECT_GT(side["contour_warm"].get<int>(), 0);
 }
 
 TEST(CliErrors, BadInputIsOneLineExitTwo) {

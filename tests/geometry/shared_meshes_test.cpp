@@ -52,7 +52,7 @@ TEST(SharedMeshes, EveryMeshLoadsWithSoundTopologyAndLines) {
     p.serial = true;
     EXPECT_EQ(parallel, extract_lines(t, View::perspective(eye), p));
     if (t.boundary_edges == 0 && t.nonmanifold_edges == 0 && t.nonorientable_components == 0) {
-      EXPECT_GT(parallel.count(LineKind::silhouette_warm) + parallel.count(LineKind::silhouette_cool), 0u);
+      EXPECT_GT(parallel.count(LineKind::contour_warm) + parallel.count(LineKind::contour_cool), 0u);
     }
   }
 }

@@ -24,7 +24,7 @@ TEST(ExtractLines, CubeSeenFromACorner) {
   const MeshTopology t = build_topology(make_cube());
   for (const View& v : {View::ortho({-1, -1, -1}), View::perspective({4, 4, 4})}) {
     const FeatureLines l = lines_of(t, v, 60.0f, {1, 1, 1});
-    EXPECT_EQ(l.count(LineKind::silhouette_warm) + l.count(LineKind::silhouette_cool), 6u);
+    EXPECT_EQ(l.count(LineKind::contour_warm) + l.count(LineKind::contour_cool), 6u);
     EXPECT_EQ(l.count(LineKind::ridge), 3u);
     EXPECT_EQ(l.count(LineKind::valley), 0u);
     EXPECT_EQ(l.count(LineKind::boundary), 0u);
@@ -37,7 +37,7 @@ TEST(ExtractLines, CubeSeenFaceOn) {
   const MeshTopology t = build_topology(make_cube());
   for (const View& v : {View::ortho({0, 0, -1}), View::perspective({0, 0, 5})}) {
     const FeatureLines l = lines_of(t, v);
-    EXPECT_EQ(l.count(LineKind::silhouette_warm) + l.count(LineKind::silhouette_cool), 4u);
+    EXPECT_EQ(l.count(LineKind::contour_warm) + l.count(LineKind::contour_cool), 4u);
     EXPECT_EQ(l.count(LineKind::ridge), 0u) << "the face diagonal is flat";
     const FeatureLines all = lines_of(t, v, 0.0f);
     EXPECT_EQ(all.count(LineKind::ridge) + all.count(LineKind::valley), 1u)
@@ -50,8 +50,8 @@ TEST(ExtractLines, SphereSilhouetteIsAClosedRingThatGrowsWithResolution) {
   for (int bands : {8, 16, 32, 64}) {
     const MeshTopology t = build_topology(make_sphere(bands));
     const FeatureLines l = lines_of(t, View::ortho({0.3f, -0.2f, -1.0f}));
-    const auto& warm = l[LineKind::silhouette_warm];
-    const auto& cool = l[LineKind::silhouette_cool];
+    const auto& warm = l[LineKind::contour_warm];
+    const auto& cool = l[LineKind::contour_cool];
     std::map<std::uint32_t, int> degree;
     const glm::vec3 axis = glm::normalize(glm::vec3(0.3f, -0.2f, -1.0f));
     for (const auto* list : {&warm, &cool})
@@ -72,10 +72,10 @@ TEST(ExtractLines, WarmAndCoolSwapWhenTheLightFlips) {
   const View v = View::ortho({0, 0, -1});
   const FeatureLines a = lines_of(t, v, 60.0f, {1, 0.3f, 0});
   const FeatureLines b = lines_of(t, v, 60.0f, {-1, -0.3f, 0});
-  EXPECT_GT(a.count(LineKind::silhouette_warm), 0u);
-  EXPECT_GT(a.count(LineKind::silhouette_cool), 0u);
-  EXPECT_EQ(a[LineKind::silhouette_warm], b[LineKind::silhouette_cool]);
-  EXPECT_EQ(a[LineKind::silhouette_cool], b[LineKind::silhouette_warm]);
+  EXPECT_GT(a.count(LineKind::contour_warm), 0u);
+  EXPECT_GT(a.count(LineKind::contour_cool), 0u);
+  EXPECT_EQ(a[LineKind::contour_warm], b[LineKind::contour_cool]);
+  EXPECT_EQ(a[LineKind::contour_cool], b[LineKind::contour_warm]);
 }
 
 TEST(ExtractLines, WarmSilhouetteEdgesFaceTheLight) {
@@ -86,22 +86,22 @@ TEST(ExtractLines, WarmSilhouetteEdgesFaceTheLight) {
   for (const glm::vec3 light : {glm::vec3(1, 0.3f, 0), glm::vec3(-0.2f, 1, 0.4f), glm::vec3(-1, -1, -0.5f)}) {
     const glm::vec3 l = glm::normalize(light);
     const FeatureLines lines = lines_of(t, v, 60.0f, l);
-    ASSERT_GT(lines.count(LineKind::silhouette_warm), 20u);
-    ASSERT_GT(lines.count(LineKind::silhouette_cool), 20u);
-    for (const LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+    ASSERT_GT(lines.count(LineKind::contour_warm), 20u);
+    ASSERT_GT(lines.count(LineKind::contour_cool), 20u);
+    for (const LineKind kind : {LineKind::contour_warm, LineKind::contour_cool})
       for (const glm::uvec2& e : lines[kind]) {
         const float facing = glm::dot(glm::normalize(t.positions[e.x] + t.positions[e.y]), l);
-        if (kind == LineKind::silhouette_warm)
+        if (kind == LineKind::contour_warm)
           EXPECT_GT(facing, -0.05f) << "a warm edge faces away from the light";
         else
           EXPECT_LT(facing, 0.05f) << "a cool edge faces the light";
       }
     // And the edges well inside the lit half are all warm.
     std::size_t lit = 0, lit_warm = 0;
-    for (const LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+    for (const LineKind kind : {LineKind::contour_warm, LineKind::contour_cool})
       for (const glm::uvec2& e : lines[kind])
         if (glm::dot(glm::normalize(t.positions[e.x] + t.positions[e.y]), l) > 0.2f)
-          ++lit, lit_warm += kind == LineKind::silhouette_warm;
+          ++lit, lit_warm += kind == LineKind::contour_warm;
     EXPECT_GT(lit, 10u);
     EXPECT_EQ(lit_warm, lit);
   }
@@ -153,7 +153,7 @@ TEST(ExtractLines, AMeshWhoseTrianglesAllCollapseHasNoLines) {
   const MeshTopology t = build_topology(m);
   ASSERT_EQ(t.face_count(), 0u);
   for (const View& v : {View::ortho({0, 0, -1}), View::perspective({3, -2, 1})})
-    for (LineKind k : {LineKind::boundary, LineKind::silhouette_warm, LineKind::ridge})
+    for (LineKind k : {LineKind::boundary, LineKind::contour_warm, LineKind::ridge})
       EXPECT_EQ(lines_of(t, v).count(k), 0u);
 }
 

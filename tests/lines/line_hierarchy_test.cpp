@@ -111,7 +111,7 @@ TEST(LineHierarchy, SkipsMostOfASmoothMesh) {
       EXPECT_LT(stats.faces_visited, 0.1) << "the silhouette ring is a small part of the sphere";
       EXPECT_LT(stats.contour_faces_visited, 0.1);
       EXPECT_GT(stats.faces_visited, 0.0);
-      EXPECT_GT(lines.count(LineKind::silhouette_warm) + lines.count(LineKind::silhouette_cool), 0u);
+      EXPECT_GT(lines.count(LineKind::contour_warm) + lines.count(LineKind::contour_cool), 0u);
       EXPECT_GT(contour.size(), 0u);
     }
     // The trees at most 16 bytes a face; the faces' adjacency, for chaining the contour, 12 more.

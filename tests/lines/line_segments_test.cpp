@@ -132,7 +132,7 @@ TEST(LineStrokes, ASphereSilhouetteStaysWithinTheToleranceAndCloses) {
   LineSegments s;
   SegmentScratch scratch;
   build_segments(lines, t.positions, p, s, scratch);
-  for (LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool}) {
+  for (LineKind kind : {LineKind::contour_warm, LineKind::contour_cool}) {
     const auto& edges = lines[kind];
     const auto& seg = s.endpoints[static_cast<std::size_t>(kind)];
     ASSERT_FALSE(edges.empty());
@@ -151,7 +151,7 @@ TEST(LineStrokes, ASphereSilhouetteStaysWithinTheToleranceAndCloses) {
   }
   // Warm and cool together form closed loops: every segment end meets another segment's end.
   std::map<std::pair<int, int>, int> ends;
-  for (LineKind kind : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+  for (LineKind kind : {LineKind::contour_warm, LineKind::contour_cool})
     for (const glm::vec4& c : s.endpoints[static_cast<std::size_t>(kind)]) {
       const glm::vec2 q = pixel(c, p) * 1000.0f;
       ++ends[{static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y))}];

@@ -6,6 +6,7 @@
 
 #include "../test_support.h"
 #include "airbrush/core/error.h"
+#include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look.h"
 #include "airbrush/look/look_map.h"
@@ -232,6 +233,25 @@ TEST(Look, PartRulesRoundTripAndOverrideOnlyWhatTheyName) {
   const Look back = parse_look(to_json(look), "again", "");
   EXPECT_EQ(back, look);
   EXPECT_EQ(look_text(back), look_text(look));
+}
+
+TEST(Look, TheContourStylesOldNamesAreStillRead) {
+  // contour_warm and contour_cool were silhouette_warm and silhouette_cool (the look key, the studio's
+  // label), while the SVG layer said "contour warm": one name now, and the old keys still read.
+  const Look old = parse_look(nlohmann::json::parse(R"({"version": 3, "lines": {
+      "silhouette_warm": {"color": "#ff0000", "width": 5}, "silhouette_cool": {"opacity": 0.25}},
+      "parts": [{"match": "eye*", "lines": {"silhouette_cool": {"width": 1}}}]})"),
+                              "old", "");
+  EXPECT_EQ(old.line(LineKind::contour_warm).color, parse_hex_color("#ff0000", "test"));
+  EXPECT_EQ(old.line(LineKind::contour_warm).width, 5.0f);
+  EXPECT_EQ(old.line(LineKind::contour_cool).opacity, 0.25f);
+  const nlohmann::json saved = to_json(old);
+  EXPECT_TRUE(saved["lines"].contains("contour_warm"));
+  EXPECT_FALSE(saved["lines"].contains("silhouette_warm")) << "written with the one name";
+  EXPECT_EQ(saved["parts"][0]["lines"], nlohmann::json::parse(R"({"contour_cool": {"width": 1}})"));
+  EXPECT_EQ(to_json(parse_look(saved, "again", "")), saved);
+  EXPECT_EQ(error_of(R"({"lines": {"silhouette_cool": {}, "contour_cool": {}}})"),
+            "look.json: lines.silhouette_cool: the old name of contour_cool; give one of them");
 }
 
 TEST(Look, OlderVersionsLoadWithTheirMeaningAndBadRulesNameTheirPath) {

@@ -187,14 +187,14 @@ TEST(PartsRender, ADrawingOfPartsHasALayerPerPartWithItsKindLayersInside) {
   ASSERT_NE(left, std::string::npos) << svg.substr(0, 2000);
   ASSERT_NE(right, std::string::npos);
   EXPECT_LT(left, right);
-  EXPECT_NE(svg.find("inkscape:label=\"3 contour cool\"", left), std::string::npos);
+  EXPECT_NE(svg.find("inkscape:label=\"3 contour_cool\"", left), std::string::npos);
   // The kind layers are numbered on through the parts: the right part's first after the left's last.
   const std::size_t right_first = svg.find("inkscape:label=\"", right + 40);
   EXPECT_GT(std::stoi(svg.substr(right_first + 16)), 3);
 }
 
-// Every kind layer's id carries the number and the name its label shows ("layer3-contour-cool", "3 contour
-// cool"), numbered 1, 2, 3, ... in document order through the parts, so tools that read either agree.
+// Every kind layer's id carries the number and the name its label shows ("layer3-contour_cool", "3
+// contour_cool"), numbered 1, 2, 3, ... in document order through the parts, so tools that read either agree.
 TEST(PartsRender, SvgLayerIdsMatchTheirLabels) {
   const auto dir = test::output_dir("parts_svg_ids");
   test::write_file(dir / "spheres.obj", test::two_spheres_obj(16));
@@ -203,7 +203,7 @@ TEST(PartsRender, SvgLayerIdsMatchTheirLabels) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string svg = test::read_file(dir / "d.svg");
     const std::regex layer(
-        R"re(<g inkscape:groupmode="layer" id="layer(\d+)-([a-z-]+)" inkscape:label="(\d+) ([a-z ]+)")re");
+        R"re(<g inkscape:groupmode="layer" id="layer(\d+)-([a-z_-]+)" inkscape:label="(\d+) ([a-z_ ]+)")re");
     int expected = 0, kinds = 0;
     for (auto it = std::sregex_iterator(svg.begin(), svg.end(), layer); it != std::sregex_iterator(); ++it) {
       const std::smatch& m = *it;

@@ -136,7 +136,7 @@ TEST(Renderer, LinesAppearWhereTheCpuSilhouettesProject) {
   LineParams p;
   const FeatureLines lines = extract_lines(sphere->topology(), cam.line_view(), p);
   int hit = 0, total = 0;
-  for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+  for (LineKind k : {LineKind::contour_warm, LineKind::contour_cool})
     for (const auto& e : lines[k]) {
       const glm::vec3 mid = 0.5f * (sphere->topology().positions[e.x] + sphere->topology().positions[e.y]);
       const glm::vec4 c = cam.projection * cam.view * glm::vec4(mid, 1.0f);
@@ -211,7 +211,7 @@ TEST(Renderer, GpuLineMethodsMatchTheCpuOne) {
   for (LineKind k : {LineKind::ridge, LineKind::valley, LineKind::boundary, LineKind::nonmanifold})
     look.line(k).enabled = false;
   // Wide, hard lines: a sub-pixel difference in where two methods centre a line then costs little overlap.
-  for (LineKind k : {LineKind::silhouette_warm, LineKind::silhouette_cool})
+  for (LineKind k : {LineKind::contour_warm, LineKind::contour_cool})
     look.line(k).softness = 0.0f, look.line(k).opacity = 1.0f, look.line(k).width = 8.0f;
   r.set_style(look);
   const Image none = render_sphere_lines(r, t->topology(), LineMethod::cpu, false, 384);

@@ -144,7 +144,7 @@ TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {
   Renderer r(sheet);
   r.set_map(flat_map());
   Look look = flat_look();
-  for (LineKind k : {LineKind::boundary, LineKind::silhouette_warm, LineKind::silhouette_cool})
+  for (LineKind k : {LineKind::boundary, LineKind::contour_warm, LineKind::contour_cool})
     look.line(k).enabled = false;
   look.crease_degrees = 30.0f;
   look.strokes.taper_pixels = 20.0f;

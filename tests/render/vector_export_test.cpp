@@ -96,8 +96,8 @@ TEST(VectorExport, SvgLayersParseAndTheBrowserShowsTheRender) {
   EXPECT_GT(paths, 10u);
   bool warm = false, cool = false;
   for (const auto& l : layers)
-    warm |= l["label"] == std::to_string(&l - &layers[0]) + " contour warm",
-        cool |= l["label"] == std::to_string(&l - &layers[0]) + " contour cool";
+    warm |= l["label"] == std::to_string(&l - &layers[0]) + " contour_warm",
+        cool |= l["label"] == std::to_string(&l - &layers[0]) + " contour_cool";
   EXPECT_TRUE(warm && cool) << "the contour's warm and cool layers";
 
   if (!have("chromium")) GTEST_SKIP() << "chromium is not installed";

@@ -168,7 +168,7 @@ TEST(StudioSession, CaptureEditUndoRedoSaveReload) {
   svg << std::ifstream(dir / "render.svg").rdbuf();
   EXPECT_NE(svg.str().find("viewBox=\"0 0 320 400\""), std::string::npos);
   EXPECT_NE(svg.str().find("inkscape:label=\"0 shading\""), std::string::npos);
-  EXPECT_NE(svg.str().find("contour warm\""), std::string::npos);
+  EXPECT_NE(svg.str().find("contour_warm\""), std::string::npos);
   std::stringstream pdf;
   pdf << std::ifstream(dir / "render.pdf").rdbuf();
   EXPECT_EQ(pdf.str().rfind("%PDF", 0), 0u);

@@ -50,23 +50,26 @@ TEST(VectorDrawing, OneNumberedLayerPerKindTheLookDrawsInDrawingOrder) {
   std::vector<std::string> labels;
   for (const VectorLayer& l : d.layers) labels.push_back(l.label);
   const std::vector<std::string> expected = {"1 valley",       "2 ridge",        "3 suggestive",
-                                             "4 contour cool", "5 contour warm", "6 boundary",
+                                             "4 contour_cool", "5 contour_warm", "6 boundary",
                                              "7 nonmanifold",  "8 hidden"};
   EXPECT_EQ(labels, expected);
   EXPECT_TRUE(d.layers.back().dashed);
   EXPECT_FALSE(d.shading.has_value());
-  // Polygonal silhouettes instead of smooth contours name their own layers.
+  // Polygonal silhouettes instead of smooth contours go to the same layers: one style, one name.
   look.strokes.smooth_contours = false;
-  EXPECT_NE(layer_named(make_vector_drawing({}, look, 3.0f, 64, 48, {}), "silhouette-warm"), nullptr);
+  std::vector<std::string> polygonal;
+  for (const VectorLayer& l : make_vector_drawing({}, look, 3.0f, 64, 48, options).layers)
+    polygonal.push_back(l.label);
+  EXPECT_EQ(polygonal, expected);
 }
 
 TEST(VectorDrawing, OutlinesKeepTheWidthTheSoftProfileAndTheTaper) {
   const Look look = default_look();
-  const LineStyle& cool = look.line(LineKind::silhouette_cool);
+  const LineStyle& cool = look.line(LineKind::contour_cool);
   const VectorDrawing d = make_vector_drawing({straight_stroke(0.0f, 0.0f)}, look, 3.0f, 240, 100, {});
-  const VectorLayer* layer = layer_named(d, "contour-cool");
+  const VectorLayer* layer = layer_named(d, "contour_cool");
   ASSERT_NE(layer, nullptr);
-  ASSERT_EQ(layer_named(d, "contour-warm")->paths.size(), 0u) << "a cool stroke stays in the cool layer";
+  ASSERT_EQ(layer_named(d, "contour_warm")->paths.size(), 0u) << "a cool stroke stays in the cool layer";
   ASSERT_GE(layer->paths.size(), 3u);
   ASSERT_EQ(layer->paths.size() % 3, 0u) << "three nested outlines per piece";
   // The middle piece (full strength): nested bands, the outer within the line's width and its fringe.
@@ -94,12 +97,12 @@ TEST(VectorDrawing, WarmToCoolAlongAStrokeInStepsAndCenterlinesCutAtTheCrossing)
   const Look look = default_look();
   const Stroke s = straight_stroke(0.0f, 1.0f);
   const VectorDrawing outline = make_vector_drawing({s}, look, 3.0f, 240, 100, {});
-  const VectorLayer *cool = layer_named(outline, "contour-cool"),
-                    *warm = layer_named(outline, "contour-warm");
+  const VectorLayer *cool = layer_named(outline, "contour_cool"),
+                    *warm = layer_named(outline, "contour_warm");
   ASSERT_GT(cool->paths.size(), 0u);
   ASSERT_GT(warm->paths.size(), 0u);
-  const glm::vec3 cool_color = look.line(LineKind::silhouette_cool).color,
-                  warm_color = look.line(LineKind::silhouette_warm).color;
+  const glm::vec3 cool_color = look.line(LineKind::contour_cool).color,
+                  warm_color = look.line(LineKind::contour_warm).color;
   auto nearer_warm = [&](const glm::vec3& c) {
     return glm::length(c - warm_color) < glm::length(c - cool_color);
   };
@@ -110,11 +113,11 @@ TEST(VectorDrawing, WarmToCoolAlongAStrokeInStepsAndCenterlinesCutAtTheCrossing)
   VectorOptions centerline;
   centerline.strokes = VectorStrokes::centerline;
   const VectorDrawing lines = make_vector_drawing({s}, look, 3.0f, 240, 100, centerline);
-  cool = layer_named(lines, "contour-cool"), warm = layer_named(lines, "contour-warm");
+  cool = layer_named(lines, "contour_cool"), warm = layer_named(lines, "contour_warm");
   ASSERT_EQ(cool->paths.size(), 1u);
   ASSERT_EQ(warm->paths.size(), 1u);
   const VectorPath &c = cool->paths[0], &w = warm->paths[0];
-  EXPECT_EQ(c.width, look.line(LineKind::silhouette_cool).width);
+  EXPECT_EQ(c.width, look.line(LineKind::contour_cool).width);
   EXPECT_EQ(c.color, cool_color);
   EXPECT_EQ(w.color, warm_color);
   // They meet where the warm weight is 1/2, the middle of the stroke: together, the whole of it.
@@ -133,8 +136,8 @@ TEST(VectorDrawing, OpacityMatchesTheRenderersLinearBlendOverThePicture) {
   const VectorDrawing d =
       make_vector_drawing({straight_stroke(0.0f, 0.0f)}, look, 3.0f, 240, 100, centerline, &picture);
   EXPECT_FALSE(d.shading.has_value()) << "not embedded";
-  const VectorPath& p = layer_named(d, "contour-cool")->paths.at(0);
-  const LineStyle& style = look.line(LineKind::silhouette_cool);
+  const VectorPath& p = layer_named(d, "contour_cool")->paths.at(0);
+  const LineStyle& style = look.line(LineKind::contour_cool);
   EXPECT_LT(p.opacity, style.opacity) << "sRGB blending of a dark line looks heavier: a lower opacity";
   auto luminance = [](glm::vec3 c) { return glm::dot(c, glm::vec3(0.2126f, 0.7152f, 0.0722f)); };
   const float below = luminance(glm::vec3(picture.pixels[0])), line = luminance(style.color);
@@ -154,7 +157,7 @@ TEST(VectorDrawing, SvgAndPdfBytes) {
   EXPECT_NE(svg.find("inkscape:groupmode=\"layer\" id=\"layer0-shading\" inkscape:label=\"0 shading\""),
             std::string::npos);
   EXPECT_NE(svg.find("xlink:href=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos) << "a PNG";
-  EXPECT_NE(svg.find("inkscape:label=\"4 contour warm\""), std::string::npos);
+  EXPECT_NE(svg.find("inkscape:label=\"4 contour_warm\""), std::string::npos);
   EXPECT_EQ(svg.find("e+"), std::string::npos) << "no exponents in coordinates";
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");

@@ -79,7 +79,7 @@ void extract_lines(const MeshTopology& t, const View& view, const LineParams& pa
       const std::uint8_t fa = front[f.x], fb = front[f.y];
       if (fa != fb) {
         const bool warm = silhouette_is_warm(normals[f.x], normals[f.y], light);
-        *out_edge++ = EdgeSelection::pack(i, warm ? LineKind::silhouette_warm : LineKind::silhouette_cool);
+        *out_edge++ = EdgeSelection::pack(i, warm ? LineKind::contour_warm : LineKind::contour_cool);
       } else if (fa & (cos_angle[i] <= crease_cos)) {
         *out_edge++ = EdgeSelection::pack(i, convex[i] ? LineKind::ridge : LineKind::valley);
       }

@@ -12,14 +12,14 @@
 
 namespace airbrush {
 
-enum class LineKind : std::uint8_t { silhouette_warm, silhouette_cool, boundary, nonmanifold, ridge, valley };
+enum class LineKind : std::uint8_t { contour_warm, contour_cool, boundary, nonmanifold, ridge, valley };
 /// One more than the last kind (a kind added after valley must move this; the names' table is sized by it).
 inline constexpr std::size_t kLineKindCount = static_cast<std::size_t>(LineKind::valley) + 1;
 
 /// The JSON and CLI names of the kinds.
 inline constexpr EnumNames<LineKind, kLineKindCount> kLineKindNames{
-    "line kind", {"silhouette_warm", "silhouette_cool", "boundary", "nonmanifold", "ridge", "valley"}};
-/// The JSON and CLI name of a kind: "silhouette_warm", ..., "valley".
+    "line kind", {"contour_warm", "contour_cool", "boundary", "nonmanifold", "ridge", "valley"}};
+/// The JSON and CLI name of a kind: "contour_warm", ..., "valley"; also the look's key for its style.
 inline std::string_view line_kind_name(LineKind kind) {
   return kLineKindNames.name(kind);
 }

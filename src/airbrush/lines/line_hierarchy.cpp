@@ -327,13 +327,13 @@ void LineHierarchy::extract(const MeshTopology& t, const View& view, const LineP
         const bool fb = face_is_front(normals[f.y], offsets[f.y], w, ortho);
         if (fa == fb) continue;
         const bool warm = silhouette_is_warm(normals[f.x], normals[f.y], light);
-        *pick++ = EdgeSelection::pack(e, warm ? LineKind::silhouette_warm : LineKind::silhouette_cool);
+        *pick++ = EdgeSelection::pack(e, warm ? LineKind::contour_warm : LineKind::contour_cool);
       }
     });
     visited[task] = seen;
   });
-  constexpr unsigned kSilhouettes = (1u << static_cast<unsigned>(LineKind::silhouette_warm)) |
-                                    (1u << static_cast<unsigned>(LineKind::silhouette_cool));
+  constexpr unsigned kSilhouettes = (1u << static_cast<unsigned>(LineKind::contour_warm)) |
+                                    (1u << static_cast<unsigned>(LineKind::contour_cool));
   scratch.silhouettes.gather(t.edge_vertices.data(), kSilhouettes, params.serial, out);
 
   // Creases: the view-independent candidates, found once per threshold, then the front-facing test.

@@ -59,6 +59,13 @@ std::vector<PartRule> read_part_rules(const nlohmann::json& rules, const Look& l
     if (ruled.light != look.light)
       throw Error(where,
                   path + ".shading.palette.light: a look has one light; set it at the top (\"light\")");
+    // The contour styles' old names (read above) are kept under their one name, as the look writes it.
+    for (const auto& [old_key, kind] : {std::pair{"silhouette_warm", LineKind::contour_warm},
+                                        std::pair{"silhouette_cool", LineKind::contour_cool}})
+      if (rule.lines.is_object() && rule.lines.contains(old_key)) {
+        rule.lines[std::string(line_kind_name(kind))] = rule.lines[old_key];
+        rule.lines.erase(old_key);
+      }
     out.push_back(std::move(rule));
   }
   return out;
@@ -104,8 +111,8 @@ Look default_look() {
   const glm::vec3 warm = parse_hex_color("#6e3520", "default"), cool = parse_hex_color("#3a2c55", "default");
   // Strokes are drawn once each (no overlapping segments darken them), so they carry a little more opacity
   // than edge-by-edge lines needed.
-  look.line(LineKind::silhouette_warm) = {true, warm, 3.4f, 0.92f, 0.6f};
-  look.line(LineKind::silhouette_cool) = {true, cool, 3.4f, 0.95f, 0.6f};
+  look.line(LineKind::contour_warm) = {true, warm, 3.4f, 0.92f, 0.6f};
+  look.line(LineKind::contour_cool) = {true, cool, 3.4f, 0.95f, 0.6f};
   look.line(LineKind::boundary) = {true, parse_hex_color("#4a2c2c", "default"), 2.6f, 0.85f, 0.6f};
   look.line(LineKind::nonmanifold) = {true, parse_hex_color("#4a2c2c", "default"), 2.0f, 0.7f, 0.6f};
   look.line(LineKind::ridge) = {true, warm, 2.4f, 0.72f, 0.75f};
@@ -193,9 +200,9 @@ std::string look_text(const Look& look) {
       "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours", "contour_profile",
       "crease_degrees", "crease_low_degrees", "min_length_pixels", "taper_pixels", "warm_blend",
       "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
-      "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "silhouette_cool",
-      "silhouette_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge",
-      "intersection", "part_boundary", "self_intersections",
+      "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "contour_cool", "contour_warm",
+      "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge", "intersection",
+      "part_boundary", "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",

@@ -228,6 +228,16 @@ void read_lines(JsonObject& l, Look& look, int version) {
     look.strokes.crease_low_degrees = look.crease_degrees;
   else
     read_stroke_look(l, look);
+  // contour_warm and contour_cool were silhouette_warm and silhouette_cool before 0.3: the old keys are read
+  // (not both names at once).
+  for (const auto& [old_key, kind] : {std::pair{"silhouette_warm", LineKind::contour_warm},
+                                      std::pair{"silhouette_cool", LineKind::contour_cool}}) {
+    if (!l.has(old_key)) continue;
+    const std::string key(line_kind_name(kind));
+    if (l.has(key))
+      throw Error(l.where(), l.path_of(old_key) + ": the old name of " + key + "; give one of them");
+    read_style(l, old_key, look.line(kind));
+  }
   for (std::size_t k = 0; k < kLineKindCount; ++k)
     read_style(l, std::string(line_kind_name(static_cast<LineKind>(k))), look.lines[k]);
   l.finish();

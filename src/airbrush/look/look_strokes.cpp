@@ -9,7 +9,7 @@ std::pair<const LineStyle&, const LineStyle&> stroke_line_styles(const DrawStyle
   switch (k) {
     case StrokeKind::contour:
     case StrokeKind::silhouette:
-      return {draw.line(LineKind::silhouette_cool), draw.line(LineKind::silhouette_warm)};
+      return {draw.line(LineKind::contour_cool), draw.line(LineKind::contour_warm)};
     case StrokeKind::boundary:
       return one(draw.line(LineKind::boundary));
     case StrokeKind::nonmanifold:

@@ -23,8 +23,8 @@ namespace {
 
 // Draw order: valleys first (cool), then ridges (warm), silhouettes (cool under warm), boundaries and
 // non-manifold edges.
-constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,    LineKind::silhouette_cool,
-                                   LineKind::silhouette_warm, LineKind::boundary, LineKind::nonmanifold};
+constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,    LineKind::contour_cool,
+                                   LineKind::contour_warm, LineKind::boundary, LineKind::nonmanifold};
 
 constexpr float kStencilOffsetFactor = 2.0f, kStencilOffsetUnits = 8.0f;
 // How far (as a fraction of the bounding radius) a line's centre may lie behind the surface and still show.
@@ -197,7 +197,7 @@ class GeometryLinePass : public LinePass {
     auto bit = [](LineKind k) { return 1 << static_cast<int>(k); };
     const int passes[] = {
         bit(LineKind::valley), bit(LineKind::ridge),
-        bit(LineKind::silhouette_cool) | bit(LineKind::silhouette_warm) | bit(LineKind::boundary)};
+        bit(LineKind::contour_cool) | bit(LineKind::contour_warm) | bit(LineKind::boundary)};
     for (int kinds : passes) {
       int enabled = 0;
       for (std::size_t k = 0; k < kLineKindCount; ++k)
@@ -228,8 +228,8 @@ class StencilLinePass : public LinePass {
         composite_("composite", k_present_vs_glsl, k_composite_fs_glsl) {}
 
   void draw(const MeshData& mesh, const LineFrame& f) override {
-    const LineStyle& warm = f.style.line(LineKind::silhouette_warm);
-    const LineStyle& cool = f.style.line(LineKind::silhouette_cool);
+    const LineStyle& warm = f.style.line(LineKind::contour_warm);
+    const LineStyle& cool = f.style.line(LineKind::contour_cool);
     if (!style_drawn(warm) && !style_drawn(cool)) return;
     // Multisampled, against the surface's own depth: the lines go into the multisampled color (its normals
     // are resolved and used by now), cleared to transparent, and are then resolved and laid over the frame.

@@ -96,10 +96,12 @@ LayerIndex make_layers(const DrawStyle& draw, bool hidden, std::vector<VectorLay
     if (!look_draws_kind(draw, k)) continue;
     const std::string kind(stroke_kind_name(k));
     auto& sides = index.of[static_cast<std::size_t>(k)];
-    if (two_styles(k)) {
+    if (two_styles(k)) {  // contours and silhouettes: a layer per style, named as the look names it
       const auto [cool, warm] = stroke_line_styles(draw, k);
-      if (line_style_drawn(cool)) sides[0] = add(kind + " cool", kind + "-cool");
-      if (line_style_drawn(warm)) sides[1] = add(kind + " warm", kind + "-warm");
+      const std::string cool_name(line_kind_name(LineKind::contour_cool)),
+          warm_name(line_kind_name(LineKind::contour_warm));
+      if (line_style_drawn(cool)) sides[0] = add(cool_name, cool_name);
+      if (line_style_drawn(warm)) sides[1] = add(warm_name, warm_name);
       if (sides[0] == LayerIndex::kNone) sides[0] = sides[1];
       if (sides[1] == LayerIndex::kNone) sides[1] = sides[0];
     } else {

@@ -1,6 +1,6 @@
 // vector_drawing: the strokes of a view as a layered vector drawing, ready for SVG or PDF. One layer per
 // stroke kind (per warm and cool style where a kind has both), in the order the renderer draws them, each
-// named with its number first ("3 contour cool"), so that pen-plotter tools take them as pens in order;
+// named with its number first and the look's name for its style ("3 contour_cool"), so that pen-plotter tools take them as pens in order;
 // optionally the shading underneath (the picture embedded, or flat regions and tone bands as paths) and the
 // hidden parts in a dashed layer of their own.
 #pragma once
@@ -70,8 +70,8 @@ struct VectorPath {
 inline constexpr float kRegionEdgeWidth = 0.5f;
 
 struct VectorLayer {
-  std::string label;  ///< "1 valley", "4 contour warm", "6 hidden": its number first
-  std::string name;   ///< "valley", "contour-warm", "hidden": for ids
+  std::string label;  ///< "1 valley", "4 contour_warm", "6 hidden": its number first
+  std::string name;   ///< "valley", "contour_warm", "hidden": for ids
   bool dashed = false;
   std::vector<VectorPath> paths;  ///< in drawing (and plotting) order
   /// The part of the figure it draws ("" for a figure of one part): a figure of several parts has one set
@@ -145,7 +145,7 @@ struct PenTravel {
   double pen_down_px = 0.0;  ///< along paths (a closed one back to its start)
   std::size_t paths = 0, points = 0;
   struct Layer {
-    std::string label;  ///< the layer's label ("4 contour warm")
+    std::string label;  ///< the layer's label ("4 contour_warm")
     double pen_up_px = 0.0, pen_down_px = 0.0;
     std::size_t paths = 0, points = 0;
   };
