@@ -98,8 +98,7 @@ TEST(ChainEdges, EveryPolygonalSilhouetteEdgeOfEverySharedMeshIsInExactlyOneChai
         View::perspective(b.center() + glm::vec3(0.3f, 0.2f, 1.0f) * 3.0f * glm::length(b.max - b.min));
     const FeatureLines lines = extract_lines(t, view, LineParams{});
     std::vector<glm::uvec2> edges = lines[LineKind::contour_warm];
-    edges.insert(edges.end(), lines[LineKind::contour_cool].begin(),
-                 lines[LineKind::contour_cool].end());
+    edges.insert(edges.end(), lines[LineKind::contour_cool].begin(), lines[LineKind::contour_cool].end());
     std::vector<EdgeChain> chains;
     chain_edges(edges, t.positions, chains);
     std::vector<int> seen(edges.size(), 0);

@@ -126,8 +126,7 @@ void polygonal_strokes(const StrokeContext& c) {
   std::vector<Source> sources;
   if (c.wanted(StrokeKind::silhouette)) {
     Source s{StrokeKind::silhouette, lines[LineKind::contour_warm]};
-    s.edges.insert(s.edges.end(), lines[LineKind::contour_cool].begin(),
-                   lines[LineKind::contour_cool].end());
+    s.edges.insert(s.edges.end(), lines[LineKind::contour_cool].begin(), lines[LineKind::contour_cool].end());
     sources.push_back(std::move(s));
   }
   const std::pair<StrokeKind, LineKind> plain[] = {{StrokeKind::boundary, LineKind::boundary},

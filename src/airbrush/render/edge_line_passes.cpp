@@ -23,7 +23,7 @@ namespace {
 
 // Draw order: valleys first (cool), then ridges (warm), silhouettes (cool under warm), boundaries and
 // non-manifold edges.
-constexpr LineKind kDrawOrder[] = {LineKind::valley,          LineKind::ridge,    LineKind::contour_cool,
+constexpr LineKind kDrawOrder[] = {LineKind::valley,       LineKind::ridge,    LineKind::contour_cool,
                                    LineKind::contour_warm, LineKind::boundary, LineKind::nonmanifold};
 
 constexpr float kStencilOffsetFactor = 2.0f, kStencilOffsetUnits = 8.0f;

@@ -1,8 +1,8 @@
 // vector_drawing: the strokes of a view as a layered vector drawing, ready for SVG or PDF. One layer per
 // stroke kind (per warm and cool style where a kind has both), in the order the renderer draws them, each
-// named with its number first and the look's name for its style ("3 contour_cool"), so that pen-plotter tools take them as pens in order;
-// optionally the shading underneath (the picture embedded, or flat regions and tone bands as paths) and the
-// hidden parts in a dashed layer of their own.
+// named with its number first and the look's name for its style ("3 contour_cool"), so that pen-plotter tools
+// take them as pens in order; optionally the shading underneath (the picture embedded, or flat regions and
+// tone bands as paths) and the hidden parts in a dashed layer of their own.
 #pragma once
 
 #include <cstdint>
