@@ -102,13 +102,7 @@ TEST(VectorExport, SvgLayersParseAndTheBrowserShowsTheRender) {
 
   if (!have("chromium")) GTEST_SKIP() << "chromium is not installed";
   const fs::path shot = dir / "chromium.png";
-  const std::string chromium =
-      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars "
-      "--user-data-dir=" +
-      q(dir / "chromium-profile") + " --window-size=300,360 --screenshot=" + q(shot) + " 'file://" +
-      (dir / "head.svg").string() + "'";
-  ASSERT_TRUE(run(chromium)) << chromium;
+  ASSERT_TRUE(test::chromium_screenshot(dir / "head.svg", shot, 300, 360));
   const Image browser = read_image(shot.string()), png = read_image((dir / "head.png").string());
   ASSERT_EQ(browser.width, 300);
   ASSERT_EQ(browser.height, 360);

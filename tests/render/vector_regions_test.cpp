@@ -133,6 +133,15 @@ TEST(VectorRegions, SoftenedTonesReproduceTheRenderOnThreeMeshes) {
       EXPECT_EQ(j["layers"][l]["paths"].size(), 0u) << "no lines: the tones alone";
     EXPECT_EQ(j["layers"][0]["filter"], "url(#soften)");
     EXPECT_EQ(j["images"], 0);
+    if (std::string(name) == "leeperrysmith_head.glb" && have("chromium")) {  // and in a browser
+      const fs::path shot = dir / "chromium.png";
+      ASSERT_TRUE(test::chromium_screenshot(svg, shot, raster.width, raster.height));
+      const Image browser = read_image(shot.string());
+      ASSERT_EQ(browser.width, raster.width);
+      const double in_browser = mean_error_inside(raster, browser);
+      EXPECT_LE(in_browser, 6.0) << "Chromium shows the softened tones as the render (over white)";
+      std::cout << "[ tones ] in Chromium: mean error " << in_browser << "/255\n";
+    }
     std::cout << "[ tones ] " << name << ": mean error " << error << "/255, "
               << j["layers"][0]["paths"].size() << " paths, " << fs::file_size(svg) / 1024 << " KB against "
               << fs::file_size(embedded) / 1024 << " KB with the picture embedded\n";
@@ -142,14 +151,15 @@ TEST(VectorRegions, SoftenedTonesReproduceTheRenderOnThreeMeshes) {
 TEST(VectorRegions, APdfOfTonesShowsTheRender) {
   if (!have("pdftoppm")) GTEST_SKIP() << "poppler-utils is not installed";
   const fs::path dir = test::output_dir("vector_tones_pdf");
-  const std::string view = "builtin:head --size 240x300 --background transparent --no-lines";
+  const std::string view = "builtin:head --size 240x300 --no-lines";  // over the look's background
   render(view + " -o " + q(dir / "head.png"));
   render(view + " --vector-shading tones -o " + q(dir / "head.pdf"));
   ASSERT_TRUE(run("pdftoppm -png -r 72 -singlefile " + q(dir / "head.pdf") + " " + q(dir / "page")));
   const Image page = read_image((dir / "page.png").string()), png = read_image((dir / "head.png").string());
   ASSERT_EQ(page.width, png.width);
-  // poppler paints the page white: compare inside the figure, where the bands cover it.
+  // The PNG is opaque: the whole page is compared, the look's background (a rectangle) with it.
   EXPECT_LE(mean_error_inside(png, page), 6.0) << "tones:8, unsoftened, in 1/255 of sRGB";
+  EXPECT_LE(glm::length(glm::vec3(page.pixels[0]) - glm::vec3(png.pixels[0])), 0.01f) << "the background";
 }
 
 }  // namespace

@@ -45,6 +45,19 @@ inline nlohmann::json svg_layers(const fs::path& svg) {
   return out ? nlohmann::json::parse(*out) : nlohmann::json();
 }
 
+// A screenshot by headless Chromium of `page` (a file) in a window of w x h, into `shot`: whether it worked.
+inline bool chromium_screenshot(const fs::path& page, const fs::path& shot, int w, int h) {
+  const std::string chromium =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars "
+      "--user-data-dir=" +
+      q(shot.parent_path() / "chromium-profile") + " --window-size=" + std::to_string(w) + "," +
+      std::to_string(h) + " --screenshot=" + q(shot) + " 'file://" + fs::absolute(page).string() + "'";
+  const bool ok = run(chromium).has_value();
+  EXPECT_TRUE(ok) << chromium;
+  return ok;
+}
+
 inline void render(const std::string& args) {
   const CliResult r = run_cli("render " + args, 300);
   ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;

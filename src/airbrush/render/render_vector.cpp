@@ -19,7 +19,14 @@ VectorDrawing render_vector_drawing(Renderer& renderer, FrameSettings frame, con
       make_vector_drawing(renderer.view_strokes(), renderer.styles(), renderer.style_of_part(), names,
                           depth_reference, cam.width, cam.height, options, &picture);
   if (regions) {
-    std::vector<std::uint32_t> labels = figure_regions(picture, renderer.part_ids(), renderer.view_strokes());
+    const std::vector<std::uint32_t> parts = renderer.part_ids();
+    // A look's background is in the picture wherever no part is: the drawing gets it as a rectangle.
+    for (std::size_t i = 0; i < parts.size() && i < picture.pixels.size(); ++i)
+      if (parts[i] == 0) {
+        if (picture.pixels[i].w >= 1.0f) drawing.background = glm::vec3(picture.pixels[i]);
+        break;
+      }
+    std::vector<std::uint32_t> labels = figure_regions(picture, parts, renderer.view_strokes());
     if (options.shading == VectorShading::tones) labels = tone_bands(picture, labels, options.tone_levels);
     drawing.regions = shading_region_layer(picture, labels, vector_shading_name(options.shading));
     drawing.regions->soften = options.soften_pixels;

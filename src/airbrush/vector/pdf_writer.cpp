@@ -135,6 +135,11 @@ std::string pdf_bytes(const VectorDrawing& d, const std::string& where) {
     }
     cairo_set_line_cap(cr.get(), CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr.get(), CAIRO_LINE_JOIN_ROUND);
+    if (d.background) {
+      const glm::vec3 c = linear_to_srgb(glm::clamp(*d.background, 0.0f, 1.0f));
+      cairo_set_source_rgb(cr.get(), c.x, c.y, c.z);
+      cairo_paint(cr.get());
+    }
     if (d.regions) {
       cairo_save(cr.get());
       if (d.regions->clip) {

@@ -167,6 +167,9 @@ std::string svg_text(const VectorDrawing& d) {
     append_base64(out, encode_png_srgb(*d.shading, "the embedded shading"));
     out += "\"/>\n</g>\n";
   }
+  if (d.background)
+    out += "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h + "\" fill=\"" +
+           to_hex_color(*d.background) + "\"/>\n";
   if (d.regions) append_regions(out, *d.regions, w, h);
   std::size_t part_number = 0;
   for (std::size_t l = 0; l < d.layers.size(); ++l) {

@@ -90,6 +90,8 @@ struct VectorDrawing {
   std::optional<Image> shading;  ///< the picture under the lines (linear, straight alpha), if embedded
   /// The shading as filled paths (fills or tones), under the strokes, if asked for.
   std::optional<VectorLayer> regions;
+  /// With regions: the picture's opaque background (linear RGB), a rectangle under everything, if it has one.
+  std::optional<glm::vec3> background;
   std::vector<VectorLayer> layers;
 };
 
