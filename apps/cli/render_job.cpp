@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "airbrush/core/background_writer.h"
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
@@ -144,11 +145,22 @@ FrameTiming RenderSession::time(const RenderJob& job, int frames) {
   return timing;
 }
 
+Image RenderSession::spare_frame() {
+  std::lock_guard lock(spare_mutex_);
+  if (spare_.empty()) return {};
+  Image frame = std::move(spare_.back());
+  spare_.pop_back();
+  return frame;
+}
+
 RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
   Result result;
   const std::vector<std::string> files = job.outputs();
   load_look(job);  // first: a bad look is reported before a large mesh is loaded
   use_mesh(job);
+  // Each picture is encoded and written while the next renders: one waiting at most, so that at most three
+  // frames are alive (rendering, waiting, being written). Files are still written atomically, in order.
+  BackgroundWriter writer(1);
   for (int i = job.frames.first; i <= job.frames.last; ++i) {
     const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
     if (job.vector_output) {
@@ -156,8 +168,14 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
       result.pen = pen_travel(drawing);
       if (!file.empty()) write_vector_file(drawing, file);
     } else {
-      portrait_.render_into(mesh_, look_, job.request(i), frame_);
-      if (!file.empty()) write_image(frame_, file);
+      Image frame = spare_frame();
+      portrait_.render_into(mesh_, look_, job.request(i), frame);
+      if (!file.empty())
+        writer.push([this, file, frame = std::move(frame)]() mutable {
+          write_image(frame, file);
+          std::lock_guard lock(spare_mutex_);
+          spare_.push_back(std::move(frame));
+        });
     }
     if (result.frames == 0 && warned_for_ != mesh_key_ + "\n" + look_path_) {
       warn_unmatched_rules(look_path_, look_, portrait_.unmatched_rules(), mesh_->name());
@@ -168,6 +186,7 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     result.segments = portrait_.stats().segments_drawn;
     if (on_frame) on_frame();
   }
+  writer.finish();
   result.triangles = portrait_.shown_mesh() ? portrait_.shown_mesh()->topology().face_count() : 0;
   return result;
 }

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,8 +80,11 @@ class RenderSession {
   bool look_loaded_ = false;
   std::string look_path_;
   Look look_;
-  Image frame_;             ///< the last frame, its memory reused
-  std::string warned_for_;  ///< the mesh and look the look's unmatched part rules were last reported for
+  Image spare_frame();  ///< a frame whose file is written, its memory reused, or an empty one
+  Image frame_;         ///< the last timed frame, its memory reused
+  std::mutex spare_mutex_;
+  std::vector<Image> spare_;  ///< frames written (by run's writer thread), for the next ones
+  std::string warned_for_;    ///< the mesh and look the look's unmatched part rules were last reported for
   int meshes_loaded_ = 0, looks_loaded_ = 0;
 };
 
