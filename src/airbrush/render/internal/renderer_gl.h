@@ -22,7 +22,8 @@ struct RendererGl {
   GlBuffer layer_of_part;  ///< per part, its map's layer (a buffer texture of R32UI)
   GlTexture layer_of_part_texture;
   GlFramebuffer msaa_fbo, resolve_fbo;
-  GlRenderbuffer msaa_color, msaa_depth;
+  GlTexture msaa_color;  ///< multisampled: the shade pass reads its samples itself (no resolve pass)
+  GlRenderbuffer msaa_depth;
   GlTexture resolve_color;
   GlFramebuffer depth_fbo;  ///< the surface's depth, resolved, for hidden-line removal
   GlTexture depth_texture;

@@ -1,11 +1,12 @@
 #version 330 core
-// Lit-sphere lookup, once per pixel, from the resolved normals of the surface pass (their mean over the
-// pixel's covered samples, alpha the coverage). Perspective-correct: the normal is expressed in a frame built
+// Lit-sphere lookup, once per pixel, from the normals of the surface pass (their mean over the pixel's
+// samples, read here from the multisampled target: alpha the coverage). Perspective-correct: the normal is expressed in a frame built
 // around the view ray through this pixel (as Blender's workbench and three.js do), so the silhouette of any
 // object, anywhere in a wide field of view, samples the rim of the map. Writes premultiplied color over the
 // background. A figure whose parts have maps of their own looks up each pixel's part (one of its samples')
 // in the part buffer, and that part's map among the layers.
-uniform sampler2D u_normals;
+uniform sampler2DMS u_normals;
+uniform int u_samples;
 uniform sampler2DArray u_maps;
 const int kMaxMaps = 32;
 uniform int u_parameterizations[kMaxMaps];  // per layer: 0 orthographic, 1 equal-angle, 2 equal-area
@@ -33,7 +34,9 @@ vec2 to_uv(vec3 n, int parameterization) {
 }
 
 void main() {
-  vec4 g = texelFetch(u_normals, ivec2(gl_FragCoord.xy), 0);
+  vec4 g = vec4(0.0);
+  for (int s = 0; s < u_samples; ++s) g += texelFetch(u_normals, ivec2(gl_FragCoord.xy), s);
+  g /= float(u_samples);
   if (g.a <= 0.0) {
     frag_color = u_background;
     return;
