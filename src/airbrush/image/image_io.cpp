@@ -4,6 +4,7 @@
 #include <ImfHeader.h>
 #include <ImfRgbaFile.h>
 #include <png.h>
+#include <zlib.h>
 #include <stb_image.h>
 #include <csetjmp>
 
@@ -69,7 +70,9 @@ Image read_exr(const std::string& path, long long max_pixels) {
 
 // PNG encoding through libpng rather than stb_image_write: stb filters every row five ways and uses its own
 // deflate, which takes 0.2 s for a 1024x1280 portrait; libpng with the Sub filter and zlib level 3 takes a
-// fraction of that, for a file of about the same size.
+// fraction of that, for a file of about the same size. zlib's run-length strategy (matches at distance one
+// only) on top: deflate of a 1024x1280 head 27 -> 16 ms for a file about 9% larger, which is what lets a
+// turntable's encoding hide behind the next frame's rendering on two cores.
 std::string encode_png(const std::vector<png_byte>& rgba, int width, int height, const std::string& path) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -95,6 +98,7 @@ std::string encode_png(const std::vector<png_byte>& rgba, int width, int height,
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_set_filter(png, 0, PNG_FILTER_SUB);
   png_set_compression_level(png, 3);
+  png_set_compression_strategy(png, Z_RLE);
   png_set_rows(png, info, rows.data());
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
   png_destroy_write_struct(&png, &info);
