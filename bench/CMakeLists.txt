@@ -12,7 +12,7 @@ file(GLOB AIRBRUSH_RENDER_BENCH CONFIGURE_DEPENDS render_*.cpp)
 foreach(src ${AIRBRUSH_RENDER_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
-  target_link_libraries(bench_${name} PRIVATE airbrush_render benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE airbrush_render airbrush_video benchmark::benchmark)
   target_compile_definitions(bench_${name} PRIVATE AIRBRUSH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
     AIRBRUSH_CLI="$<TARGET_FILE:airbrush>")
 endforeach()

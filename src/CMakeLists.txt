@@ -78,6 +78,13 @@ airbrush_check_uses(vector core geometry lines image shading look)
 add_library(airbrush_vector STATIC ${AIRBRUSH_VECTOR_SOURCES})
 target_link_libraries(airbrush_vector PUBLIC airbrush::look PRIVATE PkgConfig::CAIRO)
 
+# airbrush_video: frames as one video (libavcodec, libavformat, libswscale: Debian's FFmpeg). No OpenGL.
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+file(GLOB AIRBRUSH_VIDEO_SOURCES CONFIGURE_DEPENDS airbrush/video/*.cpp)
+airbrush_check_uses(video core image)
+add_library(airbrush_video STATIC ${AIRBRUSH_VIDEO_SOURCES})
+target_link_libraries(airbrush_video PUBLIC airbrush::image PRIVATE PkgConfig::LIBAV)
+
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
 # Shaders are .glsl files here, embedded into generated headers at build time.
 file(GLOB AIRBRUSH_RENDER_SOURCES CONFIGURE_DEPENDS airbrush/render/*.cpp)

@@ -13,7 +13,7 @@ file(GLOB AIRBRUSH_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
 list(TRANSFORM AIRBRUSH_CLI_OPTION_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(REMOVE_ITEM AIRBRUSH_CLI_SOURCES ${AIRBRUSH_CLI_OPTION_SOURCES})
 add_executable(airbrush ${AIRBRUSH_CLI_SOURCES})
-target_link_libraries(airbrush PRIVATE airbrush_cli_options airbrush_render airbrush_vector)
+target_link_libraries(airbrush PRIVATE airbrush_cli_options airbrush_render airbrush_vector airbrush_video)
 airbrush_precompile_headers(airbrush <CLI/CLI.hpp> <nlohmann/json.hpp> <string> <vector>)
 target_compile_definitions(airbrush PRIVATE AIRBRUSH_VERSION="${PROJECT_VERSION}")  # --version
 install(TARGETS airbrush RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -58,11 +58,13 @@ void run_render(const RenderOptions& o) {
     Progress progress("turntable", job.frames.count());
     session.run(job, [&] { progress.step(); });
     std::cerr << "airbrush: wrote ";
-    if (files.size() == 1)
-      std::cerr << "frame " << files.front();
+    if (job.video_output)
+      std::cerr << files.front() << " (" << job.frames.count() << " frames at " << job.video.fps << " fps, ";
+    else if (files.size() == 1)
+      std::cerr << "frame " << files.front() << " (";
     else
-      std::cerr << files.size() << " frames " << files.front() << " .. " << files.back();
-    std::cerr << " (" << static_cast<int>(ms_since(start)) << " ms)\n";
+      std::cerr << files.size() << " frames " << files.front() << " .. " << files.back() << " (";
+    std::cerr << static_cast<int>(ms_since(start)) << " ms)\n";
     return;
   }
   const RenderSession::Result r = session.run(job);

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "airbrush/core/atomic_file.h"
 #include "airbrush/core/background_writer.h"
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
@@ -31,7 +32,7 @@ std::string frame_path(const std::string& out, int i) {
 std::vector<std::string> RenderJob::outputs() const {
   std::vector<std::string> files;
   if (options.out.empty() || options.out == "-") return files;
-  if (options.turntable == 0) return {options.out};
+  if (options.turntable == 0 || video_output) return {options.out};
   for (int i = frames.first; i <= frames.last; ++i) files.push_back(frame_path(options.out, i));
   return files;
 }
@@ -60,6 +61,22 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
   check_vector_file_options(job.vector, o.out);
 }
 
+// --fps and --video-crf: checked against the format and the size, and an error for any other output.
+void check_video_options(const RenderOptions& o, RenderJob& job) {
+  if (!job.video_output) {
+    for (const auto& [key, set] : {std::pair{"fps", o.fps >= 0}, std::pair{"video_crf", o.video_crf >= 0}})
+      if (set) throw Error::in_field(key, "is for video output (.mp4, .webm, .gif; it would change nothing)");
+    return;
+  }
+  if (o.stats || o.repeat > 0)
+    throw Error::in_field("stats",
+                          "times frames to an image or a drawing, not to a video (use -o - or a PNG)");
+  if (o.bare) throw Error::in_field("bare", "is for timing PNG renders, not for videos");
+  if (o.fps >= 0) job.video.fps = o.fps;
+  if (o.video_crf >= 0) job.video.crf = o.video_crf;
+  check_video_output(o.out, job.view.width, job.view.height, job.video);
+}
+
 }  // namespace
 
 RenderJob check_render_job(const RenderOptions& o) {
@@ -83,10 +100,13 @@ RenderJob check_render_job(const RenderOptions& o) {
   } else {
     const std::string ext = lower_extension(o.out);
     job.vector_output = is_vector_path(o.out);
-    if (ext != ".png" && ext != ".exr" && !job.vector_output)
-      throw Error(o.out, "unsupported output format '" + ext + "' (use .png, .exr, .svg or .pdf)");
+    job.video_output = is_video_path(o.out);
+    if (ext != ".png" && ext != ".exr" && !job.vector_output && !job.video_output)
+      throw Error(
+          o.out, "unsupported output format '" + ext + "' (use .png, .exr, .svg, .pdf, .mp4, .webm or .gif)");
   }
   check_vector_options(o, job);
+  check_video_options(o, job);
   if (job.vector_output && job.method != LineMethod::strokes)
     throw Error::in_field("line_method", std::string("an SVG or PDF drawing is made of strokes; '") +
                                              line_method_name(job.method) +
@@ -153,30 +173,10 @@ Image RenderSession::spare_frame() {
   return frame;
 }
 
-RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
-  Result result;
-  const std::vector<std::string> files = job.outputs();
-  load_look(job);  // first: a bad look is reported before a large mesh is loaded
-  use_mesh(job);
-  // Each picture is encoded and written while the next renders: one waiting at most, so that at most three
-  // frames are alive (rendering, waiting, being written). Files are still written atomically, in order.
-  BackgroundWriter writer(1);
+void RenderSession::each_frame(const RenderJob& job, Result& result, const std::function<void()>& on_frame,
+                               const std::function<void(int)>& draw) {
   for (int i = job.frames.first; i <= job.frames.last; ++i) {
-    const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
-    if (job.vector_output) {
-      const VectorDrawing drawing = portrait_.render_vector(mesh_, look_, job.request(i), job.vector);
-      result.pen = pen_travel(drawing);
-      if (!file.empty()) write_vector_file(drawing, file);
-    } else {
-      Image frame = spare_frame();
-      portrait_.render_into(mesh_, look_, job.request(i), frame);
-      if (!file.empty())
-        writer.push([this, file, frame = std::move(frame)]() mutable {
-          write_image(frame, file);
-          std::lock_guard lock(spare_mutex_);
-          spare_.push_back(std::move(frame));
-        });
-    }
+    draw(i);
     if (result.frames == 0 && warned_for_ != mesh_key_ + "\n" + look_path_) {
       warn_unmatched_rules(look_path_, look_, portrait_.unmatched_rules(), mesh_->name());
       warned_for_ = mesh_key_ + "\n" + look_path_;
@@ -186,7 +186,47 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     result.segments = portrait_.stats().segments_drawn;
     if (on_frame) on_frame();
   }
-  writer.finish();
+}
+
+RenderSession::Result RenderSession::run(const RenderJob& job, const std::function<void()>& on_frame) {
+  Result result;
+  const std::vector<std::string> files = job.outputs();
+  load_look(job);  // first: a bad look is reported before a large mesh is loaded
+  use_mesh(job);
+  if (job.video_output) {
+    // One file for all the frames, in place of the old one only once the last frame is in it.
+    replace_file_atomically(files.front(), [&](const std::string& temp) {
+      VideoWriter video(temp, files.front(), job.view.width, job.view.height, job.video);
+      each_frame(job, result, on_frame, [&](int i) {
+        portrait_.render_into(mesh_, look_, job.request(i), frame_);
+        video.add(frame_);
+      });
+      video.finish();
+    });
+  } else {
+    // Each picture is encoded and written while the next renders: one waiting at most, so that at most
+    // three frames are alive (rendering, waiting, being written). Files are still written atomically, in
+    // order.
+    BackgroundWriter writer(1);
+    each_frame(job, result, on_frame, [&](int i) {
+      const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
+      if (job.vector_output) {
+        const VectorDrawing drawing = portrait_.render_vector(mesh_, look_, job.request(i), job.vector);
+        result.pen = pen_travel(drawing);
+        if (!file.empty()) write_vector_file(drawing, file);
+        return;
+      }
+      Image frame = spare_frame();
+      portrait_.render_into(mesh_, look_, job.request(i), frame);
+      if (!file.empty())
+        writer.push([this, file, frame = std::move(frame)]() mutable {
+          write_image(frame, file);
+          std::lock_guard lock(spare_mutex_);
+          spare_.push_back(std::move(frame));
+        });
+    });
+    writer.finish();
+  }
   result.triangles = portrait_.shown_mesh() ? portrait_.shown_mesh()->topology().face_count() : 0;
   return result;
 }

@@ -19,6 +19,7 @@
 #include "airbrush/render/portrait.h"
 #include "airbrush/render/render_vector.h"
 #include "airbrush/render/renderer.h"
+#include "airbrush/video/video_file.h"
 #include "cli_parse.h"
 #include "render_options.h"
 
@@ -36,10 +37,12 @@ struct RenderJob {
   FrameRange frames;
   bool vector_output = false;  ///< -o names an .svg or .pdf
   VectorOptions vector;
+  bool video_output = false;  ///< -o names an .mp4, .webm or .gif: all the frames in one file
+  VideoSettings video;
 
   /// Frame `index` of the job as a portrait request.
   PortraitRequest request(int index) const;
-  /// The files the job writes, frame by frame (none for `-o -`).
+  /// The files the job writes, frame by frame (none for `-o -`; one for a video).
   std::vector<std::string> outputs() const;
 };
 
@@ -80,6 +83,9 @@ class RenderSession {
   bool look_loaded_ = false;
   std::string look_path_;
   Look look_;
+  /// Draws the job's frames in turn by `draw(index)`, counting them into `result`, `on_frame` after each.
+  void each_frame(const RenderJob& job, Result& result, const std::function<void()>& on_frame,
+                  const std::function<void(int)>& draw);
   Image spare_frame();  ///< a frame whose file is written, its memory reused, or an empty one
   Image frame_;         ///< the last timed frame, its memory reused
   std::mutex spare_mutex_;

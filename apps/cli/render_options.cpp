@@ -28,8 +28,8 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag("--bare", o.bare,
                "The floor: the same geometry, one constant color, depth test, nothing else");
   add_defaulted(cmd, "-o,--output", o.out,
-                "Output: an image (.png sRGB, .exr linear) or a drawing (.svg with a layer per line kind, "
-                ".pdf)");
+                "Output: an image (.png sRGB, .exr linear), a drawing (.svg with a layer per line kind, "
+                ".pdf) or, for a turntable, a video (.mp4 H.264, .webm VP9, .gif)");
   cmd.add_option("--vector-shading", o.vector_shading,
                  "SVG/PDF: embed (the shaded picture under the lines, as a PNG; the default), none (lines "
                  "alone), fills (the figure as closed regions split by its contours and parts, each of its "
@@ -44,6 +44,12 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "SVG/PDF with --vector-strokes centerline: join strokes whose ends are this close, pixels "
                  "(default: 1.5)")
       ->check(CLI::Range(0.0f, 100.0f));
+  cmd.add_option("--fps", o.fps, "Video (.mp4, .webm, .gif): frames per second (default 24)")
+      ->check(CLI::Range(1, 240));
+  cmd.add_option("--video-crf", o.video_crf,
+                 "Video: constant rate factor as ffmpeg's -crf, lower is better and larger (H.264 0-51, "
+                 "default 20; VP9 0-63, default 31)")
+      ->check(CLI::Range(0, 63));
   cmd.add_option("--vector-soften", o.vector_soften,
                  "SVG with --vector-shading tones: blur the tone bands by this many pixels (a filter that "
                  "stays editable), so that they read as airbrush")

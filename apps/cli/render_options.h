@@ -23,6 +23,7 @@ struct RenderOptions {
   std::string vector_shading, vector_strokes;
   bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
   float vector_merge = -1.0f, vector_soften = -1.0f;
+  int fps = -1, video_crf = -1;  ///< video output; unset (negative) until given
   int turntable = 0, repeat = 0;
 };
 
