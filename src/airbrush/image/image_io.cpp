@@ -4,8 +4,8 @@
 #include <ImfHeader.h>
 #include <ImfRgbaFile.h>
 #include <png.h>
-#include <zlib.h>
 #include <stb_image.h>
+#include <zlib.h>
 #include <csetjmp>
 
 #include <algorithm>
