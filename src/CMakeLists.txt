@@ -79,11 +79,14 @@ add_library(airbrush_vector STATIC ${AIRBRUSH_VECTOR_SOURCES})
 target_link_libraries(airbrush_vector PUBLIC airbrush::look PRIVATE PkgConfig::CAIRO)
 
 # airbrush_video: frames as one video (libavcodec, libavformat, libswscale: Debian's FFmpeg). No OpenGL.
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# The libraries are opened when a video is first written (video/internal/libav.h says why): their headers
+# only at build time, and libdl.
+pkg_check_modules(LIBAV REQUIRED libavcodec libavformat libavutil libswscale)
 file(GLOB AIRBRUSH_VIDEO_SOURCES CONFIGURE_DEPENDS airbrush/video/*.cpp)
 airbrush_check_uses(video core image)
 add_library(airbrush_video STATIC ${AIRBRUSH_VIDEO_SOURCES})
-target_link_libraries(airbrush_video PUBLIC airbrush::image PRIVATE PkgConfig::LIBAV)
+target_include_directories(airbrush_video PRIVATE ${LIBAV_INCLUDE_DIRS})
+target_link_libraries(airbrush_video PUBLIC airbrush::image PRIVATE ${CMAKE_DL_LIBS})
 
 # airbrush_render: the OpenGL renderer (EGL headless or a window's context).
 # Shaders are .glsl files here, embedded into generated headers at build time.

@@ -10,6 +10,20 @@
 
 namespace airbrush::test {
 
+/// Whether this build runs under AddressSanitizer (scripts/build --asan), where a test that only measures
+/// quality on large meshes, with no code path of its own, may skip (the Release suite runs it).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kUnderSanitizers = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kUnderSanitizers = true;
+#else
+inline constexpr bool kUnderSanitizers = false;
+#endif
+#else
+inline constexpr bool kUnderSanitizers = false;
+#endif
+
 /// ../shared/data beside the project root, or an empty path when it is absent.
 std::filesystem::path shared_data();
 /// Every mesh file under ../shared/data/meshes, sorted (none when it is absent).

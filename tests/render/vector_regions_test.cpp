@@ -109,6 +109,10 @@ double mean_error_inside(const Image& a, const Image& b) {
 
 TEST(VectorRegions, SoftenedTonesReproduceTheRenderOnThreeMeshes) {
   AIRBRUSH_REQUIRE_SHARED_DATA();
+  if (test::kUnderSanitizers)
+    GTEST_SKIP()
+        << "a quality measure on three large meshes: the Release suite runs it (the tones' code runs "
+           "under the sanitizers in APdfOfTonesShowsTheRender and the vector tests)";
   if (!have("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
   const fs::path dir = test::output_dir("vector_tones");
   for (const char* name :

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using test::have, test::q, test::render, test::run;
 
 constexpr int kFrames = 12;
-const std::string kView = "builtin:head --size 128x160 --turntable 12";
+const std::string kView = "builtin:head:32 --size 128x160 --turntable 12";  // a light head: five turntables
 
 // The mean absolute difference of two pictures in sRGB, 0..255 a channel.
 double mean_error(const Image& a, const Image& b) {

@@ -1,12 +1,5 @@
 #include "airbrush/video/video_file.h"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
-}
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,6 +8,7 @@ extern "C" {
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
 #include "airbrush/image/color.h"
+#include "airbrush/video/internal/libav.h"
 
 namespace airbrush {
 namespace {
@@ -44,7 +38,7 @@ const VideoFormat* format_of(const std::string& path) {
 
 std::string av_error(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
+  detail::libav().av_strerror(code, text, sizeof text);
   return text;
 }
 
@@ -53,7 +47,7 @@ const VideoFormat& checked_format(const std::string& path, int width, int height
                                   const VideoSettings& settings) {
   const VideoFormat* f = format_of(path);
   if (!f) throw Error(path, "not a video file airbrush writes (.mp4, .webm or .gif)");
-  if (!avcodec_find_encoder_by_name(f->encoder))
+  if (!detail::libav().avcodec_find_encoder_by_name(f->encoder))
     throw Error(path, std::string("this build's libavcodec has no ") + f->codec + " encoder (" + f->encoder +
                           "); write another of .mp4, .webm, .gif, or PNG frames");
   if (settings.fps < 1 || settings.fps > 240) throw Error::in_field("fps", "must be from 1 to 240");
@@ -92,12 +86,12 @@ struct VideoWriter::State {
   bool finished = false;
 
   ~State() {
-    if (container && container->pb) avio_closep(&container->pb);
-    avformat_free_context(container);
-    avcodec_free_context(&encoder);
-    sws_freeContext(convert);
-    av_frame_free(&frame);
-    av_packet_free(&packet);
+    if (container && container->pb) detail::libav().avio_closep(&container->pb);
+    detail::libav().avformat_free_context(container);
+    detail::libav().avcodec_free_context(&encoder);
+    detail::libav().sws_freeContext(convert);
+    detail::libav().av_frame_free(&frame);
+    detail::libav().av_packet_free(&packet);
   }
 
   void check(int code, const char* doing) const {
@@ -106,24 +100,25 @@ struct VideoWriter::State {
 
   // Sends `f` (nullptr: the end) to the encoder and writes every packet it gives back.
   void send(const AVFrame* f) {
-    check(avcodec_send_frame(encoder, f), "encode a frame");
+    check(detail::libav().avcodec_send_frame(encoder, f), "encode a frame");
     for (;;) {
-      const int got = avcodec_receive_packet(encoder, packet);
+      const int got = detail::libav().avcodec_receive_packet(encoder, packet);
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
       check(got, "encode a frame");
-      av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
+      detail::libav().av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(container, packet), "write the video");
+      check(detail::libav().av_interleaved_write_frame(container, packet), "write the video");
     }
   }
 
   void open(const VideoFormat& f, const VideoSettings& settings) {
-    check(avformat_alloc_output_context2(&container, nullptr, f.muxer, path.c_str()), "start the video");
-    const AVCodec* codec = avcodec_find_encoder_by_name(f.encoder);
-    stream = avformat_new_stream(container, nullptr);
-    encoder = avcodec_alloc_context3(codec);
-    frame = av_frame_alloc();
-    packet = av_packet_alloc();
+    check(detail::libav().avformat_alloc_output_context2(&container, nullptr, f.muxer, path.c_str()),
+          "start the video");
+    const AVCodec* codec = detail::libav().avcodec_find_encoder_by_name(f.encoder);
+    stream = detail::libav().avformat_new_stream(container, nullptr);
+    encoder = detail::libav().avcodec_alloc_context3(codec);
+    frame = detail::libav().av_frame_alloc();
+    packet = detail::libav().av_packet_alloc();
     if (!stream || !encoder || !frame || !packet)
       throw Error(path, "out of memory starting the video", Error::Kind::internal);
     encoder->width = width, encoder->height = height;
@@ -139,30 +134,32 @@ struct VideoWriter::State {
     if (container->oformat->flags & AVFMT_GLOBALHEADER) encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     AVDictionary* options = nullptr;
     const int crf = settings.crf >= 0 ? settings.crf : f.default_crf;
-    if (crf >= 0) av_dict_set_int(&options, "crf", crf, 0);
+    if (crf >= 0) detail::libav().av_dict_set_int(&options, "crf", crf, 0);
     // Speed first: a turntable is encoded while it renders, on the CPU.
-    if (f.encoder == std::string("libx264")) av_dict_set(&options, "preset", "veryfast", 0);
+    if (f.encoder == std::string("libx264")) detail::libav().av_dict_set(&options, "preset", "veryfast", 0);
     if (f.encoder == std::string("libvpx-vp9")) {
-      av_dict_set(&options, "b", "0", 0);  // constant quality
-      av_dict_set(&options, "deadline", "realtime", 0);
-      av_dict_set(&options, "cpu-used", "8", 0);
-      av_dict_set(&options, "row-mt", "1", 0);
+      detail::libav().av_dict_set(&options, "b", "0", 0);  // constant quality
+      detail::libav().av_dict_set(&options, "deadline", "realtime", 0);
+      detail::libav().av_dict_set(&options, "cpu-used", "8", 0);
+      detail::libav().av_dict_set(&options, "row-mt", "1", 0);
     }
-    const int opened = avcodec_open2(encoder, codec, &options);
-    av_dict_free(&options);
+    const int opened = detail::libav().avcodec_open2(encoder, codec, &options);
+    detail::libav().av_dict_free(&options);
     check(opened, "start the encoder");
-    check(avcodec_parameters_from_context(stream->codecpar, encoder), "start the video");
+    check(detail::libav().avcodec_parameters_from_context(stream->codecpar, encoder), "start the video");
     stream->time_base = encoder->time_base;
-    check(avio_open(&container->pb, path.c_str(), AVIO_FLAG_WRITE), "write the file");
-    check(avformat_write_header(container, nullptr), "write the video's header");
-    convert = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, f.pixels,
-                             SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr);
+    check(detail::libav().avio_open(&container->pb, path.c_str(), AVIO_FLAG_WRITE), "write the file");
+    check(detail::libav().avformat_write_header(container, nullptr), "write the video's header");
+    convert = detail::libav().sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, f.pixels,
+                                             SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
+                                             nullptr, nullptr);
     if (!convert) throw Error(path, "cannot convert the frames for the encoder", Error::Kind::internal);
     if (f.pixels == AV_PIX_FMT_YUV420P)  // full-range sRGB in, BT.709 limited range out
-      sws_setColorspaceDetails(convert, sws_getCoefficients(SWS_CS_ITU709), 1,
-                               sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
+      detail::libav().sws_setColorspaceDetails(convert, detail::libav().sws_getCoefficients(SWS_CS_ITU709), 1,
+                                               detail::libav().sws_getCoefficients(SWS_CS_ITU709), 0, 0,
+                                               1 << 16, 1 << 16);
     frame->format = f.pixels, frame->width = width, frame->height = height;
-    check(av_frame_get_buffer(frame, 0), "make a frame");
+    check(detail::libav().av_frame_get_buffer(frame, 0), "make a frame");
     rgba.resize(std::size_t(width) * height * 4);
   }
 };
@@ -170,7 +167,8 @@ struct VideoWriter::State {
 VideoWriter::VideoWriter(const std::string& path, const std::string& format_path, int width, int height,
                          const VideoSettings& settings)
     : state_(std::make_unique<State>()) {
-  av_log_set_level(AV_LOG_QUIET);  // the encoders' banners and statistics; failures come back as Errors
+  detail::libav().av_log_set_level(
+      AV_LOG_QUIET);  // the encoders' banners and statistics; failures come back as Errors
   const VideoFormat& f = checked_format(format_path, width, height, settings);
   state_->path = path, state_->width = width, state_->height = height;
   state_->open(f, settings);
@@ -192,10 +190,10 @@ void VideoWriter::add(const Image& image) {
     out[0] = linear_to_srgb8(p.x * a), out[1] = linear_to_srgb8(p.y * a), out[2] = linear_to_srgb8(p.z * a);
     out[3] = 255;
   }
-  s.check(av_frame_make_writable(s.frame), "make a frame");
+  s.check(detail::libav().av_frame_make_writable(s.frame), "make a frame");
   const std::uint8_t* source[1] = {s.rgba.data()};
   const int stride[1] = {4 * s.width};
-  sws_scale(s.convert, source, stride, 0, s.height, s.frame->data, s.frame->linesize);
+  detail::libav().sws_scale(s.convert, source, stride, 0, s.height, s.frame->data, s.frame->linesize);
   s.frame->pts = s.next_pts++;
   s.send(s.frame);
 }
@@ -204,8 +202,8 @@ void VideoWriter::finish() {
   State& s = *state_;
   if (s.finished) return;
   s.send(nullptr);
-  s.check(av_write_trailer(s.container), "finish the video");
-  s.check(avio_closep(&s.container->pb), "finish the file");
+  s.check(detail::libav().av_write_trailer(s.container), "finish the video");
+  s.check(detail::libav().avio_closep(&s.container->pb), "finish the file");
   s.finished = true;
 }
 
