@@ -13,22 +13,22 @@ extern "C" {
 
 namespace airbrush::detail {
 
-// Each library's functions that the writer uses.
-#define AIRBRUSH_LIBAVUTIL(X)                                                                 \
-  X(av_dict_free)                                                                             \
-  X(av_dict_set) X(av_dict_set_int) X(av_frame_alloc) X(av_frame_free) X(av_frame_get_buffer) \
-      X(av_frame_make_writable) X(av_log_set_level) X(av_strerror)
+// Each library's functions that the writer uses (by hand: clang-format does not settle on a layout for
+// these lists).
+// clang-format off
+#define AIRBRUSH_LIBAVUTIL(X) \
+  X(av_dict_free) X(av_dict_set) X(av_dict_set_int) X(av_frame_alloc) X(av_frame_free) \
+  X(av_frame_get_buffer) X(av_frame_make_writable) X(av_log_set_level) X(av_strerror)
 #define AIRBRUSH_LIBSWSCALE(X) \
   X(sws_getContext) X(sws_setColorspaceDetails) X(sws_getCoefficients) X(sws_freeContext) X(sws_scale)
-#define AIRBRUSH_LIBAVCODEC(X)                                                                              \
-  X(av_packet_alloc)                                                                                        \
-  X(av_packet_free) X(av_packet_rescale_ts) X(avcodec_alloc_context3) X(avcodec_find_encoder_by_name)       \
-      X(avcodec_free_context) X(avcodec_open2) X(avcodec_parameters_from_context) X(avcodec_receive_packet) \
-          X(avcodec_send_frame)
-#define AIRBRUSH_LIBAVFORMAT(X)                                                                         \
-  X(av_interleaved_write_frame)                                                                         \
-  X(av_write_trailer) X(avformat_alloc_output_context2) X(avformat_free_context) X(avformat_new_stream) \
-      X(avformat_write_header) X(avio_closep) X(avio_open)
+#define AIRBRUSH_LIBAVCODEC(X) \
+  X(av_packet_alloc) X(av_packet_free) X(av_packet_rescale_ts) X(avcodec_alloc_context3) \
+  X(avcodec_find_encoder_by_name) X(avcodec_free_context) X(avcodec_open2) \
+  X(avcodec_parameters_from_context) X(avcodec_receive_packet) X(avcodec_send_frame)
+#define AIRBRUSH_LIBAVFORMAT(X) \
+  X(av_interleaved_write_frame) X(av_write_trailer) X(avformat_alloc_output_context2) \
+  X(avformat_free_context) X(avformat_new_stream) X(avformat_write_header) X(avio_closep) X(avio_open)
+// clang-format on
 
 struct LibAv {
 #define AIRBRUSH_POINTER(name) decltype(&::name) name = nullptr;
