@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "airbrush/core/background_writer.h"
 #include "airbrush/geometry/load_mesh.h"
@@ -19,47 +21,66 @@
 namespace airbrush {
 namespace {
 
-constexpr int kFrames = 24;
-
-void BM_HeadTurntableToPngVsNoFiles(benchmark::State& state) {
-  const std::string path = bench::shared_path("meshes/human/leeperrysmith_head.glb");
-  if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  const auto mesh = make_mesh_data(build_topology(load_mesh(path)));
-  const Look look = default_look();
+// The head, its look and a renderer, turned in `frames` steps at 1024x1280, with a folder for its files.
+struct HeadTurntable {
+  std::shared_ptr<const MeshData> mesh;
+  Look look = default_look();
   PortraitRenderer portrait;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "airbrush_bench_turntable";
-  std::filesystem::create_directories(dir);
-  const auto request = [](int i) {
+  std::filesystem::path dir;
+  int frames = 0;
+
+  void render(int i, Image& into) {
     PortraitRequest r;
     r.width = 1024, r.height = 1280;
-    r.turntable = true, r.turntable_degrees = 360.0f * static_cast<float>(i) / kFrames;
-    return r;
-  };
-  const auto file = [&](int i) { return (dir / ("head_" + std::to_string(i) + ".png")).string(); };
-  Image image;
-  const auto no_files = [&] {
-    for (int i = 0; i < kFrames; ++i) portrait.render_into(mesh, look, request(i), image);
-  };
-  const auto serial = [&] {
-    for (int i = 0; i < kFrames; ++i) {
-      portrait.render_into(mesh, look, request(i), image);
-      write_image(image, file(i));
-    }
-  };
-  const auto pipelined = [&] {
+    r.turntable = true, r.turntable_degrees = 360.0f * static_cast<float>(i) / static_cast<float>(frames);
+    portrait.render_into(mesh, look, r, into);
+  }
+  std::string png(int i) const { return (dir / ("head_" + std::to_string(i) + ".png")).string(); }
+  // Every frame to a PNG, each written while the next renders, as `airbrush render --turntable` does.
+  void to_pngs() {
     BackgroundWriter writer(1);
-    std::vector<Image> frames(3);
-    for (int i = 0; i < kFrames; ++i) {
-      Image& frame = frames[static_cast<std::size_t>(i) % frames.size()];  // free: the writer keeps one
-      portrait.render_into(mesh, look, request(i), frame);                 // waiting and one being written
-      writer.push([&frame, f = file(i)] { write_image(frame, f); });
+    std::vector<Image> images(3);  // one rendering, one waiting, one being written
+    for (int i = 0; i < frames; ++i) {
+      Image& image = images[static_cast<std::size_t>(i) % images.size()];
+      render(i, image);
+      writer.push([&image, f = png(i)] { write_image(image, f); });
     }
     writer.finish();
+  }
+  ~HeadTurntable() { std::filesystem::remove_all(dir); }
+};
+
+// The head's turntable of `frames`, warmed up (upload, map, shaders), or null where the data is absent.
+std::unique_ptr<HeadTurntable> head_turntable(int frames, const std::string& folder) {
+  const std::string path = bench::shared_path("meshes/human/leeperrysmith_head.glb");
+  if (path.empty()) return nullptr;
+  auto t = std::make_unique<HeadTurntable>();
+  t->mesh = make_mesh_data(build_topology(load_mesh(path)));
+  t->frames = frames;
+  t->dir = std::filesystem::temp_directory_path() / folder;
+  std::filesystem::create_directories(t->dir);
+  Image image;
+  t->render(0, image);
+  return t;
+}
+
+void BM_HeadTurntableToPngVsNoFiles(benchmark::State& state) {
+  const auto t = head_turntable(24, "airbrush_bench_turntable");
+  if (!t) return state.SkipWithError("../shared/data is absent");
+  Image image;
+  const auto no_files = [&] {
+    for (int i = 0; i < t->frames; ++i) t->render(i, image);
   };
-  portrait.render_into(mesh, look, request(0), image);  // warm-up: upload, map, shaders
+  const auto serial = [&] {
+    for (int i = 0; i < t->frames; ++i) {
+      t->render(i, image);
+      write_image(image, t->png(i));
+    }
+  };
   double p = 0, s = 0, n = 0;
   for (auto _ : state) {
-    const auto ratio = bench::median_ratio(1, pipelined, no_files);
+    const auto ratio = bench::median_ratio(
+        1, [&] { t->to_pngs(); }, no_files);
     p = ratio[1], n = ratio[2];
     s = bench::median_seconds(1, serial);
   }
@@ -68,9 +89,8 @@ void BM_HeadTurntableToPngVsNoFiles(benchmark::State& state) {
   state.counters["serial_s"] = s;
   state.counters["ratio_to_no_files"] = p / n;
   state.counters["serial_ratio_to_no_files"] = s / n;
-  state.counters["fps"] = kFrames / p;
-  state.counters["png_kb"] = static_cast<double>(std::filesystem::file_size(file(0))) / 1024.0;
-  std::filesystem::remove_all(dir);
+  state.counters["fps"] = t->frames / p;
+  state.counters["png_kb"] = static_cast<double>(std::filesystem::file_size(t->png(0))) / 1024.0;
 }
 BENCHMARK(BM_HeadTurntableToPngVsNoFiles)->Iterations(3)->Unit(benchmark::kSecond);
 
@@ -79,53 +99,27 @@ BENCHMARK(BM_HeadTurntableToPngVsNoFiles)->Iterations(3)->Unit(benchmark::kSecon
 //
 //   ratio_mp4_to_png = MP4 / PNGs        (issue 29's bound: at most 1.2)
 void BM_HeadTurntableToMp4VsPngs(benchmark::State& state) {
-  constexpr int kTurn = 360;
-  const std::string path = bench::shared_path("meshes/human/leeperrysmith_head.glb");
-  if (path.empty()) return state.SkipWithError("../shared/data is absent");
-  const auto mesh = make_mesh_data(build_topology(load_mesh(path)));
-  const Look look = default_look();
-  PortraitRenderer portrait;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "airbrush_bench_mp4";
-  std::filesystem::create_directories(dir);
-  const auto request = [](int i) {
-    PortraitRequest r;
-    r.width = 1024, r.height = 1280;
-    r.turntable = true, r.turntable_degrees = 360.0f * static_cast<float>(i) / kTurn;
-    return r;
-  };
-  const auto to_pngs = [&] {
-    BackgroundWriter writer(1);
-    std::vector<Image> frames(3);
-    for (int i = 0; i < kTurn; ++i) {
-      Image& frame = frames[static_cast<std::size_t>(i) % frames.size()];
-      portrait.render_into(mesh, look, request(i), frame);
-      writer.push(
-          [&frame, f = (dir / ("f_" + std::to_string(i) + ".png")).string()] { write_image(frame, f); });
-    }
-    writer.finish();
-  };
-  const std::string mp4 = (dir / "turn.mp4").string();
+  const auto t = head_turntable(360, "airbrush_bench_mp4");
+  if (!t) return state.SkipWithError("../shared/data is absent");
+  const std::string mp4 = (t->dir / "turn.mp4").string();
   const auto to_mp4 = [&] {
     VideoWriter video(mp4, mp4, 1024, 1280, VideoSettings{});
-    Image frame;
-    for (int i = 0; i < kTurn; ++i) {
-      portrait.render_into(mesh, look, request(i), frame);
-      video.add(frame);
+    Image image;
+    for (int i = 0; i < t->frames; ++i) {
+      t->render(i, image);
+      video.add(image);
     }
     video.finish();
   };
-  Image image;
-  portrait.render_into(mesh, look, request(0), image);  // warm-up
   double png_s = 0, mp4_s = 0;
   for (auto _ : state) {
-    const auto ratio = bench::median_ratio(1, to_mp4, to_pngs);
+    const auto ratio = bench::median_ratio(1, to_mp4, [&] { t->to_pngs(); });
     mp4_s = ratio[1], png_s = ratio[2];
   }
   state.counters["pngs_s"] = png_s;
   state.counters["mp4_s"] = mp4_s;
   state.counters["ratio_mp4_to_png"] = mp4_s / png_s;
   state.counters["mp4_mb"] = static_cast<double>(std::filesystem::file_size(mp4)) / 1048576.0;
-  std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_HeadTurntableToMp4VsPngs)->Iterations(1)->Unit(benchmark::kSecond);
 

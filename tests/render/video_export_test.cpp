@@ -105,6 +105,7 @@ TEST(VideoExport, WhatAVideoCannotTakeIsAOneLineError) {
   one_line_error("--size 64x64 --turntable 2 --video-crf 10 -o " + q(dir / "x.gif"),
                  "--video-crf: is for H.264 and VP9");
   one_line_error("--size 64x64 --fps 12 -o " + q(dir / "x.png"), "--fps: is for video output");
+  one_line_error("--size 64x64 --turntable 2 --fps 0 -o " + q(dir / "kept.mp4"), "--fps:");
   one_line_error("--size 64x64 --turntable 2 --stats -o " + q(dir / "kept.mp4"), "--stats:");
   one_line_error("--size 64x64 --turntable 2 -o " + q(dir / "no-such-folder" / "x.mp4"),
                  (dir / "no-such-folder").string());
