@@ -11,6 +11,8 @@
 #include "airbrush/image/image_io.h"
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/map_color.h"
+#include "airbrush/shading/map_file.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/palette_request.h"
 #include "airbrush/shading/post.h"
@@ -29,6 +31,8 @@ struct CommonOptions {
   float rim_width = -1, rim_softness = -1, rim_strength = -1;
   float blur = 0, rotate = 0;
   std::string recolor;
+  std::string color;   ///< --color: applied (the result is one layer)
+  std::string layers;  ///< --layers: one (combined) or keep ("" = as made)
 };
 
 void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
@@ -39,7 +43,11 @@ void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
     cmd->add_option("--param", o.param, "Parameterization: orthographic, equal-angle or equal-area")
         ->capture_default_str();
   }
-  cmd->add_option("-o,--output", o.out, "Output map (.png, sRGB 8-bit; or .exr, linear)")->required();
+  cmd->add_option("-o,--output", o.out,
+                  "Output map (.png, sRGB 8-bit; or .exr, linear; a two-layer map: a multilayer .exr with "
+                  "layers diffuse and specular, as Blender reads them; an RGBK map: NAME_r.png and its three "
+                  "siblings)")
+      ->required();
   cmd->add_option("--light", o.light,
                   "Direction towards the light in eye space X,Y,Z (default: upper left front)");
   cmd->add_option("--rim", o.rim, "Bake in a warm/cool silhouette rim: none, soft or strong")
@@ -58,6 +66,15 @@ void add_common(CLI::App* cmd, CommonOptions& o, bool with_size = true) {
       ->check(CLI::Range(0.0f, 45.0f));
   cmd->add_option("--rotate", o.rotate, "Rotate the shading about the view axis, degrees counter-clockwise");
   cmd->add_option("--recolor", o.recolor, "Move the map's tone to a skin tone: #rrggbb or monk-1 .. monk-10");
+  cmd->add_option(
+         "--color", o.color,
+         "Apply a color (#rrggbb or monk-N): diffuse * color + specular for a two-layer map, the RGBK "
+         "mix, or a one-layer map moved to it in OKLab; writes one layer")
+      ->type_name("COLOR");
+  cmd->add_option("--layers", o.layers,
+                  "one: write diffuse + specular (or an RGBK map in white) as one image; keep: the layers "
+                  "as made (the default)")
+      ->check(CLI::IsMember({"one", "keep"}));
 }
 
 glm::vec3 light_of(const CommonOptions& o) {
@@ -89,11 +106,19 @@ PostParams post_of(const CommonOptions& o) {
 }
 
 void finish(SphereMap map, const CommonOptions& o, std::chrono::steady_clock::time_point start) {
+  SurfaceColor color;
+  if (!o.color.empty()) {
+    color = parse_surface_color(o.color, "--color");
+    if (color.per_pixel())
+      throw Error("--color", "a map takes a color, not the mesh's own (" + o.color + ")");
+  }
   apply_post(map, post_of(o), light_of(o));
-  write_image(map.image, o.out);
+  if (!o.color.empty() || o.layers == "one") map = colored_map(map, color);
+  write_map(map, o.out);
+  static const char* kLayers[] = {"one layer", "diffuse and specular", "RGBK"};
   std::cerr << "airbrush: wrote " << o.out << " (" << map.size() << "x" << map.size() << ", "
-            << parameterization_name(map.parameterization) << ", " << static_cast<int>(ms_since(start))
-            << " ms)\n";
+            << parameterization_name(map.parameterization) << ", " << kLayers[static_cast<int>(map.layers())]
+            << ", " << static_cast<int>(ms_since(start)) << " ms)\n";
 }
 
 std::vector<ColorStop> parse_stops(const std::string& text) {
@@ -122,7 +147,7 @@ std::vector<ColorStop> parse_stops(const std::string& text) {
 }
 
 struct PaletteOptions : CommonOptions {
-  std::string cool, mid, warm, stops, preset, highlight;
+  std::string cool, mid, warm, stops, preset, highlight, split = "no";
   float shininess = -1;
 };
 
@@ -150,41 +175,61 @@ void add_palette_command(CLI::App* envmap) {
   palette->add_option("--highlight", pal->highlight, "Highlight color #rrggbb, or none");
   palette->add_option("--shininess", pal->shininess, "Highlight shininess (Blinn exponent)")
       ->check(CLI::Range(1.0f, 10000.0f));
+  palette->add_flag("--two-layer{yes}", pal->split,
+                    "Make a two-layer map: the highlight as the specular layer (write it as .exr)");
   add_common(palette, *pal);
   palette->callback([pal] {
     const auto start = std::chrono::steady_clock::now();
     const PaletteParams p = palette_params(*pal);
-    finish(
-        from_palette(p, light_of(*pal), pal->size, parse_parameterization(pal->param, "--param"), "palette"),
-        *pal, start);
+    finish(from_palette(p, light_of(*pal), pal->size, parse_parameterization(pal->param, "--param"),
+                        "palette", pal->split == "yes" ? MapLayers::diffuse_specular : MapLayers::one),
+           *pal, start);
   });
 }
 
 // envmap sphere: a map from a painted or scanned lit sphere.
 void add_sphere_command(CLI::App* envmap) {
   struct SphereOptions : CommonOptions {
-    std::string image, circle;
+    std::string image, circle, specular;
+    bool rgbk = false;
   };
   auto sph = std::make_shared<SphereOptions>();
   CLI::App* sphere = envmap->add_subcommand("sphere", "From a scanned or painted lit sphere");
-  sphere->add_option("image", sph->image, "The painting (PNG, JPEG or EXR)")->required();
+  sphere
+      ->add_option(
+          "image", sph->image,
+          "The painting (PNG, JPEG or EXR; an EXR with layers diffuse and specular makes a two-layer "
+          "map)")
+      ->required();
+  sphere->add_option("--specular", sph->specular,
+                     "A second painting of the same sphere: the specular layer (a two-layer map)");
+  sphere->add_flag("--rgbk", sph->rgbk,
+                   "IMAGE is one of Polyscope's four images NAME_r, NAME_g, NAME_b, NAME_k (a tintable map)");
   sphere->add_option("--circle", sph->circle,
                      "The sphere's disk CX,CY,R in pixels (default: found automatically)");
   add_common(sphere, *sph);
   sphere->callback([sph] {
     const auto start = std::chrono::steady_clock::now();
-    const Image painting = read_image(sph->image);
+    PaintedLayers painting = sph->rgbk ? read_rgbk(sph->image) : read_painting(sph->image);
+    if (!sph->specular.empty()) {
+      if (painting.layers != MapLayers::one) throw Error("--specular", "the painting has layers of its own");
+      painting.images.push_back(read_image(sph->specular));
+      if (painting.images[1].width != painting.images[0].width ||
+          painting.images[1].height != painting.images[0].height)
+        throw Error(sph->specular, "the specular painting must have the painting's size");
+      painting.layers = MapLayers::diffuse_specular;
+    }
     std::optional<Circle> circle;
     if (!sph->circle.empty()) {
       const glm::vec3 c = parse_vec3(sph->circle, "--circle");
       circle = Circle{c.x, c.y, c.z};
     } else {
-      circle = find_disk(painting, sph->image);
+      circle = find_disk(painting.images.front(), sph->image);
       std::cerr << "airbrush: found the sphere at " << circle->cx << "," << circle->cy << " radius "
                 << circle->r << "\n";
     }
-    finish(from_lit_sphere(painting, circle, sph->size, parse_parameterization(sph->param, "--param"),
-                           sph->image),
+    finish(from_painted_layers(painting, circle, sph->size, parse_parameterization(sph->param, "--param"),
+                               sph->image),
            *sph, start);
   });
 }
@@ -206,7 +251,11 @@ void add_regions_command(CLI::App* envmap) {
     const int size = regions->count("--size") ? reg->size : spec.size;
     const Parameterization p =
         regions->count("--param") ? parse_parameterization(reg->param, "--param") : spec.parameterization;
-    finish(from_regions(art, spec.regions, size, p), *reg, start);
+    SphereMap map = from_regions(art, spec.regions, size, p);
+    if (!spec.specular_art_path.empty())  // the specular artwork through the same regions
+      map.extra_layers.push_back(
+          from_regions(read_image(spec.specular_art_path), spec.regions, size, p).image);
+    finish(std::move(map), *reg, start);
   });
 }
 
@@ -214,22 +263,30 @@ void add_regions_command(CLI::App* envmap) {
 void add_convert_command(CLI::App* envmap) {
   struct ConvertOptions : CommonOptions {
     std::string in, from = "orthographic", to;
+    bool rgbk = false;
   };
   auto conv = std::make_shared<ConvertOptions>();
   CLI::App* convert =
       envmap->add_subcommand("convert", "Convert a map between parameterizations (keeps the size)");
-  convert->add_option("input", conv->in, "The map to convert (square PNG, JPEG or EXR)")->required();
+  convert
+      ->add_option("input", conv->in,
+                   "The map to convert (square PNG, JPEG or EXR; a multilayer EXR keeps its diffuse and "
+                   "specular layers)")
+      ->required();
+  convert->add_flag("--rgbk", conv->rgbk, "INPUT is one of Polyscope's four RGBK images NAME_r/_g/_b/_k");
   convert->add_option("--from", conv->from, "Its parameterization")->capture_default_str();
   convert->add_option("--to", conv->to, "The parameterization to convert to")->required();
   add_common(convert, *conv, false);
   convert->callback([conv] {
     const auto start = std::chrono::steady_clock::now();
-    SphereMap map{read_image(conv->in), parse_parameterization(conv->from, "--from")};
-    if (map.image.width != map.image.height)
-      throw Error(conv->in, "a map must be square, this is " + std::to_string(map.image.width) + "x" +
-                                std::to_string(map.image.height));
-    finish_disk(map);
-    finish(resample(map, parse_parameterization(conv->to, "--to"), map.size()), *conv, start);
+    const Parameterization from = parse_parameterization(conv->from, "--from");
+    const Parameterization to = parse_parameterization(conv->to, "--to");
+    SphereMap map = read_map(conv->in, from, conv->rgbk);
+    if (from != to) {
+      finish_disk(map);
+      map = resample(map, to, map.size());
+    }
+    finish(std::move(map), *conv, start);
   });
 }
 

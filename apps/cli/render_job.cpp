@@ -83,6 +83,9 @@ RenderJob check_render_job(const RenderOptions& o) {
   RenderJob job;
   job.options = o;
   job.view = view_request(o.view);
+  if (!o.color.empty())
+    job.color =
+        parse_field("color", [&](const std::string& key) { return parse_surface_color(o.color, key); });
   if (!o.background.empty())
     job.background = o.background == "transparent"
                          ? std::nullopt
@@ -140,6 +143,7 @@ PortraitRequest RenderJob::request(int index) const {
   static_cast<ViewRequest&>(r) = view;
   r.matcap = options.matcap;
   r.background = background;
+  r.color = color;
   r.lines = !options.no_lines;
   r.blur = !options.no_blur;
   r.bare = options.bare;

@@ -34,6 +34,7 @@ struct RenderJob {
   ViewRequest view;  ///< size, camera and light, checked
   LineMethod method = LineMethod::strokes;
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
+  std::optional<SurfaceColor> color;                   ///< --color
   FrameRange frames;
   bool vector_output = false;  ///< -o names an .svg or .pdf
   VectorOptions vector;

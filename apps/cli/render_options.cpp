@@ -17,6 +17,11 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "(polygonal silhouettes only) or geometry (silhouettes, boundaries and creases on the GPU)")
       ->capture_default_str();
   cmd.add_option("--background", o.background, "Background #rrggbb or transparent (default: the look's)");
+  cmd.add_option(
+         "--color", o.color,
+         "The surface's color (the look's \"color\"; part rules with their own keep theirs): #rrggbb, "
+         "monk-1 .. monk-10, vertex (the mesh's vertex colors) or texture (its base color texture)")
+      ->type_name("COLOR");
   cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")
       ->check(CLI::Range(1, 100000));
   cmd.add_option(

@@ -17,7 +17,7 @@ struct RenderOptions {
   MeshOptions mesh;
   std::string look, matcap;
   ViewOptions view;
-  std::string line_method = "strokes", background, frames, out = "portrait.png";
+  std::string line_method = "strokes", background, color, frames, out = "portrait.png";
   // The --vector-* options are unset ("", false, negative) until given, so that a drawing's options given
   // for an image are an error; check_render_job fills in their defaults (embed, outline, 1.5).
   std::string vector_shading, vector_strokes;

@@ -50,6 +50,12 @@ glm::vec3 vec3_of(const py::handle& value, const std::string& where);
 Image image_of(const py::array& array, const std::string& where);
 /// An (H, W, 4) float32 array (linear) of `image`'s pixels, taken over without a copy.
 py::array_t<float> array_of(Image&& image);
+/// A map from an (S, S, 3|4) array (one layer), a (2, S, S, 3|4) array or a pair of (S, S, 3|4) arrays (a
+/// diffuse and a specular layer); its disk finished (finish_disk). Throws Error naming `where`.
+SphereMap map_of_arrays(const py::object& arrays, const std::string& where, Parameterization p);
+/// A map as NumPy: (S, S, 4) for one layer, (2, S, S, 4) for a diffuse and a specular layer, (4, S, S, 4)
+/// for RGBK (K, R, G, B).
+py::array_t<float> arrays_of_map(SphereMap&& map);
 
 /// JSON to Python values (through the json module) and back; errors name `where`.
 py::object json_to_python(const nlohmann::json& j);

@@ -65,6 +65,39 @@ Image image_of(const py::array& array, const std::string& where) {
   return image;
 }
 
+SphereMap map_of_arrays(const py::object& arrays, const std::string& where, Parameterization p) {
+  std::vector<Image> layers;
+  const bool stacked = py::isinstance<py::array>(arrays) && arrays.cast<py::array>().ndim() == 4;
+  if (stacked || (!py::isinstance<py::array>(arrays) && py::isinstance<py::sequence>(arrays) &&
+                  !py::isinstance<py::str>(arrays))) {
+    const py::sequence items = arrays;
+    if (py::len(items) != 2)
+      throw Error(where,
+                  "layers come as a diffuse and a specular image, not " + std::to_string(py::len(items)));
+    for (const py::handle item : items) layers.push_back(image_of(py::array::ensure(item), where));
+  } else {
+    layers.push_back(image_of(arrays.cast<py::array>(), where));
+  }
+  for (const Image& l : layers)
+    if (l.width != l.height || l.width != layers.front().width)
+      throw Error(where, "a map's layers are square images of one size");
+  SphereMap map{std::move(layers.front()), p};
+  for (std::size_t i = 1; i < layers.size(); ++i) map.extra_layers.push_back(std::move(layers[i]));
+  finish_disk(map);
+  return map;
+}
+
+py::array_t<float> arrays_of_map(SphereMap&& map) {
+  if (map.layers() == MapLayers::one) return array_of(std::move(map.image));
+  const int s = map.size();
+  py::array_t<float> out(
+      {static_cast<py::ssize_t>(map.layer_count()), py::ssize_t(s), py::ssize_t(s), py::ssize_t(4)});
+  float* dst = out.mutable_data();
+  for (std::size_t l = 0; l < map.layer_count(); ++l)
+    for (const glm::vec4& p : map.layer(l).pixels) *dst++ = p.x, *dst++ = p.y, *dst++ = p.z, *dst++ = p.w;
+  return out;
+}
+
 py::array_t<float> array_of(Image&& image) {
   auto* pixels = new std::vector<glm::vec4>(std::move(image.pixels));
   py::capsule owner(pixels, [](void* p) { delete static_cast<std::vector<glm::vec4>*>(p); });

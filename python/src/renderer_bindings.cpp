@@ -24,8 +24,8 @@ namespace {
 
 // What render() and export() take alike: the view, the parts, the matcap, lines, blur, background and the
 // line method, read by the CLI's rules.
-const std::vector<std::string> kCallKeywords =
-    joined(joined(kViewKeywords, kPartKeywords), {"matcap", "lines", "blur", "background", "line_method"});
+const std::vector<std::string> kCallKeywords = joined(
+    joined(kViewKeywords, kPartKeywords), {"matcap", "color", "lines", "blur", "background", "line_method"});
 
 struct Call {
   PortraitRequest request;
@@ -54,13 +54,20 @@ Call read_call(const PyMesh& mesh, const py::object& look_arg, const Keywords& k
     if (!py::isinstance<py::str>(*method)) k.throw_type_error("line_method", *method, "a string");
     request.method = parse_line_method(method->cast<std::string>(), "line_method");
   }
+  if (const auto color = k.get("color")) {
+    if (!py::isinstance<py::str>(*color))
+      k.throw_type_error("color", *color, "\"#rrggbb\", \"monk-N\", \"vertex\" or \"texture\"");
+    request.color = parse_field("color", [&](const std::string& key) {
+      return parse_surface_color(color->cast<std::string>(), key);
+    });
+  }
   if (const auto matcap = k.get("matcap")) {
     if (const auto path = path_of(*matcap))
       request.matcap = *path;
     else if (!py::isinstance<py::array>(*matcap) && !py::isinstance<py::sequence>(*matcap))
-      k.throw_type_error("matcap", *matcap, "a path or an (S, S, 3|4) array");
+      k.throw_type_error("matcap", *matcap, "a path, an (S, S, 3|4) array, or a diffuse and specular pair");
     else
-      call.matcap = SphereMap{image_of(matcap->cast<py::array>(), "matcap"), Parameterization::orthographic};
+      call.matcap = map_of_arrays(*matcap, "matcap", Parameterization::orthographic);
   }
   if (call.matcap && call.matcap->image.width != call.matcap->image.height)
     throw Error::in_field("matcap", "a matcap must be square");

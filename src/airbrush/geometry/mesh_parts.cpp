@@ -68,18 +68,32 @@ Mesh merge_meshes(std::vector<Mesh> meshes) {
   std::map<std::string, int> stems;
   for (const Mesh& m : meshes) ++stems[part_stem(m.source)];
   Mesh out;
+  // Colors and texture coordinates carry over where any file has them (white and (0, 0) elsewhere).
+  bool colors = false, uvs = false;
+  for (const Mesh& m : meshes) colors |= !m.colors.empty(), uvs |= !m.uvs.empty();
   for (Mesh& m : meshes) {
     std::string stem = part_stem(m.source);
     if (stems[stem] > 1) stem = std::filesystem::path(m.source).filename().string();
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     const auto first = static_cast<std::uint32_t>(out.triangles.size());
     out.positions.insert(out.positions.end(), m.positions.begin(), m.positions.end());
+    if (colors) {
+      m.colors.resize(m.positions.size(), glm::vec4(1.0f));
+      out.colors.insert(out.colors.end(), m.colors.begin(), m.colors.end());
+    }
+    if (uvs) {
+      m.uvs.resize(m.positions.size(), glm::vec2(0.0f));
+      out.uvs.insert(out.uvs.end(), m.uvs.begin(), m.uvs.end());
+    }
+    const int texture_base = static_cast<int>(out.textures.size());
+    out.textures.insert(out.textures.end(), m.textures.begin(), m.textures.end());
     for (const glm::uvec3& t : m.triangles) out.triangles.push_back(t + base);
     const std::vector<MeshPart> parts = parts_of(m, stem);
     const bool one_unnamed = parts.size() == 1 && parts[0].name == part_stem(m.source);
     for (MeshPart p : parts) {
       p.name = one_unnamed ? stem : stem + "/" + p.name;
       p.first_face += first;
+      if (p.base_color_texture >= 0) p.base_color_texture += texture_base;
       out.parts.push_back(std::move(p));
     }
     out.skipped_primitives += m.skipped_primitives;

@@ -4,6 +4,7 @@
 // fan-triangulated here, after their indices are range-checked.
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <istream>
@@ -48,7 +49,13 @@ std::size_t skip_blank(std::string_view text, std::size_t pos, std::size_t& line
 // lines and comments are left out of `kept`, the text tinyobjloader parses (it would skip them one
 // getline at a time: minutes for a file of a billion empty lines); line numbers in errors are the file's.
 // Returns how many line ("l") and point ("p") statements the file holds, which a triangle mesh skips.
-std::size_t check_and_compact(std::string_view text, const std::string& where, std::string& kept) {
+// Also collects the vertex colors some writers put after a vertex's position ("v x y z r g b", 0..1,
+// sRGB-encoded as MeshLab and ZBrush write them): tinyobjloader's callback reader passes a vertex's position
+// alone, so they are read here, where every vertex line is scanned anyway. `colors` gets one entry per vertex
+// (white where a line has none), or stays empty when no line has any.
+std::size_t check_and_compact(std::string_view text, const std::string& where, std::string& kept,
+                              std::vector<glm::vec4>& colors) {
+  bool any_color = false;
   std::size_t others = 0;
   std::size_t line_no = 1, pos = 0;
   while ((pos = skip_blank(text, pos, line_no)) < text.size()) {
@@ -73,7 +80,19 @@ std::size_t check_and_compact(std::string_view text, const std::string& where, s
         throw Error(where,
                     "line " + std::to_string(line_no) + ": vertex has a non-finite (NaN or inf) coordinate");
     }
+    glm::vec4 color(1.0f);
+    int extra = 0;
+    try {
+      for (; extra < 3; ++extra) color[extra] = static_cast<float>(s.next_number("a vertex color"));
+    } catch (const Error&) {
+    }
+    const bool has_color = extra == 3 && std::isfinite(color.r + color.g + color.b);
+    if (has_color && !any_color) colors.assign(colors.size(), glm::vec4(1.0f));
+    any_color |= has_color;
+    for (int k = 0; k < 3; ++k) color[k] = srgb_channel_to_linear(has_color ? color[k] : 1.0f);
+    colors.push_back(glm::vec4(glm::vec3(color), 1.0f));
   }
+  if (!any_color) colors.clear();
   return others;
 }
 
@@ -163,7 +182,8 @@ extern "C" void obj_material(void* user, const char* name, int) {
 
 Mesh read_obj(std::string_view bytes, const std::string& where) {
   std::string kept;
-  const std::size_t other_primitives = check_and_compact(bytes, where, kept);
+  std::vector<glm::vec4> colors;
+  const std::size_t other_primitives = check_and_compact(bytes, where, kept, colors);
   ObjRead read{where, {}, {}, {}, {}, {}, 0, false, 0, {}};
   tinyobj::callback_t callbacks;
   callbacks.vertex_cb = obj_vertex;
@@ -182,6 +202,7 @@ Mesh read_obj(std::string_view bytes, const std::string& where) {
   if (!read.error.empty()) throw Error(where, read.error);
   read.faces.finish(read.mesh, part_stem(where));
   read.mesh.skipped_primitives += other_primitives;
+  if (colors.size() == read.mesh.positions.size()) read.mesh.colors = std::move(colors);
   return std::move(read.mesh);
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -212,16 +213,30 @@ std::size_t list_count(BodyReader& body, const Property& p, const char* what, Er
   return static_cast<std::size_t>(count);
 }
 
+// A PLY color channel as stored (0..255 for integer types, 0..1 for floats; color sRGB-encoded as MeshLab
+// and scanners write it) to linear light, alpha as it is.
+float ply_color_channel(double value, Scalar type, bool alpha) {
+  const double c = type == Scalar::f32 || type == Scalar::f64 ? value : value / 255.0;
+  return alpha ? static_cast<float>(std::clamp(c, 0.0, 1.0)) : srgb_channel_to_linear(c);
+}
+
 void read_vertices(const Element& e, BodyReader& body, Mesh& mesh, const std::string& where) {
-  int ix = -1, iy = -1, iz = -1;
+  int ix = -1, iy = -1, iz = -1, icolor[4] = {-1, -1, -1, -1};
   for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
     const auto& n = e.properties[i].name;
     if (n == "x") ix = i;
     if (n == "y") iy = i;
     if (n == "z") iz = i;
+    if (e.properties[i].is_list) continue;
+    if (n == "red" || n == "r") icolor[0] = i;
+    if (n == "green" || n == "g") icolor[1] = i;
+    if (n == "blue" || n == "b") icolor[2] = i;
+    if (n == "alpha" || n == "a") icolor[3] = i;
   }
   if (ix < 0 || iy < 0 || iz < 0) throw Error(where, "PLY vertex element lacks x, y or z");
   mesh.positions.resize(e.count);
+  const bool colors = icolor[0] >= 0 && icolor[1] >= 0 && icolor[2] >= 0;
+  if (colors) mesh.colors.assign(e.count, glm::vec4(1.0f));
   for (std::size_t v = 0; v < e.count; ++v) {
     float xyz[3] = {0, 0, 0};
     for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
@@ -237,6 +252,8 @@ void read_vertices(const Element& e, BodyReader& body, Mesh& mesh, const std::st
       if (i == ix) xyz[0] = static_cast<float>(value);
       if (i == iy) xyz[1] = static_cast<float>(value);
       if (i == iz) xyz[2] = static_cast<float>(value);
+      for (int k = 0; k < 4 && colors; ++k)
+        if (i == icolor[k]) mesh.colors[v][k] = ply_color_channel(value, p.type, k == 3);
     }
     mesh.positions[v] = {xyz[0], xyz[1], xyz[2]};
   }

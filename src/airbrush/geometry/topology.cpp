@@ -281,7 +281,8 @@ std::size_t MeshTopology::memory_bytes() const {
   return bytes(positions) + bytes(triangles) + bytes(face_normals) + bytes(face_offsets) +
          bytes(vertex_normals) + bytes(face_component) + bytes(edge_vertices) + bytes(edge_faces) +
          bytes(edge_cos_angle) + bytes(edge_convex) + bytes(incident_offsets) + bytes(incident_faces) +
-         bytes(vertex_part) + bytes(part_radius) + bytes(source_face) + bytes(source_vertex);
+         bytes(vertex_part) + bytes(part_radius) + bytes(source_face) + bytes(source_vertex) +
+         bytes(corner_colors) + bytes(corner_uvs);
 }
 
 void update_geometry(MeshTopology& t) {
@@ -396,6 +397,27 @@ void find_part_extents(MeshTopology& t) {
   }
 }
 
+// Each face corner's source vertex: the one of its source face at the same (welded, so exactly equal)
+// position, whatever reordering and re-orienting did to the face's vertices.
+void copy_corner_attributes(const Mesh& mesh, MeshTopology& t) {
+  const bool colors = mesh.colors.size() == mesh.positions.size() && !mesh.colors.empty();
+  const bool uvs = mesh.uvs.size() == mesh.positions.size() && !mesh.uvs.empty();
+  t.textures = mesh.textures;
+  if (!colors && !uvs) return;
+  if (colors) t.corner_colors.resize(3 * t.face_count());
+  if (uvs) t.corner_uvs.resize(3 * t.face_count());
+  parallel_for(std::size_t{0}, t.face_count(), [&](std::size_t f) {
+    const glm::uvec3 src = mesh.triangles[t.source_face[f]];
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t v = src[k];
+      for (int j = 0; j < 3; ++j)
+        if (mesh.positions[src[j]] == t.positions[t.triangles[f][k]]) v = src[j];
+      if (colors) t.corner_colors[3 * f + k] = mesh.colors[v];
+      if (uvs) t.corner_uvs[3 * f + k] = mesh.uvs[v];
+    }
+  });
+}
+
 }  // namespace
 
 MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
@@ -440,6 +462,7 @@ MeshTopology build_topology(const Mesh& mesh, const TopologyOptions& options) {
   orient_closed_outwards(t, flip, options.keep_orientation);
   if (split) find_part_extents(t);
   update_geometry(t);
+  copy_corner_attributes(mesh, t);
   return t;
 }
 }  // namespace airbrush

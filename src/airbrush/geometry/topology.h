@@ -50,6 +50,12 @@ struct MeshTopology {
   /// one part): the scale of tolerances that go with a part's size, such as how far behind the surface a
   /// stroke may lie and still show.
   std::vector<float> part_radius;
+  /// Per face corner (3 per face, in the order of `triangles`), where the source mesh has them (else empty):
+  /// the source vertex's color and texture coordinates. Per corner, not per welded vertex, so that seams in
+  /// a texture's layout stay seams. `textures` are the source mesh's (the parts index them).
+  std::vector<glm::vec4> corner_colors;
+  std::vector<glm::vec2> corner_uvs;
+  std::vector<MeshTexture> textures;
 
   /// #E unique undirected edges as (low, high) vertex index, sorted.
   std::vector<glm::uvec2> edge_vertices;

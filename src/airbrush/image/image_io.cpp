@@ -113,7 +113,10 @@ Image read_image(const std::string& path, long long max_pixels) {
       static_cast<unsigned char>(bytes[1]) == 0x2f && static_cast<unsigned char>(bytes[2]) == 0x31 &&
       static_cast<unsigned char>(bytes[3]) == 0x01)
     return read_exr(path, max_pixels);
+  return decode_image(bytes, path, max_pixels);
+}
 
+Image decode_image(std::string_view bytes, const std::string& path, long long max_pixels) {
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int len = static_cast<int>(std::min<std::size_t>(bytes.size(), 0x7fffffff));
   int w = 0, h = 0, channels = 0;

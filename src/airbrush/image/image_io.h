@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "airbrush/image/image.h"
 
@@ -16,6 +17,10 @@ inline constexpr long long kMaxImagePixels = 64LL << 20;
 /// Throws Error(path, reason) for a missing, empty, truncated or garbage file, or one over the size limits
 /// (`max_pixels`, at most kMaxImagePixels: a caller may read only smaller images, as the fuzz target does).
 Image read_image(const std::string& path, long long max_pixels = kMaxImagePixels);
+
+/// Decodes a PNG or JPEG (anything stb_image reads) held in memory, as read_image reads a file; errors name
+/// `where`.
+Image decode_image(std::string_view bytes, const std::string& where, long long max_pixels = kMaxImagePixels);
 
 /// Writes `image` by the extension of `path`: .png (sRGB, 8-bit RGBA) or .exr (linear, half RGBA).
 /// The file is replaced atomically.

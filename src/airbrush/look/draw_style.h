@@ -59,12 +59,29 @@ struct StrokeLook {
   bool operator==(const StrokeLook&) const = default;
 };
 
+/// A second lookup axis after X-Toon (Barla, Thollot, Markosian 2006): by the eye depth of each pixel across
+/// the figure (aerial perspective) or by its distance in depth from a focus, the shading fades toward the
+/// background (the map's mean color over a transparent one) and softens (read from a blurrier level of the
+/// map). Depths are fractions of the figure's depth: 0 its nearest point (the front of its bounding sphere),
+/// 1 its farthest. The cue is 0 up to `near` and full (`strength`) from `far` on, smoothly between.
+struct DepthCue {
+  enum class By { depth, focus };
+  By by = By::depth;
+  float strength = 0.0f;  ///< 0 (off: the picture as without a cue) .. 1
+  float near = 0.3f, far = 1.0f;
+  float focus = 0.0f;  ///< By::focus: the depth in focus; near and far then measure distance from it
+
+  bool enabled() const { return strength > 0.0f; }
+  bool operator==(const DepthCue&) const = default;
+};
+
 struct DrawStyle {
   float crease_degrees = 50.0f;
   std::array<LineStyle, kLineKindCount> lines;  ///< indexed by LineKind
   StrokeLook strokes;
   float blur_pixels = 0.7f;             ///< image-space Gaussian blur of the render
   std::optional<glm::vec3> background;  ///< linear RGB; nullopt for transparent
+  DepthCue depth_cue;
 
   LineStyle& line(LineKind k) { return lines[static_cast<std::size_t>(k)]; }
   const LineStyle& line(LineKind k) const { return lines[static_cast<std::size_t>(k)]; }

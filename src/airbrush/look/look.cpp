@@ -156,6 +156,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
     else
       throw Error(where, "background: expected \"#rrggbb\" or \"transparent\"");
   }
+  detail::read_depth_cue(root, look);
   if (const nlohmann::json* rules = root.optional_raw("parts")) {
     if (version < 3)
       throw Error(where, "parts: part rules came with look version 3 (this look says version " +
@@ -186,6 +187,7 @@ nlohmann::json to_json(const Look& look) {
                       {"blur_pixels", look.blur_pixels},
                       {"background", look.background ? nlohmann::json(to_hex_color(*look.background))
                                                      : nlohmann::json("transparent")},
+                      {"depth_cue", detail::depth_cue_json(look.depth_cue)},
                       {"parts", parts}};
   write_floats_as_written(j);
   return j;
@@ -195,18 +197,18 @@ std::string look_text(const Look& look) {
   // The order a person reads a look in: what it is, its light and backdrop, the shading, then the lines
   // (their shared settings, then one style per kind, in draw order).
   static constexpr std::string_view order[] = {
-      "version", "match", "visible", "light", "background", "blur_pixels", "shading", "source", "size",
-      "parameterization", "palette", "stops", "highlight", "image", "path", "circle", "regions", "spec",
-      "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours", "contour_profile",
-      "crease_degrees", "crease_low_degrees", "min_length_pixels", "taper_pixels", "warm_blend",
-      "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels", "suggestive_threshold",
-      "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "contour_cool", "contour_warm",
-      "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge", "intersection",
-      "part_boundary", "self_intersections",
+      "version", "match", "visible", "light", "background", "blur_pixels", "depth_cue", "shading", "source",
+      "size", "parameterization", "palette", "stops", "highlight", "image", "path", "circle", "specular",
+      "rgbk", "regions", "spec", "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours",
+      "contour_profile", "crease_degrees", "crease_low_degrees", "min_length_pixels", "taper_pixels",
+      "warm_blend", "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels",
+      "suggestive_threshold", "curvature_threshold", "curvature_low_threshold", "valley", "ridge",
+      "contour_cool", "contour_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley",
+      "curvature_ridge", "intersection", "part_boundary", "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",
-      "warm", "cool", "parts"};
+      "warm", "cool", "by", "near", "far", "focus", "parts"};
   return dump_in_order(to_json(look), order, 2) + "\n";
 }
 

@@ -14,6 +14,7 @@
 #include "airbrush/look/draw_style.h"
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/lit_sphere.h"
+#include "airbrush/shading/map_color.h"
 #include "airbrush/shading/palette.h"
 #include "airbrush/shading/post.h"
 
@@ -60,12 +61,18 @@ struct Look : DrawStyle {
   PaletteParams palette;               ///< source palette
   std::string image_path;              ///< source image: a painted lit sphere or matcap
   std::optional<Circle> image_circle;  ///< its disk; found automatically when absent
-  std::string regions_path;            ///< source regions: a spec file (see regions.h)
-  NamedIn map_file_named_in;           ///< where image_path or regions_path was read from, if from a file
-  NamedIn read_from;                   ///< the file (or "look") the look was parsed from, for its errors
+  /// Its specular layer: a second painting of the same sphere (same disk), making the map two-layer.
+  std::string image_specular_path;
+  bool image_rgbk = false;    ///< image_path names one of Polyscope's four RGBK images (map_file.h)
+  std::string regions_path;   ///< source regions: a spec file (see regions.h)
+  NamedIn map_file_named_in;  ///< where image_path or regions_path was read from, if from a file
+  NamedIn read_from;          ///< the file (or "look") the look was parsed from, for its errors
   int map_size = 512;
   Parameterization parameterization = Parameterization::orthographic;
   PostParams post;
+  /// The surface's color (shading "color"): none, a color or gradient applied to the map, or the mesh's
+  /// own vertex colors or base color texture, applied per pixel (map_color.h).
+  SurfaceColor color;
   /// How parts differ from the look (version 3); none: every part is drawn with the look itself.
   std::vector<PartRule> parts;
 

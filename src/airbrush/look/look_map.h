@@ -16,7 +16,9 @@ namespace airbrush {
 /// map must be built again by comparing these, field by field.
 Look map_inputs(const Look& look);
 
-/// Builds the look's map: the palette, the lit-sphere image, or the regions spec; then its post-processing.
+/// Builds the look's map: the palette, the lit-sphere image, or the regions spec; then its post-processing;
+/// then its color (colored_map): one layer, unless the color is the mesh's own (vertex or texture), which
+/// leaves the map's layers for the renderer to color per pixel.
 /// The palette's shading and highlight and the rim follow `light` when given, else the look's key light.
 /// Reads image and spec files; throws Error naming them on bad input.
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light = std::nullopt);

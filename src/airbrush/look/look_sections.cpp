@@ -132,6 +132,40 @@ void read_post(JsonObject& s, Look& look) {
   }
 }
 
+// "color": "#rrggbb", "monk-N", "vertex", "texture", {"stops": [...]} (a gradient over the map's
+// lightness) or null (none).
+void read_surface_color(JsonObject& s, Look& look) {
+  const nlohmann::json* c = s.optional_raw("color");
+  if (!c) return;
+  const std::string where = s.where() + ": " + s.path_of("color");
+  if (c->is_null()) {
+    look.color = {};
+  } else if (c->is_string()) {
+    look.color = parse_surface_color(c->get<std::string>(), where);
+  } else if (c->is_object()) {
+    JsonObject g(*c, s.where(), s.path_of("color"));
+    PaletteParams gradient;
+    const nlohmann::json* stops = g.optional_raw("stops");
+    if (!stops)
+      throw Error(s.where(), s.path_of("color") + ".stops: missing (a gradient is its color stops)");
+    read_stops(*stops, g, gradient);
+    g.finish();
+    look.color = {SurfaceColor::Source::gradient, glm::vec3(1.0f), gradient.stops};
+  } else {
+    throw Error(s.where(), s.path_of("color") +
+                               ": expected \"#rrggbb\", \"monk-N\", \"vertex\", \"texture\", a gradient "
+                               "{\"stops\": [...]} or null");
+  }
+}
+
+nlohmann::json surface_color_json(const SurfaceColor& color) {
+  if (color.source == SurfaceColor::Source::none) return nullptr;
+  if (color.source != SurfaceColor::Source::gradient) return surface_color_text(color);
+  nlohmann::json stops = nlohmann::json::array();
+  for (const ColorStop& st : color.stops) stops.push_back({{"color", to_hex_color(st.color)}, {"t", st.t}});
+  return {{"stops", stops}};
+}
+
 }  // namespace
 
 float read_range(JsonObject& o, const std::string& key, float fallback, float lo, float hi) {
@@ -159,6 +193,11 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
     // An image comes with its own disk: one the object does not give is found anew, not kept from the
     // image a part rule's overrides replace.
     look.image_circle.reset();
+    look.image_specular_path = im->has("specular") ? resolve(im->required_string("specular"), base_dir) : "";
+    look.image_rgbk = im->optional_bool("rgbk", false);
+    if (look.image_rgbk && !look.image_specular_path.empty())
+      throw Error(s.where(),
+                  im->path_of("specular") + ": an RGBK map has no specular layer (give one or the other)");
     if (im->has("circle")) {
       const glm::vec3 c = read_vec3(*im, "circle", {});
       if (c.z < 4.0f)
@@ -177,6 +216,7 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
   if (look.source == ShadingSource::regions && look.regions_path.empty())
     throw Error(s.where(), s.path_of("regions.spec") + ": missing (the source is \"regions\")");
   read_post(s, look);
+  read_surface_color(s, look);
   s.finish();
 }
 
@@ -259,6 +299,8 @@ nlohmann::json shading_json(const Look& look) {
                             {"palette", palette}};
   if (!look.image_path.empty()) {
     shading["image"] = {{"path", look.image_path}};
+    if (!look.image_specular_path.empty()) shading["image"]["specular"] = look.image_specular_path;
+    if (look.image_rgbk) shading["image"]["rgbk"] = true;
     if (look.image_circle)
       shading["image"]["circle"] = {look.image_circle->cx, look.image_circle->cy, look.image_circle->r};
   }
@@ -273,7 +315,38 @@ nlohmann::json shading_json(const Look& look) {
   shading["rotate_degrees"] = look.post.rotate_degrees;
   shading["recolor"] =
       look.post.recolor ? nlohmann::json(to_hex_color(*look.post.recolor)) : nlohmann::json(nullptr);
+  shading["color"] = surface_color_json(look.color);
   return shading;
+}
+
+void read_depth_cue(JsonObject& root, Look& look) {
+  const nlohmann::json* raw = root.optional_raw("depth_cue");
+  if (!raw) return;
+  if (raw->is_null()) {
+    look.depth_cue = {};
+    return;
+  }
+  JsonObject d(*raw, root.where(), "depth_cue");
+  DepthCue& cue = look.depth_cue;
+  const std::string by = d.optional_string("by", cue.by == DepthCue::By::focus ? "focus" : "depth");
+  if (by != "depth" && by != "focus")
+    throw Error(d.where(), d.path_of("by") + ": must be \"depth\" or \"focus\"");
+  cue.by = by == "focus" ? DepthCue::By::focus : DepthCue::By::depth;
+  cue.strength = read_range(d, "strength", cue.strength, 0.0f, 1.0f);
+  cue.near = read_range(d, "near", cue.near, 0.0f, 1.0f);
+  cue.far = read_range(d, "far", cue.far, 0.0f, 1.0f);
+  cue.focus = read_range(d, "focus", cue.focus, 0.0f, 1.0f);
+  if (cue.far < cue.near)
+    throw Error(d.where(), d.path_of("far") + ": must not be less than " + d.path_of("near"));
+  d.finish();
+}
+
+nlohmann::json depth_cue_json(const DepthCue& cue) {
+  return {{"by", cue.by == DepthCue::By::focus ? "focus" : "depth"},
+          {"strength", cue.strength},
+          {"near", cue.near},
+          {"far", cue.far},
+          {"focus", cue.focus}};
 }
 
 nlohmann::json lines_json(const Look& look) {
@@ -304,7 +377,8 @@ nlohmann::json lines_json(const Look& look) {
 
 nlohmann::json with_resolved_paths(nlohmann::json shading, const std::string& base_dir) {
   if (!shading.is_object()) return shading;
-  for (const auto& [object, key] : {std::pair{"image", "path"}, std::pair{"regions", "spec"}})
+  for (const auto& [object, key] :
+       {std::pair{"image", "path"}, std::pair{"image", "specular"}, std::pair{"regions", "spec"}})
     if (shading.contains(object) && shading[object].is_object() && shading[object].contains(key) &&
         shading[object][key].is_string())
       shading[object][key] = resolve(shading[object][key].get<std::string>(), base_dir);

@@ -19,6 +19,7 @@ Look requested_look(Look look, const PortraitRequest& request) {
     look.image_circle.reset();
   }
   if (request.background) look.background = *request.background;
+  if (request.color) look.color = *request.color;
   return look;
 }
 
@@ -101,7 +102,20 @@ void PortraitRenderer::set_part_looks(const std::vector<Look>& looks,
   if (!(uploaded_ && *uploaded_ == layers) || unversioned) {
     std::vector<std::uint32_t> map_of_part(look_of.size());
     for (std::size_t p = 0; p < look_of.size(); ++p) map_of_part[p] = layer_of_look[look_of[p]];
-    renderer_->set_maps(maps, map_of_part);
+    // Per map, whether the mesh's own colors color it (built maps keep their layers for that alone); a
+    // given map of layers, or a look's color over one, is colored here as build_map colors its own.
+    std::vector<SurfaceColor::Source> color_of_map(layers.size(), SurfaceColor::Source::none);
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      const SurfaceColor& c = layers[i].key ? layers[i].key->inputs.color : looks[0].color;
+      if (c.per_pixel()) color_of_map[i] = c.source;
+    }
+    for (std::size_t i = 0; i < layers.size(); ++i)
+      if (!layers[i].key && !looks[0].color.per_pixel() &&
+          (given.map->layers() != MapLayers::one || looks[0].color.source != SurfaceColor::Source::none)) {
+        given_colored_ = colored_map(*given.map, looks[0].color);
+        maps[i] = &given_colored_;
+      }
+    renderer_->set_maps(maps, map_of_part, color_of_map);
     uploaded_ = layers;
   }
   // The styles: one per distinct DrawStyle of the used looks.

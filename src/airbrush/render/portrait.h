@@ -27,6 +27,8 @@ struct PortraitRequest : ViewRequest {
   std::string matcap;  ///< an orthographic matcap image to shade with instead of the look's source
   /// A background color, or nullopt inside for transparent; default: the look's.
   std::optional<std::optional<glm::vec3>> background;
+  /// The look's surface color instead of its own (part rules that set one keep theirs).
+  std::optional<SurfaceColor> color;
   bool lines = true, blur = true, bare = false;
   bool part_ids = false;  ///< keep each pixel's part for PortraitRenderer::part_ids (picking, tests)
   LineMethod method = LineMethod::strokes;
@@ -146,6 +148,7 @@ class PortraitRenderer {
   };
   /// The maps built lately (the map does not depend on the mesh, so another mesh keeps them), newest last.
   std::vector<std::pair<MapKey, SphereMap>> maps_;
+  SphereMap given_colored_;  ///< a given map with the look's color applied (when it has one, or layers)
   /// What the renderer's map layers were made from, in order (a given map by its version); none: unknown.
   struct LayerKey {
     std::optional<MapKey> key;

@@ -12,6 +12,7 @@
 #include "airbrush/core/limits.h"
 #include "airbrush/core/parallel.h"
 #include "airbrush/image/blur.h"
+#include "airbrush/image/color.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/internal/line_passes.h"
 #include "airbrush/render/internal/renderer_gl.h"
@@ -22,6 +23,7 @@
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
 #include "airbrush/shading/parameterization.h"
+#include "airbrush/shading/post.h"
 
 namespace airbrush {
 
@@ -83,36 +85,65 @@ void Renderer::set_map(const SphereMap& map) {
 }
 
 void Renderer::set_maps(const std::vector<const SphereMap*>& maps,
-                        const std::vector<std::uint32_t>& map_of_part) {
+                        const std::vector<std::uint32_t>& map_of_part,
+                        const std::vector<SurfaceColor::Source>& color_of_map) {
   if (maps.empty() || maps.size() > kMaxMaps)
     throw Error("part maps", "a figure is shaded by 1 to " + std::to_string(kMaxMaps) +
                                  " distinct maps, not " + std::to_string(maps.size()));
-  int size = 0;
-  for (const SphereMap* m : maps) size = std::max(size, m->size());
+  const auto per_pixel = [&](std::size_t i) {
+    return i < color_of_map.size() && color_of_map[i] != SurfaceColor::Source::none;
+  };
+  int size = 0, layers = 0;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    size = std::max(size, maps[i]->size());
+    // A map drawn as it is needs its first layer only.
+    layers += per_pixel(i) ? static_cast<int>(maps[i]->layer_count()) : 1;
+  }
   glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16F, size, size, static_cast<GLsizei>(maps.size()), 0, GL_RGBA,
-               GL_FLOAT, nullptr);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16F, size, size, layers, 0, GL_RGBA, GL_FLOAT, nullptr);
   layer_parameterizations_.assign(kMaxMaps, 0);
+  int next = 0;
   for (std::size_t i = 0; i < maps.size(); ++i) {
     const SphereMap& m = *maps[i];
     const SphereMap resized = m.size() == size ? SphereMap{} : resample(m, m.parameterization, size);
-    const SphereMap& layer = m.size() == size ? m : resized;
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(i), size, size, 1, GL_RGBA, GL_FLOAT,
-                    layer.image.pixels.data());
+    const SphereMap& map = m.size() == size ? m : resized;
+    map_base_[i] = next;
+    map_layout_[i] = static_cast<int>(map.layers());
+    map_per_pixel_[i] = per_pixel(i);
+    map_mean_[i] = mean_color(SphereMap{map.image, map.parameterization});
+    map_mean_lab_[i] = linear_to_oklab(map_mean_[i]);
+    for (std::size_t l = 0; l < (per_pixel(i) ? map.layer_count() : 1); ++l)
+      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, next++, size, size, 1, GL_RGBA, GL_FLOAT,
+                      map.layer(l).pixels.data());
     layer_parameterizations_[i] = static_cast<int>(m.parameterization);
   }
+  map_size_ = size;
+  maps_have_mips_ = false;
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   per_part_maps_ = maps.size() > 1;
+  std::vector<std::uint32_t> layers_of_part(topology().parts.size(), 0);
+  for (std::size_t p = 0; p < layers_of_part.size() && p < map_of_part.size(); ++p)
+    layers_of_part[p] = map_of_part[p] < maps.size() ? map_of_part[p] : 0;
+  // The mesh's own colors, drawn where a part's map takes them.
+  std::vector<SurfaceColor::Source> sources(layers_of_part.size(), SurfaceColor::Source::none);
+  for (std::size_t p = 0; p < sources.size(); ++p)
+    if (per_pixel(layers_of_part[p])) sources[p] = color_of_map[layers_of_part[p]];
+  per_pixel_colors_ = std::any_of(sources.begin(), sources.end(),
+                                  [](SurfaceColor::Source s) { return s != SurfaceColor::Source::none; });
+  if (!per_pixel_colors_) {
+    gl_->surface_colors.reset();
+  } else if (!gl_->surface_colors || sources != surface_sources_) {
+    gl_->surface_colors = std::make_unique<SurfaceColorBuffers>(topology(), sources, mesh_->name());
+  }
+  surface_sources_ = std::move(sources);
   if (!per_part_maps_) return;
-  std::vector<std::uint32_t> layers(topology().parts.size(), 0);
-  for (std::size_t p = 0; p < layers.size() && p < map_of_part.size(); ++p)
-    layers[p] = map_of_part[p] < maps.size() ? map_of_part[p] : 0;
   glBindBuffer(GL_TEXTURE_BUFFER, gl_->layer_of_part);
-  glBufferData(GL_TEXTURE_BUFFER, layers.size() * sizeof(std::uint32_t), layers.data(), GL_STATIC_DRAW);
+  glBufferData(GL_TEXTURE_BUFFER, layers_of_part.size() * sizeof(std::uint32_t), layers_of_part.data(),
+               GL_STATIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, gl_->layer_of_part_texture);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, gl_->layer_of_part);
 }
@@ -188,7 +219,9 @@ void Renderer::ensure_framebuffers(int width, int height) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
   // The part buffer, if any, is made again at the new size when a frame next needs it.
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D_MULTISAMPLE, 0, 0);
   part_fb_width_ = part_fb_height_ = 0;
+  surface_color_width_ = surface_color_height_ = 0;
   check_framebuffer("multisampled");
   attach_new_texture(gl_->resolve_fbo, GL_COLOR_ATTACHMENT0, gl_->resolve_color, GL_RGBA16F, width, height,
                      GL_LINEAR, "resolve");
@@ -220,6 +253,19 @@ void Renderer::ensure_part_buffers(int width, int height) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gl_->parts_texture, 0);
   check_framebuffer("parts");
   part_fb_width_ = width, part_fb_height_ = height;
+}
+
+void Renderer::ensure_surface_color_buffer(int width, int height) {
+  if (width == surface_color_width_ && height == surface_color_height_ && gl_->msaa_surface_colors) return;
+  if (!gl_->msaa_surface_colors) gl_->msaa_surface_colors = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_surface_colors);
+  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA16F, width, height, GL_TRUE);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D_MULTISAMPLE,
+                         gl_->msaa_surface_colors, 0);
+  check_framebuffer("multisampled surface colors");
+  surface_color_width_ = width, surface_color_height_ = height;
 }
 
 std::vector<std::uint32_t> Renderer::part_ids() const {
@@ -263,11 +309,15 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const bool ids = keeps_part_ids(frame) && !frame.bare;
   if (ids) {
     ensure_part_buffers(w, h);
+    const bool colors = per_pixel_colors_;
+    if (colors) ensure_surface_color_buffer(w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
-    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, both);
+    const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glDrawBuffers(colors ? 3 : 2, all);
     const GLuint none[4] = {0, 0, 0, 0};
     glClearBufferuiv(GL_COLOR, 1, none);
+    const GLfloat transparent[4] = {0, 0, 0, 0};
+    if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
   draw_surface(frame);
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
@@ -366,8 +416,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glUniform1i(shade.uniform("u_parts"), 2);
   glUniform1i(shade.uniform("u_layer_of_part"), 3);
   glUniform1i(shade.uniform("u_per_part"), per_part_maps_);
-  glUniform1iv(shade.uniform("u_parameterizations"), static_cast<GLsizei>(kMaxMaps),
-               layer_parameterizations_.data());
+  set_shade_uniforms(frame);
   glUniform1i(shade.uniform("u_orthographic"), cam.orthographic);
   const glm::mat4 inverse_projection = glm::inverse(cam.projection);
   glUniformMatrix4fv(shade.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
@@ -375,6 +424,42 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glUniform4f(shade.uniform("u_background"), background.x, background.y, background.z, background.w);
   gl_->draw_full_screen();
   glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::set_shade_uniforms(const FrameSettings& frame) {
+  const GlProgram& shade = gl_->shade;
+  const auto n = static_cast<GLsizei>(kMaxMaps);
+  glUniform1iv(shade.uniform("u_parameterizations"), n, layer_parameterizations_.data());
+  glUniform1iv(shade.uniform("u_map_base"), n, map_base_.data());
+  glUniform1iv(shade.uniform("u_map_layers"), n, map_layout_.data());
+  glUniform1iv(shade.uniform("u_map_per_pixel"), n, map_per_pixel_.data());
+  glUniform3fv(shade.uniform("u_map_mean_lab"), n, glm::value_ptr(map_mean_lab_[0]));
+  glUniform3fv(shade.uniform("u_map_mean"), n, glm::value_ptr(map_mean_[0]));
+  glActiveTexture(GL_TEXTURE4);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, per_pixel_colors_ ? GLuint(gl_->msaa_surface_colors) : 0u);
+  glUniform1i(shade.uniform("u_surface_colors"), 4);
+  const DepthCue& cue = style().depth_cue;
+  glUniform1i(shade.uniform("u_depth_cue"), cue.enabled());
+  glActiveTexture(GL_TEXTURE6);
+  glBindTexture(GL_TEXTURE_2D, gl_->depth_texture);
+  glUniform1i(shade.uniform("u_depth"), 6);
+  glActiveTexture(GL_TEXTURE0);
+  if (!cue.enabled()) return;
+  if (!maps_have_mips_) {  // the cue's softening reads blurrier levels of the maps
+    glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
+    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    maps_have_mips_ = true;
+  }
+  const Camera& cam = frame.camera;
+  // Depths across the figure: its bounding sphere's front (0) to back (1), as eye distances.
+  const float centre = -(cam.view * glm::vec4(bounds().center, 1.0f)).z;
+  glUniform4f(shade.uniform("u_cue"), cue.strength, cue.near, cue.far,
+              cue.by == DepthCue::By::focus ? cue.focus : -1.0f);
+  glUniform2f(shade.uniform("u_cue_range"), centre - bounds().radius,
+              std::max(2.0f * bounds().radius, 1e-6f));
+  // Down to a map 8 texels across at full strength: the shading's large-scale tone only.
+  glUniform1f(shade.uniform("u_cue_max_lod"), std::max(0.0f, std::log2(float(map_size_) / 8.0f)));
 }
 
 void Renderer::draw_surface(const FrameSettings& frame) {
@@ -393,8 +478,15 @@ void Renderer::draw_surface(const FrameSettings& frame) {
     glPolygonOffset(1.0f, 2.0f);
   }
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glBindVertexArray(gl_->mesh_vao);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology().face_count()), GL_UNSIGNED_INT, nullptr);
+  // The surface's own color where its vertex array has none: white, no texture.
+  glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
+  glVertexAttrib3f(4, 0.0f, 0.0f, -1.0f);
+  if (per_pixel_colors_ && !frame.bare && gl_->surface_colors) {
+    gl_->surface_colors->draw(program);
+  } else {
+    glBindVertexArray(gl_->mesh_vao);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * topology().face_count()), GL_UNSIGNED_INT, nullptr);
+  }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }

@@ -23,6 +23,7 @@
 #include "airbrush/lines/stroke.h"
 #include "airbrush/look/draw_style.h"
 #include "airbrush/shading/key_light.h"
+#include "airbrush/shading/map_color.h"
 #include "airbrush/shading/sphere_map.h"
 
 namespace airbrush {
@@ -89,8 +90,12 @@ class Renderer {
   void set_map(const SphereMap& map);
   /// Uses `maps` (at most kMaxMaps, of any sizes and parameterizations) from the next frame on, part p's
   /// surface shaded by maps[map_of_part[p]] (one entry per part of the mesh). Maps of another size than the
-  /// largest are resampled to it.
-  void set_maps(const std::vector<const SphereMap*>& maps, const std::vector<std::uint32_t>& map_of_part);
+  /// largest are resampled to it. `color_of_map` (one per map; absent: none) names the maps colored per
+  /// pixel by the mesh's own colors (SurfaceColor::Source::vertex or texture), by the rules of
+  /// colored_map; the others are drawn as they are (their first layer). Throws Error naming the mesh when it
+  /// lacks the colors asked for.
+  void set_maps(const std::vector<const SphereMap*>& maps, const std::vector<std::uint32_t>& map_of_part,
+                const std::vector<SurfaceColor::Source>& color_of_map = {});
   static constexpr std::size_t kMaxMaps = 32;  ///< as shade_fs.glsl's kMaxMaps
   /// Draws with `style` (a look's line and stroke styles, crease threshold, blur and background) from the
   /// next frame on; the map comes by set_map.
@@ -136,10 +141,14 @@ class Renderer {
   /// Whether this frame keeps each pixel's part.
   /// (and its strokes' visibility tells the parts apart: one part hides another's strokes).
   bool keeps_part_ids(const FrameSettings& frame) const {
-    return frame.part_ids || per_part_maps_ ||
+    return frame.part_ids || per_part_maps_ || per_pixel_colors_ ||
            (topology().parts.size() > 1 && frame.lines && frame.method == LineMethod::strokes);
   }
   void ensure_part_buffers(int width, int height);
+  /// The surface color target beside the normals, at the framebuffers' size (per-pixel colors only).
+  void ensure_surface_color_buffer(int width, int height);
+  /// The shade pass's uniforms for the maps and the depth cue.
+  void set_shade_uniforms(const FrameSettings& frame);
 
   std::shared_ptr<const MeshData> mesh_;
   std::vector<DrawStyle> styles_{DrawStyle{}};
@@ -147,6 +156,17 @@ class Renderer {
   std::vector<int> layer_parameterizations_ =
       std::vector<int>(kMaxMaps, 0);  ///< per map layer, as shade_fs takes them
   bool per_part_maps_ = false;        ///< more than one map in use
+  /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
+  /// pixel, its mean color (OKLab, linear).
+  std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),
+                   map_per_pixel_ = std::vector<int>(kMaxMaps, 0);
+  std::vector<glm::vec3> map_mean_lab_ = std::vector<glm::vec3>(kMaxMaps),
+                         map_mean_ = std::vector<glm::vec3>(kMaxMaps);
+  int map_size_ = 0;
+  bool maps_have_mips_ = false;
+  bool per_pixel_colors_ = false;  ///< some map is colored per pixel: the surface pass writes its colors
+  std::vector<SurfaceColor::Source> surface_sources_;  ///< per part, what gl_->surface_colors was built for
+  int surface_color_width_ = 0, surface_color_height_ = 0;
   int part_fb_width_ = 0, part_fb_height_ = 0;
   bool last_frame_had_ids_ = false;
   FrameStats stats_;

@@ -10,7 +10,10 @@
 
 namespace airbrush {
 
-glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& l, const glm::vec3& n) {
+namespace {
+
+// The stops' color at normal n, and the highlight's blend weight there (0 without one).
+glm::vec3 stops_color(const PaletteParams& palette, const glm::vec3& l, const glm::vec3& n) {
   const float t = 0.5f * (1.0f + glm::dot(l, n));
   const auto& stops = palette.stops;
   glm::vec3 c = stops.front().color;
@@ -25,16 +28,25 @@ glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& l, const 
         break;
       }
   }
-  if (palette.highlight) {
-    const glm::vec3 h = glm::normalize(l + glm::vec3(0, 0, 1));
-    const float spec = std::pow(std::max(glm::dot(n, h), 0.0f), palette.highlight->shininess);
-    c = glm::mix(c, palette.highlight->color, std::clamp(spec * palette.highlight->strength, 0.0f, 1.0f));
-  }
   return c;
 }
 
+float highlight_weight(const PaletteParams& palette, const glm::vec3& l, const glm::vec3& n) {
+  if (!palette.highlight) return 0.0f;
+  const glm::vec3 h = glm::normalize(l + glm::vec3(0, 0, 1));
+  const float spec = std::pow(std::max(glm::dot(n, h), 0.0f), palette.highlight->shininess);
+  return std::clamp(spec * palette.highlight->strength, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& l, const glm::vec3& n) {
+  const glm::vec3 c = stops_color(palette, l, n);
+  return palette.highlight ? glm::mix(c, palette.highlight->color, highlight_weight(palette, l, n)) : c;
+}
+
 SphereMap from_palette(const PaletteParams& palette, const glm::vec3& light, int size, Parameterization p,
-                       const std::string& where) {
+                       const std::string& where, MapLayers layers) {
   if (palette.stops.size() < 2) throw Error(where, "a palette needs at least two color stops");
   for (std::size_t i = 0; i < palette.stops.size(); ++i) {
     const float t = palette.stops[i].t;
@@ -43,7 +55,19 @@ SphereMap from_palette(const PaletteParams& palette, const glm::vec3& light, int
   }
   if (!(glm::length(light) > 0.0f)) throw Error(where, "the light direction must not be zero");
   const glm::vec3 l = glm::normalize(light);
-  return make_sphere_map(size, p, [&](const glm::vec3& n) { return palette_color(palette, l, n); });
+  if (layers == MapLayers::one)
+    return make_sphere_map(size, p, [&](const glm::vec3& n) { return palette_color(palette, l, n); });
+  if (layers != MapLayers::diffuse_specular)
+    throw Error(where, "a palette makes a one- or two-layer map", Error::Kind::internal);
+  // mix(stops, highlight, w) = stops * (1 - w) + highlight * w: the two terms are the two layers.
+  SphereMap map = make_sphere_map(size, p, [&](const glm::vec3& n) {
+    return stops_color(palette, l, n) * (1.0f - highlight_weight(palette, l, n));
+  });
+  const glm::vec3 hl = palette.highlight ? palette.highlight->color : glm::vec3(0.0f);
+  map.extra_layers.push_back(make_sphere_map(size, p, [&](const glm::vec3& n) {
+                               return hl * highlight_weight(palette, l, n);
+                             }).image);
+  return map;
 }
 
 const std::vector<std::string>& monk_swatches() {

@@ -40,10 +40,12 @@ struct PaletteParams {
 /// pow(max(n.h, 0), shininess) * strength.
 glm::vec3 palette_color(const PaletteParams& palette, const glm::vec3& light, const glm::vec3& n);
 
-/// A map of the palette lit by `light` (towards the key light, eye space; normalised here). Throws Error
-/// naming `where` for fewer than two stops, stops out of order or a zero light.
+/// A map of the palette lit by `light` (towards the key light, eye space; normalised here): one layer, or
+/// two (MapLayers::diffuse_specular: the stops with the highlight's share taken out, and the highlight; the
+/// sum is the one-layer map). Throws Error naming `where` for fewer than two stops, stops out of order or a
+/// zero light.
 SphereMap from_palette(const PaletteParams& palette, const glm::vec3& light, int size, Parameterization p,
-                       const std::string& where = "palette");
+                       const std::string& where = "palette", MapLayers layers = MapLayers::one);
 
 /// The ten Monk Skin Tone swatches, monk-1 (lightest) to monk-10, as sRGB hex.
 const std::vector<std::string>& monk_swatches();

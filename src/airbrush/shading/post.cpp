@@ -21,15 +21,27 @@ float smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-// Applies fn(normal, color) -> color to every disk texel, then refreshes the outside padding.
+// Applies fn(layer, normal, color) -> color to every disk texel of every layer, then refreshes the outside
+// padding.
+template <class Fn>
+void map_layer_texels(SphereMap& map, Fn&& fn) {
+  const DiskLayout& d = disk_layout(map.size(), map.parameterization);
+  for (std::size_t layer = 0; layer < map.layer_count(); ++layer) {
+    Image& image = map.layer(layer);
+    parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
+      glm::vec4& c = image.pixels[d.inside[i]];
+      c = glm::vec4(fn(layer, d.normal[i], glm::vec3(c)), c.w);
+    });
+  }
+  finish_disk(map);
+}
+
+// The same for the first layer alone.
 template <class Fn>
 void map_texels(SphereMap& map, Fn&& fn) {
-  const DiskLayout& d = disk_layout(map.size(), map.parameterization);
-  parallel_for(std::size_t{0}, d.inside.size(), [&](std::size_t i) {
-    glm::vec4& c = map.image.pixels[d.inside[i]];
-    c = glm::vec4(fn(d.normal[i], glm::vec3(c)), c.w);
-  });
-  finish_disk(map);
+  SphereMap first{std::move(map.image), map.parameterization};
+  map_layer_texels(first, std::forward<Fn>(fn));
+  map.image = std::move(first.image);
 }
 
 }  // namespace
@@ -52,14 +64,18 @@ void add_rim(SphereMap& map, const RimParams& rim, const glm::vec3& light) {
   const glm::vec2 lxy(light.x, light.y);
   const float lxy_len = glm::length(lxy);
   const float inner = rim.width_degrees * (1.0f - std::clamp(rim.softness, 0.0f, 1.0f));
-  map_texels(map, [&](const glm::vec3& n, const glm::vec3& c) {
+  // A two-layer map's rim is in its diffuse layer (tinted with it) and its specular fades under the rim; an
+  // RGBK map's four layers all move to the rim color, so that any color's mix does.
+  const bool specular_fades = map.layers() == MapLayers::diffuse_specular;
+  map_layer_texels(map, [&](std::size_t layer, const glm::vec3& n, const glm::vec3& c) {
     const float from_silhouette = std::asin(std::clamp(n.z, 0.0f, 1.0f)) * 180.0f / std::numbers::pi_v<float>;
     const float band = 1.0f - smoothstep(inner, rim.width_degrees, from_silhouette);
     const float nxy = std::sqrt((n.x) * (n.x) + (n.y) * (n.y));
     const float side =
         (lxy_len > 1e-6f && nxy > 1e-6f) ? glm::dot(glm::vec2(n.x, n.y) / nxy, lxy / lxy_len) : 0.0f;
     const glm::vec3 tint = glm::mix(rim.cool, rim.warm, smoothstep(-0.4f, 0.4f, side));
-    return glm::mix(c, tint, std::clamp(rim.strength, 0.0f, 1.0f) * band);
+    const float k = std::clamp(rim.strength, 0.0f, 1.0f) * band;
+    return layer > 0 && specular_fades ? c * (1.0f - k) : glm::mix(c, tint, k);
   });
 }
 
@@ -67,8 +83,9 @@ void rotate_about_view(SphereMap& map, float degrees) {
   const SphereMap source = map;
   const float a = -degrees * std::numbers::pi_v<float> / 180.0f;
   const float ca = std::cos(a), sa = std::sin(a);
-  map_texels(map, [&](const glm::vec3& n, const glm::vec3&) {
-    return source.lookup({ca * n.x - sa * n.y, sa * n.x + ca * n.y, n.z});
+  map_layer_texels(map, [&](std::size_t layer, const glm::vec3& n, const glm::vec3&) {
+    const glm::vec3 turned(ca * n.x - sa * n.y, sa * n.x + ca * n.y, n.z);
+    return glm::vec3(source.layer(layer).sample_uv(to_uv(source.parameterization, turned)));
   });
 }
 
@@ -89,7 +106,7 @@ void recolor(SphereMap& map, const glm::vec3& target) {
   const glm::vec3 mean = linear_to_oklab(mean_color(map));
   const glm::vec3 goal = linear_to_oklab(target);
   const float scale = mean.x > 1e-4f ? goal.x / mean.x : 1.0f;
-  map_texels(map, [&](const glm::vec3&, const glm::vec3& c) {
+  map_texels(map, [&](std::size_t, const glm::vec3&, const glm::vec3& c) {
     glm::vec3 lab = linear_to_oklab(glm::max(c, glm::vec3(0.0f)));
     lab.x = std::clamp(lab.x * scale, 0.0f, 1.0f);
     lab.y += goal.y - mean.y;
@@ -99,10 +116,17 @@ void recolor(SphereMap& map, const glm::vec3& target) {
 }
 
 void apply_post(SphereMap& map, const PostParams& post, const glm::vec3& light) {
+  if (post.recolor && map.layers() == MapLayers::rgbk)
+    throw Error("recolor", "an RGBK map takes a color, not a recolor (set \"color\")");
   if (post.recolor) recolor(map, *post.recolor);
   if (post.rotate_degrees != 0.0f) rotate_about_view(map, post.rotate_degrees);
   if (post.rim) add_rim(map, *post.rim, light);
-  if (post.blur_degrees > 0.0f) blur_on_sphere(map, post.blur_degrees);
+  if (post.blur_degrees > 0.0f)
+    for (std::size_t layer = 0; layer < map.layer_count(); ++layer) {
+      SphereMap one{std::move(map.layer(layer)), map.parameterization};
+      blur_on_sphere(one, post.blur_degrees);
+      map.layer(layer) = std::move(one.image);
+    }
 }
 
 }  // namespace airbrush

@@ -40,6 +40,13 @@ RegionsSpec parse_regions_spec(const nlohmann::json& j, const std::string& where
   const std::filesystem::path art(spec.art);
   spec.art_path =
       art.is_absolute() || base_dir.empty() ? spec.art : (std::filesystem::path(base_dir) / art).string();
+  if (root.has("specular_art")) {
+    spec.specular_art = root.required_string("specular_art");
+    const std::filesystem::path sp(spec.specular_art);
+    spec.specular_art_path = sp.is_absolute() || base_dir.empty()
+                                 ? spec.specular_art
+                                 : (std::filesystem::path(base_dir) / sp).string();
+  }
   spec.size = root.optional_int("size", spec.size);
   if (spec.size < 8 || spec.size > 8192) throw Error(where, "size: must be from 8 to 8192");
   spec.parameterization = parse_parameterization(root.optional_string("parameterization", "orthographic"),
@@ -91,11 +98,13 @@ nlohmann::json to_json(const RegionsSpec& spec) {
                        {"rotate", r.rotate},
                        {"flip", r.flip}});
   }
-  return {{"version", RegionsSpec::kVersion},
-          {"art", spec.art},
-          {"size", spec.size},
-          {"parameterization", parameterization_name(spec.parameterization)},
-          {"regions", regions}};
+  nlohmann::json out = {{"version", RegionsSpec::kVersion},
+                        {"art", spec.art},
+                        {"size", spec.size},
+                        {"parameterization", parameterization_name(spec.parameterization)},
+                        {"regions", regions}};
+  if (!spec.specular_art.empty()) out["specular_art"] = spec.specular_art;
+  return out;
 }
 
 }  // namespace airbrush

@@ -44,6 +44,9 @@ struct RegionsSpec {
   static constexpr int kVersion = 1;
   std::string art;       ///< as written in the spec
   std::string art_path;  ///< resolved against the spec's folder
+  /// A second artwork of the same size, sampled through the same regions into the map's specular layer (a
+  /// two-layer map); empty for none.
+  std::string specular_art, specular_art_path;
   int size = 512;
   Parameterization parameterization = Parameterization::orthographic;
   std::vector<Region> regions;

@@ -68,19 +68,27 @@ SphereMap make_sphere_map(int size, Parameterization p,
 
 void finish_disk(SphereMap& map) {
   const DiskLayout& d = disk_layout(map.size(), map.parameterization);
-  glm::vec4* px = map.image.pixels.data();
-  // The outside reads only inside texels' colors, which the first loop leaves as they are.
-  parallel_for_ranges(std::size_t{0}, d.inside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k != end; ++k) px[d.inside[k]].w = d.coverage[d.inside[k]];
-  });
-  parallel_for_ranges(std::size_t{0}, d.outside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k != end; ++k)
-      px[d.outside[k]] = glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
-  });
+  for (std::size_t layer = 0; layer < map.layer_count(); ++layer) {
+    glm::vec4* px = map.layer(layer).pixels.data();
+    // The outside reads only inside texels' colors, which the first loop leaves as they are.
+    parallel_for_ranges(std::size_t{0}, d.inside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k != end; ++k) px[d.inside[k]].w = d.coverage[d.inside[k]];
+    });
+    parallel_for_ranges(std::size_t{0}, d.outside.size(), 1 << 14, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k != end; ++k)
+        px[d.outside[k]] = glm::vec4(glm::vec3(px[d.rim_source[k]]), d.coverage[d.outside[k]]);
+    });
+  }
 }
 
 SphereMap resample(const SphereMap& map, Parameterization to, int size) {
-  return make_sphere_map(size, to, [&](const glm::vec3& n) { return map.lookup(n); });
+  SphereMap out = make_sphere_map(size, to, [&](const glm::vec3& n) { return map.lookup(n); });
+  for (const Image& layer : map.extra_layers) {
+    const SphereMap from{layer, map.parameterization};
+    out.extra_layers.push_back(
+        make_sphere_map(size, to, [&](const glm::vec3& n) { return from.lookup(n); }).image);
+  }
+  return out;
 }
 
 }  // namespace airbrush

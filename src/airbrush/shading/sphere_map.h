@@ -10,14 +10,31 @@
 
 namespace airbrush {
 
+/// How a map's layers make a color (see map_color.h): one image; a diffuse and a specular layer (Blender's
+/// two-layer matcaps: diffuse * color + specular); or Polyscope's four tintable images (r*R + g*G + b*B +
+/// (1 - r - g - b)*K for a color (r, g, b)).
+enum class MapLayers { one, diffuse_specular, rgbk };
+
 struct SphereMap {
   /// Square, linear RGBA. Alpha is 1 inside the disk and 0 outside; the color outside the disk repeats the
-  /// nearest rim color, so bilinear lookups near the rim never pick up the outside.
+  /// nearest rim color, so bilinear lookups near the rim never pick up the outside. Of a two-layer map the
+  /// diffuse layer; of an RGBK map the K layer.
   Image image;
   Parameterization parameterization = Parameterization::orthographic;
+  /// The other layers, of the same size: none; {specular}; or {R, G, B} of an RGBK map.
+  std::vector<Image> extra_layers;
 
   int size() const { return image.width; }
-  /// The map's color for a unit eye-space normal (bilinear).
+  MapLayers layers() const {
+    return extra_layers.empty()       ? MapLayers::one
+           : extra_layers.size() == 1 ? MapLayers::diffuse_specular
+                                      : MapLayers::rgbk;
+  }
+  /// Layer i: 0 is `image`, then the extra layers in order.
+  const Image& layer(std::size_t i) const { return i == 0 ? image : extra_layers[i - 1]; }
+  Image& layer(std::size_t i) { return i == 0 ? image : extra_layers[i - 1]; }
+  std::size_t layer_count() const { return 1 + extra_layers.size(); }
+  /// The first layer's color for a unit eye-space normal (bilinear).
   glm::vec3 lookup(const glm::vec3& normal) const;
 };
 
@@ -51,10 +68,11 @@ void for_each_disk_texel(int size, Parameterization p, Fn&& fn) {
 SphereMap make_sphere_map(int size, Parameterization p,
                           const std::function<glm::vec3(const glm::vec3&)>& color);
 
-/// Sets alpha to the disk's coverage of each texel and repeats the nearest rim color outside the disk.
+/// Sets alpha to the disk's coverage of each texel and repeats the nearest rim color outside the disk, in
+/// every layer.
 void finish_disk(SphereMap& map);
 
-/// The same shading in another parameterization and size.
+/// The same shading (every layer) in another parameterization and size.
 SphereMap resample(const SphereMap& map, Parameterization to, int size);
 
 }  // namespace airbrush

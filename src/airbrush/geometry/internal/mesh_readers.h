@@ -1,6 +1,8 @@
 // Readers for single mesh formats, from bytes already in memory. Internal to load_mesh.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -10,6 +12,13 @@ namespace airbrush::detail {
 
 /// Each reader parses `bytes` (the whole file, decompressed) and throws Error(where, reason) on bad input.
 /// Indices are range-checked here; finiteness of coordinates is checked by load_mesh.
+/// A color channel as PLY and OBJ files store it (sRGB-encoded, 0..1) in linear light, clamped to 0..1.
+/// (The image module's converter is out of this module's reach.)
+inline float srgb_channel_to_linear(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
 Mesh read_ply(std::string_view bytes, const std::string& where);
 Mesh read_off(std::string_view bytes, const std::string& where);
 Mesh read_obj(std::string_view bytes, const std::string& where);

@@ -27,6 +27,9 @@ float read_range(JsonObject& o, const std::string& key, float fallback, float lo
 /// The look's "shading" and "lines" objects, every key written.
 nlohmann::json shading_json(const Look& look);
 nlohmann::json lines_json(const Look& look);
+/// Reads the look's "depth_cue" (an object, or null for none) from `root` over `look`.
+void read_depth_cue(JsonObject& root, Look& look);
+nlohmann::json depth_cue_json(const DepthCue& cue);
 
 /// A JSON object's keys that name files (a shading's image path and regions spec) resolved against
 /// `base_dir`, so that a part rule's overrides can be stored apart from the file they came from.

@@ -4,7 +4,10 @@
 // GL header.
 #pragma once
 
+#include <memory>
+
 #include "airbrush/render/internal/gl_program.h"
+#include "airbrush/render/internal/surface_colors.h"
 
 namespace airbrush {
 
@@ -13,7 +16,11 @@ struct RendererGl {
   GlVertexArray present_vao;  ///< no attributes: one triangle over the viewport (present_vs)
   GlVertexArray mesh_vao;     ///< positions (0), normals (1) and parts (2), indexed by `indices`
   GlBuffer positions, normals, parts, indices;
-  GlTexture maps;  ///< a 2-D array texture: the figure's distinct maps, one a layer
+  GlTexture maps;  ///< a 2-D array texture: the figure's distinct maps' layers, each map's in a run
+  /// Where a map colors by the mesh's own colors: the mesh corner by corner with them, and the samples'
+  /// colors drawn beside the normals (made when a look first asks for them).
+  std::unique_ptr<SurfaceColorBuffers> surface_colors;
+  GlTexture msaa_surface_colors;
   /// The part of each pixel (part + 1, 0: none): drawn into msaa_parts beside the normals when asked for
   /// (a figure whose parts have maps of their own, or picking), resolved into parts_texture.
   GlRenderbuffer msaa_parts;

@@ -5,11 +5,29 @@
 // object, anywhere in a wide field of view, samples the rim of the map. Writes premultiplied color over the
 // background. A figure whose parts have maps of their own looks up each pixel's part (one of its samples')
 // in the part buffer, and that part's map among the layers.
+//
+// A map is one to four layers of the array (u_map_base, u_map_layers: one layer; diffuse and specular; RGBK).
+// Its color is baked in, or (u_map_per_pixel) it comes from the surface pass's color target, the mesh's
+// vertex colors or texture averaged over the pixel, and is applied here by the rules of map_color.h: D * c +
+// S; r*R + g*G + b*B + (1 - r - g - b)*K; a one-layer map moved to c in OKLab (lightness scaled by c's over
+// the map's mean, u_map_mean_lab, hue and chroma offsets kept). The depth cue (X-Toon's second axis) reads
+// the map at a blurrier level and fades toward the background by the pixel's depth across the figure.
 uniform sampler2DMS u_normals;
 uniform int u_samples;
 uniform sampler2DArray u_maps;
 const int kMaxMaps = 32;
-uniform int u_parameterizations[kMaxMaps];  // per layer: 0 orthographic, 1 equal-angle, 2 equal-area
+uniform int u_parameterizations[kMaxMaps];  // per map: 0 orthographic, 1 equal-angle, 2 equal-area
+uniform int u_map_base[kMaxMaps];           // per map: its first layer
+uniform int u_map_layers[kMaxMaps];         // per map: 0 one layer, 1 diffuse and specular, 2 RGBK
+uniform bool u_map_per_pixel[kMaxMaps];     // per map: colored by the surface's color target
+uniform vec3 u_map_mean_lab[kMaxMaps];      // per map: its mean color in OKLab (one layer, per pixel)
+uniform vec3 u_map_mean[kMaxMaps];          // per map: its mean color, linear (the depth cue's fade)
+uniform sampler2DMS u_surface_colors;       // the surface's colors, multisampled (a map per pixel)
+uniform bool u_depth_cue;
+uniform sampler2D u_depth;  // the surface's depth, resolved (u_depth_cue)
+uniform vec4 u_cue;         // strength, near, far, focus (a negative focus: by depth)
+uniform vec2 u_cue_range;   // the eye distances of the figure's front and its depth
+uniform float u_cue_max_lod;
 uniform bool u_per_part;
 uniform usampler2D u_parts;              // part + 1 per pixel, 0 where none (u_per_part)
 uniform usamplerBuffer u_layer_of_part;  // the map layer of each part (u_per_part)
@@ -33,6 +51,48 @@ vec2 to_uv(vec3 n, int parameterization) {
   return vec2(0.5 * (d.x + 1.0), 0.5 * (1.0 - d.y));
 }
 
+vec3 linear_to_oklab(vec3 c) {
+  c = max(c, vec3(0.0));
+  vec3 lms = mat3(0.4122214708, 0.2119034982, 0.0883024619, 0.5363325363, 0.6806995451, 0.2817188376,
+                  0.0514459929, 0.1073969566, 0.6299787005) * c;
+  lms = pow(lms, vec3(1.0 / 3.0));
+  return mat3(0.2104542553, 1.9779984951, 0.0259040371, 0.7936177850, -2.4285922050, 0.7827717662,
+              -0.0040720468, 0.4505937099, -0.8086757660) * lms;
+}
+
+vec3 oklab_to_linear(vec3 lab) {
+  vec3 lms = mat3(1.0, 1.0, 1.0, 0.3963377774, -0.1055613458, -0.0894841775, 0.2158037573, -0.0638541728,
+                  -1.2914855480) * lab;
+  lms = lms * lms * lms;
+  return max(mat3(4.0767416621, -1.2684380046, -0.0041960863, -3.3077115913, 2.6097574011, -0.7034186147,
+                  0.2309699292, -0.3413193965, 1.7076147010) * lms, vec3(0.0));
+}
+
+vec3 map_color(int map, vec2 uv, float lod, vec3 c) {
+  int base = u_map_base[map];
+  vec3 first = textureLod(u_maps, vec3(uv, float(base)), lod).rgb;
+  if (!u_map_per_pixel[map]) return first;
+  if (u_map_layers[map] == 1) return first * c + textureLod(u_maps, vec3(uv, float(base + 1)), lod).rgb;
+  if (u_map_layers[map] == 2) {
+    vec3 out_color = first * (1.0 - c.r - c.g - c.b);
+    for (int k = 0; k < 3; ++k) out_color += c[k] * textureLod(u_maps, vec3(uv, float(base + 1 + k)), lod).rgb;
+    return out_color;
+  }
+  vec3 mean = u_map_mean_lab[map], goal = linear_to_oklab(c), lab = linear_to_oklab(first);
+  lab.x = clamp(lab.x * (mean.x > 1e-4 ? goal.x / mean.x : 1.0), 0.0, 1.0);
+  lab.yz += goal.yz - mean.yz;
+  return oklab_to_linear(lab);
+}
+
+// The depth cue at this pixel, 0 .. strength.
+float depth_cue() {
+  float d = texelFetch(u_depth, ivec2(gl_FragCoord.xy), 0).r;
+  vec4 eye = u_inverse_projection * vec4(gl_FragCoord.xy / u_viewport * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
+  float t = (-eye.z / eye.w - u_cue_range.x) / u_cue_range.y;
+  if (u_cue.w >= 0.0) t = abs(t - u_cue.w);
+  return u_cue.x * smoothstep(u_cue.y, max(u_cue.z, u_cue.y + 1e-4), t);
+}
+
 void main() {
   vec4 g = vec4(0.0);
   for (int s = 0; s < u_samples; ++s) g += texelFetch(u_normals, ivec2(gl_FragCoord.xy), s);
@@ -51,11 +111,22 @@ void main() {
   vec3 y = cross(v, x);
   vec3 local = vec3(dot(x, n), dot(y, n), dot(v, n));
   float coverage = min(g.a, 1.0);
-  int layer = 0;
+  int map = 0;
   if (u_per_part) {
     uint part = texelFetch(u_parts, ivec2(gl_FragCoord.xy), 0).r;
-    if (part > 0u) layer = int(texelFetch(u_layer_of_part, int(part) - 1).r);
+    if (part > 0u) map = int(texelFetch(u_layer_of_part, int(part) - 1).r);
   }
-  vec3 color = texture(u_maps, vec3(to_uv(local, u_parameterizations[layer]), float(layer))).rgb;
+  vec3 c = vec3(1.0);
+  if (u_map_per_pixel[map]) {
+    vec4 sum = vec4(0.0);
+    for (int s = 0; s < u_samples; ++s) sum += texelFetch(u_surface_colors, ivec2(gl_FragCoord.xy), s);
+    c = sum.a > 0.0 ? sum.rgb / sum.a : vec3(1.0);
+  }
+  float cue = u_depth_cue ? depth_cue() : 0.0;
+  vec3 color = map_color(map, to_uv(local, u_parameterizations[map]), cue * u_cue_max_lod, c);
+  if (u_depth_cue) {
+    vec3 toward = u_background.a > 0.0 ? u_background.rgb / u_background.a : u_map_mean[map];
+    color = mix(color, toward, cue);
+  }
   frag_color = vec4(color * coverage, coverage) + (1.0 - coverage) * u_background;
 }
