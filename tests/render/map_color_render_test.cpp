@@ -12,6 +12,7 @@
 #include "airbrush/image/srgb8.h"
 #include "airbrush/render/portrait.h"
 #include "airbrush/shading/map_color.h"
+#include "airbrush/shading/map_file.h"
 #include "airbrush/shading/palette.h"
 #include "render_support.h"
 
@@ -76,6 +77,32 @@ TEST(MapColor, ASphereWithATwoLayerMapIsColorTimesDiffusePlusSpecular) {
         << "the color applied to the map";
     EXPECT_LE(worst_against(picture(painted, &map, by_vertex, perspective), want), 1.0f / 255.0f)
         << "the color from the mesh, applied per pixel";
+  }
+}
+
+TEST(MapColor, AOneLayerMapTintedPerPixelMatchesTheTintAppliedToTheMap) {
+  // The shade pass's OKLab rule against colored_map's (which also brings colors into gamut).
+  const auto path = test::shared_data() / "matcaps" / "blender" / "skin.png";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs ../shared/data (" << path << ")";
+  const SphereMap skin = read_map(path.string(), Parameterization::orthographic);
+  SphereMap finished = skin;
+  finish_disk(finished);
+  const auto sphere = test::mesh_of("builtin:sphere:32");
+  Look by_vertex = default_look();
+  by_vertex.color.source = SurfaceColor::Source::vertex;
+  for (const std::string tint : {"monk-7", "#5078b0"}) {
+    SCOPED_TRACE(tint);
+    const SurfaceColor c = parse_surface_color(tint, "test");
+    const SphereMap baked = colored_map(finished, c);
+    const Image want = picture(sphere, &baked);
+    const Image got = picture(colored_sphere(glm::vec4(c.color, 1.0f)), &finished, by_vertex);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < want.pixels.size(); ++i)
+      if (want.pixels[i].w > 0.99f)
+        for (int k = 0; k < 3; ++k)
+          sum += std::abs(linear_to_srgb(got.pixels[i][k]) - linear_to_srgb(want.pixels[i][k])), ++n;
+    EXPECT_LT(sum / double(n), 2.0 / 255.0) << "mean difference, sRGB";
   }
 }
 

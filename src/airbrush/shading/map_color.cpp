@@ -46,13 +46,14 @@ void recolor_by_gradient(SphereMap& map, const std::vector<ColorStop>& stops) {
     goal_l += d.solid_angle[i] * goal[i].x;
     weight += d.solid_angle[i];
   }
-  const float scale = mean.x > 1e-4f && weight > 0.0 ? float(goal_l / weight) / mean.x : 1.0f;
+  // One lightness rule for the whole map (the gradient's mean lightness), each texel's own hue and chroma.
+  const float mean_goal_l = weight > 0.0 ? float(goal_l / weight) : mean.x;
   parallel_for(std::size_t{0}, t.size(), [&](std::size_t i) {
     glm::vec4& px = map.image.pixels[d.inside[i]];
-    glm::vec3 lab = linear_to_oklab(glm::max(glm::vec3(px), glm::vec3(0.0f)));
-    lab.x = std::clamp(lab.x * scale, 0.0f, 1.0f);
-    lab.y += goal[i].y - mean.y;
-    lab.z += goal[i].z - mean.z;
+    const glm::vec3 lab =
+        recolored_oklab(linear_to_oklab(glm::max(glm::vec3(px), glm::vec3(0.0f))), mean,
+                        glm::vec3(mean_goal_l, goal[i].y * mean_goal_l / std::max(goal[i].x, 1e-4f),
+                                  goal[i].z * mean_goal_l / std::max(goal[i].x, 1e-4f)));
     px = glm::vec4(oklch_to_linear_in_gamut(oklab_to_oklch(lab)), px.w);
   });
   finish_disk(map);

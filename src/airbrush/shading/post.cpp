@@ -102,16 +102,27 @@ glm::vec3 mean_color(const SphereMap& map) {
   return wsum > 0 ? glm::vec3(sum / wsum) : glm::vec3(0.0f);
 }
 
+glm::vec3 recolored_oklab(glm::vec3 lab, const glm::vec3& mean, const glm::vec3& goal) {
+  // Lightness: darker, scaled toward black; lighter, its distance from white scaled (so highlights do not
+  // clip). Either way affine, so the map's lightness structure stays.
+  const bool darker = goal.x <= mean.x;
+  const float scale = darker ? (mean.x > 1e-4f ? goal.x / mean.x : 1.0f)
+                             : (mean.x < 1.0f - 1e-4f ? (1.0f - goal.x) / (1.0f - mean.x) : 1.0f);
+  const float l = std::clamp(darker ? lab.x * scale : 1.0f - (1.0f - lab.x) * scale, 0.0f, 1.0f);
+  // Chroma goes with lightness: the target's at the texel's new lightness, plus the texel's own offset scaled
+  // as its lightness is (a darker tint darkens a map without pushing its shadows out of gamut).
+  const float goal_share = goal.x > 1e-4f ? l / goal.x : 1.0f;
+  const float offset_scale = darker ? scale : 1.0f;
+  return {l, (lab.y - mean.y) * offset_scale + goal.y * goal_share,
+          (lab.z - mean.z) * offset_scale + goal.z * goal_share};
+}
+
 void recolor(SphereMap& map, const glm::vec3& target) {
   const glm::vec3 mean = linear_to_oklab(mean_color(map));
   const glm::vec3 goal = linear_to_oklab(target);
-  const float scale = mean.x > 1e-4f ? goal.x / mean.x : 1.0f;
   map_texels(map, [&](std::size_t, const glm::vec3&, const glm::vec3& c) {
-    glm::vec3 lab = linear_to_oklab(glm::max(c, glm::vec3(0.0f)));
-    lab.x = std::clamp(lab.x * scale, 0.0f, 1.0f);
-    lab.y += goal.y - mean.y;
-    lab.z += goal.z - mean.z;
-    return oklch_to_linear_in_gamut(oklab_to_oklch(lab));
+    return oklch_to_linear_in_gamut(
+        oklab_to_oklch(recolored_oklab(linear_to_oklab(glm::max(c, glm::vec3(0.0f))), mean, goal)));
   });
 }
 

@@ -39,9 +39,15 @@ void add_rim(SphereMap& map, const RimParams& rim, const glm::vec3& light);
 void rotate_about_view(SphereMap& map, float degrees);
 
 /// Moves the map's tone to `target` (linear RGB) and keeps its shading structure. In OKLab, with (Lm, am, bm)
-/// the map's mean over the sphere (by solid angle) and (Lt, at, bt) the target: L' = L * Lt / Lm,
-/// (a', b') = (a, b) - (am, bm) + (at, bt); results are brought into gamut.
+/// the map's mean over the sphere (by solid angle) and (Lt, at, bt) the target: lightness moved affinely so
+/// its mean goes to Lt (toward a darker target L' = s L with s = Lt / Lm; toward a lighter one 1 - L' = s (1
+/// - L) with s = (1 - Lt) / (1 - Lm), so highlights do not clip), and (a', b') = (at, bt) L' / Lt (the
+/// target's chroma at the texel's lightness) plus the texel's own offset (a - am, b - bm), scaled by s when
+/// darker; results are brought into gamut by lowering chroma.
 void recolor(SphereMap& map, const glm::vec3& target);
+/// One texel's OKLab color under recolor's rule (mean and goal in OKLab); also the rule the renderer's
+/// shade pass applies per pixel.
+glm::vec3 recolored_oklab(glm::vec3 lab, const glm::vec3& mean, const glm::vec3& goal);
 
 /// Every post-process, in the order apply_post runs them.
 struct PostParams {

@@ -236,3 +236,27 @@ TEST(CliLook, DefaultPrintsAValidLook) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(CliRender, ColorTakesAToneAndTheMeshsOwnColorsAndRefusesWhatIsMissing) {
+  const auto dir = test::output_dir("cli_render_color");
+  const std::string out = (dir / "c.png").string();
+  const auto tone = test::run_cli("render builtin:sphere:16 --size 48x48 --color monk-9 -o " + out);
+  ASSERT_EQ(tone.exit_code, 0) << tone.err;
+  const auto plain = test::run_cli("render builtin:sphere:16 --size 48x48 -o " + (dir / "p.png").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_LT(read_image(out).at(24, 24).r, 0.5f * read_image((dir / "p.png").string()).at(24, 24).r)
+      << "a dark tone darkens the skin";
+  const auto bad = test::run_cli("render builtin:sphere:16 --size 48x48 --color teal -o " + out);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("airbrush: --color: expected", 0), 0u) << bad.err;
+  const auto none = test::run_cli("render builtin:sphere:16 --size 48x48 --color vertex -o " + out);
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("no vertex colors"), std::string::npos) << none.err;
+  EXPECT_EQ(std::count(none.err.begin(), none.err.end(), '\n'), 1) << none.err;
+}
+
+}  // namespace
+}  // namespace airbrush

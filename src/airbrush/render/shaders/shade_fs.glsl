@@ -78,10 +78,13 @@ vec3 map_color(int map, vec2 uv, float lod, vec3 c) {
     for (int k = 0; k < 3; ++k) out_color += c[k] * textureLod(u_maps, vec3(uv, float(base + 1 + k)), lod).rgb;
     return out_color;
   }
+  // recolored_oklab (post.h): lightness scaled, chroma the target's at that lightness plus the scaled offsets
   vec3 mean = u_map_mean_lab[map], goal = linear_to_oklab(c), lab = linear_to_oklab(first);
-  lab.x = clamp(lab.x * (mean.x > 1e-4 ? goal.x / mean.x : 1.0), 0.0, 1.0);
-  lab.yz += goal.yz - mean.yz;
-  return oklab_to_linear(lab);
+  bool darker = goal.x <= mean.x;
+  float scale = darker ? (mean.x > 1e-4 ? goal.x / mean.x : 1.0) : (mean.x < 0.9999 ? (1.0 - goal.x) / (1.0 - mean.x) : 1.0);
+  float l = clamp(darker ? lab.x * scale : 1.0 - (1.0 - lab.x) * scale, 0.0, 1.0);
+  vec2 ab = (lab.yz - mean.yz) * (darker ? scale : 1.0) + goal.yz * (goal.x > 1e-4 ? l / goal.x : 1.0);
+  return oklab_to_linear(vec3(l, ab));
 }
 
 // The depth cue at this pixel, 0 .. strength.
