@@ -32,6 +32,7 @@ void MapPreview::update(const Look& look, const std::vector<Region>& regions, co
   }
   ++version_;
   texture_.upload(map_.image);
+  if (map_.layers() == MapLayers::diffuse_specular) specular_texture_.upload(map_.extra_layers[0]);
 }
 
 void MapPreview::build(const Look& look, const std::vector<Region>& regions, const Painting& painting) {
@@ -45,7 +46,7 @@ void MapPreview::build(const Look& look, const std::vector<Region>& regions, con
       apply_post(map_, look.post, glm::normalize(look.light));
     }
   } else {
-    map_ = build_map(look);
+    map_ = build_map_layers(look);  // the portraits apply the look's color, the panel shows the layers
   }
 }
 

@@ -31,7 +31,11 @@ class MapPreview {
   const SphereMap& map() const { return map_; }
   /// The map as the portraits take it: uploaded once a version.
   GivenMap given() const { return {map_, version_}; }
+  /// Its first layer (the diffuse of a two-layer map), and the specular layer of a two-layer map.
   const PreviewTexture& texture() const { return texture_; }
+  const PreviewTexture* specular_texture() const {
+    return map_.layers() == MapLayers::diffuse_specular ? &specular_texture_ : nullptr;
+  }
 
  private:
   struct Inputs {
@@ -47,7 +51,7 @@ class MapPreview {
   std::optional<Inputs> made_from_;
   RegionsBuilder
       regions_builder_;  ///< keeps its buffers: rebuilding while a triangle is dragged allocates nothing
-  PreviewTexture texture_;
+  PreviewTexture texture_, specular_texture_;
 };
 
 }  // namespace airbrush::studio

@@ -118,6 +118,42 @@ void post_editor(PostParams& post) {
   }
 }
 
+// The surface's color: none (the map as it is), a color of its own (or a Monk swatch), or the mesh's.
+void color_editor(SurfaceColor& color, ShadingPanelState& ui) {
+  static constexpr const char* kChoices[] = {"none", "color", "vertex colors", "texture"};
+  using Source = SurfaceColor::Source;
+  int choice = color.source == Source::vertex    ? 2
+               : color.source == Source::texture ? 3
+               : color.source == Source::none    ? 0
+                                                 : 1;
+  if (ImGui::Combo("color", &choice, kChoices, 4)) {
+    const Source chosen[] = {Source::none, Source::constant, Source::vertex, Source::texture};
+    color.source = chosen[choice];
+    if (color.source == Source::constant)
+      color.color = parse_hex_color(monk_swatches()[std::clamp(ui.monk_preset, 1, 10) - 1], "");
+  }
+  if (color.source == Source::gradient) ImGui::TextDisabled("a gradient (set in the look file)");
+  if (color.source != Source::constant) return;
+  ImGui::SameLine();
+  edit_color("##tint", color.color);
+  ImGui::SliderInt("Monk swatch", &ui.monk_preset, 1, 10, "monk-%d");  // shared with the palette's preset
+  ImGui::SameLine();
+  if (ImGui::SmallButton("use"))
+    color.color = parse_hex_color(monk_swatches()[std::clamp(ui.monk_preset, 1, 10) - 1], "");
+}
+
+// The depth cue: how strong, by depth or by distance from a focus, and where it starts and is full.
+void depth_cue_editor(DepthCue& cue) {
+  ImGui::SliderFloat("depth cue", &cue.strength, 0.0f, 1.0f, cue.strength > 0.0f ? "%.2f" : "off");
+  if (!cue.enabled()) return;
+  bool focus = cue.by == DepthCue::By::focus;
+  if (ImGui::Checkbox("by distance from focus", &focus))
+    cue.by = focus ? DepthCue::By::focus : DepthCue::By::depth;
+  ImGui::DragFloatRange2("near, far", &cue.near, &cue.far, 0.005f, 0.0f, 1.0f, "near %.2f", "far %.2f",
+                         ImGuiSliderFlags_AlwaysClamp);
+  if (focus) ImGui::SliderFloat("focus", &cue.focus, 0.0f, 1.0f);
+}
+
 // The strokes' own settings, folded: contours, crease hysteresis, taper, length and widths.
 void stroke_editor(StrokeLook& st, float crease_degrees) {
   if (!ImGui::TreeNode("strokes")) return;
@@ -154,7 +190,8 @@ void begin_panel(const std::string& title, const ScreenRect& where) {
 }
 
 void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const Painting& painting,
-                   const PreviewTexture& map, const ScreenRect& where, const std::string& editing) {
+                   const PreviewTexture& map, const PreviewTexture* specular, const ScreenRect& where,
+                   const std::string& editing) {
   begin_panel(panel_title("Shading", editing), where);
   Look& look = doc.look;
   int source = static_cast<int>(look.source);
@@ -175,7 +212,15 @@ void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const Painting& p
   }
   ImGui::Separator();
   post_editor(look.post);
-  if (map.id()) ImGui::Image(map.imgui_id(), ImVec2(150, 150));
+  color_editor(look.color, ui);
+  if (editing.empty()) depth_cue_editor(look.depth_cue);  // the whole picture's, not a part's
+  const float side = specular && specular->id() ? 110.0f : 150.0f;
+  if (map.id()) ImGui::Image(map.imgui_id(), ImVec2(side, side));
+  if (specular && specular->id()) {
+    ImGui::SameLine();
+    ImGui::Image(specular->imgui_id(), ImVec2(side, side));
+    ImGui::TextDisabled("diffuse x color + specular");
+  }
   ImGui::End();
 }
 

@@ -43,10 +43,14 @@ struct ShadingPanelState {
 };
 
 /// The Shading panel at `where`: the look's source and its settings (the palette's stops, the image
-/// source's disk on the open painting, the capture's count), the rim and the post-processing, and `map`'s
-/// preview. `editing` names what it edits in its title ("" for the whole look).
+/// source's disk on the open painting, the capture's count), the rim and the post-processing, the color
+/// (none, a color, a Monk swatch, the mesh's vertex colors or texture), the depth cue (the whole look's:
+/// strength and its near and far as the two handles of one range) and `map`'s preview: its diffuse and
+/// specular layers side by side where it has two (`specular`). `editing` names what it edits in its title
+/// ("" for the whole look).
 void shading_panel(StudioDocument& doc, ShadingPanelState& ui, const Painting& painting,
-                   const PreviewTexture& map, const ScreenRect& where, const std::string& editing);
+                   const PreviewTexture& map, const PreviewTexture* specular, const ScreenRect& where,
+                   const std::string& editing);
 
 /// The Lines panel at `where`: the line method the viewport draws with, and every line and stroke setting
 /// of `style`.

@@ -29,7 +29,8 @@ void StudioApp::draw_panels(const ScreenLayout& layout) {
   view_panel(doc.look, viewport_.view, viewport_.background, layout.view);
   const MeshPart* part = selected_part();
   if (!part) {
-    shading_panel(doc, shading_panel_, painting_, map_.texture(), layout.shading, "");
+    shading_panel(doc, shading_panel_, painting_, map_.texture(), map_.specular_texture(), layout.shading,
+                  "");
     lines_panel(doc.look, viewport_.view.line_method, layout.lines, "");
     return;
   }
@@ -38,7 +39,8 @@ void StudioApp::draw_panels(const ScreenLayout& layout) {
   edited.look = look_of_part(doc.look, *part);
   const Look before = edited.look;
   reporting_errors([&] { part_map_.update(edited.look, doc.regions, painting_); });
-  shading_panel(edited, shading_panel_, painting_, part_map_.texture(), layout.shading, part->name);
+  shading_panel(edited, shading_panel_, painting_, part_map_.texture(), part_map_.specular_texture(),
+                layout.shading, part->name);
   lines_panel(edited.look, viewport_.view.line_method, layout.lines, part->name);
   if (!(edited.look == before)) set_part_look(doc.look, *part, edited.look, part_visible(doc.look, *part));
   doc.regions = std::move(edited.regions);  // the capture is the whole look's

@@ -386,3 +386,36 @@ TEST(StudioSession, PartsArePickedHiddenAndGivenTheirOwnLook) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(StudioSession, AColorAndADepthCueSetInThePanelsRenderAsTheCliRendersThem) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const auto dir = test::output_dir("studio_color_cue");
+  test::write_file(dir / "color.txt",
+                   "set /shading/color \"#3050a0\"\nset /depth_cue/strength 0.8\n"
+                   "set /depth_cue/near 0.2\nsave_look look.json\nexport studio.png 160x200\n"
+                   "quit\n");
+  ASSERT_EQ(run_studio("builtin:head --script color.txt", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  const auto r = test::run_cli("render builtin:head --size 160x200 --look '" + (dir / "look.json").string() +
+                               "' -o '" + (dir / "cli.png").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plain =
+      test::run_cli("render builtin:head --size 160x200 -o '" + (dir / "plain.png").string() + "'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const Image studio = read_image((dir / "studio.png").string()),
+              cli = read_image((dir / "cli.png").string());
+  ASSERT_EQ(studio.pixels.size(), cli.pixels.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < cli.pixels.size(); ++i)
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(studio.pixels[i][k] - cli.pixels[i][k]));
+  EXPECT_LE(worst, 1e-6f) << "the same picture";
+  EXPECT_GT(mean_difference(studio, read_image((dir / "plain.png").string())), 0.02) << "and not today's";
+  const std::string saved = test::read_file(dir / "look.json");
+  EXPECT_NE(saved.find("\"color\": \"#3050a0\""), std::string::npos) << saved;
+}
+
+}  // namespace
+}  // namespace airbrush

@@ -51,6 +51,12 @@ SphereMap map_from_files(const Look& look) try {
 }  // namespace
 
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
+  SphereMap map = build_map_layers(look, light);
+  // A color of the look's own is applied now; the mesh's own colors, per pixel, by the renderer.
+  return look.color.per_pixel() ? map : colored_map(map, look.color);
+}
+
+SphereMap build_map_layers(const Look& look, std::optional<glm::vec3> light) {
   SphereMap map;
   // The one key light: the palette's shading and highlight and the rim's warm side, for every source.
   const glm::vec3 key = glm::normalize(light.value_or(look.light));
@@ -68,8 +74,7 @@ SphereMap build_map(const Look& look, std::optional<glm::vec3> light) {
       break;
   }
   apply_post(map, look.post, key);
-  // A color of the look's own is applied now; the mesh's own colors, per pixel, by the renderer.
-  return look.color.per_pixel() ? map : colored_map(map, look.color);
+  return map;
 }
 
 }  // namespace airbrush

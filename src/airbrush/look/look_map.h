@@ -22,5 +22,8 @@ Look map_inputs(const Look& look);
 /// The palette's shading and highlight and the rim follow `light` when given, else the look's key light.
 /// Reads image and spec files; throws Error naming them on bad input.
 SphereMap build_map(const Look& look, std::optional<glm::vec3> light = std::nullopt);
+/// The same before its color: the map's layers as made (a palette has two when the look has a color), for
+/// callers that show them or apply the color themselves (colored_map).
+SphereMap build_map_layers(const Look& look, std::optional<glm::vec3> light = std::nullopt);
 
 }  // namespace airbrush
