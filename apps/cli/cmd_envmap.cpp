@@ -280,8 +280,8 @@ void add_convert_command(CLI::App* envmap) {
   convert->callback([conv] {
     const auto start = std::chrono::steady_clock::now();
     const Parameterization from = parse_parameterization(conv->from, "--from");
+    SphereMap map = read_map(conv->in, from, conv->rgbk);  // a bad file is named before a bad --to
     const Parameterization to = parse_parameterization(conv->to, "--to");
-    SphereMap map = read_map(conv->in, from, conv->rgbk);
     if (from != to) {
       finish_disk(map);
       map = resample(map, to, map.size());

@@ -224,7 +224,13 @@ position, or the loaded file's vertex: data[mesh.input_vertex_index].)")
           },
           "The same keys and values as `airbrush info --json`.")
       .def(py::pickle(&mesh_state, &mesh_from_state))
-      .def("__repr__", [](const PyMesh& m) {
+      .def("__repr__", [](const py::object& self) {
+        // A Mesh whose constructor raised is still an object Python may show (pytest does, in a traceback):
+        // its C++ value was never made, so it is not read.
+        auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+        if (!instance->get_value_and_holder(py::detail::get_type_info(typeid(PyMesh))).holder_constructed())
+          return std::string("<airbrush.Mesh, not made>");
+        const PyMesh& m = self.cast<const PyMesh&>();
         return "<airbrush.Mesh " + m.data->name() + ": " + std::to_string(m.data->topology().vertex_count()) +
                " vertices, " + std::to_string(m.data->topology().face_count()) + " triangles, " +
                std::to_string(m.data->topology().parts.size()) + " parts>";

@@ -149,3 +149,11 @@ def test_multiprocessing_spawn_renders_the_parents_picture_of_the_mesh_and_look_
     with multiprocessing.get_context("spawn").Pool(2) as pool:
         for picture in pool.starmap(_render_in_spawned_worker, [(mesh, look, (48, 60))] * 2, chunksize=1):
             assert np.array_equal(picture, expected)
+
+
+def test_a_mesh_whose_constructor_raised_can_still_be_shown():
+    # pytest shows a failed call's arguments, self included; showing one must not crash the interpreter.
+    mesh = airbrush.Mesh.__new__(airbrush.Mesh)
+    with pytest.raises(TypeError):
+        mesh.__init__("builtin:sphere")
+    assert repr(mesh) == "<airbrush.Mesh, not made>"

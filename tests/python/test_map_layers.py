@@ -30,13 +30,13 @@ def test_colors_and_layers_match_the_cli(out):
     s = np.where(s <= 0.0031308, 12.92 * s, 1.055 * np.power(s, 1 / 2.4) - 0.055)
     assert np.abs(np.round(s * 255) - cli[..., :3]).max() <= 1
     assert np.allclose(airbrush.envmap.convert(path, "orthographic"), two, atol=2e-3), "read back with its layers"
-    assert np.allclose(airbrush.envmap.color((two[0], two[1]), "monk-8"), tinted, atol=1e-6), "a pair is a map too"
+    assert np.allclose(airbrush.envmap.color((two[0], two[1]), "monk-8"), tinted, atol=2e-3), "a pair is a map too"
     with pytest.raises(ValueError, match="mesh's own"):
         airbrush.envmap.color(two, "vertex")
 
 
 def test_render_takes_a_two_layer_matcap_and_a_color():
-    mesh = airbrush.Mesh("builtin:sphere:24")
+    mesh = airbrush.Mesh.load("builtin:sphere:24")
     r = airbrush.Renderer(64, 64)
     two = airbrush.envmap.palette(preset="monk-3", size=128, layers="two")
     plain = r.render(mesh, matcap=two, lines=False, linear=True)

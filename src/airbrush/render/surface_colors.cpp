@@ -45,6 +45,27 @@ void upload(GlBuffer& buffer, GLuint location, const std::vector<T>& data, GLint
   glEnableVertexAttribArray(location);
 }
 
+// The decoded textures as the layers of one array texture (image i at layer[i], -1: unused), repeated and
+// mipmapped; one empty layer when there are none.
+GlTexture upload_textures(const std::vector<Image>& images, const std::vector<int>& layer, int layers) {
+  GlTexture array = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D_ARRAY, array);
+  int w = 1, h = 1;
+  for (const Image& image : images)
+    if (!image.empty()) w = image.width, h = image.height;
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16F, w, h, std::max(layers, 1), 0, GL_RGBA, GL_FLOAT, nullptr);
+  for (std::size_t i = 0; i < images.size(); ++i)
+    if (layer[i] >= 0)
+      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer[i], w, h, 1, GL_RGBA, GL_FLOAT,
+                      images[i].pixels.data());
+  if (layers) glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, layers ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return array;
+}
+
 }  // namespace
 
 SurfaceColorBuffers::SurfaceColorBuffers(const MeshTopology& t,
@@ -111,21 +132,7 @@ SurfaceColorBuffers::SurfaceColorBuffers(const MeshTopology& t,
   upload(textures_, 4, texture, 3);
   glBindVertexArray(0);
 
-  texture_array_ = GlTexture::make();
-  glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array_);
-  int w = 1, h = 1;
-  for (const Image& image : images)
-    if (!image.empty()) w = image.width, h = image.height;
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16F, w, h, std::max(layers, 1), 0, GL_RGBA, GL_FLOAT, nullptr);
-  for (std::size_t i = 0; i < images.size(); ++i)
-    if (layer[i] >= 0)
-      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer[i], w, h, 1, GL_RGBA, GL_FLOAT,
-                      images[i].pixels.data());
-  if (layers) glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, layers ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  texture_array_ = upload_textures(images, layer, layers);
 }
 
 void SurfaceColorBuffers::draw(const GlProgram& program) const {
