@@ -121,6 +121,27 @@ case("image_zero_size.png", png(0, 10), SPHERE, "")
 case("image_truncated.jpg", b"\xff\xd8\xff\xe0\x00\x10JFIF\x00" + b"\x00" * 20, SPHERE, "")
 case("image_not_exr.exr", b"\x76\x2f\x31\x01" + b"\x02" * 60, SPHERE, "")
 case("image_text.jpg", "just some text, not a picture", SPHERE, "")
+
+
+def exr_header(channels, width, height):
+    """An OpenEXR scanline header of half channels, with nothing after it (no offsets, no pixels)."""
+    def attr(name, kind, body):
+        return name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(body)) + body
+    chlist = b"".join(c.encode() + b"\0" + struct.pack("<iBBBBii", 1, 0, 0, 0, 0, 1, 1) for c in channels) + b"\0"
+    box = struct.pack("<iiii", 0, 0, width - 1, height - 1)
+    return (b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + attr("channels", "chlist", chlist) +
+            attr("compression", "compression", b"\0") + attr("dataWindow", "box2i", box) +
+            attr("displayWindow", "box2i", box) + attr("lineOrder", "lineOrder", b"\0") +
+            attr("pixelAspectRatio", "float", struct.pack("<f", 1.0)) +
+            attr("screenWindowCenter", "v2f", struct.pack("<ff", 0, 0)) +
+            attr("screenWindowWidth", "float", struct.pack("<f", 1.0)) + b"\0")
+
+
+LAYERS = ["diffuse.B", "diffuse.G", "diffuse.R", "specular.B", "specular.G", "specular.R"]
+CONVERT = "envmap convert {} --to equal-area -o {out}/m.exr"
+case("exr_layers_truncated.exr", exr_header(LAYERS, 64, 64) + b"\0" * 40, CONVERT, "")
+case("exr_layers_huge.exr", exr_header(LAYERS, 200000, 200000), CONVERT, "")
+case("exr_diffuse_only.exr", exr_header(LAYERS[:3], 8, 8) + b"\0" * 64, SPHERE, "")
 # --- looks
 CHECK = "look --check {}"
 case("look_one_stop.json", json.dumps({"version": 1, "shading": {"palette": {"stops": [{"color": "#ffffff", "t": 0.5}]}}}),
