@@ -1,6 +1,7 @@
 // Image decoding (PNG, JPEG, EXR and whatever else stb_image knows), through a file in /dev/shm (OpenEXR
 // reads files by name), of images up to 512x512 pixels: a header claiming more is refused as read_image
-// refuses one over its limit, so that each input is fast. Finding the disk is fuzz_lit_sphere's.
+// refuses one over its limit, so that each input is fast; an EXR also as a multilayer file (its layers by
+// name, as Blender's two-layer matcaps are read). Finding the disk is fuzz_lit_sphere's.
 #include <unistd.h>
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "airbrush/core/error.h"
+#include "airbrush/image/exr_layers.h"
 #include "airbrush/image/image_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,6 +20,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     airbrush::read_image(path, 512 * 512);
+  } catch (const airbrush::Error&) {
+  }
+  const bool exr = size >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 && data[3] == 0x01;
+  try {
+    if (exr) airbrush::read_exr_layers(path, 512 * 512);
   } catch (const airbrush::Error&) {
   }
   return 0;
