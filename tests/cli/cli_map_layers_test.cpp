@@ -85,3 +85,37 @@ TEST(CliMapLayers, TwoLayerPalettesAndPaintingsAndRgbkSets) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(CliMapLayers, BlenderReadsOurTwoLayerMatcapWithItsSpecularPass) {
+  if (test::run_command("command -v blender >/dev/null 2>&1").exit_code != 0)
+    GTEST_SKIP() << "Blender is not installed (apt-get install blender to run this check)";
+  const auto dir = test::output_dir("cli_map_layers_blender");
+  const std::string map = (dir / "two.exr").string();
+  ASSERT_EQ(test::run_cli("envmap palette --preset monk-4 --two-layer --size 64 -o '" + map + "'").exit_code,
+            0);
+  // The specular pass is known once the matcap is drawn (Blender loads studio lights lazily).
+  test::write_file(dir / "check.py",
+                   "import bpy\n"
+                   "sl = bpy.context.preferences.studio_lights.load(r'" +
+                       map +
+                       "', 'MATCAP')\n"
+                       "sc = bpy.context.scene\n"
+                       "sc.render.engine = 'BLENDER_WORKBENCH'\n"
+                       "sc.display.shading.light = 'MATCAP'\n"
+                       "sc.display.shading.studio_light = sl.name\n"
+                       "sc.render.resolution_x = sc.render.resolution_y = 16\n"
+                       "sc.render.filepath = r'" +
+                       (dir / "b.png").string() +
+                       "'\n"
+                       "bpy.ops.render.render(write_still=True)\n"
+                       "print('SPECULAR_PASS', sl.has_specular_highlight_pass)\n");
+  const auto r = test::run_command(
+      "blender -b --factory-startup --python '" + (dir / "check.py").string() + "' 2>&1", 180);
+  EXPECT_NE(r.out.find("SPECULAR_PASS True"), std::string::npos) << r.out.substr(0, 2000);
+}
+
+}  // namespace
+}  // namespace airbrush
