@@ -162,6 +162,7 @@ void stroke_editor(StrokeLook& st, float crease_degrees) {
   ImGui::SliderFloat("crease low", &st.crease_low_degrees, 0.0f, crease_degrees, "%.0f deg");
   ImGui::SliderFloat("taper", &st.taper_pixels, 0.0f, 64.0f, "%.0f px");
   ImGui::SliderFloat("min length", &st.min_length_pixels, 0.0f, 32.0f, "%.0f px");
+  ImGui::SliderFloat("min loop", &st.min_loop_pixels, 0.0f, 64.0f, "%.0f px");
   ImGui::SliderFloat("warm blend", &st.warm_blend, 0.0f, 1.0f);
   ImGui::SliderFloat("width by depth", &st.width_by_depth, 0.0f, 2.0f);
   ImGui::SliderFloat("width by curvature", &st.width_by_curvature, 0.0f, 4.0f);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../test_support.h"
+#include "airbrush/geometry/load_mesh.h"
 
 namespace airbrush {
 namespace {
@@ -72,6 +73,39 @@ TEST(CliStrokes, BadRequestsAreOneLineErrors) {
     EXPECT_NE(r.err.find(where), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+}  // namespace
+}  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(CliStrokes, SmallClosedContourLoopsAreDroppedBelowTheLooksLoopSize) {
+  // A large sphere and, beside it, a speck: its whole contour loop spans a few pixels.
+  const auto dir = test::output_dir("cli_strokes_loops");
+  std::string obj;
+  const Mesh sphere = load_mesh("builtin:sphere:16");
+  for (const auto& [scale, offset] : {std::pair{1.0f, 0.0f}, std::pair{0.02f, 1.6f}})
+    for (const glm::vec3& p : sphere.positions)
+      obj += "v " + std::to_string(scale * p.x + offset) + " " + std::to_string(scale * p.y) + " " +
+             std::to_string(scale * p.z) + "\n";
+  const auto n = sphere.positions.size();
+  for (std::size_t s = 0; s < 2; ++s)
+    for (const glm::uvec3& t : sphere.triangles)
+      obj += "f " + std::to_string(t.x + 1 + s * n) + " " + std::to_string(t.y + 1 + s * n) + " " +
+             std::to_string(t.z + 1 + s * n) + "\n";
+  test::write_file(dir / "speck.obj", obj);
+  test::write_file(dir / "keep.json", R"({"lines": {"min_loop_pixels": 0}})");
+  const auto count = [&](const std::string& look) {
+    const auto r =
+        test::run_cli("lines " + (dir / "speck.obj").string() + " --strokes --json --size 256x160" +
+                      (look.empty() ? "" : " --look " + (dir / look).string()));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["stroke_counts"]["contour"].get<int>();
+  };
+  EXPECT_EQ(count(""), 1) << "the speck's loop (about 3 px) is dropped by the default of 8 px";
+  EXPECT_EQ(count("keep.json"), 2) << "and kept when the look keeps every loop";
 }
 
 }  // namespace

@@ -159,7 +159,10 @@ job=$(echo "$submitted" | grep -o '[0-9]*$')
 states=""
 for _ in $(seq 600); do
   states=$(scontrol -o show job "$job" | grep -o 'JobState=[A-Z_]*' | sort | uniq -c | tr -s ' ' || true)
-  echo "$states" | grep -qE 'PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED' || break
+  # Done when no task is still to run and every task has a record (under load slurmctld may list an array's
+  # last task a moment after the others have ended).
+  ended=$(scontrol -o show job "$job" | grep -cE 'JobState=(COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY)' || true)
+  echo "$states" | grep -qE 'PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED' || [ "$ended" -lt "$tasks" ] || break
   sleep 0.5
 done
 [ "$(scontrol -o show job "$job" | grep -c 'JobState=COMPLETED')" -eq "$tasks" ] ||

@@ -158,6 +158,16 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
       if (!runs.back().empty()) runs.emplace_back();
     }
   }
+  // A small closed contour loop, whole on screen: a speck of scan noise, dropped before its pieces are.
+  const bool contour = m.kind == StrokeKind::contour || m.kind == StrokeKind::silhouette;
+  if (contour && m.closed && all && settings.min_loop_pixels > 0.0f) {
+    glm::vec2 lo(runs.front().front().p), hi = lo;
+    for (const Sample& x : runs.front()) lo = glm::min(lo, glm::vec2(x.p)), hi = glm::max(hi, glm::vec2(x.p));
+    if (std::max(hi.x - lo.x, hi.y - lo.y) < settings.min_loop_pixels) {
+      if (stats) ++stats->dropped_loops;
+      return;
+    }
+  }
   std::vector<Piece> pieces;
   std::vector<float> along;
   for (const std::vector<Sample>& run : runs)

@@ -42,6 +42,10 @@ struct StrokeSettings {
   float curvature_low_threshold = 8.0f;
   /// Visible strokes shorter than this on screen are dropped.
   float min_length_pixels = 4.0f;
+  /// Closed contour and silhouette loops whose whole loop spans less than this on screen (the larger side of
+  /// its bounding box, hidden parts included) are dropped: the specks and rings scan noise leaves on a dense
+  /// mesh, which flicker as it turns. 0 keeps every loop.
+  float min_loop_pixels = 8.0f;
   /// The warm weight goes from 0 to 1 as dot(normal, light) goes from -warm_blend to +warm_blend.
   float warm_blend = 0.15f;
   /// How far behind the depth raster a stroke point may lie and still count as visible, as a fraction of
@@ -73,6 +77,7 @@ struct StrokeStats {
   std::array<std::size_t, kStrokeKindCount> chains{};   ///< chains before visibility and length
   std::array<std::size_t, kStrokeKindCount> strokes{};  ///< visible strokes written
   std::size_t dropped_short = 0;                        ///< visible pieces under min_length_pixels
+  std::size_t dropped_loops = 0;                        ///< closed contour loops under min_loop_pixels
   double depth_raster_ms = 0.0;  ///< find_view_strokes: rasterizing the depth on the CPU (0: given one)
   double strokes_ms = 0.0;       ///< find_view_strokes: finding the strokes
 };

@@ -31,6 +31,7 @@ struct StrokeLook {
   /// Creases go on along edges of at least this angle once an edge reached crease_degrees (<= it).
   float crease_low_degrees = 35.0f;
   float min_length_pixels = 4.0f;   ///< visible strokes shorter than this are not drawn
+  float min_loop_pixels = 8.0f;     ///< closed contour loops spanning less than this are not drawn
   float taper_pixels = 10.0f;       ///< width and opacity ramp up over this length from each open end
   float warm_blend = 0.15f;         ///< warm to cool over dot(normal, light) in [-warm_blend, warm_blend]
   float width_by_depth = 0.0f;      ///< 0..2: strokes nearer than the mesh's centre wider (see StrokeStyle)

@@ -140,7 +140,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
   if (version == 1) {
     look.strokes.smooth_contours = false;
     look.strokes.crease_low_degrees = look.crease_degrees;
-    look.strokes.min_length_pixels = look.strokes.taper_pixels = 0.0f;
+    look.strokes.min_length_pixels = look.strokes.taper_pixels = look.strokes.min_loop_pixels = 0.0f;
     look.strokes.suggestive.enabled = look.strokes.curvature_ridge.enabled = false;
     look.strokes.curvature_valley.enabled = false;
   }
@@ -200,11 +200,11 @@ std::string look_text(const Look& look) {
       "version", "match", "visible", "light", "background", "blur_pixels", "depth_cue", "shading", "source",
       "size", "parameterization", "palette", "stops", "highlight", "image", "path", "circle", "specular",
       "rgbk", "regions", "spec", "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours",
-      "contour_profile", "crease_degrees", "crease_low_degrees", "min_length_pixels", "taper_pixels",
-      "warm_blend", "width_by_depth", "width_by_curvature", "hidden_opacity", "hidden_dash_pixels",
-      "suggestive_threshold", "curvature_threshold", "curvature_low_threshold", "valley", "ridge",
-      "contour_cool", "contour_warm", "boundary", "nonmanifold", "suggestive", "curvature_valley",
-      "curvature_ridge", "intersection", "part_boundary", "self_intersections",
+      "contour_profile", "crease_degrees", "crease_low_degrees", "min_length_pixels", "min_loop_pixels",
+      "taper_pixels", "warm_blend", "width_by_depth", "width_by_curvature", "hidden_opacity",
+      "hidden_dash_pixels", "suggestive_threshold", "curvature_threshold", "curvature_low_threshold",
+      "valley", "ridge", "contour_cool", "contour_warm", "boundary", "nonmanifold", "suggestive",
+      "curvature_valley", "curvature_ridge", "intersection", "part_boundary", "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",

@@ -234,6 +234,7 @@ void read_stroke_look(JsonObject& l, Look& look) {
     throw Error(l.where(),
                 l.path_of("crease_low_degrees") + ": must not exceed " + l.path_of("crease_degrees"));
   st.min_length_pixels = read_range(l, "min_length_pixels", st.min_length_pixels, 0.0f, 1e4f);
+  st.min_loop_pixels = read_range(l, "min_loop_pixels", st.min_loop_pixels, 0.0f, 1e4f);
   st.taper_pixels = read_range(l, "taper_pixels", st.taper_pixels, 0.0f, 1e4f);
   st.warm_blend = read_range(l, "warm_blend", st.warm_blend, 0.0f, 1.0f);
   st.width_by_depth = read_range(l, "width_by_depth", st.width_by_depth, 0.0f, 2.0f);
@@ -354,6 +355,7 @@ nlohmann::json lines_json(const Look& look) {
                           {"contours", look.strokes.smooth_contours ? "smooth" : "polygonal"},
                           {"crease_low_degrees", look.strokes.crease_low_degrees},
                           {"min_length_pixels", look.strokes.min_length_pixels},
+                          {"min_loop_pixels", look.strokes.min_loop_pixels},
                           {"taper_pixels", look.strokes.taper_pixels},
                           {"warm_blend", look.strokes.warm_blend},
                           {"width_by_depth", look.strokes.width_by_depth},

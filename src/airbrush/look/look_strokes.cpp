@@ -52,6 +52,7 @@ StrokeSettings stroke_settings(const DrawStyle& draw) {
   settings.crease_degrees = draw.crease_degrees;
   settings.crease_low_degrees = std::min(sl.crease_low_degrees, draw.crease_degrees);
   settings.min_length_pixels = sl.min_length_pixels;
+  settings.min_loop_pixels = sl.min_loop_pixels;
   settings.suggestive_threshold = sl.suggestive_threshold;
   settings.curvature_threshold = sl.curvature_threshold;
   settings.curvature_low_threshold = std::min(sl.curvature_low_threshold, sl.curvature_threshold);
