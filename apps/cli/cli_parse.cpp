@@ -55,7 +55,7 @@ std::pair<int, int> parse_size(const std::string& text) {
 FrameRange parse_frames(const std::string& text, int turntable) {
   const int n = std::max(turntable, 1);
   if (text.empty()) return {0, n - 1};
-  if (turntable < 1) throw Error::in_field("frames", "needs --turntable N");
+  if (turntable < 1) throw Error::in_field("frames", "needs a sequence: --turntable N or --camera-path");
   const std::size_t colon = text.find(':');
   const auto first = parse_index(text.substr(0, colon));
   const auto last = colon == std::string::npos ? first : parse_index(text.substr(colon + 1));
@@ -64,8 +64,8 @@ FrameRange parse_frames(const std::string& text, int turntable) {
   if (*first > *last)
     throw Error::in_field("frames", "the first frame " + std::to_string(*first) + " is after the last");
   if (*last >= n)
-    throw Error::in_field("frames", "frame " + std::to_string(*last) +
-                                        " is past the turntable's last frame " + std::to_string(n - 1));
+    throw Error::in_field("frames", "frame " + std::to_string(*last) + " is past the sequence's last frame " +
+                                        std::to_string(n - 1));
   return {*first, *last};
 }
 

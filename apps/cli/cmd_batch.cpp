@@ -64,7 +64,7 @@ void check_job_outputs(const RenderJob& job, int line, const std::string& jobs_f
   std::set<std::string> reads = {same_file_key(jobs_file)};
   for (const std::string& m : job.options.mesh.meshes)
     if (m.rfind("builtin:", 0) != 0) reads.insert(same_file_key(m));
-  for (const std::string* input : {&job.options.look, &job.options.matcap})
+  for (const std::string* input : {&job.options.look, &job.options.matcap, &job.options.camera_path})
     if (!input->empty()) reads.insert(same_file_key(*input));
   for (const std::string& f : job.outputs()) {
     const std::string key = same_file_key(f);

@@ -54,8 +54,8 @@ void run_render(const RenderOptions& o) {
   if (o.stats || o.repeat > 0) return run_timed(job);
   RenderSession session;
   const std::vector<std::string> files = job.outputs();
-  if (o.turntable > 0) {
-    Progress progress("turntable", job.frames.count());
+  if (job.sequence_length() > 0) {
+    Progress progress(job.camera_path ? "camera path" : "turntable", job.frames.count());
     session.run(job, [&] { progress.step(); });
     std::cerr << "airbrush: wrote ";
     if (job.video_output)

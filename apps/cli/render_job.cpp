@@ -32,7 +32,7 @@ std::string frame_path(const std::string& out, int i) {
 std::vector<std::string> RenderJob::outputs() const {
   std::vector<std::string> files;
   if (options.out.empty() || options.out == "-") return files;
-  if (options.turntable == 0 || video_output) return {options.out};
+  if (sequence_length() == 0 || video_output) return {options.out};
   for (int i = frames.first; i <= frames.last; ++i) files.push_back(frame_path(options.out, i));
   return files;
 }
@@ -61,10 +61,26 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
   check_vector_file_options(job.vector, o.out);
 }
 
+// --camera-path: read (a bad file is an error now, before the mesh loads), one sequence at a time, and the
+// camera is the path's alone.
+void check_camera_path(const RenderOptions& o, RenderJob& job) {
+  if (o.camera_path.empty()) return;
+  if (o.turntable > 0) throw Error::in_field("camera_path", "one sequence at a time: not with --turntable");
+  const CameraParams& c = job.view.camera;
+  for (const auto& [key, set] :
+       {std::pair{"eye", c.eye.has_value()}, std::pair{"target", c.target.has_value()},
+        std::pair{"dir", c.view_dir.has_value()}})
+    if (set) throw Error::in_field(key, "the camera path gives the camera (not with --camera-path)");
+  job.camera_path = load_camera_path(o.camera_path);
+  if (job.camera_path->frame_count(job.fps) > 1000000)
+    throw Error::in_field("camera_path", "over a million frames at " + std::to_string(job.fps) + " fps");
+}
+
 // --fps and --video-crf: checked against the format and the size, and an error for any other output.
 void check_video_options(const RenderOptions& o, RenderJob& job) {
   if (!job.video_output) {
-    for (const auto& [key, set] : {std::pair{"fps", o.fps >= 0}, std::pair{"video_crf", o.video_crf >= 0}})
+    for (const auto& [key, set] :
+         {std::pair{"fps", o.fps >= 0 && !job.camera_path}, std::pair{"video_crf", o.video_crf >= 0}})
       if (set) throw Error::in_field(key, "is for video output (.mp4, .webm, .gif; it would change nothing)");
     return;
   }
@@ -94,7 +110,9 @@ RenderJob check_render_job(const RenderOptions& o) {
                            }));
   job.method = parse_field("line_method",
                            [&](const std::string& key) { return parse_line_method(o.line_method, key); });
-  job.frames = parse_frames(o.frames, o.turntable);
+  if (o.fps >= 0) job.fps = job.video.fps = o.fps;
+  check_camera_path(o, job);
+  job.frames = parse_frames(o.frames, job.sequence_length());
 
   if (o.out.empty()) throw Error::in_field("output", "must not be empty");
   if (o.out == "-") {
@@ -151,6 +169,7 @@ PortraitRequest RenderJob::request(int index) const {
   if (options.turntable > 0)
     r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable),
     r.turntable = true;
+  if (camera_path) r.camera = camera_at(*camera_path, static_cast<double>(index) / fps, view.camera);
   return r;
 }
 

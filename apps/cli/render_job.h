@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/camera_path.h"
 #include "airbrush/look/look.h"
 #include "airbrush/render/gl_context.h"
 #include "airbrush/render/portrait.h"
@@ -40,6 +41,13 @@ struct RenderJob {
   VectorOptions vector;
   bool video_output = false;  ///< -o names an .mp4, .webm or .gif: all the frames in one file
   VideoSettings video;
+  std::optional<CameraPath> camera_path;  ///< --camera-path, read when the job is checked
+  int fps = 24;                           ///< --fps: a video's rate and a camera path's sampling
+
+  /// Frames in the job's sequence: a turntable's, a camera path's, or 0 for a single picture.
+  int sequence_length() const {
+    return options.turntable > 0 ? options.turntable : camera_path ? camera_path->frame_count(fps) : 0;
+  }
 
   /// Frame `index` of the job as a portrait request.
   PortraitRequest request(int index) const;

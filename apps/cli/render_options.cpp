@@ -24,9 +24,15 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
       ->type_name("COLOR");
   cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")
       ->check(CLI::Range(1, 100000));
+  cmd.add_option("--camera-path", o.camera_path,
+                 "Render the camera moving through keyframes (JSON: {\"keys\": [{\"time\": 0, \"eye\": "
+                 "[x, y, z], \"target\": [...], \"up\": [...], \"fov\": 30}, ...]}) at --fps to OUT_0000.png "
+                 "...; see docs/ANIMATION.md")
+      ->type_name("PATH.json");
   cmd.add_option(
       "--frames", o.frames,
-      "With --turntable N: only frames A:B (inclusive, 0-based), named and drawn as in the full run");
+      "With --turntable N or --camera-path: only frames A:B (inclusive, 0-based), named and drawn as "
+      "in the full run");
   cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
       ->check(CLI::Range(1, 100000));
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
@@ -49,7 +55,9 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "SVG/PDF with --vector-strokes centerline: join strokes whose ends are this close, pixels "
                  "(default: 1.5)")
       ->check(CLI::Range(0.0f, 100.0f));
-  cmd.add_option("--fps", o.fps, "Video (.mp4, .webm, .gif): frames per second (default 24)")
+  cmd.add_option(
+         "--fps", o.fps,
+         "Frames per second of a video (.mp4, .webm, .gif) or of a camera path's sampling (default 24)")
       ->check(CLI::Range(1, 240));
   cmd.add_option("--video-crf", o.video_crf,
                  "Video: constant rate factor as ffmpeg's -crf, lower is better and larger (H.264 0-51, "

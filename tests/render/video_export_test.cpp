@@ -84,6 +84,13 @@ TEST(VideoExport, TurntablesEncodeToMp4WebmAndGifThatFfmpegReadsBack) {
                          q(dir / "part.mp4"));
   ASSERT_TRUE(count);
   EXPECT_EQ(std::stoi(*count), 3);
+  // Every frame, the last included (the MP4 muxer drops a last sample that has no duration).
+  render("builtin:head:32 --size 128x160 --turntable 13 -o " + q(dir / "thirteen.mp4"));
+  const auto thirteen =
+      run("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " +
+          q(dir / "thirteen.mp4"));
+  ASSERT_TRUE(thirteen);
+  EXPECT_EQ(std::stoi(*thirteen), 13);
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find("airbrush-tmp"), std::string::npos) << entry.path();
 }

@@ -138,6 +138,18 @@ std::vector<std::array<float, 3>> JsonObject::required_points(const std::string&
   return out;
 }
 
+std::optional<std::array<float, 3>> JsonObject::optional_triple(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  const nlohmann::json& v = get(key);
+  if (!v.is_array() || v.size() != 3) fail(key, "expected [x, y, z]");
+  std::array<float, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    if (!v[k].is_number() || !fits_float(v[k].get<double>())) fail(key, "expected finite numbers");
+    out[k] = v[k].get<float>();
+  }
+  return out;
+}
+
 std::optional<JsonObject> JsonObject::optional_object(const std::string& key) {
   if (!has(key)) return std::nullopt;
   return JsonObject(get(key), where_, path_of(key));

@@ -41,6 +41,8 @@ class JsonObject {
   const nlohmann::json& required_array(const std::string& key);
   /// An array of exactly `count` arrays of `dim` finite numbers each.
   std::vector<std::array<float, 3>> required_points(const std::string& key, int dim, std::size_t count = 3);
+  /// An [x, y, z] of finite numbers that fit a float, or nullopt when absent.
+  std::optional<std::array<float, 3>> optional_triple(const std::string& key);
   /// A nested object, or nullopt when absent.
   std::optional<JsonObject> optional_object(const std::string& key);
   /// The value of `key` as raw JSON (marks it used), or nullptr when absent.

@@ -105,6 +105,9 @@ struct VideoWriter::State {
       const int got = detail::libav().avcodec_receive_packet(encoder, packet);
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
       check(got, "encode a frame");
+      // Each frame lasts one tick: without a duration the MP4 muxer gives the last sample none, and its edit
+      // list then leaves that frame out (25 frames came back as 24).
+      if (packet->duration <= 0) packet->duration = 1;
       detail::libav().av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
       check(detail::libav().av_interleaved_write_frame(container, packet), "write the video");

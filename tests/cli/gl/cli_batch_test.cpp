@@ -75,13 +75,13 @@ TEST(CliFrames, EdgeCasesAreOneLineErrors) {
   const std::string out = " -o " + q(dir / "x.png");
   for (const auto& [args, reason] : std::vector<std::pair<std::string, std::string>>{
            {"--turntable 6 --frames 4:2", "after the last"},
-           {"--turntable 6 --frames 0:6", "past the turntable's last frame 5"},
-           {"--turntable 6 --frames 6", "past the turntable's last frame 5"},
-           {"--turntable 1 --frames 0:1", "past the turntable's last frame 0"},
+           {"--turntable 6 --frames 0:6", "past the sequence's last frame 5"},
+           {"--turntable 6 --frames 6", "past the sequence's last frame 5"},
+           {"--turntable 1 --frames 0:1", "past the sequence's last frame 0"},
            {"--turntable 6 --frames -1:2", "expected A:B"},
            {"--turntable 6 --frames 1:x", "expected A:B"},
            {"--turntable 6 --frames :", "expected A:B"},
-           {"--frames 0:0", "needs --turntable"}}) {
+           {"--frames 0:0", "needs a sequence"}}) {
     const auto r = run_cli("render builtin:cube --size 16x16 " + args + out);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(lines_in(r.err), 1) << args << "\n" << r.err;

@@ -260,3 +260,45 @@ TEST(CliRender, ColorTakesAToneAndTheMeshsOwnColorsAndRefusesWhatIsMissing) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(CliRender, ACameraPathRendersEachKeyAsThatCameraWould) {
+  const auto dir = test::output_dir("cli_render_camera_path");
+  test::write_file(dir / "path.json", R"({"keys": [
+      {"time": 0, "eye": [0, 0, 6], "target": [0, 0, 0], "fov": 30},
+      {"time": 0.5, "eye": [4, 1.5, 4], "target": [0, 0.3, 0], "fov": 24},
+      {"time": 1, "eye": [6, 0, 0], "target": [0, 0, 0], "fov": 30}]})");
+  const std::string mesh = "builtin:torus:16 --size 64x48";
+  const auto r = test::run_cli("render " + mesh + " --camera-path '" + (dir / "path.json").string() +
+                               "' --fps 4 -o '" + (dir / "p.png").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(fs::exists(dir / ("p_000" + std::to_string(i) + ".png"))) << i;
+  EXPECT_FALSE(fs::exists(dir / "p_0005.png")) << "0 to 1 s at 4 fps: five frames";
+  const auto key = test::run_cli("render " + mesh + " --eye 4,1.5,4 --target 0,0.3,0 --fov 24 -o '" +
+                                 (dir / "key.png").string() + "'");
+  ASSERT_EQ(key.exit_code, 0) << key.err;
+  const Image a = read_image((dir / "p_0002.png").string()), b = read_image((dir / "key.png").string());
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_TRUE(std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin()))
+      << "frame 2 is the key at 0.5 s";
+  const auto some = test::run_cli("render " + mesh + " --camera-path '" + (dir / "path.json").string() +
+                                  "' --fps 4 --frames 3:4 -o '" + (dir / "q.png").string() + "'");
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  EXPECT_TRUE(fs::exists(dir / "q_0003.png") && fs::exists(dir / "q_0004.png") &&
+              !fs::exists(dir / "q_0002.png"));
+  for (const auto& [args, message] :
+       {std::pair{"--turntable 4", "one sequence at a time"}, std::pair{"--eye 1,2,3", "camera path gives"},
+        std::pair{"--fps 4 --frames 0:9", "past the sequence's last frame 4"}}) {
+    const auto bad = test::run_cli("render " + mesh + " --camera-path '" + (dir / "path.json").string() +
+                                   "' " + args + " -o '" + (dir / "x.png").string() + "'");
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << args << ": " << bad.err;
+  }
+}
+
+}  // namespace
+}  // namespace airbrush
