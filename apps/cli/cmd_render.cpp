@@ -55,7 +55,10 @@ void run_render(const RenderOptions& o) {
   RenderSession session;
   const std::vector<std::string> files = job.outputs();
   if (job.sequence_length() > 0) {
-    Progress progress(job.camera_path ? "camera path" : "turntable", job.frames.count());
+    Progress progress(job.camera_path        ? "camera path"
+                      : job.sequence.empty() ? "turntable"
+                                             : "sequence",
+                      job.frames.count());
     session.run(job, [&] { progress.step(); });
     std::cerr << "airbrush: wrote ";
     if (job.video_output)

@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 /// Keys naming files, resolved against the jobs file's folder when relative.
 bool is_path_key(const std::string& key) {
-  return key == "mesh" || key == "look" || key == "matcap" || key == "camera_path" || key == "out" ||
-         key == "output";
+  return key == "mesh" || key == "look" || key == "matcap" || key == "camera_path" || key == "sequence" ||
+         key == "out" || key == "output";
 }
 
 std::string resolve(const std::string& value, const fs::path& base_dir) {

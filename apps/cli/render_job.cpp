@@ -1,5 +1,7 @@
 #include "render_job.h"
 
+#include <glob.h>
+
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
 #include "airbrush/core/limits.h"
+#include "airbrush/geometry/load_mesh.h"
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/look/look_map.h"
@@ -76,6 +79,22 @@ void check_camera_path(const RenderOptions& o, RenderJob& job) {
     throw Error::in_field("camera_path", "over a million frames at " + std::to_string(job.fps) + " fps");
 }
 
+// --sequence: its glob's files in name order, one sequence at a time, and in place of a mesh.
+void check_sequence(const RenderOptions& o, RenderJob& job) {
+  if (o.sequence.empty()) return;
+  if (o.turntable > 0 || !o.camera_path.empty())
+    throw Error::in_field("sequence", "one sequence at a time: not with --turntable or --camera-path");
+  if (o.mesh.meshes != MeshOptions{}.meshes)
+    throw Error::in_field("sequence", "gives the meshes: give a mesh or --sequence, not both");
+  glob_t found{};
+  const int r = ::glob(o.sequence.c_str(), GLOB_NOSORT, nullptr, &found);
+  for (std::size_t i = 0; r == 0 && i < found.gl_pathc; ++i) job.sequence.emplace_back(found.gl_pathv[i]);
+  ::globfree(&found);
+  if (job.sequence.empty())
+    throw Error::in_field("sequence", "'" + printable_line(o.sequence) + "' matches no file");
+  std::sort(job.sequence.begin(), job.sequence.end());
+}
+
 // --fps and --video-crf: checked against the format and the size, and an error for any other output.
 void check_video_options(const RenderOptions& o, RenderJob& job) {
   if (!job.video_output) {
@@ -112,6 +131,7 @@ RenderJob check_render_job(const RenderOptions& o) {
                            [&](const std::string& key) { return parse_line_method(o.line_method, key); });
   if (o.fps >= 0) job.fps = job.video.fps = o.fps;
   check_camera_path(o, job);
+  check_sequence(o, job);
   job.frames = parse_frames(o.frames, job.sequence_length());
 
   if (o.out.empty()) throw Error::in_field("output", "must not be empty");
@@ -137,7 +157,41 @@ RenderJob check_render_job(const RenderOptions& o) {
   return job;
 }
 
+void RenderSession::use_sequence_frame(const RenderJob& job, int i) {
+  MeshOptions options = job.options.mesh;
+  options.meshes = {job.sequence.front()};
+  const std::string start_key = options.key();
+  if (!sequence_start_ || sequence_start_->key != start_key)
+    sequence_start_ = SequenceStart{start_key, airbrush::load_mesh(job.sequence.front()), load_mesh(options)};
+  const std::string& file = job.sequence[static_cast<std::size_t>(i)];
+  if (i > 0) {
+    const Mesh frame = airbrush::load_mesh(file);
+    const Mesh& first = sequence_start_->mesh;
+    if (frame.positions.size() != first.positions.size() || frame.triangles != first.triangles)
+      throw Error(file, "has another topology than the sequence's first frame " + job.sequence.front() +
+                            " (" + std::to_string(frame.positions.size()) + " vertices and " +
+                            std::to_string(frame.triangles.size()) + " triangles against " +
+                            std::to_string(first.positions.size()) + " and " +
+                            std::to_string(first.triangles.size()) + ", or other faces)");
+  }
+  options.meshes = {file};
+  if (mesh_ && mesh_key_ == options.key()) return;
+  mesh_ = i == 0 ? sequence_start_->data : load_mesh(options);
+  mesh_key_ = options.key();
+  ++meshes_loaded_;
+}
+
+PortraitRequest RenderSession::request(const RenderJob& job, int i) {
+  PortraitRequest r = job.request(i);
+  if (!job.sequence.empty()) {
+    use_sequence_frame(job, i);
+    r.framed_to = sequence_start_->data->frame_bounds();
+  }
+  return r;
+}
+
 void RenderSession::use_mesh(const RenderJob& job) {
+  if (!job.sequence.empty()) return use_sequence_frame(job, job.frames.first);
   const std::string key = job.options.mesh.key();
   if (mesh_ && key == mesh_key_) return;
   mesh_.reset();
@@ -221,7 +275,7 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     replace_file_atomically(files.front(), [&](const std::string& temp) {
       VideoWriter video(temp, files.front(), job.view.width, job.view.height, job.video);
       each_frame(job, result, on_frame, [&](int i) {
-        portrait_.render_into(mesh_, look_, job.request(i), frame_);
+        portrait_.render_into(mesh_, look_, request(job, i), frame_);
         video.add(frame_);
       });
       video.finish();
@@ -234,13 +288,13 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     each_frame(job, result, on_frame, [&](int i) {
       const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
       if (job.vector_output) {
-        const VectorDrawing drawing = portrait_.render_vector(mesh_, look_, job.request(i), job.vector);
+        const VectorDrawing drawing = portrait_.render_vector(mesh_, look_, request(job, i), job.vector);
         result.pen = pen_travel(drawing);
         if (!file.empty()) write_vector_file(drawing, file);
         return;
       }
       Image frame = spare_frame();
-      portrait_.render_into(mesh_, look_, job.request(i), frame);
+      portrait_.render_into(mesh_, look_, request(job, i), frame);
       if (!file.empty())
         writer.push([this, file, frame = std::move(frame)]() mutable {
           write_image(frame, file);

@@ -42,11 +42,14 @@ struct RenderJob {
   bool video_output = false;  ///< -o names an .mp4, .webm or .gif: all the frames in one file
   VideoSettings video;
   std::optional<CameraPath> camera_path;  ///< --camera-path, read when the job is checked
+  std::vector<std::string> sequence;      ///< --sequence: the files its glob matches, in name order
   int fps = 24;                           ///< --fps: a video's rate and a camera path's sampling
 
   /// Frames in the job's sequence: a turntable's, a camera path's, or 0 for a single picture.
   int sequence_length() const {
-    return options.turntable > 0 ? options.turntable : camera_path ? camera_path->frame_count(fps) : 0;
+    return options.turntable > 0 ? options.turntable
+           : camera_path         ? camera_path->frame_count(fps)
+                                 : static_cast<int>(sequence.size());
   }
 
   /// Frame `index` of the job as a portrait request.
@@ -85,6 +88,17 @@ class RenderSession {
  private:
   void load_look(const RenderJob& job);
   void use_mesh(const RenderJob& job);
+  /// A mesh sequence's frame `i`: loaded and checked to have the first frame's topology (its file named
+  /// otherwise).
+  void use_sequence_frame(const RenderJob& job, int i);
+  /// Frame `i`'s request; a mesh sequence's frame loaded and framed as the sequence's first frame.
+  PortraitRequest request(const RenderJob& job, int i);
+  struct SequenceStart {
+    std::string key;                       ///< the options and first file it was made from
+    Mesh mesh;                             ///< the first frame as loaded, to compare the others with
+    std::shared_ptr<const MeshData> data;  ///< the first frame, whose bounds frame every frame
+  };
+  std::optional<SequenceStart> sequence_start_;
 
   PortraitRenderer portrait_;
   std::string mesh_key_;

@@ -30,9 +30,14 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
                  "...; see docs/ANIMATION.md")
       ->type_name("PATH.json");
   cmd.add_option(
+         "--sequence", o.sequence,
+         "Render a mesh sequence of one topology, a frame a file, in name order, instead of a mesh: a "
+         "glob ('frames/*.obj', quoted), framed as its first frame")
+      ->type_name("GLOB");
+  cmd.add_option(
       "--frames", o.frames,
-      "With --turntable N or --camera-path: only frames A:B (inclusive, 0-based), named and drawn as "
-      "in the full run");
+      "With --turntable N, --camera-path or --sequence: only frames A:B (inclusive, 0-based), named "
+      "and drawn as in the full run");
   cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
       ->check(CLI::Range(1, 100000));
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");

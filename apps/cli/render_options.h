@@ -15,7 +15,7 @@ namespace airbrush::cli {
 /// render's options as given, before any checking.
 struct RenderOptions {
   MeshOptions mesh;
-  std::string look, matcap, camera_path;
+  std::string look, matcap, camera_path, sequence;
   ViewOptions view;
   std::string line_method = "strokes", background, color, frames, out = "portrait.png";
   // The --vector-* options are unset ("", false, negative) until given, so that a drawing's options given

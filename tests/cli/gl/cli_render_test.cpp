@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <glm/geometric.hpp>
@@ -298,6 +299,62 @@ TEST(CliRender, ACameraPathRendersEachKeyAsThatCameraWould) {
     EXPECT_EQ(bad.exit_code, 2) << args;
     EXPECT_NE(bad.err.find(message), std::string::npos) << args << ": " << bad.err;
   }
+}
+
+}  // namespace
+}  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+// A cylinder around y, bent a little more in each frame: one topology, other positions.
+std::string bent_cylinder_obj(float bend, int rings = 12, int around = 24) {
+  std::string obj;
+  for (int r = 0; r <= rings; ++r)
+    for (int a = 0; a < around; ++a) {
+      const float y = -1.0f + 2.0f * r / rings, t = 6.2831853f * a / around;
+      const float x = 0.4f * std::cos(t) + bend * y * y, z = 0.4f * std::sin(t);
+      obj += "v " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+    }
+  for (int r = 0; r < rings; ++r)
+    for (int a = 0; a < around; ++a) {
+      const int v0 = r * around + a + 1, v1 = r * around + (a + 1) % around + 1;
+      obj += "f " + std::to_string(v0) + " " + std::to_string(v1) + " " + std::to_string(v1 + around) + "\n";
+      obj += "f " + std::to_string(v0) + " " + std::to_string(v1 + around) + " " +
+             std::to_string(v0 + around) + "\n";
+    }
+  return obj;
+}
+
+TEST(CliRender, AMeshSequenceOfADeformingCylinderMatchesItsFramesRenderedOneByOne) {
+  const auto dir = test::output_dir("cli_render_sequence");
+  fs::create_directories(dir / "frames");
+  for (int i = 0; i < 3; ++i)
+    test::write_file(dir / "frames" / ("bend_" + std::to_string(i) + ".obj"), bent_cylinder_obj(0.15f * i));
+  const std::string view = " --size 64x80 --eye 0,0.5,5 --target 0,0,0 --no-blur";
+  const auto r = test::run_cli("render --sequence '" + (dir / "frames").string() + "/*.obj'" + view +
+                               " -o '" + (dir / "seq.png").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int i = 0; i < 3; ++i) {
+    const auto one =
+        test::run_cli("render '" + (dir / "frames" / ("bend_" + std::to_string(i) + ".obj")).string() + "'" +
+                      view + " -o '" + (dir / "one.png").string() + "'");
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    const Image a = read_image((dir / ("seq_000" + std::to_string(i) + ".png")).string()),
+                b = read_image((dir / "one.png").string());
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_TRUE(std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin())) << "frame " << i;
+  }
+  // A frame of another topology is named; a glob that matches nothing is an error too.
+  test::write_file(dir / "frames" / "bend_3.obj", bent_cylinder_obj(0.5f, 10));
+  const auto bad = test::run_cli("render --sequence '" + (dir / "frames").string() + "/*.obj'" + view +
+                                 " -o '" + (dir / "bad.png").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bend_3.obj: has another topology"), std::string::npos) << bad.err;
+  const auto none = test::run_cli("render --sequence '" + (dir / "none").string() + "/*.obj' -o '" +
+                                  (dir / "x.png").string() + "'");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("matches no file"), std::string::npos) << none.err;
 }
 
 }  // namespace
