@@ -35,6 +35,7 @@ class Dialogs {
   void draw(const DialogActions& actions);
 
   int export_size[2] = {1600, 2000};  ///< the size File > Export render asks for
+  int turntable_frames = 72;          ///< the frames File > Record turntable records
 
  private:
   void draw_quit_prompt(const DialogActions& actions);

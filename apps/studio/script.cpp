@@ -38,6 +38,7 @@ ScriptRunner::ScriptRunner(const std::string& path) : path_(path) {
 }
 
 bool ScriptRunner::step(StudioApp& app) {
+  if (app.recording()) return true;  // the next action waits for the recording to end
   if (next_ >= lines_.size()) return false;
   const std::string line = lines_[next_++];
   if (line == "quit") return false;
@@ -96,6 +97,10 @@ void ScriptRunner::run(StudioApp& app, const std::string& line) {
   } else if (verb == "export") {
     const auto x = b.find('x');
     app.export_render(a, std::stoi(b.substr(0, x)), std::stoi(b.substr(x + 1)));
+  } else if (verb == "record") {  // record PATH FRAMES WxH
+    const auto x = c.find('x');
+    if (b.empty() || x == std::string::npos) throw Error(path_, "record PATH FRAMES WxH");
+    app.record_turntable(a, std::stoi(b), std::stoi(c.substr(0, x)), std::stoi(c.substr(x + 1)));
   } else if (verb == "screenshot") {
     app.save_screenshot(a);
   } else {

@@ -11,6 +11,7 @@
 //   set POINTER JSON                  a look key ("/lines/ridge/width 5") in what the panels edit: the
 //                                     selected part's own rule, or the whole look
 //   undo | redo | save_look PATH | save_map PATH | export PATH WxH | screenshot PATH | quit
+//   record PATH FRAMES WxH            File > Record turntable (the next action waits for it to end)
 #pragma once
 
 #include <string>

@@ -154,6 +154,21 @@ void StudioApp::export_render(const std::string& path, int width, int height) {
   });
 }
 
+void StudioApp::record_turntable(const std::string& path, int frames, int width, int height) {
+  reporting_errors([&] {
+    if (recording()) throw Error(path, "a turntable is being recorded already (" + recording_->path() + ")");
+    if (width < 1 || height < 1 || width > kMaxRenderSide || height > kMaxRenderSide ||
+        static_cast<long long>(width) * height > kMaxRenderPixels)
+      throw Error(path, "the size must be 1.." + std::to_string(kMaxRenderSide) + " a side and at most " +
+                            std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
+    recording_.reset();
+    // The view as the viewport draws it: its mesh, look and map, copied for the recording's own thread.
+    recording_ = std::make_unique<TurntableRecording>(
+        viewport_.mesh(), session_.doc().look, viewport_.request(width, height), map_.map(), path, frames);
+    recording_reported_ = false;
+  });
+}
+
 void StudioApp::apply_document(const StudioDocument& doc) {
   StudioDocument& current = session_.doc();
   const std::string loaded_mesh = current.mesh;  // load_mesh_file sets the mesh only once it has loaded
@@ -212,6 +227,10 @@ void StudioApp::frame() {
   draw_menu();
   draw_panels(layout);
   capture_.draw(doc, painting_, map_.texture(), layout, session_.layout);
+  if (recording_ && recording_->finished() && !recording_reported_) {
+    recording_reported_ = true;
+    if (!recording_->error().empty()) show_error(recording_->error());
+  }
   draw_status_bar(layout);
   dialogs_.draw(dialog_actions());
   handle_shortcuts();

@@ -25,6 +25,7 @@
 #include "map_preview.h"
 #include "painting.h"
 #include "panels.h"
+#include "recording.h"
 #include "script.h"
 #include "viewport.h"
 #include "window.h"
@@ -69,6 +70,10 @@ class StudioApp {
   /// Saves the map the Shading panel shows (the selected part's, or the look's).
   void save_map_to(const std::string& path);
   void export_render(const std::string& path, int width, int height);
+  /// Records the view's turntable of `frames` frames at width x height to a video or numbered PNGs, on a
+  /// thread of its own (the status bar shows its progress; one at a time).
+  void record_turntable(const std::string& path, int frames, int width, int height);
+  bool recording() const { return recording_ && !recording_->finished(); }
   /// Makes `doc` the document and brings what it names into the studio: its mesh loaded if it is another
   /// one, its painting if another. The one way a whole document arrives: open, undo, redo and recovery.
   void apply_document(const StudioDocument& doc);
@@ -118,8 +123,10 @@ class StudioApp {
   StudioWindow window_;  ///< first: its context outlives everything drawn in it
   DocumentSession session_;
   Painting painting_;
-  MapPreview map_;       ///< the look's map, which the viewport draws with
-  MapPreview part_map_;  ///< the selected part's, for the Shading panel's preview
+  MapPreview map_;                                 ///< the look's map, which the viewport draws with
+  MapPreview part_map_;                            ///< the selected part's, for the Shading panel's preview
+  std::unique_ptr<TurntableRecording> recording_;  ///< the last turntable recorded (or being recorded)
+  bool recording_reported_ = true;                 ///< its end told in the status bar or as an error
   Viewport viewport_;
   CaptureEditor capture_;
   Dialogs dialogs_;

@@ -38,6 +38,13 @@ void StudioApp::draw_menu() {
                           export_render(p, dialogs_.export_size[0], dialogs_.export_size[1]);
                         });
     ImGui::InputInt2("export size", dialogs_.export_size);
+    if (ImGui::MenuItem("Record turntable...", nullptr, false, !recording()))
+      dialogs_.ask_path("Record the view's turntable (.mp4, .webm, .gif; .png: numbered frames)", "",
+                        [this](const std::string& p) {
+                          record_turntable(p, dialogs_.turntable_frames, dialogs_.export_size[0],
+                                           dialogs_.export_size[1]);
+                        });
+    ImGui::InputInt("turntable frames", &dialogs_.turntable_frames);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) request_quit();
     ImGui::EndMenu();
@@ -65,6 +72,9 @@ void StudioApp::draw_status_bar(const ScreenLayout& layout) {
   const std::string editing = part ? " | editing part " + part->name : "";
   if (!viewport_error_.empty())
     ImGui::TextColored(ImVec4(0.7f, 0.1f, 0.1f, 1), "cannot draw: %s", viewport_error_.c_str());
+  else if (recording())
+    ImGui::Text("recording %s: frame %d of %d", recording_->path().c_str(), recording_->done() + 1,
+                recording_->frames());
   else if (const MeshData* stand_in = viewport_.stand_in_drawn())
     ImGui::Text("%.1f ms | preview while dragging: %zu of %zu triangles | %s", last_frame_ms_,
                 stand_in->topology().face_count(), faces, mesh);

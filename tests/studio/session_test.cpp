@@ -419,3 +419,27 @@ TEST(StudioSession, AColorAndADepthCueSetInThePanelsRenderAsTheCliRendersThem) {
 
 }  // namespace
 }  // namespace airbrush
+
+namespace airbrush {
+namespace {
+
+TEST(StudioSession, TheViewsTurntableIsRecordedToAVideoWhileTheWindowStaysLive) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  if (std::system("command -v ffprobe >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffprobe is not installed";
+  const auto dir = test::output_dir("studio_record");
+  test::write_file(dir / "record.txt", "record turn.mp4 12 96x120\nrecord frames.png 3 48x60\nquit\n");
+  ASSERT_EQ(run_studio("builtin:head:32 --script record.txt", dir), 0)
+      << std::ifstream(dir / "studio.log").rdbuf();
+  const auto r = test::run_command(
+      "ffprobe -v error -count_frames -show_entries stream=nb_read_frames,width,height "
+      "-of csv=p=0 '" +
+      (dir / "turn.mp4").string() + "'");
+  EXPECT_EQ(r.out, "96,120,12\n") << r.err;
+  for (const char* name : {"frames_0000.png", "frames_0001.png", "frames_0002.png"})
+    EXPECT_EQ(read_image((dir / name).string()).width, 48) << name;
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find("airbrush-tmp"), std::string::npos) << entry.path();
+}
+
+}  // namespace
+}  // namespace airbrush
