@@ -2,6 +2,8 @@
 // (linear) and TEXCOORD_0, kept per face corner through welding, reordering and re-orienting.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_support.h"
 #include "airbrush/geometry/load_mesh.h"
 #include "airbrush/geometry/topology.h"
