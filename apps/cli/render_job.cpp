@@ -2,6 +2,8 @@
 
 #include <glob.h>
 
+#include <algorithm>
+
 #include <charconv>
 #include <cstdio>
 #include <filesystem>

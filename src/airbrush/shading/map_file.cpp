@@ -1,5 +1,6 @@
 #include "airbrush/shading/map_file.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "airbrush/core/error.h"
