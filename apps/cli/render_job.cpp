@@ -25,15 +25,6 @@
 
 namespace airbrush::cli {
 
-namespace fs = std::filesystem;
-
-std::string frame_path(const std::string& out, int i) {
-  const fs::path p(out);
-  char index[16];
-  std::snprintf(index, sizeof index, "_%04d", i);
-  return (p.parent_path() / (p.stem().string() + index + p.extension().string())).string();
-}
-
 std::vector<std::string> RenderJob::outputs() const {
   std::vector<std::string> files;
   if (options.out.empty() || options.out == "-") return files;

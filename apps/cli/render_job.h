@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/frame_path.h"
 #include "airbrush/lines/camera.h"
 #include "airbrush/lines/camera_path.h"
 #include "airbrush/look/look.h"
@@ -25,9 +26,6 @@
 #include "render_options.h"
 
 namespace airbrush::cli {
-
-/// The file of turntable frame `i`: OUT_0007.png beside OUT.png, as a full turntable names it.
-std::string frame_path(const std::string& out, int i);
 
 /// A render job with every option that needs no file parsed and checked.
 struct RenderJob {

@@ -5,6 +5,7 @@
 
 #include "airbrush/core/atomic_file.h"
 #include "airbrush/core/error.h"
+#include "airbrush/core/frame_path.h"
 #include "airbrush/image/image_io.h"
 #include "airbrush/video/video_file.h"
 
@@ -12,14 +13,6 @@ namespace airbrush::studio {
 namespace {
 
 namespace fs = std::filesystem;
-
-// PATH_0007.png for frame 7 of PATH.png, as `airbrush render --turntable` names its frames.
-std::string numbered(const std::string& path, int i) {
-  const fs::path p(path);
-  char index[16];
-  std::snprintf(index, sizeof index, "_%04d", i);
-  return (p.parent_path() / (p.stem().string() + index + p.extension().string())).string();
-}
 
 // Thrown inside the recording to stop it (the video's temporary file is removed on the way out).
 struct Stopped {};
@@ -77,7 +70,7 @@ void TurntableRecording::record() {
         video.finish();
       });
     } else {
-      for (int i = 0; i < frames_; ++i, ++done_) render(i), write_image(frame, numbered(path_, i));
+      for (int i = 0; i < frames_; ++i, ++done_) render(i), write_image(frame, frame_path(path_, i));
     }
   } catch (const Stopped&) {
     std::lock_guard lock(error_mutex_);

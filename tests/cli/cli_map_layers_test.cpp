@@ -2,6 +2,8 @@
 // its layers and values kept, two-layer palettes and paintings, RGBK sets, colors applied.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../test_support.h"
 #include "airbrush/image/exr_layers.h"
 #include "airbrush/image/image_io.h"
@@ -78,6 +80,14 @@ TEST(CliMapLayers, TwoLayerPalettesAndPaintingsAndRgbkSets) {
   ASSERT_EQ(rgbk.exit_code, 0) << rgbk.err;
   for (const char* name : {"out_r.png", "out_g.png", "out_b.png", "out_k.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  for (const std::string args :
+       {"envmap palette --preset monk-4 --layers three -o " + at("x.png"),
+        "envmap sphere " + at("paint.png") + " --specular " + at("nope.png") + " -o " + at("x.png"),
+        "envmap convert " + at("p.exr") + " --to orthographic --color teal -o " + at("x.png")}) {
+    const auto bad = run_cli(args);
+    EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
   const auto missing = run_cli("envmap sphere " + at("paint.png") + " --rgbk -o " + at("x.png"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("NAME_r"), std::string::npos) << missing.err;

@@ -5,6 +5,7 @@
 #include "../test_support.h"
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
+#include "airbrush/image/image_io.h"
 #include "airbrush/look/look.h"
 #include "airbrush/look/look_map.h"
 #include "airbrush/look/part_looks.h"
@@ -88,6 +89,31 @@ TEST(LookImage, ASpecularPaintingAndAnRgbkSetAreRead) {
   EXPECT_NE(error_of(R"({"shading": {"image": {"path": "a_r.png", "rgbk": true, "specular": "s.png"}}})")
                 .find("specular"),
             std::string::npos);
+}
+
+TEST(LookImage, BadLayerAndLoopSettingsNameTheirKey) {
+  EXPECT_NE(
+      error_of(R"({"shading": {"image": {"path": "a.png", "specular": 3}}})").find("shading.image.specular"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"shading": {"image": {"path": "a.png", "rgbk": "yes"}}})").find("shading.image.rgbk"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"lines": {"min_loop_pixels": -1}})").find("lines.min_loop_pixels"),
+            std::string::npos);
+  // A regions spec's specular artwork that is not there: the look's build names it.
+  const auto dir = test::output_dir("look_specular_art");
+  test::write_file(dir / "spec.json", R"({"art": "art.png", "specular_art": "gloss.png", "regions": [
+      {"source": [[0, 0], [8, 0], [0, 8]], "target": [[0, 0, 1], [0.5, 0, 0.86], [0, 0.5, 0.86]]}]})");
+  Image art(16, 16, glm::vec4(0.5f, 0.4f, 0.3f, 1.0f));
+  write_image(art, (dir / "art.png").string());
+  Look look = parsed(R"({"shading": {"source": "regions", "size": 32, "regions": {"spec": "spec.json"}}})",
+                     dir.string());
+  try {
+    build_map(look);
+    FAIL() << "the specular artwork is missing";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gloss.png"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LookDepthCue, ReadsWritesAndChecksItsRange) {

@@ -48,3 +48,20 @@ def test_render_takes_a_two_layer_matcap_and_a_color():
         r.render(mesh, color="teal")
     with pytest.raises(ValueError, match="no vertex colors"):
         r.render(mesh, color="vertex")
+
+
+def test_colors_apply_from_other_threads_as_on_the_main_one():
+    import threading
+    two = airbrush.envmap.palette(preset="monk-5", size=64, layers="two")
+    want = airbrush.envmap.color(two, "monk-8")
+    got = [None] * 4
+
+    def work(i):
+        got[i] = airbrush.envmap.color(two, "monk-8")
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(g is not None and np.array_equal(g, want) for g in got)

@@ -34,6 +34,14 @@ int run_studio(const std::string& args, const fs::path& dir) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The largest difference of any channel of any pixel (the images of one size).
+float worst_difference(const Image& a, const Image& b) {
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(a.pixels[i][k] - b.pixels[i][k]));
+  return worst;
+}
+
 double mean_difference(const Image& a, const Image& b) {
   double d = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i)
@@ -192,10 +200,7 @@ TEST(StudioSession, AnExportOfTheOpeningViewIsWhatTheCliRenders) {
   const Image studio = read_image((dir / "studio.png").string()),
               cli = read_image((dir / "cli.png").string());
   ASSERT_EQ(studio.pixels.size(), cli.pixels.size());
-  float worst = 0.0f;
-  for (std::size_t i = 0; i < cli.pixels.size(); ++i)
-    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(studio.pixels[i][k] - cli.pixels[i][k]));
-  EXPECT_LE(worst, 1e-6f) << "the same picture";
+  EXPECT_LE(worst_difference(studio, cli), 1e-6f) << "the same picture";
   EXPECT_GT(mean_difference(studio, Image(240, 300)), 0.1) << "and not an empty one";
   std::stringstream a, b;
   a << std::ifstream(dir / "studio.svg").rdbuf();
@@ -408,10 +413,7 @@ TEST(StudioSession, AColorAndADepthCueSetInThePanelsRenderAsTheCliRendersThem) {
   const Image studio = read_image((dir / "studio.png").string()),
               cli = read_image((dir / "cli.png").string());
   ASSERT_EQ(studio.pixels.size(), cli.pixels.size());
-  float worst = 0.0f;
-  for (std::size_t i = 0; i < cli.pixels.size(); ++i)
-    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(studio.pixels[i][k] - cli.pixels[i][k]));
-  EXPECT_LE(worst, 1e-6f) << "the same picture";
+  EXPECT_LE(worst_difference(studio, cli), 1e-6f) << "the same picture";
   EXPECT_GT(mean_difference(studio, read_image((dir / "plain.png").string())), 0.02) << "and not today's";
   const std::string saved = test::read_file(dir / "look.json");
   EXPECT_NE(saved.find("\"color\": \"#3050a0\""), std::string::npos) << saved;
