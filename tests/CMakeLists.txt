@@ -37,6 +37,8 @@ airbrush_add_test_suite(airbrush_vector_tests SOURCES ${AIRBRUSH_VECTOR_TESTS} L
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp cli/gl/*.cpp)
 airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render airbrush_vector
   TIMEOUT 600 LABEL gl)
+# It checks what the public render headers include, alone: a unity build would let its neighbours' in.
+set_source_files_properties(render/public_headers_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The studio: its document and undo history (no GL), and whole sessions in a real window under Xvfb.
 if(AIRBRUSH_BUILD_STUDIO)

@@ -47,6 +47,14 @@ void write_file(const std::filesystem::path& path, const std::string& text);
 /// The bytes of the file at `path` ("" when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
 
+/// `p` single-quoted for the shell.
+inline std::string q(const std::filesystem::path& p) {
+  std::string quoted = "'";  // appended, not concatenated: GCC 12 warns (-Wrestrict) on "'" + s + "'"
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
+
 /// Checks that `save` replaces the file at `path` as a whole rather than writing into it: an old file is put
 /// there with a hard link beside it, and after the save the link still reads the old bytes (a save that
 /// truncated and rewrote the file in place would have changed them, and a crash midway would have lost

@@ -1,6 +1,6 @@
 # The option tables and their parsers (no rendering): the CLI's, and the fuzz targets' that drive them.
 set(AIRBRUSH_CLI_OPTION_SOURCES job_options.cpp render_options.cpp mesh_options.cpp view_options.cpp
-  cli_common.cpp cli_parse.cpp)
+  cli_common.cpp cli_parse.cpp sequence_options.cpp)
 add_library(airbrush_cli_options STATIC ${AIRBRUSH_CLI_OPTION_SOURCES})
 target_include_directories(airbrush_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airbrush_cli_options PUBLIC airbrush_core CLI11::CLI11)

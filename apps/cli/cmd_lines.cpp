@@ -1,7 +1,9 @@
 // airbrush lines [MESH] [view options, as render's] [--look LOOK] [--crease DEG] [--json] [--edges]
 //                [--search hierarchy|brute] [--repeat N]
 //                [--strokes [--kinds LIST] [--crease-low DEG] [--min-length PX] [--suggestive-threshold T]
-//                 [--curvature-threshold T] [--curvature-low T] [--hidden]]
+//                 [--curvature-threshold T] [--curvature-low T] [--hidden]
+//                 [--turntable N | --camera-path PATH.json [--fps N] | --sequence 'GLOB'] [--frames A:B]
+//                 [--coherence]]
 // The view is framed exactly as `render` frames it (the same options, defaults and checks), and the line
 // settings are the look's unless an option says otherwise.
 #include <chrono>
@@ -11,12 +13,16 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/lines/mesh_data.h"
+#include "airbrush/lines/stroke_coherence.h"
+#include "airbrush/lines/stroke_tracking.h"
 #include "airbrush/look/look.h"
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/look/part_looks.h"
 #include "cli_common.h"
 #include "lines_strokes.h"
 #include "mesh_options.h"
+#include "progress.h"
+#include "sequence_options.h"
 #include "view_options.h"
 
 namespace airbrush::cli {
@@ -32,7 +38,8 @@ struct LinesOptions {
   float crease = 0.0f, crease_low = 0.0f, min_length = 0.0f, suggestive_threshold = 0.0f,
         curvature_threshold = 0.0f, curvature_low = 0.0f;
   std::string kinds;
-  bool strokes = false, hidden = false;
+  bool strokes = false, hidden = false, coherence = false;
+  SequenceOptions sequence;
 };
 
 /// The kinds `settings` finds, as --kinds lists them.
@@ -217,10 +224,100 @@ void print_edges(const std::string& mesh, const nlohmann::json& j, bool with_edg
       for (const auto& e : list) std::cout << kind << " " << e[0] << " " << e[1] << "\n";
 }
 
+/// The settings of each part's strokes (find_figure_strokes' settings and settings_of_part) with the
+/// options over them.
+struct FigureStrokeSettings {
+  std::vector<StrokeSettings> settings;
+  std::vector<std::uint32_t> settings_of_part;
+};
+FigureStrokeSettings figure_settings(const ShownFigure& figure, const LinesOptions& o, const CLI::App& cmd,
+                                     bool surface_points) {
+  FigureStrokeSettings f;
+  f.settings = figure.stroke_settings(f.settings_of_part);
+  for (StrokeSettings& s : f.settings) s = with_options(s, o, cmd), s.surface_points = surface_points;
+  return f;
+}
+
+/// lines --strokes over a sequence: each frame's strokes found afresh and tracked (an id per stroke, u per
+/// point), printed a frame a line (--json: one object each), or with --coherence only how steady they are,
+/// tracked and with u reset every frame.
+void run_stroke_sequence(const LinesOptions& o, const CLI::App& cmd, const FrameSequence& seq,
+                         const ViewRequest& request, const Look& look) {
+  const SearchMethod method = kSearchMethodNames.parse(o.search, "--search");
+  const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
+  const bool meshes = !seq.sequence.empty();
+  const auto figure_of = [&](const std::string& file) {
+    MeshOptions options = o.mesh;
+    if (!file.empty()) options.meshes = {file};
+    return shown_figure(load_mesh(options), look);
+  };
+  const ShownFigure first = figure_of(meshes ? seq.sequence.front() : "");
+  warn_unmatched_rules(o.look, look, first.unmatched, first.mesh->name());
+  const FrameBounds bounds = first.mesh->frame_bounds();
+  StrokeTracker tracker;
+  CoherenceMeter tracked, reset;
+  std::uint32_t reset_ids = 1;
+  Progress progress(o.coherence ? "coherence" : "strokes", seq.frames.count());
+  for (int i = seq.frames.first; i <= seq.frames.last; ++i) {
+    const std::string file = meshes ? seq.sequence[std::size_t(i)] : "";
+    const ShownFigure frame = meshes && i > 0 ? figure_of(file) : first;
+    const MeshData& mesh = *frame.mesh;
+    if (meshes && i > 0) {
+      const MeshTopology &a = first.mesh->topology(), &b = mesh.topology();
+      check_same_topology(a.vertex_count(), a.triangles, seq.sequence.front(), b.vertex_count(), b.triangles,
+                          file);
+    }
+    const Camera cam = seq.camera(i, request, bounds);
+    const FigureStrokeSettings f = figure_settings(frame, o, cmd, meshes);
+    StrokeStats stats;
+    std::vector<Stroke> strokes =
+        find_strokes(mesh, cam, light_eye, f.settings, f.settings_of_part, method, stats);
+    const std::vector<glm::vec3>* positions = meshes ? &mesh.topology().positions : nullptr;
+    if (o.coherence) {
+      std::vector<Stroke> fresh = strokes;
+      number_strokes(fresh, reset_ids);
+      reset.add(fresh, cam, positions);
+    }
+    tracker.track(strokes, cam, positions);
+    const TrackingStats& t = tracker.stats();
+    if (o.coherence) {
+      tracked.add(strokes, cam, positions);
+    } else if (o.json) {
+      nlohmann::json j = strokes_json(mesh, cam, strokes, stats);
+      j["frame"] = i;
+      j["tracking"] = {{"kept", t.kept}, {"split", t.inherited}, {"new", t.fresh}};
+      std::cout << j.dump() << "\n";
+    } else {
+      std::cout << "frame " << i << ": " << t.strokes << " strokes (" << t.kept << " kept, " << t.inherited
+                << " split off, " << t.fresh << " new)\n";
+    }
+    progress.step();
+  }
+  if (!o.coherence) return std::cout.flush(), void();
+  const auto measures = [](const CoherenceMeter& m) {
+    return nlohmann::json{{"pop", m.pop()}, {"drift_pixels", m.drift()}};
+  };
+  const nlohmann::json j = {{"frames", seq.frames.count()}, {"steps", tracked.steps()},
+                            {"width", request.width},       {"height", request.height},
+                            {"tracked", measures(tracked)}, {"reset", measures(reset)}};
+  if (o.json) return print_json(j);
+  std::printf(
+      "%s: %d frames at %dx%d\n  tracked: pop %.2f%%, drift %.3f px\n  u reset every frame: pop %.2f%%, "
+      "drift %.3f px\n",
+      first.mesh->name().c_str(), seq.frames.count(), request.width, request.height, 100.0 * tracked.pop(),
+      tracked.drift(), 100.0 * reset.pop(), reset.drift());
+}
+
 void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   const ViewRequest request = view_request(o.view);
+  const FrameSequence seq = check_frame_sequence(o.sequence, request, o.mesh);
+  if (seq.sequence_length() > 0 && !o.strokes)
+    throw Error::in_field("turntable", "a sequence is for --strokes (strokes tracked from frame to frame)");
+  if (o.coherence && seq.sequence_length() < 2)
+    throw Error::in_field("coherence", "measures a sequence: give --turntable, --camera-path or --sequence");
   const Look look = o.look.empty() ? default_look() : load_look(o.look);
   const StrokeSettings settings = with_options(stroke_settings(look), o, cmd);
+  if (seq.sequence_length() > 0) return run_stroke_sequence(o, cmd, seq, request, look);
   // The parts the look shows, each with its own settings, as render draws them.
   const ShownFigure figure = shown_figure(load_mesh(o.mesh), look);
   warn_unmatched_rules(o.look, look, figure.unmatched, figure.mesh->name());
@@ -228,11 +325,11 @@ void run_lines(const LinesOptions& o, const CLI::App& cmd) {
   const Camera cam = frame_view(request, mesh.frame_bounds());
   const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
   if (o.strokes) {
-    std::vector<std::uint32_t> settings_of_part;
-    std::vector<StrokeSettings> all = figure.stroke_settings(settings_of_part);
-    for (StrokeSettings& s : all) s = with_options(s, o, cmd);
-    const nlohmann::json j = strokes_json(mesh, cam, light_eye, all, settings_of_part,
-                                          kSearchMethodNames.parse(o.search, "--search"));
+    const FigureStrokeSettings f = figure_settings(figure, o, cmd, false);
+    StrokeStats stats;
+    const std::vector<Stroke> strokes = find_strokes(mesh, cam, light_eye, f.settings, f.settings_of_part,
+                                                     kSearchMethodNames.parse(o.search, "--search"), stats);
+    const nlohmann::json j = strokes_json(mesh, cam, strokes, stats);
     if (o.json) return print_json(j);
     std::cout << mesh.name() << ": " << j["triangles"] << " triangles, " << j["edges"] << " edges\n"
               << strokes_summary(j);
@@ -261,6 +358,17 @@ void add_lines_command(CLI::App& app) {
   cmd->add_option("--repeat", opt->repeat, "Run the per-view extraction N times and report the median time")
       ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--serial", opt->serial, "Extract on one thread (the result is the same)");
+  add_sequence_options(
+      *cmd, opt->sequence,
+      " with --strokes, each frame's strokes tracked: an \"id\" per stroke and u per point, a "
+      "frame a line (with --json, one object a line)");
+  cmd->add_option("--fps", opt->sequence.fps, "A camera path's sampling, frames per second (default 24)")
+      ->check(CLI::Range(1, 240));
+  cmd->add_flag(
+      "--coherence", opt->coherence,
+      "With --strokes over a sequence: print how steady the strokes are instead (pop: the share of "
+      "stroke length with no stroke within 1.5 px in the next frame after the mesh's motion; drift: "
+      "the median change of u there), tracked and with u reset every frame");
   cmd->add_option("--search", opt->search,
                   "How to find the lines: hierarchy (skips clusters of faces that all face one way) or brute "
                   "(tests every edge); the results are identical")

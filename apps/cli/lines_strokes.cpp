@@ -4,13 +4,17 @@
 
 namespace airbrush::cli {
 
-nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
-                            const std::vector<StrokeSettings>& settings,
-                            const std::vector<std::uint32_t>& settings_of_part, SearchMethod method) {
+std::vector<Stroke> find_strokes(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
+                                 const std::vector<StrokeSettings>& settings,
+                                 const std::vector<std::uint32_t>& settings_of_part, SearchMethod method,
+                                 StrokeStats& stats) {
   std::vector<Stroke> strokes;
-  StrokeStats stats;
   find_figure_strokes(mesh, cam, light_eye, settings, settings_of_part, nullptr, method, strokes, &stats);
+  return strokes;
+}
 
+nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const std::vector<Stroke>& strokes,
+                            const StrokeStats& stats) {
   nlohmann::json j;
   j["width"] = cam.width;
   j["height"] = cam.height;
@@ -19,11 +23,17 @@ nlohmann::json strokes_json(const MeshData& mesh, const Camera& cam, const glm::
   std::size_t under_6px = 0;
   for (const Stroke& s : strokes) {
     nlohmann::json points = nlohmann::json::array();
-    for (const glm::vec4& p : s.points) points.push_back({p.x, p.y, p.z, p.w});
+    const bool tracked = s.id != 0 && s.u.size() == s.points.size();
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const glm::vec4& p = s.points[i];
+      points.push_back(tracked ? nlohmann::json{p.x, p.y, p.z, p.w, s.u[i]}
+                               : nlohmann::json{p.x, p.y, p.z, p.w});
+    }
     nlohmann::json js = {{"kind", stroke_kind_name(s.kind)},
                          {"part", mesh.topology().parts[s.part].name},
                          {"closed", s.closed},
                          {"points", std::move(points)}};
+    if (tracked) js["id"] = s.id;
     if (!s.visible) js["visible"] = false;
     if (!s.fade.empty()) js["fade"] = s.fade;
     list.push_back(std::move(js));

@@ -1,7 +1,5 @@
 #include "render_job.h"
 
-#include <glob.h>
-
 #include <algorithm>
 
 #include <charconv>
@@ -57,37 +55,6 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
   check_vector_file_options(job.vector, o.out);
 }
 
-// --camera-path: read (a bad file is an error now, before the mesh loads), one sequence at a time, and the
-// camera is the path's alone.
-void check_camera_path(const RenderOptions& o, RenderJob& job) {
-  if (o.camera_path.empty()) return;
-  if (o.turntable > 0) throw Error::in_field("camera_path", "one sequence at a time: not with --turntable");
-  const CameraParams& c = job.view.camera;
-  for (const auto& [key, set] :
-       {std::pair{"eye", c.eye.has_value()}, std::pair{"target", c.target.has_value()},
-        std::pair{"dir", c.view_dir.has_value()}})
-    if (set) throw Error::in_field(key, "the camera path gives the camera (not with --camera-path)");
-  job.camera_path = load_camera_path(o.camera_path);
-  if (job.camera_path->frame_count(job.fps) > 1000000)
-    throw Error::in_field("camera_path", "over a million frames at " + std::to_string(job.fps) + " fps");
-}
-
-// --sequence: its glob's files in name order, one sequence at a time, and in place of a mesh.
-void check_sequence(const RenderOptions& o, RenderJob& job) {
-  if (o.sequence.empty()) return;
-  if (o.turntable > 0 || !o.camera_path.empty())
-    throw Error::in_field("sequence", "one sequence at a time: not with --turntable or --camera-path");
-  if (o.mesh.meshes != MeshOptions{}.meshes)
-    throw Error::in_field("sequence", "gives the meshes: give a mesh or --sequence, not both");
-  glob_t found{};
-  const int r = ::glob(o.sequence.c_str(), GLOB_NOSORT, nullptr, &found);
-  for (std::size_t i = 0; r == 0 && i < found.gl_pathc; ++i) job.sequence.emplace_back(found.gl_pathv[i]);
-  ::globfree(&found);
-  if (job.sequence.empty())
-    throw Error::in_field("sequence", "'" + printable_line(o.sequence) + "' matches no file");
-  std::sort(job.sequence.begin(), job.sequence.end());
-}
-
 // --fps and --video-crf: checked against the format and the size, and an error for any other output.
 void check_video_options(const RenderOptions& o, RenderJob& job) {
   if (!job.video_output) {
@@ -122,10 +89,8 @@ RenderJob check_render_job(const RenderOptions& o) {
                            }));
   job.method = parse_field("line_method",
                            [&](const std::string& key) { return parse_line_method(o.line_method, key); });
-  if (o.fps >= 0) job.fps = job.video.fps = o.fps;
-  check_camera_path(o, job);
-  check_sequence(o, job);
-  job.frames = parse_frames(o.frames, job.sequence_length());
+  static_cast<FrameSequence&>(job) = check_frame_sequence(o, job.view, o.mesh);
+  job.video.fps = job.fps;
 
   if (o.out.empty()) throw Error::in_field("output", "must not be empty");
   if (o.out == "-") {
@@ -157,16 +122,8 @@ void RenderSession::use_sequence_frame(const RenderJob& job, int i) {
   if (!sequence_start_ || sequence_start_->key != start_key)
     sequence_start_ = SequenceStart{start_key, airbrush::load_mesh(job.sequence.front()), load_mesh(options)};
   const std::string& file = job.sequence[static_cast<std::size_t>(i)];
-  if (i > 0) {
-    const Mesh frame = airbrush::load_mesh(file);
-    const Mesh& first = sequence_start_->mesh;
-    if (frame.positions.size() != first.positions.size() || frame.triangles != first.triangles)
-      throw Error(file, "has another topology than the sequence's first frame " + job.sequence.front() +
-                            " (" + std::to_string(frame.positions.size()) + " vertices and " +
-                            std::to_string(frame.triangles.size()) + " triangles against " +
-                            std::to_string(first.positions.size()) + " and " +
-                            std::to_string(first.triangles.size()) + ", or other faces)");
-  }
+  if (i > 0)
+    check_same_topology(sequence_start_->mesh, job.sequence.front(), airbrush::load_mesh(file), file);
   options.meshes = {file};
   if (mesh_ && mesh_key_ == options.key()) return;
   mesh_ = i == 0 ? sequence_start_->data : load_mesh(options);

@@ -24,31 +24,21 @@
 #include "airbrush/video/video_file.h"
 #include "cli_parse.h"
 #include "render_options.h"
+#include "sequence_options.h"
 
 namespace airbrush::cli {
 
-/// A render job with every option that needs no file parsed and checked.
-struct RenderJob {
+/// A render job with every option that needs no file parsed and checked (its sequence among them).
+struct RenderJob : FrameSequence {
   RenderOptions options;
   ViewRequest view;  ///< size, camera and light, checked
   LineMethod method = LineMethod::strokes;
   std::optional<std::optional<glm::vec3>> background;  ///< --background: a color, or nullopt (transparent)
   std::optional<SurfaceColor> color;                   ///< --color
-  FrameRange frames;
-  bool vector_output = false;  ///< -o names an .svg or .pdf
+  bool vector_output = false;                          ///< -o names an .svg or .pdf
   VectorOptions vector;
   bool video_output = false;  ///< -o names an .mp4, .webm or .gif: all the frames in one file
   VideoSettings video;
-  std::optional<CameraPath> camera_path;  ///< --camera-path, read when the job is checked
-  std::vector<std::string> sequence;      ///< --sequence: the files its glob matches, in name order
-  int fps = 24;                           ///< --fps: a video's rate and a camera path's sampling
-
-  /// Frames in the job's sequence: a turntable's, a camera path's, or 0 for a single picture.
-  int sequence_length() const {
-    return options.turntable > 0 ? options.turntable
-           : camera_path         ? camera_path->frame_count(fps)
-                                 : static_cast<int>(sequence.size());
-  }
 
   /// Frame `index` of the job as a portrait request.
   PortraitRequest request(int index) const;

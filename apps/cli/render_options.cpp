@@ -22,22 +22,7 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
          "The surface's color (the look's \"color\"; part rules with their own keep theirs): #rrggbb, "
          "monk-1 .. monk-10, vertex (the mesh's vertex colors) or texture (its base color texture)")
       ->type_name("COLOR");
-  cmd.add_option("--turntable", o.turntable, "Render N frames around the vertical axis to OUT_0000.png ...")
-      ->check(CLI::Range(1, 100000));
-  cmd.add_option("--camera-path", o.camera_path,
-                 "Render the camera moving through keyframes (JSON: {\"keys\": [{\"time\": 0, \"eye\": "
-                 "[x, y, z], \"target\": [...], \"up\": [...], \"fov\": 30}, ...]}) at --fps to OUT_0000.png "
-                 "...; see docs/ANIMATION.md")
-      ->type_name("PATH.json");
-  cmd.add_option(
-         "--sequence", o.sequence,
-         "Render a mesh sequence of one topology, a frame a file, in name order, instead of a mesh: a "
-         "glob ('frames/*.obj', quoted), framed as its first frame")
-      ->type_name("GLOB");
-  cmd.add_option(
-      "--frames", o.frames,
-      "With --turntable N, --camera-path or --sequence: only frames A:B (inclusive, 0-based), named "
-      "and drawn as in the full run");
+  add_sequence_options(cmd, o, " to OUT_0000.png ... (or one video)");
   cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
       ->check(CLI::Range(1, 100000));
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");

@@ -8,23 +8,24 @@
 #include <CLI/CLI.hpp>
 
 #include "mesh_options.h"
+#include "sequence_options.h"
 #include "view_options.h"
 
 namespace airbrush::cli {
 
-/// render's options as given, before any checking.
-struct RenderOptions {
+/// render's options as given, before any checking (the sequence's among them).
+struct RenderOptions : SequenceOptions {
   MeshOptions mesh;
-  std::string look, matcap, camera_path, sequence;
+  std::string look, matcap;
   ViewOptions view;
-  std::string line_method = "strokes", background, color, frames, out = "portrait.png";
+  std::string line_method = "strokes", background, color, out = "portrait.png";
   // The --vector-* options are unset ("", false, negative) until given, so that a drawing's options given
   // for an image are an error; check_render_job fills in their defaults (embed, outline, 1.5).
   std::string vector_shading, vector_strokes;
   bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
   float vector_merge = -1.0f, vector_soften = -1.0f;
-  int fps = -1, video_crf = -1;  ///< video output; unset (negative) until given
-  int turntable = 0, repeat = 0;
+  int video_crf = -1;  ///< video output; unset (negative) until given
+  int repeat = 0;
 };
 
 /// Registers render's positional mesh and its options on `cmd`, bound to `o`. `render` and each job of

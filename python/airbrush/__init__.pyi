@@ -113,17 +113,37 @@ class Stroke(TypedDict):
     part: str
     closed: bool
     visible: bool
-    points: npt.NDArray[np.float32]  # (N, 4): x, y (pixels, y down), eye depth, warm weight
+    points: npt.NDArray[np.float32]  # (N, 4): x, y (pixels, y down), eye depth, warm weight; (N, 5) with u
 
+class TrackedStroke(Stroke):
+    id: int  # kept from frame to frame while the stroke persists
+
+class StrokeFrame(TypedDict):
+    frame: int
+    strokes: list[TrackedStroke]
+
+@overload
 def strokes(
     mesh: Mesh, width: int = 1024, height: int = 1280, look: Look | StrPath | dict[str, Any] | None = None, *,
     view_dir: Vec3 | None = None, eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None,
     ortho: bool = False, fov: float | None = None, margin: float | None = None,
     framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
     hide: Globs | None = None, hidden: bool = False,
-) -> list[Stroke]:
+) -> list[Stroke]: ...
+@overload
+def strokes(
+    mesh: Mesh | None, width: int = 1024, height: int = 1280,
+    look: Look | StrPath | dict[str, Any] | None = None, *,
+    view_dir: Vec3 | None = None, eye: Vec3 | None = None, target: Vec3 | None = None, up: Vec3 | None = None,
+    ortho: bool = False, fov: float | None = None, margin: float | None = None,
+    framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
+    hide: Globs | None = None, hidden: bool = False, turntable: int | None = None,
+    camera_path: StrPath | dict[str, Any] | None = None, fps: int = 24, sequence: list[Mesh] | None = None,
+    frames: tuple[int, int] | None = None,
+) -> list[StrokeFrame]:
     """The visible strokes of the view as the look draws them (its parts and their settings), framed as
-    render frames it; with hidden=True the hidden parts too ("visible": False)."""
+    render frames it; with hidden=True the hidden parts too ("visible": False). With turntable, camera_path
+    or sequence (mesh=None), a list of frames whose strokes are tracked: an "id" each, u fifth per point."""
 
 class Renderer:
     """Headless renders of width x height (OpenGL through EGL); reusable across many frames and meshes."""

@@ -80,7 +80,7 @@ TEST(CliMapLayers, TwoLayerPalettesAndPaintingsAndRgbkSets) {
   ASSERT_EQ(rgbk.exit_code, 0) << rgbk.err;
   for (const char* name : {"out_r.png", "out_g.png", "out_b.png", "out_k.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
-  for (const std::string args :
+  for (const std::string& args :
        {"envmap palette --preset monk-4 --layers three -o " + at("x.png"),
         "envmap sphere " + at("paint.png") + " --specular " + at("nope.png") + " -o " + at("x.png"),
         "envmap convert " + at("p.exr") + " --to orthographic --color teal -o " + at("x.png")}) {

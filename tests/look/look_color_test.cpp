@@ -17,7 +17,7 @@ Look parsed(const std::string& text, const std::string& base = "") {
   return parse_look(nlohmann::json::parse(text), "look.json", base);
 }
 
-std::string error_of(const std::string& text) {
+std::string color_error_of(const std::string& text) {
   try {
     parsed(text);
   } catch (const Error& e) {
@@ -43,12 +43,12 @@ TEST(LookColor, EveryFormRoundTrips) {
 }
 
 TEST(LookColor, BadColorsNameTheirKey) {
-  EXPECT_NE(error_of(R"({"shading": {"color": "teal"}})").find("shading.color"), std::string::npos);
-  EXPECT_NE(error_of(R"({"shading": {"color": 3}})").find("shading.color"), std::string::npos);
-  EXPECT_NE(
-      error_of(R"({"shading": {"color": {"stops": [{"color": "#000000", "t": 0}]}}})").find("at least two"),
-      std::string::npos);
-  EXPECT_NE(error_of(R"({"shading": {"color": {"colors": []}}})").find("stops"), std::string::npos);
+  EXPECT_NE(color_error_of(R"({"shading": {"color": "teal"}})").find("shading.color"), std::string::npos);
+  EXPECT_NE(color_error_of(R"({"shading": {"color": 3}})").find("shading.color"), std::string::npos);
+  EXPECT_NE(color_error_of(R"({"shading": {"color": {"stops": [{"color": "#000000", "t": 0}]}}})")
+                .find("at least two"),
+            std::string::npos);
+  EXPECT_NE(color_error_of(R"({"shading": {"color": {"colors": []}}})").find("stops"), std::string::npos);
 }
 
 TEST(LookColor, APartRuleSetsItsOwnColor) {
@@ -86,19 +86,20 @@ TEST(LookImage, ASpecularPaintingAndAnRgbkSetAreRead) {
   const Look rgbk =
       parsed(R"({"shading": {"source": "image", "image": {"path": "clay_r.png", "rgbk": true}}})");
   EXPECT_TRUE(rgbk.image_rgbk);
-  EXPECT_NE(error_of(R"({"shading": {"image": {"path": "a_r.png", "rgbk": true, "specular": "s.png"}}})")
-                .find("specular"),
-            std::string::npos);
+  EXPECT_NE(
+      color_error_of(R"({"shading": {"image": {"path": "a_r.png", "rgbk": true, "specular": "s.png"}}})")
+          .find("specular"),
+      std::string::npos);
 }
 
 TEST(LookImage, BadLayerAndLoopSettingsNameTheirKey) {
-  EXPECT_NE(
-      error_of(R"({"shading": {"image": {"path": "a.png", "specular": 3}}})").find("shading.image.specular"),
-      std::string::npos);
-  EXPECT_NE(
-      error_of(R"({"shading": {"image": {"path": "a.png", "rgbk": "yes"}}})").find("shading.image.rgbk"),
-      std::string::npos);
-  EXPECT_NE(error_of(R"({"lines": {"min_loop_pixels": -1}})").find("lines.min_loop_pixels"),
+  EXPECT_NE(color_error_of(R"({"shading": {"image": {"path": "a.png", "specular": 3}}})")
+                .find("shading.image.specular"),
+            std::string::npos);
+  EXPECT_NE(color_error_of(R"({"shading": {"image": {"path": "a.png", "rgbk": "yes"}}})")
+                .find("shading.image.rgbk"),
+            std::string::npos);
+  EXPECT_NE(color_error_of(R"({"lines": {"min_loop_pixels": -1}})").find("lines.min_loop_pixels"),
             std::string::npos);
   // A regions spec's specular artwork that is not there: the look's build names it.
   const auto dir = test::output_dir("look_specular_art");
@@ -123,9 +124,11 @@ TEST(LookDepthCue, ReadsWritesAndChecksItsRange) {
   EXPECT_FLOAT_EQ(look.depth_cue.strength, 0.7f);
   EXPECT_EQ(parse_look(nlohmann::json::parse(look_text(look)), "again", ""), look);
   EXPECT_FALSE(default_look().depth_cue.enabled()) << "off by default";
-  EXPECT_NE(error_of(R"({"depth_cue": {"near": 0.8, "far": 0.2}})").find("depth_cue.far"), std::string::npos);
-  EXPECT_NE(error_of(R"({"depth_cue": {"by": "fog"}})").find("depth_cue.by"), std::string::npos);
-  EXPECT_NE(error_of(R"({"depth_cue": {"strength": 2}})").find("depth_cue.strength"), std::string::npos);
+  EXPECT_NE(color_error_of(R"({"depth_cue": {"near": 0.8, "far": 0.2}})").find("depth_cue.far"),
+            std::string::npos);
+  EXPECT_NE(color_error_of(R"({"depth_cue": {"by": "fog"}})").find("depth_cue.by"), std::string::npos);
+  EXPECT_NE(color_error_of(R"({"depth_cue": {"strength": 2}})").find("depth_cue.strength"),
+            std::string::npos);
   EXPECT_EQ(map_inputs(look), map_inputs(default_look())) << "the cue is drawn, not built into the map";
 }
 

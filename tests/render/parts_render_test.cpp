@@ -21,9 +21,7 @@
 namespace airbrush {
 namespace {
 
-std::string q(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+using test::q;
 
 TEST(PartsRender, ASphereCrossingAPlaneHasOneClosedIntersectionStrokeOnTheAnalyticCircle) {
   const auto dir = test::output_dir("parts_circle");

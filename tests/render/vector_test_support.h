@@ -31,14 +31,6 @@ inline std::optional<std::string> run(const std::string& command) {
   return pclose(pipe) == 0 ? std::optional(out) : std::nullopt;
 }
 
-// `p` single-quoted for the shell.
-inline std::string q(const fs::path& p) {
-  std::string quoted = "'";
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
-
 inline nlohmann::json svg_layers(const fs::path& svg) {
   const auto out = run("/usr/bin/python3 '" AIRBRUSH_SOURCE_DIR "/tests/vector/svg_layers.py' " + q(svg));
   EXPECT_TRUE(out.has_value()) << svg << " does not parse as XML";

@@ -48,7 +48,9 @@ void expect_video_of_the_turntable(const fs::path& dir, const fs::path& video, c
   EXPECT_EQ(stream["width"], 128);
   EXPECT_EQ(stream["height"], 160);
   EXPECT_EQ(stream["nb_read_frames"], std::to_string(kFrames));
-  if (!fps.empty()) EXPECT_EQ(stream["r_frame_rate"], fps);
+  if (!fps.empty()) {
+    EXPECT_EQ(stream["r_frame_rate"], fps);
+  }
   const fs::path decoded = dir / (video.stem().string() + "_decoded");
   fs::create_directories(decoded);
   ASSERT_TRUE(run("ffmpeg -v error -y -i " + q(video) + " " + q(decoded / "f_%02d.png")));

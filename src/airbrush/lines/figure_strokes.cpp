@@ -1,8 +1,11 @@
 #include "airbrush/lines/figure_strokes.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstring>
 #include <map>
+#include <unordered_map>
 
 #include "airbrush/lines/internal/stroke_emit.h"
 #include "airbrush/lines/intersections.h"
@@ -46,7 +49,7 @@ void intersection_strokes(const MeshData& mesh, const Camera& camera, const glm:
     std::vector<StrokeStats> counts(mine.size());
     parallel_for(std::size_t{0}, mine.size(), [&](std::size_t i) {
       const SpaceCurve& c = *mine[i];
-      detail::MeshStroke m{StrokeKind::intersection, c.closed, c.part, c.points, {}, {}};
+      detail::MeshStroke m{StrokeKind::intersection, c.closed, c.part, c.points, {}, {}, {}};
       for (const glm::vec3& n : c.normals)
         m.warm.push_back(detail::warm_weight(n, sc.light, settings[s].warm_blend));
       ++counts[i].chains[static_cast<std::size_t>(StrokeKind::intersection)];
@@ -60,6 +63,32 @@ void intersection_strokes(const MeshData& mesh, const Camera& camera, const glm:
       stats->dropped_short += counts[i].dropped_short;
     }
   }
+}
+
+// The surface points of strokes found on `subset` (some of the figure's parts, numbered afresh) in the
+// figure's own vertex numbers, matched by position: the subset's vertices are the figure's, copied.
+void renumber_surface_points(const MeshData& subset, const MeshData& figure, std::vector<Stroke>& strokes) {
+  const auto key = [](const glm::vec3& p) {
+    std::array<std::uint32_t, 3> bits;
+    std::memcpy(bits.data(), &p, sizeof bits);
+    return (std::uint64_t(bits[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(bits[1]) << 21) ^ bits[2];
+  };
+  std::unordered_multimap<std::uint64_t, std::uint32_t> by_position;
+  const std::vector<glm::vec3>& positions = figure.topology().positions;
+  for (std::uint32_t v = 0; v < positions.size(); ++v) by_position.emplace(key(positions[v]), v);
+  const std::vector<glm::vec3>& own = subset.topology().positions;
+  std::vector<std::uint32_t> in_figure(own.size(), 0);
+  for (std::uint32_t v = 0; v < own.size(); ++v) {
+    const auto [lo, hi] = by_position.equal_range(key(own[v]));
+    for (auto it = lo; it != hi; ++it)
+      if (positions[it->second] == own[v]) {
+        in_figure[v] = it->second;
+        break;
+      }
+  }
+  for (Stroke& s : strokes)
+    for (SurfacePoint& p : s.surface)
+      for (std::uint32_t& v : p.vertex) v = in_figure[v];
 }
 
 }  // namespace
@@ -89,8 +118,10 @@ void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::
         keep[p] = true, part_in_figure.push_back(p);
     if (part_in_figure.empty()) continue;
     StrokeStats part_stats;
-    find_view_strokes(*mesh.with_parts(keep), camera, light_eye, settings[s], depth, method, found,
-                      &part_stats, &sc, &part_in_figure);
+    const std::shared_ptr<const MeshData> subset = mesh.with_parts(keep);
+    find_view_strokes(*subset, camera, light_eye, settings[s], depth, method, found, &part_stats, &sc,
+                      &part_in_figure);
+    if (settings[s].surface_points && subset.get() != &mesh) renumber_surface_points(*subset, mesh, found);
     for (Stroke& stroke : found) {
       stroke.part = part_in_figure[stroke.part];
       out.push_back(std::move(stroke));
@@ -123,10 +154,10 @@ void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::
 namespace {
 
 // A corner of the pixel grid: x and y from 0 to width and height.
-using Corner = std::pair<int, int>;
+using PixelCorner = std::pair<int, int>;
 
 struct BoundaryEdge {
-  Corner a, b;
+  PixelCorner a, b;
   float depth;
   std::uint32_t part;  ///< the nearer part's index
 };
@@ -140,7 +171,7 @@ void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_
   const int w = depth.width, h = depth.height;
   std::vector<BoundaryEdge> edges;
   // Between pixel (x, y) and its neighbour to the right or below: an edge along their shared side.
-  const auto consider = [&](int x0, int y0, int x1, int y1, Corner a, Corner b) {
+  const auto consider = [&](int x0, int y0, int x1, int y1, PixelCorner a, PixelCorner b) {
     const std::size_t i = std::size_t(y0) * w + x0, j = std::size_t(y1) * w + x1;
     const std::uint32_t pi = depth.part[i], pj = depth.part[j];
     if (pi == 0 || pj == 0 || pi == pj) return;
@@ -154,13 +185,13 @@ void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_
       if (y + 1 < h) consider(x, y, x, y + 1, {x, y + 1}, {x + 1, y + 1});
     }
   // Chain the edges through corners where exactly two meet (of one part).
-  std::map<Corner, std::vector<std::uint32_t>> at;
+  std::map<PixelCorner, std::vector<std::uint32_t>> at;
   for (std::uint32_t e = 0; e < edges.size(); ++e) at[edges[e].a].push_back(e), at[edges[e].b].push_back(e);
   std::vector<std::uint8_t> used(edges.size(), 0);
-  const auto other_end = [&](std::uint32_t e, const Corner& c) {
+  const auto other_end = [&](std::uint32_t e, const PixelCorner& c) {
     return edges[e].a == c ? edges[e].b : edges[e].a;
   };
-  const auto next_at = [&](const Corner& c, std::uint32_t from) -> std::int64_t {
+  const auto next_at = [&](const PixelCorner& c, std::uint32_t from) -> std::int64_t {
     const auto& list = at[c];
     if (list.size() != 2) return -1;
     const std::uint32_t n = list[0] == from ? list[1] : list[0];
@@ -170,7 +201,7 @@ void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_
     if (used[seed]) continue;
     // Back to the chain's start, then along it.
     std::uint32_t first = seed;
-    Corner start = edges[seed].a;
+    PixelCorner start = edges[seed].a;
     for (std::size_t steps = 0; steps < edges.size(); ++steps) {
       const std::int64_t prev = next_at(start, first);
       if (prev < 0 || prev == seed) break;
@@ -178,7 +209,7 @@ void part_boundary_strokes(const DepthRaster& depth, float tolerance, float min_
     }
     std::vector<glm::vec2> corners{glm::vec2(start.first, start.second)};
     std::vector<float> depths;
-    Corner here = start;
+    PixelCorner here = start;
     std::uint32_t e = first;
     bool closed = false;
     for (std::size_t steps = 0; steps < edges.size(); ++steps) {

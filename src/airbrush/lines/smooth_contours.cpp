@@ -16,18 +16,18 @@ constexpr std::size_t kFaceBlock = 1 << 14;  // faces a task; fixed, so the spli
 // alone on its side, are as good as random face to face, and mispredicted branches cost more than the work.
 // (glm's vec3 indexes through a switch, a branch, so the corners are read from a plain array; that and
 // the two crossings picked from an array on the stack took a tenth of the view's strokes' time.)
-struct Crossing {
+struct EdgeCrossing {
   std::uint32_t lo, hi;
   float t;
 };
-Crossing crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
+EdgeCrossing crossing(std::uint32_t a, std::uint32_t b, float ga, float gb) {
   // Always from the low vertex to the high one, so both faces of the edge compute the same point.
   const bool swap = a > b;
   const float g_lo = swap ? gb : ga, g_hi = swap ? ga : gb;
   return {swap ? b : a, swap ? a : b, g_lo / (g_lo - g_hi)};
 }
 
-ContourPoint pick(bool first, const Crossing& a, const Crossing& b) {
+ContourPoint pick(bool first, const EdgeCrossing& a, const EdgeCrossing& b) {
   return {{first ? a.lo : b.lo, first ? a.hi : b.hi}, first ? a.t : b.t};
 }
 
@@ -42,8 +42,8 @@ bool contour_segment(std::uint32_t face, const glm::uvec3& tri, const float g[3]
   static constexpr int kAlone[8] = {0, 0, 1, 2, 2, 1, 0, 0}, kNext[3] = {1, 2, 0}, kPrevious[3] = {2, 0, 1};
   const std::uint32_t v[3] = {tri.x, tri.y, tri.z};
   const int i = kAlone[positive], next = kNext[i], previous = kPrevious[i];
-  const Crossing leaving = crossing(v[i], v[next], g[i], g[next]),
-                 returning = crossing(v[previous], v[i], g[previous], g[i]);
+  const EdgeCrossing leaving = crossing(v[i], v[next], g[i], g[next]),
+                     returning = crossing(v[previous], v[i], g[previous], g[i]);
   const bool alone_positive = (positive >> i) & 1u;
   out.face = face;
   out.to = pick(alone_positive, leaving, returning);

@@ -2,11 +2,13 @@
 // at every point. What the renderer draws, the CLI prints and the exporters write.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "airbrush/core/enum_names.h"
@@ -45,6 +47,21 @@ inline std::optional<StrokeKind> parse_stroke_kind(std::string_view name) {
   return kStrokeKindNames.find(name);
 }
 
+/// Where a stroke point lies on the mesh: the mix of up to four of its vertices (MeshTopology's numbering;
+/// the weights sum to 1, unused ones weigh 0), so that the point follows the mesh when its vertices move.
+struct SurfacePoint {
+  std::array<std::uint32_t, 4> vertex{};
+  std::array<float, 4> weight{};
+
+  /// The point on a mesh of the same topology whose vertices are at `positions`.
+  glm::vec3 on(const std::vector<glm::vec3>& positions) const {
+    glm::vec3 p(0.0f);
+    for (std::size_t i = 0; i < 4; ++i)
+      if (weight[i] != 0.0f) p += weight[i] * positions[vertex[i]];
+    return p;
+  }
+};
+
 struct Stroke {
   StrokeKind kind = StrokeKind::contour;
   bool closed = false;  ///< the last point joins the first
@@ -63,6 +80,14 @@ struct Stroke {
   std::vector<float> fade;
   /// The part of the mesh it lies on (an index into MeshTopology::parts; a stroke never crosses parts).
   std::uint32_t part = 0;
+  /// With StrokeSettings::surface_points, per point: where it lies on the mesh (every kind found on mesh
+  /// edges; empty for intersections and part boundaries, and otherwise).
+  std::vector<SurfacePoint> surface;
+  /// In a tracked sequence (StrokeTracker): the stroke's identity, kept from frame to frame while the same
+  /// stroke persists (0: not tracked), and per point the brush parameter u, in pixels along the stroke
+  /// (increasing along its points; empty when not tracked).
+  std::uint32_t id = 0;
+  std::vector<float> u;
 
   /// The length on screen, in pixels (closing segment included when closed).
   float screen_length() const;

@@ -3,13 +3,38 @@
 namespace airbrush::detail {
 namespace {
 
-// A projected point and its fade, as the split interpolates them.
+// A projected point, its fade and where it lies along the chain (an index into its positions, fractional
+// between them), as the split interpolates them.
 struct Sample {
   glm::vec4 p;
   float fade;
+  float at;
 };
 Sample lerp(const Sample& a, const Sample& b, float t) {
-  return {a.p + (b.p - a.p) * t, a.fade + (b.fade - a.fade) * t};
+  return {a.p + (b.p - a.p) * t, a.fade + (b.fade - a.fade) * t, a.at + (b.at - a.at) * t};
+}
+
+// The sample after run[i], for a closed run's last segment the first again, `at` counted on past the end so
+// that points between them interpolate it.
+Sample after(const std::vector<Sample>& run, std::size_t i) {
+  if (i + 1 < run.size()) return run[i + 1];
+  Sample b = run[0];
+  b.at = run[i].at + 1.0f;
+  return b;
+}
+
+// The point `at` along a chain with `anchors` (closed: `at` taken modulo their count) as a mix of vertices.
+SurfacePoint surface_point(const std::vector<ContourPoint>& anchors, float at) {
+  const std::size_t n = anchors.size();
+  const float whole = std::floor(at);
+  const float f = at - whole;
+  const std::size_t i = static_cast<std::size_t>(whole) % n;
+  const ContourPoint& a = anchors[i];
+  const ContourPoint& b = anchors[(i + 1) % n];
+  SurfacePoint s;
+  s.vertex = {a.edge.x, a.edge.y, b.edge.x, b.edge.y};
+  s.weight = {(1.0f - f) * (1.0f - a.t), (1.0f - f) * a.t, f * (1.0f - b.t), f * b.t};
+  return s;
 }
 
 // A piece of one visibility under construction.
@@ -53,7 +78,7 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
     if (current.visible || keep_hidden) current.samples.resize(current.samples.size() - moved);
     const float len = along[j + 1] - along[j];
     const Sample x =
-        lerp(run[j], run[(j + 1) % n], len > 0.0f ? std::clamp((cut - along[j]) / len, 0.0f, 1.0f) : 0.0f);
+        lerp(run[j], after(run, j), len > 0.0f ? std::clamp((cut - along[j]) / len, 0.0f, 1.0f) : 0.0f);
     add(current, x);
     current.cut_end = true;
     pieces.push_back(std::move(current));
@@ -66,7 +91,7 @@ void split_by_visibility(const std::vector<Sample>& run, bool closed, const Proj
   for (std::size_t i = 0; i < segments; ++i) {
     if (i + kAhead < n) proj.prefetch(run[i + kAhead].p);
     const Sample& a = run[i];
-    const Sample& b = run[(i + 1) % n];
+    const Sample b = after(run, i);
     const float start = along[i], end = along[i + 1];
     // The samples inside this segment; the run's end is sampled below, exactly at its last point.
     for (; next <= end && next < total; next += kSampleSpacing) {
@@ -108,12 +133,14 @@ void drop_repeats(MeshStroke& m) {
       m.positions[kept] = m.positions[i];
       m.warm[kept] = m.warm[i];
       if (!m.fade.empty()) m.fade[kept] = m.fade[i];
+      if (!m.anchors.empty()) m.anchors[kept] = m.anchors[i];
       ++kept;
     }
   while (m.closed && kept > 1 && m.positions[kept - 1] == m.positions[0]) --kept;
   m.positions.resize(kept);
   m.warm.resize(kept);
   if (!m.fade.empty()) m.fade.resize(kept);
+  if (!m.anchors.empty()) m.anchors.resize(kept);
 }
 
 // The side of the stroke on screen where the surface lies: +1 left, -1 right (seen along it, y down), by a
@@ -152,7 +179,7 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     glm::vec4 p;
     if (proj.project(m.positions[i], m.warm[i], p)) {
-      runs.back().push_back({p, m.fade.empty() ? 1.0f : m.fade[i]});
+      runs.back().push_back({p, m.fade.empty() ? 1.0f : m.fade[i], static_cast<float>(i)});
     } else {
       all = false;
       if (!runs.back().empty()) runs.emplace_back();
@@ -188,6 +215,10 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
     if (!m.fade.empty()) {
       s.fade.reserve(piece.samples.size());
       for (const Sample& x : piece.samples) s.fade.push_back(x.fade);
+    }
+    if (!m.anchors.empty()) {
+      s.surface.reserve(piece.samples.size());
+      for (const Sample& x : piece.samples) s.surface.push_back(surface_point(m.anchors, x.at));
     }
     if (s.visible && stats) ++stats->strokes[static_cast<std::size_t>(m.kind)];
     if (m.kind == StrokeKind::contour || m.kind == StrokeKind::silhouette) s.inside = inside_side(s, proj);

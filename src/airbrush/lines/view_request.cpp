@@ -61,4 +61,13 @@ Camera frame_view(const ViewRequest& request, const FrameBounds& bounds, float t
   return frame_camera(cp, bounds, request.width, request.height, turntable);
 }
 
+Camera sequence_view(const ViewRequest& request, const FrameBounds& bounds, int index, int turntable,
+                     const CameraPath* path, int fps) {
+  ViewRequest r = request;
+  if (path) r.camera = camera_at(*path, static_cast<double>(index) / fps, request.camera);
+  const float turn =
+      turntable > 0 ? 360.0f * static_cast<float>(index) / static_cast<float>(turntable) : 0.0f;
+  return frame_view(r, bounds, turn, turntable > 0);
+}
+
 }  // namespace airbrush

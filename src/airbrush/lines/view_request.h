@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/camera_path.h"
 
 namespace airbrush {
 
@@ -37,5 +38,11 @@ ViewRequest checked(ViewRequest request);
 /// Throws Error::in_field for an eye at the target.
 Camera frame_view(const ViewRequest& request, const FrameBounds& bounds, float turn_degrees = 0.0f,
                   bool turntable = false);
+
+/// Frame `index` of a sequence's view of `bounds`: with `turntable` N > 0, `request` turned by 360 index / N
+/// degrees (every turn framed alike); with a camera `path`, its camera at index / fps seconds; else
+/// `request` as it is (a mesh sequence's frames, framed as its first).
+Camera sequence_view(const ViewRequest& request, const FrameBounds& bounds, int index, int turntable,
+                     const CameraPath* path, int fps);
 
 }  // namespace airbrush

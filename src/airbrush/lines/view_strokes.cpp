@@ -101,6 +101,7 @@ void contour_strokes(const StrokeContext& c) {
                   m.positions.push_back(contour_position(t, p));
                   m.warm.push_back(c.warm(len > 0.0f ? n / len : n));
                 }
+                if (c.settings.surface_points) m.anchors = chain.points;
                 return true;
               });
 }
@@ -154,6 +155,7 @@ void polygonal_strokes(const StrokeContext& c) {
         m.warm.push_back(s.kind == StrokeKind::ridge    ? 1.0f
                          : s.kind == StrokeKind::valley ? 0.0f
                                                         : c.warm(t.vertex_normals[v]));
+        if (c.settings.surface_points) m.anchors.push_back({{v, v}, 0.0f});
       }
       return true;
     });
@@ -197,6 +199,7 @@ void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float hig
                                                               : c.warm(n));
       m.fade.push_back(std::clamp((strength[i] - low) / span, 0.0f, 1.0f));
     }
+    if (c.settings.surface_points) m.anchors = chain.points;
     return true;
   });
 }

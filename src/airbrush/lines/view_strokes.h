@@ -53,6 +53,9 @@ struct StrokeSettings {
   float depth_tolerance = 0.015f;
   /// Keep the hidden parts too, as strokes with visible = false.
   bool keep_hidden = false;
+  /// Keep where each point lies on the mesh (Stroke::surface), which tracking strokes through a mesh
+  /// sequence needs (StrokeTracker).
+  bool surface_points = false;
   /// Intersection lines where a part crosses itself too, not only where parts cross each other.
   bool self_intersections = false;
 

@@ -13,6 +13,7 @@ namespace airbrush {
 namespace {
 
 namespace fs = std::filesystem;
+using test::q;
 using test::run_cli;
 
 std::string bytes_of(const fs::path& p) {
@@ -20,13 +21,6 @@ std::string bytes_of(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-std::string q(const fs::path& p) {
-  std::string quoted = "'";  // appended, not concatenated: GCC 12 warns (-Wrestrict) on "'" + s + "'"
-  quoted += p.string();
-  quoted += "'";
-  return quoted;
 }
 
 int lines_in(const std::string& text) {

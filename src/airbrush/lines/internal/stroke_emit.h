@@ -16,6 +16,7 @@
 #include "airbrush/core/parallel.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/depth_raster.h"
+#include "airbrush/lines/smooth_contours.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/lines/view_strokes.h"
 
@@ -43,6 +44,9 @@ struct MeshStroke {
   std::vector<glm::vec3> positions;
   std::vector<float> warm;
   std::vector<float> fade;  ///< empty: 1 everywhere
+  /// With StrokeSettings::surface_points: each position as a point of a mesh edge (a vertex: an edge
+  /// (v, v)); empty otherwise, or where the chain does not lie on edges.
+  std::vector<ContourPoint> anchors;
 };
 
 class Projector {
@@ -148,7 +152,7 @@ void emit_chains(std::size_t n, StrokeKind kind, const Projector& proj, const St
   std::vector<std::vector<Stroke>> per(n);
   std::vector<StrokeStats> counts(n);
   parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    MeshStroke m{kind, false, 0, {}, {}, {}};
+    MeshStroke m{kind, false, 0, {}, {}, {}, {}};
     if (!make(i, m)) return;
     ++counts[i].chains[static_cast<std::size_t>(kind)];
     emit(m, proj, settings, per[i], &counts[i]);
