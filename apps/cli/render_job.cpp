@@ -174,6 +174,7 @@ PortraitRequest RenderJob::request(int index) const {
     r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable),
     r.turntable = true;
   if (camera_path) r.camera = camera_at(*camera_path, static_cast<double>(index) / fps, view.camera);
+  if (sequence_length() > 0) r.sequence_frame = index;
   return r;
 }
 

@@ -10,6 +10,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/image/color.h"
+#include "airbrush/look/stroke_texture.h"
 #include "airbrush/shading/lit_sphere.h"
 #include "airbrush/shading/palette.h"
 
@@ -270,6 +271,21 @@ void lines_panel(DrawStyle& style, LineMethod& line_method, const ScreenRect& wh
   if (st.hidden_opacity > 0.0f)
     ImGui::SliderFloat("hidden dashes", &st.hidden_dash_pixels, 0.0f, 40.0f,
                        st.hidden_dash_pixels > 0.0f ? "%.0f px" : "solid");
+  // The strokes' texture: none, a built-in pattern, or the image the look names (kept as it is).
+  {
+    const std::vector<std::string>& patterns = builtin_stroke_textures();
+    const bool image = !st.texture.empty() && !is_builtin_stroke_texture(st.texture);
+    const std::string shown = st.texture.empty() ? "none" : image ? "image" : st.texture;
+    if (ImGui::BeginCombo("stroke texture", shown.c_str())) {
+      if (ImGui::Selectable("none", st.texture.empty())) st.texture.clear();
+      for (const std::string& name : patterns)
+        if (ImGui::Selectable(name.c_str(), st.texture == name)) st.texture = name;
+      ImGui::EndCombo();
+    }
+    if (!st.texture.empty())
+      ImGui::SliderFloat("texture period", &st.texture_period_pixels, 2.0f, 100.0f, "%.0f px",
+                         ImGuiSliderFlags_Logarithmic);
+  }
   // The picture's blur is the whole look's, not a part's.
   if (editing.empty()) ImGui::SliderFloat("image blur", &style.blur_pixels, 0.0f, 8.0f, "%.1f px");
   ImGui::End();

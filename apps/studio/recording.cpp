@@ -59,6 +59,7 @@ void TurntableRecording::record() {
       PortraitRequest r = request_;
       r.turntable_degrees = 360.0f * static_cast<float>(i) / static_cast<float>(frames_);
       r.turntable = true;
+      r.sequence_frame = i;
       portrait.render_into(mesh_, look_, r, frame, given);
     };
     if (is_video_path(path_)) {

@@ -19,7 +19,7 @@
 namespace airbrush {
 namespace {
 
-StrokeSettings only(std::initializer_list<StrokeKind> kinds) {
+StrokeSettings tracked_kinds(std::initializer_list<StrokeKind> kinds) {
   StrokeSettings s;
   s.kinds.fill(false);
   for (StrokeKind k : kinds) s.kinds[static_cast<std::size_t>(k)] = true;
@@ -58,7 +58,7 @@ glm::vec2 project(const Camera& c, const glm::vec3& p) {
 TEST(StrokeTracking, SurfacePointsProjectOntoTheirStrokes) {
   const auto mesh = make_mesh_data(build_topology(make_torus()));
   const Camera camera = turntable_camera(*mesh, 30.0f);
-  StrokeSettings settings = only({StrokeKind::contour, StrokeKind::silhouette, StrokeKind::ridge});
+  StrokeSettings settings = tracked_kinds({StrokeKind::contour, StrokeKind::silhouette, StrokeKind::ridge});
   settings.crease_degrees = settings.crease_low_degrees = 5.0f;
   const std::vector<Stroke> strokes = strokes_of(*mesh, camera, settings);
   ASSERT_FALSE(strokes.empty());
@@ -84,7 +84,7 @@ TEST(StrokeTracking, ASphereTurningKeepsOneContourStrokeWithOneIdAndNoDrift) {
   // on it barely move (in perspective they slide along it near its top and bottom, the opposite ways: u
   // in pixels along a loop cannot follow both; the head's measures in the CLI's test hold there).
   const auto mesh = make_mesh_data(build_topology(make_sphere(64)));
-  const StrokeSettings settings = only({StrokeKind::contour});
+  const StrokeSettings settings = tracked_kinds({StrokeKind::contour});
   StrokeTracker tracker;
   CoherenceMeter meter;
   std::uint32_t id = 0;
@@ -126,7 +126,7 @@ TEST(StrokeTracking, ASphereSpinningAboutTheViewKeepsItsParameterOnTheSurface) {
   r.width = r.height = 400;
   const Camera camera = frame_view(r, start->frame_bounds());
   const glm::vec3 axis = glm::normalize(glm::vec3(glm::inverse(camera.view) * glm::vec4(0, 0, 1, 0)));
-  const StrokeSettings settings = only({StrokeKind::contour});
+  const StrokeSettings settings = tracked_kinds({StrokeKind::contour});
   StrokeTracker tracker;
   CoherenceMeter meter;
   std::uint32_t id = 0;
@@ -228,7 +228,7 @@ TEST(StrokeTracking, AMovingMeshIsFollowedThroughItsVertices) {
   r.width = r.height = 400;
   r.camera.orthographic = true;
   const Camera camera = frame_view(r, start->frame_bounds());
-  const StrokeSettings settings = only({StrokeKind::contour});
+  const StrokeSettings settings = tracked_kinds({StrokeKind::contour});
   StrokeTracker with_motion, without;
   CoherenceMeter meter, blind_meter;
   for (int frame = 0; frame < 8; ++frame) {
@@ -242,7 +242,9 @@ TEST(StrokeTracking, AMovingMeshIsFollowedThroughItsVertices) {
     without.track(blind, camera);
     meter.add(strokes, camera, &mesh->topology().positions);
     blind_meter.add(blind, camera, &mesh->topology().positions);
-    if (frame > 0) EXPECT_EQ(with_motion.stats().kept, 1u) << "frame " << frame;
+    if (frame > 0) {
+      EXPECT_EQ(with_motion.stats().kept, 1u) << "frame " << frame;
+    }
   }
   EXPECT_LT(meter.pop(), 0.002);
   EXPECT_LT(meter.drift(), 0.05);
@@ -251,10 +253,13 @@ TEST(StrokeTracking, AMovingMeshIsFollowedThroughItsVertices) {
 
 TEST(StrokeTracking, ATurningTorusKeepsItsParameterOnTheSurface) {
   const auto mesh = make_mesh_data(build_topology(make_torus(1.0f, 0.35f, 96, 48)));
-  StrokeSettings settings = only({StrokeKind::contour});
+  StrokeSettings settings = tracked_kinds({StrokeKind::contour});
   StrokeTracker tracker;
   CoherenceMeter tracked, reset;
   std::uint32_t ids = 1;
+  std::vector<Stroke> last;
+  Camera last_camera;
+  std::vector<float> changes;
   for (int frame = 0; frame < 30; ++frame) {
     // Tilted, so that the inner contour shows.
     ViewRequest r;
@@ -266,8 +271,17 @@ TEST(StrokeTracking, ATurningTorusKeepsItsParameterOnTheSurface) {
     number_strokes(fresh, ids);
     reset.add(fresh, camera);
     tracker.track(strokes, camera);
+    if (frame > 0) {
+      const CoherenceStep step = coherence_step(last, last_camera, strokes, camera);
+      changes.insert(changes.end(), step.u_changes.begin(), step.u_changes.end());
+    }
     tracked.add(strokes, camera);
+    last = strokes, last_camera = camera;
   }
+  // Dashes (or any texture) by u stay on the same surface points within a pixel, nearly everywhere.
+  ASSERT_GT(changes.size(), 1000u);
+  std::sort(changes.begin(), changes.end());
+  EXPECT_LT(changes[changes.size() * 95 / 100], 1.0f);
   EXPECT_LT(tracked.pop(), 0.01);
   EXPECT_LT(tracked.drift(), 0.5);
   EXPECT_GT(reset.drift(), 4.0 * tracked.drift()) << "u from each stroke's start slides";

@@ -196,7 +196,7 @@ TEST(PartsRender, ADrawingOfPartsHasALayerPerPartWithItsKindLayersInside) {
 TEST(PartsRender, SvgLayerIdsMatchTheirLabels) {
   const auto dir = test::output_dir("parts_svg_ids");
   test::write_file(dir / "spheres.obj", test::two_spheres_obj(16));
-  for (const std::string mesh : {q(dir / "spheres.obj"), std::string("builtin:head")}) {
+  for (const std::string& mesh : {q(dir / "spheres.obj"), std::string("builtin:head")}) {
     const auto r = test::run_cli("render " + mesh + " --size 200x160 -o " + q(dir / "d.svg"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string svg = test::read_file(dir / "d.svg");

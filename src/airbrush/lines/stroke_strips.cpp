@@ -33,6 +33,7 @@ glm::vec2 perpendicular(const glm::vec2& d) {
 struct StripPoints {
   std::vector<glm::vec4> p;
   std::vector<float> width_factor;
+  std::vector<float> u;  ///< the stroke's parameter at each point, where it has one (Stroke::u)
   bool closed = false;
 };
 
@@ -47,6 +48,7 @@ StripPoints strip_points(const Stroke& stroke, const StrokeStyle& style) {
     if (!p.empty() && glm::length(glm::vec2(q) - glm::vec2(p.back())) <= (last ? 1e-3f : kMinSpacing))
       continue;
     p.push_back({q.x, q.y, fade, q.w});
+    if (stroke.u.size() == stroke.points.size()) sp.u.push_back(stroke.u[i]);
     // Nearer strokes wider: (reference depth / depth) ^ width_by_depth.
     const bool by_depth = style.width_by_depth > 0.0f && q.z > 0.0f && style.depth_reference > 0.0f;
     sp.width_factor.push_back(
@@ -55,7 +57,7 @@ StripPoints strip_points(const Stroke& stroke, const StrokeStyle& style) {
   }
   // A closed stroke may come back to its first point's position (a contour through a vertex where g is 0).
   while (stroke.closed && p.size() > 1 && glm::length(glm::vec2(p.front()) - glm::vec2(p.back())) <= 1e-3f)
-    p.pop_back(), sp.width_factor.pop_back();
+    p.pop_back(), sp.width_factor.pop_back(), sp.u.resize(std::min(sp.u.size(), p.size()));
   sp.closed = stroke.closed && p.size() >= 3;
   // Width by curvature: thinner where the stroke turns tightly on screen, as a brush does. The turning
   // angle at a point over the mean length of its two segments is the curvature (1 / pixels).
@@ -121,6 +123,9 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   for (std::size_t i = 1; i < n; ++i)
     arc[i] = arc[i - 1] + glm::length(glm::vec2(p[i]) - glm::vec2(p[i - 1]));
   const float total = arc.back();
+  // Along the stroke for dashes and textures: its parameter u where it has one, else its arc length.
+  const bool has_u = points.u.size() == n;
+  const auto along = [&](std::size_t i) { return has_u ? points.u[i] : arc[i]; };
   auto direction = [&](std::size_t a, std::size_t b) {
     return glm::normalize(glm::vec2(p[b]) - glm::vec2(p[a]));
   };
@@ -129,7 +134,7 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   // The strip's normal is the left of the direction in y-up terms, which on a y-down screen is the right:
   // the surface's side is +normal when it lies on the stroke's right (inside = -1).
   const bool one_sided = style.one_sided && stroke.inside != 0;
-  const float dash = style.dash_pixels > 0.0f ? style.dash_pixels : 0.0f;
+  const float dash = style.dash_pixels;
   const float inside_sign = stroke.inside < 0 ? 1.0f : -1.0f;
   StripWriter writer{style, points, one_sided, inside_sign, dash, out};
   const auto emit = [&](const glm::vec2& at, const glm::vec2& normal, float mitre, std::size_t i, float taper,
@@ -155,7 +160,7 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   float mitre;
   if (!closed) {  // a fringe beyond the first end
     const glm::vec2 d = direction(0, 1);
-    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f), -kFringe);
+    emit(glm::vec2(p[0]) - d * kFringe, perpendicular(d), 1.0f, 0, taper_at(0.0f), along(0) - kFringe);
   }
   auto sharp = [&](std::size_t i) {  // a turn at point i sharp enough for a bevel
     if (!closed && (i == 0 || i + 1 == n)) return false;
@@ -164,16 +169,17 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
   for (std::size_t i = 0; i < n; ++i) {
     if (sharp(i)) {  // the incoming segment's end, then the outgoing one's start (a closed stroke's first
                      // point: the outgoing only, its incoming end closes the strip)
-      if (i > 0) emit(glm::vec2(p[i]), perpendicular(direction(i - 1, i)), 1.0f, i, taper_at(arc[i]), arc[i]);
+      if (i > 0)
+        emit(glm::vec2(p[i]), perpendicular(direction(i - 1, i)), 1.0f, i, taper_at(arc[i]), along(i));
       emit(glm::vec2(p[i]), perpendicular(direction(i, i + 1 < n ? i + 1 : 0)), 1.0f, i, taper_at(arc[i]),
-           arc[i]);
+           along(i));
       continue;
     }
     join(i, normal, mitre);
-    emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]), arc[i]);
+    emit(glm::vec2(p[i]), normal, mitre, i, taper_at(arc[i]), along(i));
   }
   if (closed) {
-    const float closing = total + glm::length(glm::vec2(p[0]) - glm::vec2(p[n - 1]));
+    const float closing = along(n - 1) + glm::length(glm::vec2(p[0]) - glm::vec2(p[n - 1]));
     if (sharp(0)) {
       emit(glm::vec2(p[0]), perpendicular(direction(n - 1, 0)), 1.0f, 0, 1.0f, closing);
     } else {
@@ -182,7 +188,8 @@ std::size_t append_stroke_strip(const Stroke& stroke, const StrokeStyle& style,
     }
   } else {
     const glm::vec2 d = direction(n - 2, n - 1);
-    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total), total + kFringe);
+    emit(glm::vec2(p[n - 1]) + d * kFringe, perpendicular(d), 1.0f, n - 1, taper_at(total),
+         along(n - 1) + kFringe);
   }
   return out.size() - first;
 }

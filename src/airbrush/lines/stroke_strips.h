@@ -29,7 +29,8 @@ struct StrokeStyle {
   /// Width by curvature: thinner where the stroke turns tightly on screen, by 1 / (1 + width_by_curvature *
   /// 10 px * curvature) (at least a quarter). 0: off.
   float width_by_curvature = 0.0f;
-  /// Dashes: on for 60% of each period of this many pixels along the stroke (0: a solid stroke).
+  /// Dashes: on for 60% of each period of this many pixels along the stroke (0: a solid stroke; negative:
+  /// solid, and passed by the look's stroke texture, as hidden lines are).
   float dash_pixels = 0.0f;
 };
 
@@ -44,8 +45,8 @@ struct StripVertex {
   float opacity;
   float warm;
   float one_sided = 0.0f;  ///< 1 for the one-sided profile
-  float arc = 0.0f;        ///< pixels along the stroke from its first point
-  float dash = 0.0f;       ///< the dash period in pixels (StrokeStyle::dash_pixels), 0 for solid
+  float arc = 0.0f;  ///< along the stroke: its parameter u where it has one, else pixels from its first point
+  float dash = 0.0f;  ///< the dash period in pixels (StrokeStyle::dash_pixels), 0 for solid
 };
 
 /// Appends the strip of `stroke` (a pair of vertices per point, two at a turn sharper than 120 degrees, and

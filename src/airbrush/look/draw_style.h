@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 
 #include <glm/vec3.hpp>
 
@@ -49,6 +50,11 @@ struct StrokeLook {
   float hidden_opacity = 0.0f;
   /// Hidden parts dashed with this period in pixels (0: solid, faint).
   float hidden_dash_pixels = 0.0f;
+  /// Visible strokes drawn through a texture (stroke_texture.h), its x along the stroke by the stroke's
+  /// parameter u, repeating every texture_period_pixels: "" (none, the default), a built-in pattern
+  /// ("dashes", "dots", "dry_brush", "grain") or an image file's path.
+  std::string texture;
+  float texture_period_pixels = 16.0f;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
   /// Where parts cross (their curve of crossing, in object space) and where they meet on screen (the edge

@@ -53,7 +53,8 @@ std::vector<PartRule> read_part_rules(const nlohmann::json& rules, const Look& l
     rule.visible = r.optional_bool("visible", true);
     if (const nlohmann::json* sh = r.optional_raw("shading"))
       rule.shading = detail::with_resolved_paths(*sh, base_dir);
-    if (const nlohmann::json* li = r.optional_raw("lines")) rule.lines = *li;
+    if (const nlohmann::json* li = r.optional_raw("lines"))
+      rule.lines = detail::with_resolved_line_paths(*li, base_dir);
     r.finish();
     const Look ruled = apply_rule(look, rule, where, path);
     if (ruled.light != look.light)
@@ -146,7 +147,7 @@ Look parse_look(const nlohmann::json& j, const std::string& where, const std::st
   }
   if (auto s = root.optional_object("shading")) detail::read_shading(*s, look, base_dir);
   look.light = read_light(root, look.light);
-  if (auto l = root.optional_object("lines")) detail::read_lines(*l, look, version);
+  if (auto l = root.optional_object("lines")) detail::read_lines(*l, look, version, base_dir);
   look.blur_pixels = detail::read_range(root, "blur_pixels", look.blur_pixels, 0.0f, 64.0f);
   if (const nlohmann::json* bg = root.optional_raw("background")) {
     if (bg->is_string() && bg->get<std::string>() == "transparent")
@@ -202,9 +203,10 @@ std::string look_text(const Look& look) {
       "rgbk", "regions", "spec", "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours",
       "contour_profile", "crease_degrees", "crease_low_degrees", "min_length_pixels", "min_loop_pixels",
       "taper_pixels", "warm_blend", "width_by_depth", "width_by_curvature", "hidden_opacity",
-      "hidden_dash_pixels", "suggestive_threshold", "curvature_threshold", "curvature_low_threshold",
-      "valley", "ridge", "contour_cool", "contour_warm", "boundary", "nonmanifold", "suggestive",
-      "curvature_valley", "curvature_ridge", "intersection", "part_boundary", "self_intersections",
+      "hidden_dash_pixels", "texture", "texture_period_pixels", "suggestive_threshold", "curvature_threshold",
+      "curvature_low_threshold", "valley", "ridge", "contour_cool", "contour_warm", "boundary", "nonmanifold",
+      "suggestive", "curvature_valley", "curvature_ridge", "intersection", "part_boundary",
+      "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",

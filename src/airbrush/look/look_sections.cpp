@@ -8,6 +8,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/image/color.h"
+#include "airbrush/look/stroke_texture.h"
 
 namespace airbrush::detail {
 namespace {
@@ -222,7 +223,7 @@ void read_shading(JsonObject& s, Look& look, const std::string& base_dir) {
 
 namespace {
 
-void read_stroke_look(JsonObject& l, Look& look) {
+void read_stroke_look(JsonObject& l, Look& look, const std::string& base_dir) {
   StrokeLook& st = look.strokes;
   const std::string contours = l.optional_string("contours", st.smooth_contours ? "smooth" : "polygonal");
   if (contours != "smooth" && contours != "polygonal")
@@ -253,6 +254,19 @@ void read_stroke_look(JsonObject& l, Look& look) {
   st.suggestive_threshold = read_range(l, "suggestive_threshold", st.suggestive_threshold, 0.0f, 1e6f);
   st.hidden_opacity = read_range(l, "hidden_opacity", st.hidden_opacity, 0.0f, 1.0f);
   st.hidden_dash_pixels = read_range(l, "hidden_dash_pixels", st.hidden_dash_pixels, 0.0f, 1000.0f);
+  if (const nlohmann::json* texture = l.optional_raw("texture")) {
+    if (texture->is_null()) {
+      st.texture.clear();
+    } else {
+      const std::string t = l.required_string("texture");
+      if (t.empty())
+        throw Error(l.where(), l.path_of("texture") +
+                                   ": must name a pattern (dashes, dots, dry_brush, grain) "
+                                   "or an image file, or be null");
+      st.texture = is_builtin_stroke_texture(t) ? t : resolve(t, base_dir);
+    }
+  }
+  st.texture_period_pixels = read_range(l, "texture_period_pixels", st.texture_period_pixels, 1.0f, 1e4f);
   st.curvature_threshold = read_range(l, "curvature_threshold", st.curvature_threshold, 0.0f, 1e6f);
   st.curvature_low_threshold = read_range(
       l, "curvature_low_threshold", std::min(st.curvature_low_threshold, st.curvature_threshold), 0.0f, 1e6f);
@@ -263,12 +277,12 @@ void read_stroke_look(JsonObject& l, Look& look) {
 
 }  // namespace
 
-void read_lines(JsonObject& l, Look& look, int version) {
+void read_lines(JsonObject& l, Look& look, int version, const std::string& base_dir) {
   look.crease_degrees = read_range(l, "crease_degrees", look.crease_degrees, 0.0f, 180.0f);
   if (version == 1)
     look.strokes.crease_low_degrees = look.crease_degrees;
   else
-    read_stroke_look(l, look);
+    read_stroke_look(l, look, base_dir);
   // contour_warm and contour_cool were silhouette_warm and silhouette_cool before 0.3: the old keys are read
   // (not both names at once).
   for (const auto& [old_key, kind] : {std::pair{"silhouette_warm", LineKind::contour_warm},
@@ -372,6 +386,8 @@ nlohmann::json lines_json(const Look& look) {
   lines["suggestive_threshold"] = look.strokes.suggestive_threshold;
   lines["hidden_opacity"] = look.strokes.hidden_opacity;
   lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;
+  lines["texture"] = look.strokes.texture.empty() ? nlohmann::json() : nlohmann::json(look.strokes.texture);
+  lines["texture_period_pixels"] = look.strokes.texture_period_pixels;
   lines["curvature_threshold"] = look.strokes.curvature_threshold;
   lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
   return lines;
@@ -385,6 +401,13 @@ nlohmann::json with_resolved_paths(nlohmann::json shading, const std::string& ba
         shading[object][key].is_string())
       shading[object][key] = resolve(shading[object][key].get<std::string>(), base_dir);
   return shading;
+}
+
+nlohmann::json with_resolved_line_paths(nlohmann::json lines, const std::string& base_dir) {
+  if (lines.is_object() && lines.contains("texture") && lines["texture"].is_string() &&
+      !is_builtin_stroke_texture(lines["texture"].get<std::string>()))
+    lines["texture"] = resolve(lines["texture"].get<std::string>(), base_dir);
+  return lines;
 }
 
 }  // namespace airbrush::detail

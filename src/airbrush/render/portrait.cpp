@@ -30,6 +30,7 @@ FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& 
   frame.blur = request.blur;
   frame.bare = request.bare;
   frame.part_ids = request.part_ids;
+  frame.sequence_frame = request.sequence_frame;
   frame.method = request.method;
   Camera& cam = frame.camera;
   cam = frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);

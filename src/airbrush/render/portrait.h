@@ -34,6 +34,7 @@ struct PortraitRequest : ViewRequest {
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
   bool turntable = false;          ///< a frame of a turntable: every turn framed alike (frame_camera)
+  int sequence_frame = -1;         ///< the frame's index in a sequence (FrameSettings::sequence_frame)
   /// Frame the camera to these bounds instead of the mesh's: a simplified stand-in framed as the mesh it
   /// stands in for, so the view does not jump when one replaces the other. Borrowed: the points must outlive
   /// the call.

@@ -66,6 +66,10 @@ struct FrameSettings {
   /// Keep each pixel's part for part_ids() (for picking and tests); figures with a map per part keep them
   /// anyway.
   bool part_ids = false;
+  /// The strokes method: this frame's index in a sequence (-1: a picture alone). Where the look textures
+  /// its strokes, the frame right after the last one drawn carries their ids and parameter u from it
+  /// (StrokeTracker), so that dashes and textures stay on the figure as it turns.
+  int sequence_frame = -1;
 };
 
 struct FrameStats {

@@ -8,6 +8,7 @@
 
 #include "airbrush/lines/figure_strokes.h"
 #include "airbrush/look/look_strokes.h"
+#include "airbrush/look/stroke_texture.h"
 #include "airbrush/render/internal/line_passes.h"
 #include "airbrush/shaders/present_vs_glsl.h"
 #include "airbrush/shaders/stroke_composite_fs_glsl.h"
@@ -71,13 +72,17 @@ void StrokePass::read_depth(const Camera& cam, bool part_ids) {
 
 void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   read_depth(f.frame.camera, f.part_ids && mesh.topology().parts.size() > 1);
+  bool textured = false;
+  for (const DrawStyle& style : f.styles) textured = textured || !style.strokes.texture.empty();
   std::vector<StrokeSettings> settings;
   for (const DrawStyle& style : f.styles) {
     settings.push_back(stroke_settings(style));
     settings.back().keep_hidden = settings.back().keep_hidden || f.frame.keep_hidden_strokes;
+    settings.back().surface_points = textured && f.frame.sequence_frame >= 0;
   }
   find_figure_strokes(mesh, f.frame.camera, f.frame.light_eye, settings, f.style_of_part, &depth_,
                       SearchMethod::hierarchy, strokes_, nullptr, &scratch_);
+  number_strokes(mesh, f, textured);
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
   build_strips(f, mesh.bounds());
   if (strip_vertices_.empty()) return;
@@ -106,7 +111,8 @@ void StrokePass::build_strips(const LineFrame& f, const BoundingSphere& bounds) 
       const StrokeStyle style = stroke_style(draw, k, depth_reference);
       StrokeStyle hidden = style;  // hidden parts, when drawn: faint
       hidden.cool_opacity *= sl.hidden_opacity, hidden.warm_opacity *= sl.hidden_opacity;
-      hidden.dash_pixels = sl.hidden_dash_pixels;
+      // Dashed, or marked (negative) so that the visible strokes' texture passes them by.
+      hidden.dash_pixels = sl.hidden_dash_pixels > 0.0f ? sl.hidden_dash_pixels : -1.0f;
       Layer layer{k, g, counts_.size(), 0};
       for (const Stroke& s : strokes_) {
         if (s.kind != k || f.style_of_part[s.part] != g || (!s.visible && !(sl.hidden_opacity > 0.0f)))
@@ -147,6 +153,15 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glBlendFunc(GL_ONE, GL_ONE);
   program_.use();
   glUniform2f(program_.uniform("u_viewport"), float(w), float(h));
+  const StrokeLook& look = f.styles[layer.style].strokes;
+  const bool textured = !look.texture.empty();
+  glUniform1f(program_.uniform("u_texture_period"), textured ? look.texture_period_pixels : 0.0f);
+  if (textured) {
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, stroke_texture(look.texture));
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(program_.uniform("u_texture"), 2);
+  }
   glBindVertexArray(vao_);
   glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
                     static_cast<GLsizei>(end - begin));
@@ -164,6 +179,37 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_layer"), 1);
   gl_.draw_full_screen();
+}
+
+GLuint StrokePass::stroke_texture(const std::string& spec) {
+  for (const auto& [name, texture] : textures_)
+    if (name == spec) return texture;
+  const StrokeTexture t = load_stroke_texture(spec);
+  GlTexture texture = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R16F, t.width, t.height, 0, GL_RED, GL_FLOAT, t.coverage.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  // Along the stroke the pattern repeats; across, it ends at the stroke's sides.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  textures_.emplace_back(spec, std::move(texture));
+  return textures_.back().second;
+}
+
+void StrokePass::number_strokes(const MeshData& mesh, const LineFrame& f, bool textured) {
+  const int frame = f.frame.sequence_frame;
+  if (!textured || frame < 0) {
+    tracker_.reset();
+    tracked_frame_ = -2;
+    return;  // u is each stroke's arc length (stroke_strips.h)
+  }
+  if (frame != tracked_frame_ + 1) tracker_.reset();
+  tracker_.track(strokes_, f.frame.camera, &mesh.topology().positions);
+  tracked_frame_ = frame;
 }
 
 }  // namespace airbrush

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
@@ -11,6 +12,7 @@
 #include "airbrush/image/color.h"
 #include "airbrush/lines/stroke_strips.h"
 #include "airbrush/look/look_strokes.h"
+#include "airbrush/look/stroke_texture.h"
 #include "airbrush/vector/pen_paths.h"
 
 namespace airbrush {
@@ -230,6 +232,8 @@ struct PartLayers {
   const DrawStyle* draw;
   LayerIndex index;
   std::array<StrokeStyle, kStrokeKindCount> styles;
+  /// The look's stroke texture, whose gaps along the stroke (dashes, dots) become gaps in its outline.
+  std::shared_ptr<const StrokeTexture> texture;
 };
 
 void add_stroke(const Stroke& s, const PartLayers& part, const VectorOptions& options, const Image* picture,
@@ -250,10 +254,16 @@ void add_stroke(const Stroke& s, const PartLayers& part, const VectorOptions& op
     return;
   }
   if (index.of[static_cast<std::size_t>(s.kind)][0] == LayerIndex::kNone) return;
-  if (options.strokes == VectorStrokes::outline)
-    add_outlines(s, part.styles[static_cast<std::size_t>(s.kind)], draw, index, picture, strip, layers);
-  else
-    add_centerlines(s, draw, index, picture, layers);
+  const auto draw_piece = [&](const Stroke& piece) {
+    if (options.strokes == VectorStrokes::outline)
+      add_outlines(piece, part.styles[static_cast<std::size_t>(s.kind)], draw, index, picture, strip, layers);
+    else
+      add_centerlines(piece, draw, index, picture, layers);
+  };
+  if (!part.texture) return draw_piece(s);
+  std::vector<Stroke> pieces;
+  split_by_texture(s, *part.texture, draw.strokes.texture_period_pixels, pieces);
+  for (const Stroke& piece : pieces) draw_piece(piece);
 }
 
 }  // namespace
@@ -284,6 +294,12 @@ VectorDrawing make_vector_drawing(const std::vector<Stroke>& strokes, const std:
       for (std::size_t l = first; l < drawing.layers.size(); ++l) drawing.layers[l].part = part_names[p];
     for (std::size_t k = 0; k < kStrokeKindCount; ++k)
       layers[p].styles[k] = stroke_style(draw, static_cast<StrokeKind>(k), depth_reference);
+    const std::string& texture = draw.strokes.texture;
+    if (texture.empty()) continue;
+    for (std::size_t q = 0; q < p && !layers[p].texture; ++q)  // parts of one look share it
+      if (layers[q].draw->strokes.texture == texture) layers[p].texture = layers[q].texture;
+    if (!layers[p].texture)
+      layers[p].texture = std::make_shared<const StrokeTexture>(load_stroke_texture(texture));
   }
   std::vector<StripVertex> strip;
   for (const Stroke& s : strokes)

@@ -18,8 +18,9 @@ namespace airbrush::detail {
 /// paths resolved against `base_dir`), the rim, blur, rotation and recolor. Throws Error naming the path.
 void read_shading(JsonObject& s, Look& look, const std::string& base_dir);
 
-/// Reads the "lines" object `l` over `look`, as a look of `version` has them (version 1: no stroke keys).
-void read_lines(JsonObject& l, Look& look, int version);
+/// Reads the "lines" object `l` over `look`, as a look of `version` has them (version 1: no stroke keys); a
+/// texture's relative path resolved against `base_dir`.
+void read_lines(JsonObject& l, Look& look, int version, const std::string& base_dir = "");
 
 /// The number `key` of `o`, from `lo` to `hi`, or `fallback` when absent; throws Error naming the path.
 float read_range(JsonObject& o, const std::string& key, float fallback, float lo, float hi);
@@ -34,5 +35,7 @@ nlohmann::json depth_cue_json(const DepthCue& cue);
 /// A JSON object's keys that name files (a shading's image path and regions spec) resolved against
 /// `base_dir`, so that a part rule's overrides can be stored apart from the file they came from.
 nlohmann::json with_resolved_paths(nlohmann::json shading, const std::string& base_dir);
+/// The same for a "lines" object: its texture's path, unless a built-in pattern's name.
+nlohmann::json with_resolved_line_paths(nlohmann::json lines, const std::string& base_dir);
 
 }  // namespace airbrush::detail

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -12,6 +14,7 @@
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/lines/stroke_strips.h"
+#include "airbrush/lines/stroke_tracking.h"
 #include "airbrush/lines/view_strokes.h"
 #include "airbrush/render/internal/renderer_gl.h"
 #include "airbrush/render/renderer.h"
@@ -75,6 +78,11 @@ class StrokePass : public LinePass {
     std::size_t begin, end;  ///< its draws in firsts_ and counts_
   };
   void draw_layer(const LineFrame& f, const Layer& layer);
+  /// The GL texture of a look's stroke texture (StrokeLook::texture), made on first use.
+  GLuint stroke_texture(const std::string& spec);
+  /// Gives the frame's strokes their ids and u: carried from the last frame drawn where this one follows it
+  /// in a sequence and the look textures them, else u their arc length.
+  void number_strokes(const MeshData& mesh, const LineFrame& f, bool textured);
 
   GlProgram program_, composite_;
   GlVertexArray vao_;
@@ -88,6 +96,9 @@ class StrokePass : public LinePass {
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
   std::vector<Layer> layers_;
+  StrokeTracker tracker_;
+  int tracked_frame_ = -2;                                   ///< the sequence frame the tracker saw last
+  std::vector<std::pair<std::string, GlTexture>> textures_;  ///< stroke textures by spec, made on use
 };
 
 }  // namespace airbrush

@@ -5,6 +5,10 @@ in vec4 v_profile;
 in float v_warm;
 in float v_one_sided;
 in vec2 v_dash;
+// The look's stroke texture (x along the stroke, repeating every u_texture_period pixels of its parameter;
+// y across it), on visible strokes (v_dash.y 0); u_texture_period 0: none.
+uniform float u_texture_period;
+uniform sampler2D u_texture;
 out vec4 frag_color;
 void main() {
   float half_width = v_profile.y;
@@ -22,6 +26,10 @@ void main() {
   if (v_dash.y > 0.0) {
     float along = mod(v_dash.x, v_dash.y);
     a *= clamp(min(along, 0.6 * v_dash.y - along) + 0.5, 0.0, 1.0);
+  }
+  if (u_texture_period > 0.0 && v_dash.y == 0.0) {
+    float across = clamp(0.5 + 0.5 * v_profile.x / max(half_width, 0.5), 0.0, 1.0);
+    a *= texture(u_texture, vec2(v_dash.x / u_texture_period, across)).r;
   }
   if (a <= 0.0) discard;
   frag_color = vec4(a, a * v_warm, a * (1.0 - v_warm), a);
