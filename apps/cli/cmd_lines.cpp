@@ -254,7 +254,9 @@ void run_stroke_sequence(const LinesOptions& o, const CLI::App& cmd, const Frame
   const ShownFigure first = figure_of(meshes ? seq.sequence.front() : "");
   warn_unmatched_rules(o.look, look, first.unmatched, first.mesh->name());
   const FrameBounds bounds = first.mesh->frame_bounds();
-  StrokeTracker tracker;
+  StrokeTracker tracker(
+      TrackingSettings{3.0f, look.strokes.persist_frames, stroke_settings(look).depth_tolerance});
+  ViewStrokeScratch scratch;  // its depth raster: the frame's, which persisting strokes are tested against
   CoherenceMeter tracked, reset;
   std::uint32_t reset_ids = 1;
   Progress progress(o.coherence ? "coherence" : "strokes", seq.frames.count());
@@ -271,21 +273,22 @@ void run_stroke_sequence(const LinesOptions& o, const CLI::App& cmd, const Frame
     const FigureStrokeSettings f = figure_settings(frame, o, cmd, meshes);
     StrokeStats stats;
     std::vector<Stroke> strokes =
-        find_strokes(mesh, cam, light_eye, f.settings, f.settings_of_part, method, stats);
+        find_strokes(mesh, cam, light_eye, f.settings, f.settings_of_part, method, stats, &scratch);
     const std::vector<glm::vec3>* positions = meshes ? &mesh.topology().positions : nullptr;
     if (o.coherence) {
       std::vector<Stroke> fresh = strokes;
       number_strokes(fresh, reset_ids);
       reset.add(fresh, cam, positions);
     }
-    tracker.track(strokes, cam, positions);
+    tracker.track(strokes, cam, positions, &scratch.depth);
     const TrackingStats& t = tracker.stats();
     if (o.coherence) {
       tracked.add(strokes, cam, positions);
     } else if (o.json) {
       nlohmann::json j = strokes_json(mesh, cam, strokes, stats);
       j["frame"] = i;
-      j["tracking"] = {{"kept", t.kept}, {"split", t.inherited}, {"new", t.fresh}};
+      j["tracking"] = {
+          {"kept", t.kept}, {"split", t.inherited}, {"new", t.fresh}, {"persisting", t.persisted}};
       std::cout << j.dump() << "\n";
     } else {
       std::cout << "frame " << i << ": " << t.strokes << " strokes (" << t.kept << " kept, " << t.inherited

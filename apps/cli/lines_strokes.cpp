@@ -7,9 +7,10 @@ namespace airbrush::cli {
 std::vector<Stroke> find_strokes(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
                                  const std::vector<StrokeSettings>& settings,
                                  const std::vector<std::uint32_t>& settings_of_part, SearchMethod method,
-                                 StrokeStats& stats) {
+                                 StrokeStats& stats, ViewStrokeScratch* scratch) {
   std::vector<Stroke> strokes;
-  find_figure_strokes(mesh, cam, light_eye, settings, settings_of_part, nullptr, method, strokes, &stats);
+  find_figure_strokes(mesh, cam, light_eye, settings, settings_of_part, nullptr, method, strokes, &stats,
+                      scratch);
   return strokes;
 }
 

@@ -19,7 +19,7 @@ namespace airbrush::cli {
 std::vector<Stroke> find_strokes(const MeshData& mesh, const Camera& cam, const glm::vec3& light_eye,
                                  const std::vector<StrokeSettings>& settings,
                                  const std::vector<std::uint32_t>& settings_of_part, SearchMethod method,
-                                 StrokeStats& stats);
+                                 StrokeStats& stats, ViewStrokeScratch* scratch = nullptr);
 
 /// `strokes` of the view `cam` of `mesh` as JSON: width, height, projection, strokes [{kind, part, closed,
 /// points [[x, y, depth, warm], ...]}] (tracked strokes: an "id" each and u a fifth value per point),

@@ -10,6 +10,7 @@
 
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/geometry/topology.h"
+#include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke_coherence.h"
 #include "airbrush/lines/stroke_tracking.h"
@@ -217,6 +218,61 @@ TEST(StrokeTracking, ASplitStrokeKeepsItsIdOnTheLargerPieceAndItsParameterOnBoth
   EXPECT_EQ(third[0].id, first[0].id);
   EXPECT_EQ(tracker.stats().fresh, 1u);
   EXPECT_EQ(third[1].u.front(), 0.0f);
+}
+
+TEST(StrokeTracking, AStrokeThatVanishesForAFrameIsKeptFadingAndComesBackWithItsId) {
+  const Camera camera = flat_camera();
+  for (const int persist : {0, 2}) {
+    StrokeTracker tracker(TrackingSettings{3.0f, persist, 0.015f});
+    std::vector<Stroke> first = {line(20, 150), line(20, 150, 40.0f)};
+    tracker.track(first, camera);
+    std::vector<Stroke> second = {line(20, 150, 40.0f)};  // the first line crosses a threshold: gone
+    tracker.track(second, camera);
+    EXPECT_EQ(tracker.stats().persisted, persist > 0 ? 1u : 0u);
+    std::vector<Stroke> third = {line(20, 150), line(20, 150, 40.0f)};
+    tracker.track(third, camera);
+    if (persist == 0) {
+      EXPECT_EQ(second.size(), 1u);
+      EXPECT_NE(third[0].id, first[0].id) << "back as a new stroke";
+      continue;
+    }
+    ASSERT_EQ(second.size(), 2u) << "kept on";
+    EXPECT_EQ(second[1].id, first[0].id);
+    EXPECT_EQ(second[1].points.size(), first[0].points.size());
+    for (float f : second[1].fade) EXPECT_NEAR(f, 2.0f / 3.0f, 1e-5f) << "fading";
+    EXPECT_EQ(third.size(), 2u) << "found again: no copy left";
+    EXPECT_EQ(third[0].id, first[0].id) << "with its identity";
+    // Gone for good: kept persist frames, fading to a third, then dropped.
+    std::vector<float> fades;
+    for (int frame = 0; frame < 4; ++frame) {
+      std::vector<Stroke> none;
+      tracker.track(none, camera);
+      for (const Stroke& s : none)
+        if (s.id == first[0].id) fades.push_back(s.fade.front());
+    }
+    ASSERT_EQ(fades.size(), 2u);
+    EXPECT_NEAR(fades[0], 2.0f / 3.0f, 1e-5f);
+    EXPECT_NEAR(fades[1], 1.0f / 3.0f, 1e-5f);
+  }
+}
+
+TEST(StrokeTracking, AKeptStrokeIsCutWhereSomethingNowHidesIt) {
+  const Camera camera = flat_camera();
+  StrokeTracker tracker(TrackingSettings{3.0f, 2, 0.015f});
+  std::vector<Stroke> first = {line(20, 150)};
+  tracker.track(first, camera);
+  // Something nearer than the line (depth 5) covers x < 80 now.
+  DepthRaster depth;
+  depth.width = depth.height = 200;
+  depth.depth.assign(200 * 200, DepthRaster::kEmpty);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 80; ++x) depth.depth[std::size_t(y) * 200 + x] = 3.0f;
+  std::vector<Stroke> second;
+  tracker.track(second, camera, nullptr, &depth);
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_GE(second[0].points.front().x, 79.0f);
+  EXPECT_EQ(second[0].points.back().x, 150.0f);
+  EXPECT_TRUE(second[0].cut_start);
 }
 
 TEST(StrokeTracking, AMovingMeshIsFollowedThroughItsVertices) {

@@ -1,6 +1,7 @@
 // Shared by the renderer's tests: one headless context for the test binary, and rendering helpers.
 #pragma once
 
+#include <cmath>
 #include <memory>
 
 #include "airbrush/geometry/load_mesh.h"
@@ -18,6 +19,25 @@ inline HeadlessGl& gl() {
 
 inline std::shared_ptr<const MeshData> mesh_of(const std::string& mesh) {
   return make_mesh_data(build_topology(load_mesh(mesh)), mesh);
+}
+
+/// A sheet from x -2 to 2 and y -1 to 1 (nx by 9 vertices) folded along x into a ridge, each side sloping
+/// down by `fold` radians (0: flat), seen from above (+z); one topology whatever the fold.
+inline std::shared_ptr<const MeshData> folded_sheet(float fold, int nx = 81) {
+  Mesh m;
+  const int nu = 9;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nu; ++j) {
+      const float u = -1.0f + 2.0f * float(j) / float(nu - 1);
+      m.positions.push_back({-2.0f + 4.0f * float(i) / float(nx - 1), u, -std::tan(fold) * std::abs(u)});
+    }
+  for (int i = 0; i + 1 < nx; ++i)
+    for (int j = 0; j + 1 < nu; ++j) {
+      const auto a = std::uint32_t(i * nu + j), b = a + nu;
+      m.triangles.push_back({a, b, b + 1});
+      m.triangles.push_back({a, b + 1, a + 1});
+    }
+  return make_mesh_data(build_topology(m));
 }
 
 inline BoundingSphere bounding_sphere(const MeshTopology& t) {

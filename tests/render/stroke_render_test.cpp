@@ -122,20 +122,7 @@ TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {
 
 // A folded sheet: two planes meeting at a 45-degree ridge along x (from -2 to 2), seen from above.
 std::shared_ptr<const MeshData> ridge_sheet() {
-  Mesh m;
-  const int nx = 81, nu = 9;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < nu; ++j) {
-      const float u = -1.0f + 2.0f * float(j) / float(nu - 1);
-      m.positions.push_back({-2.0f + 4.0f * float(i) / float(nx - 1), u, -std::tan(0.3927f) * std::abs(u)});
-    }
-  for (int i = 0; i + 1 < nx; ++i)
-    for (int j = 0; j + 1 < nu; ++j) {
-      const auto a = std::uint32_t(i * nu + j), b = a + nu;
-      m.triangles.push_back({a, b, b + 1});
-      m.triangles.push_back({a, b + 1, a + 1});
-    }
-  return make_mesh_data(build_topology(m));
+  return test::folded_sheet(0.3927f);
 }
 
 TEST(StrokeRender, AnOpenStrokeTapersToNothingAtItsEnds) {

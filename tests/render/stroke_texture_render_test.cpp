@@ -6,6 +6,7 @@
 #include <set>
 
 #include "airbrush/geometry/procedural.h"
+#include "airbrush/geometry/topology.h"
 #include "airbrush/lines/view_request.h"
 #include "airbrush/look/look.h"
 #include "airbrush/shading/sphere_map.h"
@@ -55,15 +56,12 @@ int dark_runs_around(const Image& picture, float radius) {
   return runs;
 }
 
-Image render_sphere(Renderer& r, const MeshTopology& t, int size, int sequence_frame = -1,
-                    float turn = 0.0f) {
+Image render_sphere(Renderer& r, const MeshTopology& t, int size) {
   FrameSettings f;
   f.blur = false;
   CameraParams cp;
   cp.orthographic = true;
   f.camera = frame_camera(cp, bounding_sphere(t), size, size);
-  (void)turn;
-  f.sequence_frame = sequence_frame;
   return r.render(f);
 }
 
@@ -117,6 +115,7 @@ TEST(StrokeTextureRender, ASequencesStrokesKeepTheirIdsAndParameter) {
   Renderer r(torus);
   r.set_style(dashed_look("dashes", 12.0f));
   std::set<std::uint32_t> before;
+  StrokeTracker tracker;
   for (int frame = 0; frame < 4; ++frame) {
     FrameSettings f;
     ViewRequest v;
@@ -124,7 +123,7 @@ TEST(StrokeTextureRender, ASequencesStrokesKeepTheirIdsAndParameter) {
     v.camera.view_dir = glm::vec3(0.0f, -0.6f, -1.0f);
     FrameBounds bounds{bounding_sphere(torus->topology()), torus->topology().positions};
     f.camera = frame_view(v, bounds, float(frame), true);
-    f.sequence_frame = frame;
+    f.tracker = &tracker;
     r.render(f);
     std::set<std::uint32_t> ids;
     for (const Stroke& s : r.view_strokes()) {
@@ -143,6 +142,42 @@ TEST(StrokeTextureRender, ASequencesStrokesKeepTheirIdsAndParameter) {
   still.camera = frame_camera(CameraParams{}, bounding_sphere(torus->topology()), 300, 300);
   r.render(still);
   for (const Stroke& s : r.view_strokes()) EXPECT_TRUE(s.u.empty());
+}
+
+TEST(StrokeTextureRender, AStrokeThatVanishesIsKeptFadingThroughTheNextFrames) {
+  test::gl();
+  // Frame 0 folded (a ridge stroke), frames 1 and 2 flat (none): a mesh sequence, a renderer each frame, as
+  // PortraitRenderer draws one, the tracker carried across.
+  Look look = dashed_look("", 16.0f);
+  look.strokes.persist_frames = 2;
+  const auto sharp = test::folded_sheet(0.7f, 41), flat = test::folded_sheet(0.0f, 41);
+  const auto camera = frame_camera(CameraParams{}, bounding_sphere(sharp->topology()), 200, 200);
+  StrokeTracker tracker;
+  std::vector<float> fades;
+  for (int frame = 0; frame < 4; ++frame) {
+    Renderer r(frame == 0 ? sharp : flat);
+    r.set_style(look);
+    FrameSettings f;
+    f.camera = camera;
+    f.tracker = &tracker;
+    r.render(f);
+    float fade = 0.0f;
+    for (const Stroke& s : r.view_strokes())
+      if (s.kind == StrokeKind::ridge) fade = std::max(fade, s.fade.empty() ? 1.0f : s.fade.front());
+    fades.push_back(fade);
+  }
+  ASSERT_EQ(fades.size(), 4u);
+  EXPECT_EQ(fades[0], 1.0f) << "the ridge";
+  EXPECT_NEAR(fades[1], 2.0f / 3.0f, 1e-4f) << "kept, fading";
+  EXPECT_NEAR(fades[2], 1.0f / 3.0f, 1e-4f);
+  EXPECT_EQ(fades[3], 0.0f) << "gone after persist_frames";
+  // Without a tracker (a picture alone) the flat sheet has no ridge.
+  Renderer alone(flat);
+  alone.set_style(look);
+  FrameSettings f;
+  f.camera = camera;
+  alone.render(f);
+  for (const Stroke& s : alone.view_strokes()) EXPECT_NE(s.kind, StrokeKind::ridge);
 }
 
 }  // namespace

@@ -30,18 +30,20 @@ bool unproject(const Camera& camera, const glm::mat4& mesh_from_eye, const glm::
   return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
 }
 
-glm::vec2 project(const Camera& camera, const glm::vec3& q) {
-  const glm::vec4 clip = camera.projection * (camera.view * glm::vec4(q, 1.0f));
-  if (!camera.orthographic && !(clip.w > 1e-6f * camera.radius)) return glm::vec2(kNaN);
-  return glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * float(camera.width),
-                   (0.5f - clip.y / clip.w * 0.5f) * float(camera.height));
+// (x, y) in pixels and the eye-space depth of q in `camera`'s view; NaN behind the eye.
+glm::vec3 project(const Camera& camera, const glm::vec3& q) {
+  const glm::vec4 e = camera.view * glm::vec4(q, 1.0f);
+  const glm::vec4 clip = camera.projection * e;
+  if (!camera.orthographic && !(clip.w > 1e-6f * camera.radius)) return glm::vec3(kNaN);
+  return glm::vec3((clip.x / clip.w * 0.5f + 0.5f) * float(camera.width),
+                   (0.5f - clip.y / clip.w * 0.5f) * float(camera.height), -e.z);
 }
 
 }  // namespace
 
-std::vector<glm::vec2> moved_points(const Stroke& s, const Camera& from, const Camera& to,
-                                    const std::vector<glm::vec3>* positions) {
-  std::vector<glm::vec2> out(s.points.size(), glm::vec2(kNaN));
+std::vector<glm::vec3> moved_points_with_depth(const Stroke& s, const Camera& from, const Camera& to,
+                                               const std::vector<glm::vec3>* positions) {
+  std::vector<glm::vec3> out(s.points.size(), glm::vec3(kNaN));
   const bool on_surface = positions && s.surface.size() == s.points.size();
   const glm::mat4 mesh_from_eye = glm::inverse(from.view);
   for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -53,6 +55,12 @@ std::vector<glm::vec2> moved_points(const Stroke& s, const Camera& from, const C
     out[i] = project(to, q);
   }
   return out;
+}
+
+std::vector<glm::vec2> moved_points(const Stroke& s, const Camera& from, const Camera& to,
+                                    const std::vector<glm::vec3>* positions) {
+  const std::vector<glm::vec3> moved = moved_points_with_depth(s, from, to, positions);
+  return std::vector<glm::vec2>(moved.begin(), moved.end());
 }
 
 std::vector<float> arc_lengths(const Stroke& s) {

@@ -202,7 +202,7 @@ void number_strokes(std::vector<Stroke>& strokes, std::uint32_t& next_id) {
 }
 
 void StrokeTracker::track(std::vector<Stroke>& strokes, const Camera& camera,
-                          const std::vector<glm::vec3>* positions) {
+                          const std::vector<glm::vec3>* positions, const DepthRaster* depth) {
   stats_ = TrackingStats{};
   stats_.strokes = strokes.size();
   if (!previous_) {
@@ -253,7 +253,67 @@ void StrokeTracker::track(std::vector<Stroke>& strokes, const Camera& camera,
       strokes[i].u = detail::arc_lengths(strokes[i]);
       ++stats_.fresh;
     }
+  if (settings_.persist_frames > 0) persist(previous, taken, camera, positions, depth, strokes);
   previous_ = Frame{strokes, camera};
+}
+
+void StrokeTracker::persist(const std::vector<Stroke>& previous, const std::vector<bool>& taken,
+                            const Camera& camera, const std::vector<glm::vec3>* positions,
+                            const DepthRaster* depth, std::vector<Stroke>& strokes) {
+  const auto age_of = [&](std::uint32_t id) {
+    for (const auto& [i, age] : ages_)
+      if (i == id) return age;
+    return 0;
+  };
+  std::vector<std::pair<std::uint32_t, int>> ages;
+  const float tolerance = settings_.depth_tolerance * camera.radius;
+  const auto visible = [&](const glm::vec3& q) {
+    if (!std::isfinite(q.x + q.y + q.z)) return false;
+    if (!depth) return true;
+    const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+    if (x < 1 || y < 1 || x >= depth->width - 1 || y >= depth->height - 1) return x >= 0 && y >= 0;
+    float farthest = 0.0f;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) farthest = std::max(farthest, depth->at(x + dx, y + dy));
+    return farthest >= q.z - tolerance;
+  };
+  for (std::size_t k = 0; k < previous.size(); ++k) {
+    const Stroke& p = previous[k];
+    const int age = age_of(p.id) + 1;
+    if (taken[k] || !p.visible || age > settings_.persist_frames) continue;
+    // The longest run of its points that stay in view, moved with the figure.
+    const std::vector<glm::vec3> moved =
+        detail::moved_points_with_depth(p, previous_->camera, camera, positions);
+    std::size_t best = 0, best_length = 0;
+    for (std::size_t i = 0; i < moved.size();) {
+      std::size_t j = i;
+      while (j < moved.size() && visible(moved[j])) ++j;
+      if (j - i > best_length) best = i, best_length = j - i;
+      i = j + 1;
+    }
+    if (best_length < 2) continue;
+    Stroke ghost = p;
+    ghost.closed = p.closed && best_length == moved.size();
+    const auto keep = [&](auto& v) {
+      if (v.size() == moved.size())
+        v = std::vector<typename std::decay_t<decltype(v)>::value_type>(
+            v.begin() + std::ptrdiff_t(best), v.begin() + std::ptrdiff_t(best + best_length));
+    };
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      ghost.points[i] = glm::vec4(moved[i].x, moved[i].y, moved[i].z, p.points[i].w);
+    if (ghost.fade.empty()) ghost.fade.assign(p.points.size(), 1.0f);
+    // Fading from what it was by one step a frame, to nothing after persist_frames.
+    const float kept = 1.0f - float(age) / float(settings_.persist_frames + 1);
+    const float before = 1.0f - float(age - 1) / float(settings_.persist_frames + 1);
+    for (float& f : ghost.fade) f *= kept / before;
+    keep(ghost.points), keep(ghost.fade), keep(ghost.surface), keep(ghost.u);
+    if (best > 0) ghost.cut_start = true;
+    if (best + best_length < moved.size()) ghost.cut_end = true;
+    strokes.push_back(std::move(ghost));
+    ages.emplace_back(p.id, age);
+    ++stats_.persisted;
+  }
+  ages_ = std::move(ages);
 }
 
 }  // namespace airbrush

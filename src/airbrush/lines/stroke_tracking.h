@@ -13,11 +13,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/camera.h"
+#include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/stroke.h"
 
 namespace airbrush {
@@ -25,6 +27,13 @@ namespace airbrush {
 struct TrackingSettings {
   /// A new stroke's point votes for the previous stroke nearest it within this many pixels on screen.
   float match_pixels = 3.0f;
+  /// Hysteresis over time: a visible stroke that finds no successor is kept this many frames more, moved
+  /// with the figure and fading out (its fade times 1 - k / (persist_frames + 1) in the k-th), where it
+  /// stays visible; if it comes back meanwhile, the stroke found takes it over, identity and all. 0: off.
+  int persist_frames = 0;
+  /// A persisting stroke's point is visible unless the depth there lies in front of it by more than this
+  /// fraction of the framed radius (StrokeSettings::depth_tolerance).
+  float depth_tolerance = 0.015f;
 };
 
 /// What the last call to StrokeTracker::track did.
@@ -33,6 +42,7 @@ struct TrackingStats {
   std::size_t kept = 0;       ///< of them, with a previous stroke's identity
   std::size_t inherited = 0;  ///< with a new identity but their parameter from a previous stroke (a split)
   std::size_t fresh = 0;      ///< new, with u from 0
+  std::size_t persisted = 0;  ///< the previous frame's strokes kept on without a successor (persist_frames)
 };
 
 /// Carries stroke identities and parameters through a sequence, frame by frame.
@@ -44,11 +54,17 @@ class StrokeTracker {
   /// remembers them for the next. `positions`: this frame's mesh vertices, for a mesh that deforms (the
   /// strokes then need StrokeSettings::surface_points, and the same topology frame to frame); null where
   /// the mesh stays put and only the camera moves. The first frame's strokes get new ids and u from 0.
+  /// With persist_frames, the strokes kept on are appended to `strokes`, visible against `depth` (this
+  /// frame's; null: not tested).
   void track(std::vector<Stroke>& strokes, const Camera& camera,
-             const std::vector<glm::vec3>* positions = nullptr);
+             const std::vector<glm::vec3>* positions = nullptr, const DepthRaster* depth = nullptr);
+
+  /// The settings from the next frame on.
+  void set_settings(const TrackingSettings& settings) { settings_ = settings; }
+  const TrackingSettings& settings() const { return settings_; }
 
   /// Forgets the previous frame: the next frame starts afresh.
-  void reset() { previous_.reset(); }
+  void reset() { previous_.reset(), ages_.clear(); }
 
   const TrackingStats& stats() const { return stats_; }
 
@@ -57,8 +73,15 @@ class StrokeTracker {
     std::vector<Stroke> strokes;
     Camera camera;
   };
+  /// Appends the previous frame's visible strokes that found no successor (not `taken`) and have persisted
+  /// fewer than persist_frames, moved into this frame and faded.
+  void persist(const std::vector<Stroke>& previous, const std::vector<bool>& taken, const Camera& camera,
+               const std::vector<glm::vec3>* positions, const DepthRaster* depth,
+               std::vector<Stroke>& strokes);
+
   TrackingSettings settings_;
   std::optional<Frame> previous_;
+  std::vector<std::pair<std::uint32_t, int>> ages_;  ///< frames each persisting stroke (by id) has gone on
   std::uint32_t next_id_ = 1;
   TrackingStats stats_;
 };

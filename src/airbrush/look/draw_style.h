@@ -55,6 +55,10 @@ struct StrokeLook {
   /// ("dashes", "dots", "dry_brush", "grain") or an image file's path.
   std::string texture;
   float texture_period_pixels = 16.0f;
+  /// In a sequence, a visible stroke that vanishes is kept on this many frames, fading, where it stays
+  /// visible (TrackingSettings::persist_frames): a stroke that crosses a threshold for a frame does not
+  /// blink. 0 (the default): each frame draws what it finds, as a picture alone would.
+  int persist_frames = 0;
   float curvature_threshold = 12.0f;
   float curvature_low_threshold = 8.0f;
   /// Where parts cross (their curve of crossing, in object space) and where they meet on screen (the edge

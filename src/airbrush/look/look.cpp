@@ -203,10 +203,10 @@ std::string look_text(const Look& look) {
       "rgbk", "regions", "spec", "rim", "blur_degrees", "rotate_degrees", "recolor", "lines", "contours",
       "contour_profile", "crease_degrees", "crease_low_degrees", "min_length_pixels", "min_loop_pixels",
       "taper_pixels", "warm_blend", "width_by_depth", "width_by_curvature", "hidden_opacity",
-      "hidden_dash_pixels", "texture", "texture_period_pixels", "suggestive_threshold", "curvature_threshold",
-      "curvature_low_threshold", "valley", "ridge", "contour_cool", "contour_warm", "boundary", "nonmanifold",
-      "suggestive", "curvature_valley", "curvature_ridge", "intersection", "part_boundary",
-      "self_intersections",
+      "hidden_dash_pixels", "texture", "texture_period_pixels", "persist_frames", "suggestive_threshold",
+      "curvature_threshold", "curvature_low_threshold", "valley", "ridge", "contour_cool", "contour_warm",
+      "boundary", "nonmanifold", "suggestive", "curvature_valley", "curvature_ridge", "intersection",
+      "part_boundary", "self_intersections",
       // Inside the small objects: a style (enabled, color, width, opacity, softness), a stop (color, t), the
       // highlight (color, shininess, strength) and the rim (width_degrees, softness, strength, warm, cool).
       "enabled", "color", "t", "width", "opacity", "width_degrees", "softness", "shininess", "strength",

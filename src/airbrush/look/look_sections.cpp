@@ -267,6 +267,9 @@ void read_stroke_look(JsonObject& l, Look& look, const std::string& base_dir) {
     }
   }
   st.texture_period_pixels = read_range(l, "texture_period_pixels", st.texture_period_pixels, 1.0f, 1e4f);
+  st.persist_frames = l.optional_int("persist_frames", st.persist_frames);
+  if (st.persist_frames < 0 || st.persist_frames > 30)
+    throw Error(l.where(), l.path_of("persist_frames") + ": must be from 0 to 30 frames");
   st.curvature_threshold = read_range(l, "curvature_threshold", st.curvature_threshold, 0.0f, 1e6f);
   st.curvature_low_threshold = read_range(
       l, "curvature_low_threshold", std::min(st.curvature_low_threshold, st.curvature_threshold), 0.0f, 1e6f);
@@ -388,6 +391,7 @@ nlohmann::json lines_json(const Look& look) {
   lines["hidden_dash_pixels"] = look.strokes.hidden_dash_pixels;
   lines["texture"] = look.strokes.texture.empty() ? nlohmann::json() : nlohmann::json(look.strokes.texture);
   lines["texture_period_pixels"] = look.strokes.texture_period_pixels;
+  lines["persist_frames"] = look.strokes.persist_frames;
   lines["curvature_threshold"] = look.strokes.curvature_threshold;
   lines["curvature_low_threshold"] = look.strokes.curvature_low_threshold;
   return lines;

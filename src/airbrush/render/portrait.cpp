@@ -30,7 +30,6 @@ FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& 
   frame.blur = request.blur;
   frame.bare = request.bare;
   frame.part_ids = request.part_ids;
-  frame.sequence_frame = request.sequence_frame;
   frame.method = request.method;
   Camera& cam = frame.camera;
   cam = frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);
@@ -152,7 +151,12 @@ FrameSettings PortraitRenderer::prepare(const std::shared_ptr<const MeshData>& m
   mesh_ = mesh;
   part_in_mesh_ = figure.part_in_figure;
   set_part_looks(figure.looks, figure.look_of, request, map);
-  return portrait_frame(request, renderer_->mesh()->frame_bounds(), look);
+  FrameSettings frame = portrait_frame(request, renderer_->mesh()->frame_bounds(), look);
+  // A sequence's frames, drawn in order, carry their strokes on; any other frame starts afresh.
+  if (request.sequence_frame < 0 || request.sequence_frame != tracked_frame_ + 1) tracker_.reset();
+  tracked_frame_ = request.sequence_frame < 0 ? -2 : request.sequence_frame;
+  if (request.sequence_frame >= 0) frame.tracker = &tracker_;
+  return frame;
 }
 
 std::vector<std::uint32_t> PortraitRenderer::part_ids() const {

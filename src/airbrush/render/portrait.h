@@ -34,7 +34,10 @@ struct PortraitRequest : ViewRequest {
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
   bool turntable = false;          ///< a frame of a turntable: every turn framed alike (frame_camera)
-  int sequence_frame = -1;         ///< the frame's index in a sequence (FrameSettings::sequence_frame)
+  /// The frame's index in a sequence drawn in order (-1: a picture alone): where the look textures its
+  /// strokes or keeps vanishing ones on, frame i + 1 carries its strokes on from frame i (FrameSettings::
+  /// tracker); a frame that does not follow the last one drawn starts afresh.
+  int sequence_frame = -1;
   /// Frame the camera to these bounds instead of the mesh's: a simplified stand-in framed as the mesh it
   /// stands in for, so the view does not jump when one replaces the other. Borrowed: the points must outlive
   /// the call.
@@ -166,6 +169,8 @@ class PortraitRenderer {
   void set_part_looks(const std::vector<Look>& looks, const std::vector<std::uint32_t>& look_of,
                       const PortraitRequest& request, GivenMap given);
   int maps_built_ = 0, meshes_uploaded_ = 0;
+  StrokeTracker tracker_;   ///< the strokes of a sequence, carried from frame to frame
+  int tracked_frame_ = -2;  ///< the sequence frame drawn last
 };
 
 }  // namespace airbrush

@@ -21,6 +21,7 @@
 #include "airbrush/lines/feature_lines.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke.h"
+#include "airbrush/lines/stroke_tracking.h"
 #include "airbrush/look/draw_style.h"
 #include "airbrush/shading/key_light.h"
 #include "airbrush/shading/map_color.h"
@@ -66,10 +67,11 @@ struct FrameSettings {
   /// Keep each pixel's part for part_ids() (for picking and tests); figures with a map per part keep them
   /// anyway.
   bool part_ids = false;
-  /// The strokes method: this frame's index in a sequence (-1: a picture alone). Where the look textures
-  /// its strokes, the frame right after the last one drawn carries their ids and parameter u from it
-  /// (StrokeTracker), so that dashes and textures stay on the figure as it turns.
-  int sequence_frame = -1;
+  /// The strokes method, in the frames of a sequence drawn in order: where the look textures its strokes
+  /// or keeps vanishing ones on (StrokeLook::persist_frames), their ids and parameter u are carried from
+  /// the tracker's last frame (which may have been another mesh of the same topology), so that the pattern
+  /// stays on the figure. Owned by the caller; null: a picture alone.
+  StrokeTracker* tracker = nullptr;
 };
 
 struct FrameStats {

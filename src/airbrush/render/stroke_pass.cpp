@@ -72,17 +72,19 @@ void StrokePass::read_depth(const Camera& cam, bool part_ids) {
 
 void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   read_depth(f.frame.camera, f.part_ids && mesh.topology().parts.size() > 1);
+  // Strokes are tracked through a sequence where the look textures them or keeps vanishing ones on.
   bool textured = false;
-  for (const DrawStyle& style : f.styles) textured = textured || !style.strokes.texture.empty();
+  for (const DrawStyle& style : f.styles)
+    textured = textured || !style.strokes.texture.empty() || style.strokes.persist_frames > 0;
   std::vector<StrokeSettings> settings;
   for (const DrawStyle& style : f.styles) {
     settings.push_back(stroke_settings(style));
     settings.back().keep_hidden = settings.back().keep_hidden || f.frame.keep_hidden_strokes;
-    settings.back().surface_points = textured && f.frame.sequence_frame >= 0;
+    settings.back().surface_points = textured && f.frame.tracker;
   }
   find_figure_strokes(mesh, f.frame.camera, f.frame.light_eye, settings, f.style_of_part, &depth_,
                       SearchMethod::hierarchy, strokes_, nullptr, &scratch_);
-  number_strokes(mesh, f, textured);
+  number_strokes(mesh, f, textured);       // tracked, where textured or persisting
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
   build_strips(f, mesh.bounds());
   if (strip_vertices_.empty()) return;
@@ -200,16 +202,13 @@ GLuint StrokePass::stroke_texture(const std::string& spec) {
   return textures_.back().second;
 }
 
-void StrokePass::number_strokes(const MeshData& mesh, const LineFrame& f, bool textured) {
-  const int frame = f.frame.sequence_frame;
-  if (!textured || frame < 0) {
-    tracker_.reset();
-    tracked_frame_ = -2;
-    return;  // u is each stroke's arc length (stroke_strips.h)
-  }
-  if (frame != tracked_frame_ + 1) tracker_.reset();
-  tracker_.track(strokes_, f.frame.camera, &mesh.topology().positions);
-  tracked_frame_ = frame;
+void StrokePass::number_strokes(const MeshData& mesh, const LineFrame& f, bool tracked) {
+  if (!tracked || !f.frame.tracker) return;  // u is then each stroke's arc length (stroke_strips.h)
+  StrokeTracker& tracker = *f.frame.tracker;
+  TrackingSettings settings = tracker.settings();
+  settings.persist_frames = f.style.strokes.persist_frames;
+  tracker.set_settings(settings);
+  tracker.track(strokes_, f.frame.camera, &mesh.topology().positions, &depth_);
 }
 
 }  // namespace airbrush

@@ -23,6 +23,9 @@ namespace airbrush::detail {
 /// that lands behind the eye, or cannot be unprojected, is NaN.
 std::vector<glm::vec2> moved_points(const Stroke& s, const Camera& from, const Camera& to,
                                     const std::vector<glm::vec3>* positions);
+/// The same with each moved point's eye-space depth in `to` as z.
+std::vector<glm::vec3> moved_points_with_depth(const Stroke& s, const Camera& from, const Camera& to,
+                                               const std::vector<glm::vec3>* positions);
 
 /// The arc length on screen at each point of `s` from its first (0 there).
 std::vector<float> arc_lengths(const Stroke& s);

@@ -80,9 +80,10 @@ class StrokePass : public LinePass {
   void draw_layer(const LineFrame& f, const Layer& layer);
   /// The GL texture of a look's stroke texture (StrokeLook::texture), made on first use.
   GLuint stroke_texture(const std::string& spec);
-  /// Gives the frame's strokes their ids and u: carried from the last frame drawn where this one follows it
-  /// in a sequence and the look textures them, else u their arc length.
-  void number_strokes(const MeshData& mesh, const LineFrame& f, bool textured);
+  /// Gives the frame's strokes their ids and u, carried by the frame's tracker (FrameSettings::tracker)
+  /// where it has one and `tracked` (the look textures its strokes or keeps vanishing ones on: these are
+  /// added); else none (u is then each stroke's arc length).
+  void number_strokes(const MeshData& mesh, const LineFrame& f, bool tracked);
 
   GlProgram program_, composite_;
   GlVertexArray vao_;
