@@ -163,6 +163,14 @@ case("look_part_missing_image.json", json.dumps({"version": 3, "parts": [{"match
      "look_part_missing_image.json: parts[1].shading.image.path: ")
 case("look_missing_spec.json", json.dumps({"version": 3, "shading": {"source": "regions", "regions": {"spec": "nope.json"}}}),
      CHECK, "look_missing_spec.json: shading.regions.spec: ")
+case("look_missing_texture.json", json.dumps({"version": 3, "lines": {"texture": "nope.png"}}),
+     CHECK, "look_missing_texture.json: lines.texture: ")
+case("look_part_bad_texture.json", json.dumps({"version": 3, "parts": [{"match": "eye*", "lines": {"texture": "look_part_bad_texture.json"}}]}),
+     CHECK, "look_part_bad_texture.json: parts[0].lines.texture: ")
+case("look_fractional_persist.json", json.dumps({"version": 3, "lines": {"persist_frames": 2.5}}), CHECK,
+     "lines.persist_frames")
+case("look_texture_period_zero.json", json.dumps({"version": 3, "lines": {"texture": "dashes", "texture_period_pixels": 0}}),
+     CHECK, "lines.texture_period_pixels")
 case("look_not_json.json", "{\"version\": 1,,}", CHECK, "not valid JSON: syntax error at line 1")
 case("look_deep.json", "[" * 100000 + "]" * 100000, CHECK, "nested deeper than")
 case("look_binary.json", b"\x00\xff\xfe\x01\x1b[2J", CHECK, "")

@@ -4,6 +4,7 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look.h"
+#include "airbrush/look/stroke_texture.h"
 #include "airbrush/look/look_map.h"
 #include "cli_common.h"
 
@@ -31,9 +32,22 @@ void add_look_command(CLI::App& app) {
       build_map(look);
       Look base = look;
       base.parts.clear();
-      for (std::size_t r = 0; r < look.parts.size(); ++r)
-        if (!look.parts[r].shading.is_null())
-          build_map(apply_rule(base, look.parts[r], look_name(look), "parts[" + std::to_string(r) + "]"));
+      // And its stroke textures (an image must be readable).
+      const auto check_texture = [&](const Look& l, const std::string& where) {
+        if (l.strokes.texture.empty() || is_builtin_stroke_texture(l.strokes.texture)) return;
+        try {
+          load_stroke_texture(l.strokes.texture);
+        } catch (const Error& e) {
+          throw Error(opt->check, where + "lines.texture: " + e.what());
+        }
+      };
+      check_texture(look, "");
+      for (std::size_t r = 0; r < look.parts.size(); ++r) {
+        const std::string where = "parts[" + std::to_string(r) + "]";
+        const Look ruled = apply_rule(base, look.parts[r], look_name(look), where);
+        if (!look.parts[r].shading.is_null()) build_map(ruled);
+        check_texture(ruled, where + ".");
+      }
     }
     if (!opt->out.empty()) {
       save_look(look, opt->out);
