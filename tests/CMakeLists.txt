@@ -36,7 +36,7 @@ airbrush_add_test_suite(airbrush_vector_tests SOURCES ${AIRBRUSH_VECTOR_TESTS} L
 # code at exit, which LSan cannot attribute to a library to suppress. Address and UB checks stay on.
 file(GLOB AIRBRUSH_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp cli/gl/*.cpp)
 airbrush_add_test_suite(airbrush_render_tests SOURCES ${AIRBRUSH_RENDER_TESTS} LIBS airbrush_render airbrush_vector
-  TIMEOUT 600 LABEL gl)
+  airbrush_video TIMEOUT 600 LABEL gl)
 # It checks what the public render headers include, alone: a unity build would let its neighbours' in.
 set_source_files_properties(render/public_headers_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "airbrush/image/color.h"
 #include "airbrush/image/image_io.h"
+#include "airbrush/video/gif_palette.h"
 #include "render_support.h"
 #include "vector_test_support.h"
 
@@ -69,6 +71,35 @@ void expect_video_of_the_turntable(const fs::path& dir, const fs::path& video, c
             << fs::file_size(video) / 1024 << " KB\n";
 }
 
+TEST(VideoExport, AGifPaletteHoldsAFewColorsExactlyAndSpreadsOverMany) {
+  // 40 colors, each on a block of pixels: each comes back within the 5-bit bins' half step.
+  std::vector<std::uint8_t> rgba;
+  std::vector<std::array<int, 3>> colors;
+  for (int k = 0; k < 40; ++k) colors.push_back({(k * 53) % 256, (k * 97 + 31) % 256, (k * 29 + 200) % 256});
+  const int w = 40 * 8, h = 8;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const auto& c = colors[std::size_t(x / 8)];
+      rgba.insert(rgba.end(), {std::uint8_t(c[0]), std::uint8_t(c[1]), std::uint8_t(c[2]), 255});
+    }
+  const GifPalette palette(rgba.data(), w, h);
+  EXPECT_EQ(palette.size(), 40);
+  std::vector<std::uint8_t> index(std::size_t(w) * h);
+  palette.map(rgba.data(), w, h, index.data(), w);
+  for (int x = 0; x < w; ++x) {
+    const std::uint32_t argb = palette.argb()[index[std::size_t(x)]];
+    const auto& c = colors[std::size_t(x / 8)];
+    EXPECT_LE(std::abs(int((argb >> 16) & 255) - c[0]), 8) << x;
+    EXPECT_LE(std::abs(int((argb >> 8) & 255) - c[1]), 8) << x;
+    EXPECT_LE(std::abs(int(argb & 255) - c[2]), 8) << x;
+  }
+  // A smooth ramp of thousands of colors: all 256 entries used.
+  std::vector<std::uint8_t> ramp;
+  for (int i = 0; i < 64 * 64; ++i)
+    ramp.insert(ramp.end(), {std::uint8_t(i % 64 * 4), std::uint8_t(i / 64 * 4), std::uint8_t(128), 255});
+  EXPECT_EQ(GifPalette(ramp.data(), 64, 64).size(), 256);
+}
+
 TEST(VideoExport, TurntablesEncodeToMp4WebmAndGifThatFfmpegReadsBack) {
   if (!have("ffprobe") || !have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
   const fs::path dir = test::output_dir("video_export");
@@ -77,9 +108,9 @@ TEST(VideoExport, TurntablesEncodeToMp4WebmAndGifThatFfmpegReadsBack) {
   expect_video_of_the_turntable(dir, dir / "turn.mp4", "h264", "24/1", 3.0);
   render(kView + " --fps 12 --video-crf 20 -o " + q(dir / "turn.webm"));
   expect_video_of_the_turntable(dir, dir / "turn.webm", "vp9", "12/1", 3.0);
-  render(kView + " -o " + q(dir / "turn.gif"));  // 256 fixed colors: a preview
+  render(kView + " -o " + q(dir / "turn.gif"));  // 256 colors chosen from the first frame
   // GIF's delays are in hundredths of a second: 24 fps is stored as near as they come.
-  expect_video_of_the_turntable(dir, dir / "turn.gif", "gif", "", 25.0);
+  expect_video_of_the_turntable(dir, dir / "turn.gif", "gif", "", 4.0);  // was 20 with a fixed 3-3-2 palette
   // --frames: the frames asked for, in one file.
   render(kView + " --frames 3:5 -o " + q(dir / "part.mp4"));
   const auto count = run("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " +

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <vector>
 
 #include "airbrush/core/error.h"
 #include "airbrush/core/file_kind.h"
 #include "airbrush/image/color.h"
+#include "airbrush/video/gif_palette.h"
 #include "airbrush/video/internal/libav.h"
 
 namespace airbrush {
@@ -22,11 +25,12 @@ struct VideoFormat {
   int default_crf, max_crf;  // -1: none
 };
 
-// H.264 and VP9 are 4:2:0 here, what every player plays; GIF is 256 colors (3-3-2, dithered by swscale).
+// H.264 and VP9 are 4:2:0 here, what every player plays; GIF is 256 colors chosen for the pictures
+// (gif_palette.h).
 constexpr std::array<VideoFormat, 3> kFormats = {{
     {".mp4", "mp4", "libx264", "H.264", AV_PIX_FMT_YUV420P, 20, 51},
     {".webm", "webm", "libvpx-vp9", "VP9", AV_PIX_FMT_YUV420P, 31, 63},
-    {".gif", "gif", "gif", "GIF", AV_PIX_FMT_RGB8, -1, -1},
+    {".gif", "gif", "gif", "GIF", AV_PIX_FMT_PAL8, -1, -1},
 }};
 
 const VideoFormat* format_of(const std::string& path) {
@@ -82,6 +86,7 @@ struct VideoWriter::State {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   std::vector<std::uint8_t> rgba;
+  std::optional<GifPalette> palette;  ///< a GIF's colors, chosen from its first frame
   std::int64_t next_pts = 0;
   bool finished = false;
 
@@ -153,6 +158,10 @@ struct VideoWriter::State {
     stream->time_base = encoder->time_base;
     check(detail::libav().avio_open(&container->pb, path.c_str(), AVIO_FLAG_WRITE), "write the file");
     check(detail::libav().avformat_write_header(container, nullptr), "write the video's header");
+    frame->format = f.pixels, frame->width = width, frame->height = height;
+    check(detail::libav().av_frame_get_buffer(frame, 0), "make a frame");
+    rgba.resize(std::size_t(width) * height * 4);
+    if (f.pixels == AV_PIX_FMT_PAL8) return;  // mapped to its palette by GifPalette, not by swscale
     convert = detail::libav().sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, f.pixels,
                                              SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
                                              nullptr, nullptr);
@@ -161,9 +170,6 @@ struct VideoWriter::State {
       detail::libav().sws_setColorspaceDetails(convert, detail::libav().sws_getCoefficients(SWS_CS_ITU709), 1,
                                                detail::libav().sws_getCoefficients(SWS_CS_ITU709), 0, 0,
                                                1 << 16, 1 << 16);
-    frame->format = f.pixels, frame->width = width, frame->height = height;
-    check(detail::libav().av_frame_get_buffer(frame, 0), "make a frame");
-    rgba.resize(std::size_t(width) * height * 4);
   }
 };
 
@@ -194,9 +200,15 @@ void VideoWriter::add(const Image& image) {
     out[3] = 255;
   }
   s.check(detail::libav().av_frame_make_writable(s.frame), "make a frame");
-  const std::uint8_t* source[1] = {s.rgba.data()};
-  const int stride[1] = {4 * s.width};
-  detail::libav().sws_scale(s.convert, source, stride, 0, s.height, s.frame->data, s.frame->linesize);
+  if (!s.convert) {  // a GIF: its palette, from the first frame, and each frame mapped to it
+    if (!s.palette) s.palette.emplace(s.rgba.data(), s.width, s.height);
+    s.palette->map(s.rgba.data(), s.width, s.height, s.frame->data[0], s.frame->linesize[0]);
+    std::memcpy(s.frame->data[1], s.palette->argb().data(), 256 * sizeof(std::uint32_t));
+  } else {
+    const std::uint8_t* source[1] = {s.rgba.data()};
+    const int stride[1] = {4 * s.width};
+    detail::libav().sws_scale(s.convert, source, stride, 0, s.height, s.frame->data, s.frame->linesize);
+  }
   s.frame->pts = s.next_pts++;
   s.send(s.frame);
 }
