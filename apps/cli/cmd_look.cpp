@@ -4,8 +4,8 @@
 
 #include "airbrush/core/error.h"
 #include "airbrush/look/look.h"
-#include "airbrush/look/stroke_texture.h"
 #include "airbrush/look/look_map.h"
+#include "airbrush/look/stroke_texture.h"
 #include "cli_common.h"
 
 namespace airbrush::cli {

@@ -69,3 +69,26 @@ def test_bad_sequences_are_one_line_errors(keywords, message):
         airbrush.strokes(airbrush.Mesh.load("builtin:sphere:16"), 64, 64, **keywords)
     with pytest.raises(TypeError, match="^strokes\\(\\): frames"):
         airbrush.strokes(airbrush.Mesh.load("builtin:sphere:16"), 64, 64, turntable=4, frames="0:1")
+
+
+def test_sequences_from_several_threads_agree_with_the_main_thread():
+    import threading
+
+    head = airbrush.Mesh.load("builtin:head")
+    main = airbrush.strokes(head, 120, 150, turntable=36, frames=(0, 3))
+    out = {}
+
+    def run(k):
+        out[k] = airbrush.strokes(head, 120, 150, turntable=36, frames=(0, 3))
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(out) == 3
+    for frames in out.values():
+        assert [[s["id"] for s in f["strokes"]] for f in frames] == [[s["id"] for s in f["strokes"]] for f in main]
+        for a, b in zip(frames, main):
+            for s, t in zip(a["strokes"], b["strokes"]):
+                np.testing.assert_array_equal(s["points"], t["points"])
