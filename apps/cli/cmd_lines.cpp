@@ -2,7 +2,8 @@
 //                [--search hierarchy|brute] [--repeat N]
 //                [--strokes [--kinds LIST] [--crease-low DEG] [--min-length PX] [--suggestive-threshold T]
 //                 [--curvature-threshold T] [--curvature-low T] [--hidden]
-//                 [--turntable N | --camera-path PATH.json [--fps N] | --sequence 'GLOB'] [--frames A:B]
+//                 [--turntable N | --camera-path PATH.json [--fps N] | --sequence 'GLOB' | --animate]
+//                 [--frames A:B]
 //                 [--coherence]]
 // The view is framed exactly as `render` frames it (the same options, defaults and checks), and the line
 // settings are the look's unless an option says otherwise.
@@ -245,13 +246,18 @@ void run_stroke_sequence(const LinesOptions& o, const CLI::App& cmd, const Frame
                          const ViewRequest& request, const Look& look) {
   const SearchMethod method = kSearchMethodNames.parse(o.search, "--search");
   const glm::vec3 light_eye = request.light.value_or(glm::normalize(look.light));
-  const bool meshes = !seq.sequence.empty();
-  const auto figure_of = [&](const std::string& file) {
+  // The mesh moves: a mesh sequence or a glTF animation, each frame a mesh of the first's topology.
+  const bool meshes = !seq.sequence.empty() || seq.animation;
+  const auto figure_at = [&](int i) {
+    if (seq.animation) return shown_figure(posed_mesh(*seq.animation, double(i) / seq.fps, o.mesh), look);
     MeshOptions options = o.mesh;
-    if (!file.empty()) options.meshes = {file};
+    if (!seq.sequence.empty()) options.meshes = {seq.sequence[std::size_t(i)]};
     return shown_figure(load_mesh(options), look);
   };
-  const ShownFigure first = figure_of(meshes ? seq.sequence.front() : "");
+  const auto file_of = [&](int i) {
+    return seq.sequence.empty() ? o.mesh.meshes.front() : seq.sequence[std::size_t(i)];
+  };
+  const ShownFigure first = figure_at(0);
   warn_unmatched_rules(o.look, look, first.unmatched, first.mesh->name());
   const FrameBounds bounds = first.mesh->frame_bounds();
   StrokeTracker tracker(
@@ -261,13 +267,12 @@ void run_stroke_sequence(const LinesOptions& o, const CLI::App& cmd, const Frame
   std::uint32_t reset_ids = 1;
   Progress progress(o.coherence ? "coherence" : "strokes", seq.frames.count());
   for (int i = seq.frames.first; i <= seq.frames.last; ++i) {
-    const std::string file = meshes ? seq.sequence[std::size_t(i)] : "";
-    const ShownFigure frame = meshes && i > 0 ? figure_of(file) : first;
+    const ShownFigure frame = meshes && i > 0 ? figure_at(i) : first;
     const MeshData& mesh = *frame.mesh;
     if (meshes && i > 0) {
       const MeshTopology &a = first.mesh->topology(), &b = mesh.topology();
-      check_same_topology(a.vertex_count(), a.triangles, seq.sequence.front(), b.vertex_count(), b.triangles,
-                          file);
+      check_same_topology(a.vertex_count(), a.triangles, file_of(0), b.vertex_count(), b.triangles,
+                          file_of(i));
     }
     const Camera cam = seq.camera(i, request, bounds);
     const FigureStrokeSettings f = figure_settings(frame, o, cmd, meshes);
@@ -365,7 +370,8 @@ void add_lines_command(CLI::App& app) {
       *cmd, opt->sequence,
       " with --strokes, each frame's strokes tracked: an \"id\" per stroke and u per point, a "
       "frame a line (with --json, one object a line)");
-  cmd->add_option("--fps", opt->sequence.fps, "A camera path's sampling, frames per second (default 24)")
+  cmd->add_option("--fps", opt->sequence.fps,
+                  "A camera path's or an animation's sampling, frames per second (default 24)")
       ->check(CLI::Range(1, 240));
   cmd->add_flag(
       "--coherence", opt->coherence,

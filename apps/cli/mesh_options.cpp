@@ -1,5 +1,7 @@
 #include "mesh_options.h"
 
+#include "airbrush/geometry/mesh_info.h"
+
 namespace airbrush::cli {
 
 std::string MeshOptions::key() const {
@@ -25,6 +27,11 @@ void add_mesh_options(CLI::App& cmd, MeshOptions& o, bool default_mesh) {
 
 std::shared_ptr<const MeshData> load_mesh(const MeshOptions& o) {
   return load_mesh_data(o.meshes, o.filter(), {o.keep_orientation});
+}
+
+std::shared_ptr<const MeshData> posed_mesh(const MeshAnimation& animation, double seconds,
+                                           const MeshOptions& o) {
+  return posed_mesh_data(animation, seconds, o.filter(), {o.keep_orientation}, mesh_name(o.meshes));
 }
 
 }  // namespace airbrush::cli

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "airbrush/geometry/mesh_animation.h"
 #include "airbrush/geometry/mesh_parts.h"
 #include "airbrush/lines/mesh_data.h"
 
@@ -32,5 +33,10 @@ void add_mesh_options(CLI::App& cmd, MeshOptions& o, bool default_mesh = true);
 /// The figure the options name, its parts chosen, its topology built. Throws Error: a glob that matches no
 /// part names --parts or --hide.
 std::shared_ptr<const MeshData> load_mesh(const MeshOptions& o);
+
+/// The figure the options name (one glTF file) posed by its `animation` at `seconds`: load_mesh's figure with
+/// its vertices moved (MeshAnimation::pose).
+std::shared_ptr<const MeshData> posed_mesh(const MeshAnimation& animation, double seconds,
+                                           const MeshOptions& o);
 
 }  // namespace airbrush::cli

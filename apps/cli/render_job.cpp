@@ -58,8 +58,8 @@ void check_vector_options(const RenderOptions& o, RenderJob& job) {
 // --fps and --video-crf: checked against the format and the size, and an error for any other output.
 void check_video_options(const RenderOptions& o, RenderJob& job) {
   if (!job.video_output) {
-    for (const auto& [key, set] :
-         {std::pair{"fps", o.fps >= 0 && !job.camera_path}, std::pair{"video_crf", o.video_crf >= 0}})
+    for (const auto& [key, set] : {std::pair{"fps", o.fps >= 0 && !job.camera_path && !job.animation},
+                                   std::pair{"video_crf", o.video_crf >= 0}})
       if (set) throw Error::in_field(key, "is for video output (.mp4, .webm, .gif; it would change nothing)");
     return;
   }
@@ -131,17 +131,31 @@ void RenderSession::use_sequence_frame(const RenderJob& job, int i) {
   ++meshes_loaded_;
 }
 
+void RenderSession::use_animation_frame(const RenderJob& job, int i) {
+  const std::string key = job.options.mesh.key() + "\nanimate";
+  if (!animation_start_ || animation_start_->key != key)
+    animation_start_ = SequenceStart{key, {}, posed_mesh(*job.animation, 0.0, job.options.mesh)};
+  mesh_ = i == 0 ? animation_start_->data : posed_mesh(*job.animation, double(i) / job.fps, job.options.mesh);
+  mesh_key_ = key + "\n" + std::to_string(i);
+  ++meshes_loaded_;
+}
+
 PortraitRequest RenderSession::request(const RenderJob& job, int i) {
   PortraitRequest r = job.request(i);
   if (!job.sequence.empty()) {
     use_sequence_frame(job, i);
     r.framed_to = sequence_start_->data->frame_bounds();
   }
+  if (job.animation) {
+    use_animation_frame(job, i);
+    r.framed_to = animation_start_->data->frame_bounds();
+  }
   return r;
 }
 
 void RenderSession::use_mesh(const RenderJob& job) {
   if (!job.sequence.empty()) return use_sequence_frame(job, job.frames.first);
+  if (job.animation) return use_animation_frame(job, job.frames.first);
   const std::string key = job.options.mesh.key();
   if (mesh_ && key == mesh_key_) return;
   mesh_.reset();

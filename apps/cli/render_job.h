@@ -87,6 +87,9 @@ class RenderSession {
     std::shared_ptr<const MeshData> data;  ///< the first frame, whose bounds frame every frame
   };
   std::optional<SequenceStart> sequence_start_;
+  /// An animation's frame `i`: the mesh posed at i / fps, framed as its first frame.
+  void use_animation_frame(const RenderJob& job, int i);
+  std::optional<SequenceStart> animation_start_;  ///< its first frame (the Mesh unused)
 
   PortraitRenderer portrait_;
   std::string mesh_key_;

@@ -47,7 +47,8 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::Range(0.0f, 100.0f));
   cmd.add_option(
          "--fps", o.fps,
-         "Frames per second of a video (.mp4, .webm, .gif) or of a camera path's sampling (default 24)")
+         "Frames per second of a video (.mp4, .webm, .gif), or of a camera path's or an animation's sampling "
+         "(default 24)")
       ->check(CLI::Range(1, 240));
   cmd.add_option("--video-crf", o.video_crf,
                  "Video: constant rate factor as ffmpeg's -crf, lower is better and larger (H.264 0-51, "

@@ -21,6 +21,10 @@ void add_sequence_options(CLI::App& cmd, SequenceOptions& o, const std::string& 
                  "A mesh sequence of one topology, a frame a file, in name order, instead of a mesh: a glob "
                  "('frames/*.obj', quoted), framed as its first frame")
       ->type_name("GLOB");
+  cmd.add_flag(
+      "--animate", o.animate,
+      "Play the glTF or GLB mesh's first animation (skinned and morph targets, on the CPU) at --fps, "
+      "framed as its first frame; see docs/ANIMATION.md");
   cmd.add_option("--frames", o.frames,
                  "With --turntable N, --camera-path or --sequence: only frames A:B (inclusive, 0-based), "
                  "named and drawn as in the full run");
@@ -61,6 +65,17 @@ FrameSequence check_frame_sequence(const SequenceOptions& o, const ViewRequest& 
     if (s.sequence.empty())
       throw Error::in_field("sequence", "'" + printable_line(o.sequence) + "' matches no file");
     std::sort(s.sequence.begin(), s.sequence.end());
+  }
+  // --animate: the one mesh's animation, read now (a file without one is an error before anything renders).
+  if (o.animate) {
+    if (o.turntable > 0 || !o.camera_path.empty() || !o.sequence.empty())
+      throw Error::in_field("animate",
+                            "one sequence at a time: not with --turntable, --camera-path or --sequence");
+    if (mesh.meshes.size() != 1 || mesh.meshes.front().rfind("builtin:", 0) == 0)
+      throw Error::in_field("animate", "plays one glTF or GLB file's animation: give one such mesh");
+    s.animation = std::make_shared<const MeshAnimation>(MeshAnimation::load(mesh.meshes.front()));
+    if (s.animation->frame_count(s.fps) > 1000000)
+      throw Error::in_field("animate", "over a million frames at " + std::to_string(s.fps) + " fps");
   }
   s.frames = parse_frames(o.frames, s.sequence_length());
   return s;

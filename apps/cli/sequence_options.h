@@ -3,6 +3,7 @@
 // registration and one check, so that every command reads them alike.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "airbrush/geometry/mesh.h"
+#include "airbrush/geometry/mesh_animation.h"
 #include "airbrush/lines/camera.h"
 #include "airbrush/lines/camera_path.h"
 #include "airbrush/lines/view_request.h"
@@ -23,24 +25,27 @@ struct SequenceOptions {
   int turntable = 0;
   std::string camera_path, sequence, frames;
   int fps = -1;
+  bool animate = false;  ///< --animate: the glTF mesh's first animation
 };
 
-/// Registers --turntable, --camera-path, --sequence and --frames on `cmd` (--fps, whose meaning differs by
-/// command, each command registers itself). `outputs` says what a sequence writes, for the help.
+/// Registers --turntable, --camera-path, --sequence, --animate and --frames on `cmd` (--fps, whose meaning
+/// differs by command, each command registers itself). `outputs` says what a sequence writes, for the help.
 void add_sequence_options(CLI::App& cmd, SequenceOptions& o, const std::string& outputs);
 
 /// A checked sequence: a turntable's, a camera path's or a mesh sequence's frames, or none.
 struct FrameSequence {
   int turntable = 0;
-  std::optional<CameraPath> camera_path;  ///< --camera-path, read when checked
-  std::vector<std::string> sequence;      ///< --sequence: the files its glob matches, in name order
-  int fps = 24;                           ///< --fps: a camera path's sampling (and a video's rate)
-  FrameRange frames;                      ///< --frames (all of them by default)
+  std::optional<CameraPath> camera_path;           ///< --camera-path, read when checked
+  std::vector<std::string> sequence;               ///< --sequence: the files its glob matches, in name order
+  std::shared_ptr<const MeshAnimation> animation;  ///< --animate: the mesh's, read when checked
+  int fps = 24;                                    ///< --fps: a camera path's sampling (and a video's rate)
+  FrameRange frames;                               ///< --frames (all of them by default)
 
   /// Frames in the sequence: a turntable's, a camera path's, a mesh sequence's, or 0 for a single picture.
   int sequence_length() const {
     return turntable > 0 ? turntable
            : camera_path ? camera_path->frame_count(fps)
+           : animation   ? animation->frame_count(fps)
                          : static_cast<int>(sequence.size());
   }
   /// Frame `index`'s camera: `view` turned for a turntable, or the camera path's at index / fps, framed to

@@ -139,11 +139,12 @@ def strokes(
     framing: Literal["fit", "sphere"] | None = None, light: Vec3 | None = None, parts: Globs | None = None,
     hide: Globs | None = None, hidden: bool = False, turntable: int | None = None,
     camera_path: StrPath | dict[str, Any] | None = None, fps: int = 24, sequence: list[Mesh] | None = None,
-    frames: tuple[int, int] | None = None,
+    frames: tuple[int, int] | None = None, animate: bool = False,
 ) -> list[StrokeFrame]:
     """The visible strokes of the view as the look draws them (its parts and their settings), framed as
     render frames it; with hidden=True the hidden parts too ("visible": False). With turntable, camera_path
-    or sequence (mesh=None), a list of frames whose strokes are tracked: an "id" each, u fifth per point."""
+    or sequence (mesh=None) or animate=True (a glTF mesh's first animation), a list of frames whose strokes
+    are tracked: an "id" each, u fifth per point."""
 
 class Renderer:
     """Headless renders of width x height (OpenGL through EGL); reusable across many frames and meshes."""

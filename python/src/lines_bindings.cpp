@@ -90,12 +90,17 @@ struct StrokeSequence {
   int turntable = 0, fps = 24, first = 0, last = -1;
   std::optional<CameraPath> path;
   std::vector<std::shared_ptr<const MeshData>> meshes;
+  std::shared_ptr<const MeshAnimation> animation;  ///< animate=True: the mesh's file's
   int length() const {
-    return turntable > 0 ? turntable : path ? path->frame_count(fps) : static_cast<int>(meshes.size());
+    return turntable > 0 ? turntable
+           : path        ? path->frame_count(fps)
+           : animation   ? animation->frame_count(fps)
+                         : static_cast<int>(meshes.size());
   }
 };
 
-StrokeSequence stroke_sequence(const Keywords& k, const ViewRequest& request, const PartFilter& filter) {
+StrokeSequence stroke_sequence(const Keywords& k, const ViewRequest& request, const PartFilter& filter,
+                               const py::object& mesh) {
   StrokeSequence q;
   q.turntable = k.value<int>("turntable", 0);
   if (k.get("turntable") && !(q.turntable >= 1 && q.turntable <= 100000))
@@ -127,6 +132,14 @@ StrokeSequence stroke_sequence(const Keywords& k, const ViewRequest& request, co
     }
     if (q.meshes.empty()) throw Error::in_field("sequence", "is empty");
   }
+  if (k.value<bool>("animate", false)) {
+    if (q.turntable > 0 || q.path || !q.meshes.empty())
+      throw Error::in_field("animate", "one sequence at a time: not with turntable, camera_path or sequence");
+    if (!py::isinstance<PyMesh>(mesh))
+      k.throw_type_error("mesh", mesh, "a Mesh loaded from a glTF or GLB file");
+    q.animation =
+        std::make_shared<const MeshAnimation>(MeshAnimation::load(mesh.cast<const PyMesh&>().data->name()));
+  }
   const int n = q.length();
   q.last = n - 1;
   if (const auto frames = k.get("frames")) {
@@ -147,19 +160,26 @@ py::object strokes(const py::object& mesh_arg, int width, int height, const py::
                    const py::kwargs& kwargs) {
   const Keywords k(kwargs, "strokes",
                    joined(joined(kViewKeywords, kPartKeywords),
-                          {"hidden", "turntable", "camera_path", "fps", "sequence", "frames"}));
+                          {"hidden", "turntable", "camera_path", "fps", "sequence", "frames", "animate"}));
   const ViewRequest request = view_request(width, height, k);
   const Look look = look_argument(look_arg);
   const bool hidden = k.value<bool>("hidden", false);
   const PartFilter filter = part_filter(k);
-  const StrokeSequence seq = stroke_sequence(k, request, filter);
+  const StrokeSequence seq = stroke_sequence(k, request, filter, mesh_arg);
   if (mesh_arg.is_none() != !seq.meshes.empty())
     throw Error::in_field("mesh", seq.meshes.empty() ? "is needed (or give sequence=[meshes])"
                                                      : "is given by sequence: pass None");
   if (seq.meshes.empty() && !py::isinstance<PyMesh>(mesh_arg)) k.throw_type_error("mesh", mesh_arg, "a Mesh");
   const auto figure_of = [&](const std::shared_ptr<const MeshData>& m) { return shown_figure(m, look); };
+  // A glTF animation's frames are the mesh's file posed, frame by frame.
+  const auto posed = [&](int i) {
+    return posed_mesh_data(*seq.animation, double(i) / seq.fps, filter, {},
+                           mesh_arg.cast<const PyMesh&>().data->name());
+  };
   const ShownFigure first =
-      figure_of(seq.meshes.empty() ? with_parts(mesh_arg.cast<const PyMesh&>(), filter) : seq.meshes.front());
+      figure_of(seq.animation        ? posed(0)
+                : seq.meshes.empty() ? with_parts(mesh_arg.cast<const PyMesh&>(), filter)
+                                     : seq.meshes.front());
   if (seq.length() == 0) {
     std::vector<Stroke> found;
     {
@@ -172,10 +192,11 @@ py::object strokes(const py::object& mesh_arg, int width, int height, const py::
   // A sequence: each frame's strokes found afresh and tracked from the last.
   py::list frames;
   StrokeTracker tracker;
-  const bool meshes = !seq.meshes.empty();
+  const bool meshes = !seq.meshes.empty() || seq.animation;  // the mesh moves
   const FrameBounds bounds = first.mesh->frame_bounds();
   for (int i = seq.first; i <= seq.last; ++i) {
-    const ShownFigure frame = meshes && i > 0 ? figure_of(seq.meshes[std::size_t(i)]) : first;
+    const ShownFigure frame =
+        !meshes || i == 0 ? first : figure_of(seq.animation ? posed(i) : seq.meshes[std::size_t(i)]);
     const MeshTopology& t = frame.mesh->topology();
     if (meshes && (t.vertex_count() != first.mesh->topology().vertex_count() ||
                    t.triangles != first.mesh->topology().triangles))
@@ -212,7 +233,8 @@ target, up, ortho, fov, margin, framing, light), parts and hide, crease (degrees
 render frames it: a list of {"kind", "part", "closed", "visible", "points": (N, 4) float32 (x, y, depth,
 warm)}. Keywords: the view's, parts and hide, hidden (also the hidden parts, "visible": False).
 A sequence (turntable=N; camera_path=PATH or a dict {"keys": [...]}, sampled at fps=24; or
-sequence=[Mesh, ...] of one topology with mesh=None; frames=(first, last) of it) gives a list of
+sequence=[Mesh, ...] of one topology with mesh=None; animate=True, the glTF mesh's first animation at
+fps; frames=(first, last) of it) gives a list of
 {"frame": i, "strokes": [...]}, each stroke tracked from frame to frame: an "id" kept while it persists and
 points (N, 5) with u, the brush parameter in pixels along it, fifth.)");
 }

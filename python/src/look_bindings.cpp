@@ -69,7 +69,9 @@ Every value is checked as in a look file.
       .def("__dir__",
            [](const PyLook& l) {
              py::list names;
-             for (const auto& [key, value] : to_json(l.look).items()) names.append(key);
+             // The JSON held while its keys are read (a range over a temporary's items() reads freed memory).
+             const nlohmann::json j = to_json(l.look);
+             for (const auto& [key, value] : j.items()) names.append(key);
              for (const char* method : {"save", "to_dict", "load", "default", "from_dict"})
                names.append(method);
              return names;

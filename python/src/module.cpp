@@ -74,7 +74,12 @@ SphereMap map_of_arrays(const py::object& arrays, const std::string& where, Para
     if (py::len(items) != 2)
       throw Error(where,
                   "layers come as a diffuse and a specular image, not " + std::to_string(py::len(items)));
-    for (const py::handle item : items) layers.push_back(image_of(py::array::ensure(item), where));
+    // Each item held while it is read: a stacked array's items are views made on the fly, freed as soon as
+    // nothing holds them (a bare handle to one read freed memory).
+    for (std::size_t i = 0; i < 2; ++i) {
+      const py::object item = items[i];
+      layers.push_back(image_of(py::array::ensure(item), where));
+    }
   } else {
     layers.push_back(image_of(arrays.cast<py::array>(), where));
   }

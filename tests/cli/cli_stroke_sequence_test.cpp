@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../geometry/animated_gltf.h"
 #include "../test_support.h"
 
 namespace airbrush {
@@ -133,6 +134,34 @@ TEST(CliStrokeSequence, AMeshSequenceIsTrackedThroughItsVertices) {
   const auto bad = run_cli("lines --sequence " + glob + " --strokes --size 200x300 --json");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("bend_5.obj: has another topology"), std::string::npos) << bad.err;
+}
+
+TEST(CliStrokeSequence, AGltfAnimationPlaysAsASequenceAtTheFps) {
+  const auto dir = test::output_dir("cli_stroke_sequence_animate");
+  const std::string strip = q(test::skinned_strip(dir));
+  // One second at 4 fps: five frames, the strip bending, its boundary one stroke throughout.
+  const auto r =
+      run_cli("lines " + strip + " --animate --fps 4 --strokes --kinds boundary --size 120x160 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto frames = frames_of(r.out);
+  ASSERT_EQ(frames.size(), 5u);
+  const std::set<std::uint32_t> first = ids_of(frames[0]);
+  EXPECT_EQ(first.size(), 1u);
+  for (const auto& f : frames) EXPECT_EQ(ids_of(f), first) << "frame " << f["frame"];
+  EXPECT_NE(frames[0]["strokes"][0]["points"].dump(), frames[4]["strokes"][0]["points"].dump()) << "it moves";
+  // Bad requests: a mesh without an animation, a built-in mesh, two sequences at once.
+  std::ofstream(dir / "still.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::pair<std::string, const char*> cases[] = {
+      {"lines " + q(dir / "still.obj") + " --animate --strokes", "glTF or GLB files only"},
+      {"lines builtin:head --animate --strokes", "--animate"},
+      {"lines " + strip + " --animate --turntable 3 --strokes", "one sequence at a time"},
+      {"lines " + strip + " --animate --fps 4 --frames 2:9 --strokes", "--frames"},
+  };
+  for (const auto& [args, says] : cases) {
+    const auto bad = run_cli(args);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_NE(bad.err.find(says), std::string::npos) << args << ": " << bad.err;
+  }
 }
 
 // The measures: 360 frames, a degree a frame, at 1024x1280, on a scanned head and a bust.

@@ -92,3 +92,59 @@ def test_sequences_from_several_threads_agree_with_the_main_thread():
         for a, b in zip(frames, main):
             for s, t in zip(a["strokes"], b["strokes"]):
                 np.testing.assert_array_equal(s["points"], t["points"])
+
+
+def skinned_strip(path):
+    """A strip up the y axis skinned to two joints, the upper turning 90 degrees about z over a second (as the
+    C++ tests' tests/geometry/animated_gltf.h writes it)."""
+    import base64
+    import struct
+
+    blobs, views, accessors = b"", [], []
+
+    def add(fmt, values, component, kind, count):
+        nonlocal blobs
+        blobs += b"\0" * (-len(blobs) % 4)
+        data = struct.pack("<" + fmt * len(values), *values)
+        views.append({"buffer": 0, "byteOffset": len(blobs), "byteLength": len(data)})
+        accessors.append({"bufferView": len(views) - 1, "componentType": component, "type": kind, "count": count})
+        blobs += data
+        return len(accessors) - 1
+
+    pos = add("f", [-0.5, 0, 0, 0.5, 0, 0, -0.5, 1, 0, 0.5, 1, 0, -0.5, 2, 0, 0.5, 2, 0], 5126, "VEC3", 6)
+    accessors[pos].update({"min": [-0.5, 0, 0], "max": [0.5, 2, 0]})
+    idx = add("H", [0, 1, 3, 0, 3, 2, 2, 3, 5, 2, 5, 4], 5123, "SCALAR", 12)
+    jnt = add("B", [0, 0, 0, 0] * 2 + [0, 1, 0, 0] * 2 + [1, 0, 0, 0] * 2, 5121, "VEC4", 6)
+    wgt = add("f", [1, 0, 0, 0] * 2 + [0.5, 0.5, 0, 0] * 2 + [1, 0, 0, 0] * 2, 5126, "VEC4", 6)
+    ibm = add("f", [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1],
+              5126, "MAT4", 2)
+    t = add("f", [0, 1], 5126, "SCALAR", 2)
+    accessors[t].update({"min": [0], "max": [1]})
+    s = 0.5 ** 0.5
+    rot = add("f", [0, 0, 0, 1, 0, 0, s, s], 5126, "VEC4", 2)
+    gltf = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
+            "nodes": [{"name": "strip", "mesh": 0, "skin": 0}, {"name": "root", "children": [2]},
+                      {"name": "elbow", "translation": [0, 1, 0]}],
+            "meshes": [{"name": "strip", "primitives": [
+                {"attributes": {"POSITION": pos, "JOINTS_0": jnt, "WEIGHTS_0": wgt}, "indices": idx}]}],
+            "skins": [{"joints": [1, 2], "inverseBindMatrices": ibm}],
+            "animations": [{"name": "bend", "samplers": [{"input": t, "output": rot}],
+                            "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}],
+            "buffers": [{"byteLength": len(blobs),
+                         "uri": "data:application/octet-stream;base64," + base64.b64encode(blobs).decode()}],
+            "bufferViews": views, "accessors": accessors}
+    path.write_text(json.dumps(gltf))
+    return path
+
+
+def test_a_gltf_animation_plays_as_the_cli_plays_it(tmp_path):
+    strip = skinned_strip(tmp_path / "strip.gltf")
+    mesh = airbrush.Mesh.load(str(strip))
+    ours = airbrush.strokes(mesh, 120, 160, animate=True, fps=4)
+    assert len(ours) == 5
+    assert_same_frames(ours, cli_frames(strip, "--size", "120x160", "--animate", "--fps", 4))
+    assert ours[0]["strokes"][0]["points"].tolist() != ours[4]["strokes"][0]["points"].tolist(), "it bends"
+    with pytest.raises(ValueError, match="^animate: one sequence at a time"):
+        airbrush.strokes(mesh, 64, 64, animate=True, turntable=3)
+    with pytest.raises(ValueError, match="holds no animation|glTF or GLB"):
+        airbrush.strokes(airbrush.Mesh.load("builtin:sphere:16"), 64, 64, animate=True)

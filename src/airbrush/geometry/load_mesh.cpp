@@ -104,6 +104,12 @@ void validate(const Mesh& mesh, const std::string& where) {
 
 }  // namespace
 
+namespace detail {
+std::string gunzip_bytes(const std::string& bytes, const std::string& where) {
+  return is_gzip(bytes) ? gunzip(bytes, where) : bytes;
+}
+}  // namespace detail
+
 Mesh load_mesh(const std::string& path) {
   if (path.rfind("builtin:", 0) == 0) {
     Mesh mesh = make_builtin(path);

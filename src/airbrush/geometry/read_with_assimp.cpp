@@ -113,8 +113,8 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 
 }  // namespace
 
-Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where) {
-  Assimp::Importer importer;
+const aiScene& import_with_assimp(Assimp::Importer& importer, std::string_view bytes,
+                                  const std::string& extension, const std::string& where) {
   if (!importer.IsExtensionSupported("." + extension))
     throw Error(where,
                 "unsupported mesh format '." + extension + "' (use .obj, .ply, .off, .stl, .gltf or .glb)");
@@ -131,6 +131,12 @@ Mesh read_with_assimp(std::string_view bytes, const std::string& extension, cons
     throw Error(where, message.substr(0, message.find('\n')));
   }
   if (!scene->mRootNode) throw Error(where, "file holds no scene");
+  return *scene;
+}
+
+Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where) {
+  Assimp::Importer importer;
+  const aiScene* scene = &import_with_assimp(importer, bytes, extension, where);
   Mesh mesh;
   PartedFaces faces;
   Surfaces surfaces;

@@ -80,6 +80,17 @@ std::shared_ptr<const MeshData> load_mesh_data(const std::vector<std::string>& p
   return std::make_shared<const MeshData>(load_topology(paths, filter, options), mesh_name(paths));
 }
 
+std::shared_ptr<const MeshData> posed_mesh_data(const MeshAnimation& animation, double seconds,
+                                                const PartFilter& filter, const TopologyOptions& options,
+                                                const std::string& name) {
+  // As load_topology makes a figure of its files, with the frame's positions.
+  std::vector<Mesh> one;
+  one.push_back(animation.pose(seconds));
+  Mesh mesh = merge_meshes(std::move(one));
+  if (!filter.empty()) mesh = with_parts(mesh, kept_parts(mesh.parts, filter));
+  return std::make_shared<const MeshData>(topology_of(mesh, name, options), name);
+}
+
 std::shared_ptr<const MeshData> MeshData::with_parts(const std::vector<bool>& keep) const {
   AIRBRUSH_DCHECK(keep.size() == topology_.parts.size());
   if (std::all_of(keep.begin(), keep.end(), [](bool k) { return k; })) return shared_from_this();

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "airbrush/geometry/curvature.h"
+#include "airbrush/geometry/mesh_animation.h"
 #include "airbrush/geometry/mesh_info.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/lines/camera.h"
@@ -96,5 +97,10 @@ std::shared_ptr<const MeshData> load_mesh_data(const std::string& path, const To
 /// One figure of the meshes at `paths`, with the parts `filter` keeps (load_topology).
 std::shared_ptr<const MeshData> load_mesh_data(const std::vector<std::string>& paths,
                                                const PartFilter& filter, const TopologyOptions& options = {});
+/// The figure load_mesh_data makes of the one file `animation` was read from, posed at `seconds`
+/// (MeshAnimation::pose), named `name`.
+std::shared_ptr<const MeshData> posed_mesh_data(const MeshAnimation& animation, double seconds,
+                                                const PartFilter& filter, const TopologyOptions& options,
+                                                const std::string& name);
 
 }  // namespace airbrush

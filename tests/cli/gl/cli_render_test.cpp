@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../../geometry/animated_gltf.h"
 #include "../../test_support.h"
 #include "airbrush/image/image_io.h"
 
@@ -355,6 +356,26 @@ TEST(CliRender, AMeshSequenceOfADeformingCylinderMatchesItsFramesRenderedOneByOn
                                   (dir / "x.png").string() + "'");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("matches no file"), std::string::npos) << none.err;
+}
+
+TEST(CliRender, AGltfAnimationRendersItsFramesFromItsFirstPose) {
+  const auto dir = test::output_dir("cli_render_animate");
+  const std::string strip = "'" + test::skinned_strip(dir).string() + "'";
+  const std::string view = " --size 64x80 --eye 0,1,6 --target 0,1,0 --no-blur";
+  const auto r = test::run_cli("render " + strip + " --animate --fps 4" + view + " -o '" +
+                               (dir / "bend.png").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "bend_0004.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "bend_0005.png")) << "one second at 4 fps: 5 frames";
+  // Frame 0 is the rest pose: the file rendered as a still, byte for byte; the last frame bends.
+  ASSERT_EQ(test::run_cli("render " + strip + view + " -o '" + (dir / "still.png").string() + "'").exit_code,
+            0);
+  const Image first = read_image((dir / "bend_0000.png").string()),
+              still = read_image((dir / "still.png").string()),
+              last = read_image((dir / "bend_0004.png").string());
+  ASSERT_EQ(first.pixels.size(), still.pixels.size());
+  EXPECT_TRUE(std::equal(first.pixels.begin(), first.pixels.end(), still.pixels.begin()));
+  EXPECT_FALSE(std::equal(first.pixels.begin(), first.pixels.end(), last.pixels.begin()));
 }
 
 }  // namespace

@@ -8,6 +8,11 @@
 
 #include "airbrush/geometry/mesh.h"
 
+struct aiScene;
+namespace Assimp {
+class Importer;
+}
+
 namespace airbrush::detail {
 
 /// Each reader parses `bytes` (the whole file, decompressed) and throws Error(where, reason) on bad input.
@@ -27,5 +32,11 @@ Mesh read_obj(std::string_view bytes, const std::string& where);
 void check_gltf(std::string_view bytes, bool binary, const std::string& where);
 /// STL, glTF, GLB and anything else assimp knows; `extension` is the format hint, such as "stl".
 Mesh read_with_assimp(std::string_view bytes, const std::string& extension, const std::string& where);
+/// `bytes` inflated where they are gzip (with load_mesh's limits), else as they are. Throws Error(where,
+/// ...).
+std::string gunzip_bytes(const std::string& bytes, const std::string& where);
+/// The scene read_with_assimp reads (the same checks and settings), held by `importer`. Throws Error.
+const aiScene& import_with_assimp(Assimp::Importer& importer, std::string_view bytes,
+                                  const std::string& extension, const std::string& where);
 
 }  // namespace airbrush::detail
