@@ -25,6 +25,13 @@ GLuint compile(const char* name, GLenum type, const char* source) {
   return s;
 }
 
+// `source` with `defines` after its first line (the #version line, which must come first).
+std::string with_defines(const std::string& source, const std::string& defines) {
+  const std::size_t eol = source.find('\n');
+  if (eol == std::string::npos) return source + "\n" + defines;
+  return source.substr(0, eol + 1) + defines + source.substr(eol + 1);
+}
+
 }  // namespace
 
 GlProgram::GlProgram(const char* name, const char* vertex, const char* fragment, const char* geometry) {
@@ -43,6 +50,13 @@ GlProgram::GlProgram(const char* name, const char* vertex, const char* fragment,
     glGetProgramInfoLog(id_, sizeof log, nullptr, log);
     throw Error(std::string("shader ") + name, std::string("link failed: ") + log, Error::Kind::internal);
   }
+}
+
+const GlProgram& GlProgramVariants::get(const std::string& defines) {
+  const auto found = programs_.find(defines);
+  if (found != programs_.end()) return found->second;
+  const std::string vertex = with_defines(vertex_, defines), fragment = with_defines(fragment_, defines);
+  return programs_.emplace(defines, GlProgram(name_.c_str(), vertex.c_str(), fragment.c_str())).first->second;
 }
 
 GlProgram::~GlProgram() {

@@ -26,14 +26,20 @@
 #include "airbrush/shading/post.h"
 
 namespace airbrush {
+namespace {
+
+// The surface program's defines for the normals alone (surface_fs.glsl).
+const char* const kNoSurfaceExtras = "#define PARTS 0\n#define COLORS 0\n";
+
+}  // namespace
 
 Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
     : mesh_(std::move(mesh)), styles_{default_look()}, gl_(std::make_unique<RendererGl>()) {
   RendererGl& gl = *gl_;
-  gl.surface = GlProgram("surface", k_surface_vs_glsl, k_surface_fs_glsl);
-  gl.bare = GlProgram("bare", k_surface_vs_glsl, k_bare_fs_glsl);
+  gl.surface = GlProgramVariants("surface", k_surface_vs_glsl, k_surface_fs_glsl);
+  gl.bare = GlProgramVariants("bare", k_surface_vs_glsl, k_bare_fs_glsl);
   gl.present = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
-  gl.shade = GlProgram("shade", k_present_vs_glsl, k_shade_fs_glsl);
+  gl.shade = GlProgramVariants("shade", k_present_vs_glsl, k_shade_fs_glsl);
   gl.present_vao = GlVertexArray::make();
 
   const MeshTopology& t = mesh_->topology();
@@ -125,6 +131,7 @@ void Renderer::set_maps(const std::vector<const SphereMap*>& maps,
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   per_part_maps_ = maps.size() > 1;
+  map_count_ = static_cast<int>(maps.size());
   std::vector<std::uint32_t> layers_of_part(topology().parts.size(), 0);
   for (std::size_t p = 0; p < layers_of_part.size() && p < map_of_part.size(); ++p)
     layers_of_part[p] = map_of_part[p] < maps.size() ? map_of_part[p] : 0;
@@ -319,7 +326,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     const GLfloat transparent[4] = {0, 0, 0, 0};
     if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
-  draw_surface(frame);
+  draw_surface(frame, ids);
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
   last_frame_had_ids_ = ids;
@@ -375,96 +382,12 @@ void Renderer::draw_lines(const FrameSettings& frame) {
   glDisable(GL_BLEND);
 }
 
-void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
+void Renderer::draw_surface(const FrameSettings& frame, bool ids) {
   const Camera& cam = frame.camera;
-  // Outside the screen rectangle of the mesh's bounding box there is only background: clear, and shade the
-  // rectangle alone.
-  glClearColor(background.x, background.y, background.z, background.w);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glm::vec2 lo(1.0f), hi(-1.0f);
-  bool behind = false;
-  for (int c = 0; c < 8; ++c) {
-    const glm::vec3 corner =
-        bounds().center + bounds().radius * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    const glm::vec4 clip = cam.projection * cam.view * glm::vec4(corner, 1.0f);
-    if (clip.w <= 0.0f) behind = true;
-    lo = glm::min(lo, glm::vec2(clip) / clip.w), hi = glm::max(hi, glm::vec2(clip) / clip.w);
-  }
-  if (behind) lo = glm::vec2(-1.0f), hi = glm::vec2(1.0f);
-  const glm::vec2 size(cam.width, cam.height);
-  const glm::ivec2 p0 =
-      glm::clamp(glm::ivec2(glm::floor((lo * 0.5f + 0.5f) * size)) - 1, glm::ivec2(0), glm::ivec2(size));
-  const glm::ivec2 p1 =
-      glm::clamp(glm::ivec2(glm::ceil((hi * 0.5f + 0.5f) * size)) + 1, glm::ivec2(0), glm::ivec2(size));
-  if (p1.x <= p0.x || p1.y <= p0.y) return;
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
-  const GlProgram& shade = gl_->shade;
-  shade.use();
-  // Each sampler on a unit of its own (samplers of different types may not share one).
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_color);
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, gl_->parts_texture);
-  glActiveTexture(GL_TEXTURE3);
-  glBindTexture(GL_TEXTURE_BUFFER, gl_->layer_of_part_texture);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
-  glUniform1i(shade.uniform("u_normals"), 1);
-  glUniform1i(shade.uniform("u_samples"), samples_);
-  glUniform1i(shade.uniform("u_maps"), 0);
-  glUniform1i(shade.uniform("u_parts"), 2);
-  glUniform1i(shade.uniform("u_layer_of_part"), 3);
-  glUniform1i(shade.uniform("u_per_part"), per_part_maps_);
-  set_shade_uniforms(frame);
-  glUniform1i(shade.uniform("u_orthographic"), cam.orthographic);
-  const glm::mat4 inverse_projection = glm::inverse(cam.projection);
-  glUniformMatrix4fv(shade.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
-  glUniform2f(shade.uniform("u_viewport"), float(cam.width), float(cam.height));
-  glUniform4f(shade.uniform("u_background"), background.x, background.y, background.z, background.w);
-  gl_->draw_full_screen();
-  glDisable(GL_SCISSOR_TEST);
-}
-
-void Renderer::set_shade_uniforms(const FrameSettings& frame) {
-  const GlProgram& shade = gl_->shade;
-  const auto n = static_cast<GLsizei>(kMaxMaps);
-  glUniform1iv(shade.uniform("u_parameterizations"), n, layer_parameterizations_.data());
-  glUniform1iv(shade.uniform("u_map_base"), n, map_base_.data());
-  glUniform1iv(shade.uniform("u_map_layers"), n, map_layout_.data());
-  glUniform1iv(shade.uniform("u_map_per_pixel"), n, map_per_pixel_.data());
-  glUniform3fv(shade.uniform("u_map_mean_lab"), n, glm::value_ptr(map_mean_lab_[0]));
-  glUniform3fv(shade.uniform("u_map_mean"), n, glm::value_ptr(map_mean_[0]));
-  glActiveTexture(GL_TEXTURE4);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, per_pixel_colors_ ? GLuint(gl_->msaa_surface_colors) : 0u);
-  glUniform1i(shade.uniform("u_surface_colors"), 4);
-  const DepthCue& cue = style().depth_cue;
-  glUniform1i(shade.uniform("u_depth_cue"), cue.enabled());
-  glActiveTexture(GL_TEXTURE6);
-  glBindTexture(GL_TEXTURE_2D, gl_->depth_texture);
-  glUniform1i(shade.uniform("u_depth"), 6);
-  glActiveTexture(GL_TEXTURE0);
-  if (!cue.enabled()) return;
-  if (!maps_have_mips_) {  // the cue's softening reads blurrier levels of the maps
-    glBindTexture(GL_TEXTURE_2D_ARRAY, gl_->maps);
-    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    maps_have_mips_ = true;
-  }
-  const Camera& cam = frame.camera;
-  // Depths across the figure: its bounding sphere's front (0) to back (1), as eye distances.
-  const float centre = -(cam.view * glm::vec4(bounds().center, 1.0f)).z;
-  glUniform4f(shade.uniform("u_cue"), cue.strength, cue.near, cue.far,
-              cue.by == DepthCue::By::focus ? cue.focus : -1.0f);
-  glUniform2f(shade.uniform("u_cue_range"), centre - bounds().radius,
-              std::max(2.0f * bounds().radius, 1e-6f));
-  // Down to a map 8 texels across at full strength: the shading's large-scale tone only.
-  glUniform1f(shade.uniform("u_cue_max_lod"), std::max(0.0f, std::log2(float(map_size_) / 8.0f)));
-}
-
-void Renderer::draw_surface(const FrameSettings& frame) {
-  const Camera& cam = frame.camera;
-  const GlProgram& program = frame.bare ? gl_->bare : gl_->surface;
+  const bool colors = per_pixel_colors_ && ids && gl_->surface_colors;
+  const GlProgram& program = frame.bare ? gl_->bare.get(kNoSurfaceExtras)
+                                        : gl_->surface.get(std::string("#define PARTS ") + (ids ? "1" : "0") +
+                                                           "\n#define COLORS " + (colors ? "1" : "0") + "\n");
   program.use();
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(cam.view));
   glUniformMatrix4fv(program.uniform("u_model_view"), 1, GL_FALSE, glm::value_ptr(cam.view));
@@ -481,7 +404,7 @@ void Renderer::draw_surface(const FrameSettings& frame) {
   // The surface's own color where its vertex array has none: white, no texture.
   glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
   glVertexAttrib3f(4, 0.0f, 0.0f, -1.0f);
-  if (per_pixel_colors_ && !frame.bare && gl_->surface_colors) {
+  if (colors && !frame.bare) {
     gl_->surface_colors->draw(program);
   } else {
     glBindVertexArray(gl_->mesh_vao);

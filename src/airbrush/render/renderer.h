@@ -32,6 +32,7 @@ namespace airbrush {
 struct RendererGl;
 class LinePass;
 class StrokePass;
+class GlProgram;
 
 enum class LineMethod {
   cpu,       ///< feature edges found on the CPU, drawn edge by edge as soft screen-space quads
@@ -138,7 +139,8 @@ class Renderer {
  private:
   void ensure_framebuffers(int width, int height);
   void draw_frame(const FrameSettings& frame);
-  void draw_surface(const FrameSettings& frame);
+  /// The surface pass; with `ids`, each sample's part too (and its own color, where a map takes it).
+  void draw_surface(const FrameSettings& frame, bool ids);
   /// Draws the frame's lines with its method's pass (made on the first frame that asks for it).
   void draw_lines(const FrameSettings& frame);
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
@@ -153,8 +155,10 @@ class Renderer {
   void ensure_part_buffers(int width, int height);
   /// The surface color target beside the normals, at the framebuffers' size (per-pixel colors only).
   void ensure_surface_color_buffer(int width, int height);
+  /// The `#define`s of the shade pass for this frame: what it uses of shade_fs.glsl's features.
+  std::string shade_defines(const FrameSettings& frame) const;
   /// The shade pass's uniforms for the maps and the depth cue.
-  void set_shade_uniforms(const FrameSettings& frame);
+  void set_shade_uniforms(const FrameSettings& frame, const GlProgram& shade);
 
   std::shared_ptr<const MeshData> mesh_;
   std::vector<DrawStyle> styles_{DrawStyle{}};
@@ -162,6 +166,7 @@ class Renderer {
   std::vector<int> layer_parameterizations_ =
       std::vector<int>(kMaxMaps, 0);  ///< per map layer, as shade_fs takes them
   bool per_part_maps_ = false;        ///< more than one map in use
+  int map_count_ = 1;                 ///< the distinct maps in use
   /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
   /// pixel, its mean color (OKLab, linear).
   std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),

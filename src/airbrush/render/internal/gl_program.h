@@ -1,10 +1,12 @@
-// GlProgram: a linked GLSL program, and small RAII handles for GL objects (GlBuffer, GlVertexArray,
+// GlProgram: a linked GLSL program; GlProgramVariants: one program's sources compiled with different
+// #defines, each on first use; and small RAII handles for GL objects (GlBuffer, GlVertexArray,
 // GlTexture, GlFramebuffer, GlRenderbuffer), each deleting its object when it goes. Needs a current context.
 // Internal to the renderer: public headers do not include it, so no GL header reaches the library's users.
 #pragma once
 
 #include <epoxy/gl.h>
 
+#include <map>
 #include <string>
 
 namespace airbrush {
@@ -24,6 +26,23 @@ class GlProgram {
 
  private:
   GLuint id_ = 0;
+};
+
+/// One program's sources compiled with different `#define`s, each variant made on first use and kept. Where a
+/// feature is a define rather than a uniform, a frame that does not use it does not run it: llvmpipe runs
+/// both sides of every branch under a mask, so a feature a uniform turns off still costs every pixel.
+class GlProgramVariants {
+ public:
+  GlProgramVariants() = default;
+  /// `vertex` and `fragment` each begin with their `#version` line; the defines go after it, in both.
+  GlProgramVariants(const char* name, const char* vertex, const char* fragment)
+      : name_(name), vertex_(vertex), fragment_(fragment) {}
+  /// The program compiled with `defines` (lines such as "#define SAMPLES 4\n"), compiled now if new.
+  const GlProgram& get(const std::string& defines);
+
+ private:
+  std::string name_, vertex_, fragment_;
+  std::map<std::string, GlProgram> programs_;
 };
 
 namespace gl_kind {

@@ -12,7 +12,10 @@
 namespace airbrush {
 
 struct RendererGl {
-  GlProgram surface, bare, shade, present;
+  GlProgram present;
+  /// surface_fs (bare_fs for the floor), with the part and color outputs where a frame draws them
+  GlProgramVariants surface, bare;
+  GlProgramVariants shade;    ///< shade_fs, compiled for the features a frame uses (Renderer::shade_defines)
   GlVertexArray present_vao;  ///< no attributes: one triangle over the viewport (present_vs)
   GlVertexArray mesh_vao;     ///< positions (0), normals (1) and parts (2), indexed by `indices`
   GlBuffer positions, normals, parts, indices;

@@ -12,8 +12,12 @@
 // S; r*R + g*G + b*B + (1 - r - g - b)*K; a one-layer map moved to c in OKLab (lightness scaled by c's over
 // the map's mean, u_map_mean_lab, hue and chroma offsets kept). The depth cue (X-Toon's second axis) reads
 // the map at a blurrier level and fades toward the background by the pixel's depth across the figure.
+//
+// Each feature is compiled in only where the frame uses it (the renderer defines these before compiling;
+// shade_variant.h): llvmpipe runs both sides of every branch under a mask, so code a uniform turns off
+// still costs every pixel. SAMPLES: the sample count. PER_PART, PER_PIXEL, DEPTH_CUE, ORTHOGRAPHIC: 0 or 1.
+// PARAMETERIZATION, LAYERS: every map's, where they agree, else -1 (read per map from the uniforms).
 uniform sampler2DMS u_normals;
-uniform int u_samples;
 uniform sampler2DArray u_maps;
 const int kMaxMaps = 32;
 uniform int u_parameterizations[kMaxMaps];  // per map: 0 orthographic, 1 equal-angle, 2 equal-area
@@ -23,15 +27,12 @@ uniform bool u_map_per_pixel[kMaxMaps];     // per map: colored by the surface's
 uniform vec3 u_map_mean_lab[kMaxMaps];      // per map: its mean color in OKLab (one layer, per pixel)
 uniform vec3 u_map_mean[kMaxMaps];          // per map: its mean color, linear (the depth cue's fade)
 uniform sampler2DMS u_surface_colors;       // the surface's colors, multisampled (a map per pixel)
-uniform bool u_depth_cue;
 uniform sampler2D u_depth;  // the surface's depth, resolved (u_depth_cue)
 uniform vec4 u_cue;         // strength, near, far, focus (a negative focus: by depth)
 uniform vec2 u_cue_range;   // the eye distances of the figure's front and its depth
 uniform float u_cue_max_lod;
-uniform bool u_per_part;
 uniform usampler2D u_parts;              // part + 1 per pixel, 0 where none (u_per_part)
 uniform usamplerBuffer u_layer_of_part;  // the map layer of each part (u_per_part)
-uniform bool u_orthographic;
 uniform mat4 u_inverse_projection;
 uniform vec2 u_viewport;
 uniform vec4 u_background;  // premultiplied
@@ -71,9 +72,17 @@ vec3 oklab_to_linear(vec3 lab) {
 vec3 map_color(int map, vec2 uv, float lod, vec3 c) {
   int base = u_map_base[map];
   vec3 first = textureLod(u_maps, vec3(uv, float(base)), lod).rgb;
+#if !PER_PIXEL
+  return first;
+#else
   if (!u_map_per_pixel[map]) return first;
-  if (u_map_layers[map] == 1) return first * c + textureLod(u_maps, vec3(uv, float(base + 1)), lod).rgb;
-  if (u_map_layers[map] == 2) {
+#if LAYERS >= 0
+  const int layers = LAYERS;
+#else
+  int layers = u_map_layers[map];
+#endif
+  if (layers == 1) return first * c + textureLod(u_maps, vec3(uv, float(base + 1)), lod).rgb;
+  if (layers == 2) {
     vec3 out_color = first * (1.0 - c.r - c.g - c.b);
     for (int k = 0; k < 3; ++k) out_color += c[k] * textureLod(u_maps, vec3(uv, float(base + 1 + k)), lod).rgb;
     return out_color;
@@ -85,6 +94,7 @@ vec3 map_color(int map, vec2 uv, float lod, vec3 c) {
   float l = clamp(darker ? lab.x * scale : 1.0 - (1.0 - lab.x) * scale, 0.0, 1.0);
   vec2 ab = (lab.yz - mean.yz) * (darker ? scale : 1.0) + goal.yz * (goal.x > 1e-4 ? l / goal.x : 1.0);
   return oklab_to_linear(vec3(l, ab));
+#endif
 }
 
 // The depth cue at this pixel, 0 .. strength.
@@ -98,38 +108,50 @@ float depth_cue() {
 
 void main() {
   vec4 g = vec4(0.0);
-  for (int s = 0; s < u_samples; ++s) g += texelFetch(u_normals, ivec2(gl_FragCoord.xy), s);
-  g /= float(u_samples);
+  for (int s = 0; s < SAMPLES; ++s) g += texelFetch(u_normals, ivec2(gl_FragCoord.xy), s);
+  g *= 1.0 / float(SAMPLES);
   if (g.a <= 0.0) {
     frag_color = u_background;
     return;
   }
   vec3 n = dot(g.xyz, g.xyz) > 1e-12 ? normalize(g.xyz) : vec3(0.0, 0.0, 1.0);
-  vec3 v = vec3(0.0, 0.0, 1.0);
-  if (!u_orthographic) {
-    vec4 ray = u_inverse_projection * vec4(gl_FragCoord.xy / u_viewport * 2.0 - 1.0, -1.0, 1.0);
-    v = normalize(-ray.xyz / ray.w);
-  }
+#if ORTHOGRAPHIC
+  vec3 local = n;
+#else
+  vec4 ray = u_inverse_projection * vec4(gl_FragCoord.xy / u_viewport * 2.0 - 1.0, -1.0, 1.0);
+  vec3 v = normalize(-ray.xyz / ray.w);
   vec3 x = normalize(vec3(v.z, 0.0, -v.x));
   vec3 y = cross(v, x);
   vec3 local = vec3(dot(x, n), dot(y, n), dot(v, n));
+#endif
   float coverage = min(g.a, 1.0);
+#if PER_PART
   int map = 0;
-  if (u_per_part) {
-    uint part = texelFetch(u_parts, ivec2(gl_FragCoord.xy), 0).r;
-    if (part > 0u) map = int(texelFetch(u_layer_of_part, int(part) - 1).r);
-  }
+  uint part = texelFetch(u_parts, ivec2(gl_FragCoord.xy), 0).r;
+  if (part > 0u) map = int(texelFetch(u_layer_of_part, int(part) - 1).r);
+#else
+  const int map = 0;
+#endif
   vec3 c = vec3(1.0);
+#if PER_PIXEL
   if (u_map_per_pixel[map]) {
     vec4 sum = vec4(0.0);
-    for (int s = 0; s < u_samples; ++s) sum += texelFetch(u_surface_colors, ivec2(gl_FragCoord.xy), s);
+    for (int s = 0; s < SAMPLES; ++s) sum += texelFetch(u_surface_colors, ivec2(gl_FragCoord.xy), s);
     c = sum.a > 0.0 ? sum.rgb / sum.a : vec3(1.0);
   }
-  float cue = u_depth_cue ? depth_cue() : 0.0;
-  vec3 color = map_color(map, to_uv(local, u_parameterizations[map]), cue * u_cue_max_lod, c);
-  if (u_depth_cue) {
-    vec3 toward = u_background.a > 0.0 ? u_background.rgb / u_background.a : u_map_mean[map];
-    color = mix(color, toward, cue);
-  }
+#endif
+#if PARAMETERIZATION >= 0
+  const int parameterization = PARAMETERIZATION;
+#else
+  int parameterization = u_parameterizations[map];
+#endif
+#if DEPTH_CUE
+  float cue = depth_cue();
+  vec3 color = map_color(map, to_uv(local, parameterization), cue * u_cue_max_lod, c);
+  vec3 toward = u_background.a > 0.0 ? u_background.rgb / u_background.a : u_map_mean[map];
+  color = mix(color, toward, cue);
+#else
+  vec3 color = map_color(map, to_uv(local, parameterization), 0.0, c);
+#endif
   frag_color = vec4(color * coverage, coverage) + (1.0 - coverage) * u_background;
 }
