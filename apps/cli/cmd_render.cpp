@@ -27,6 +27,11 @@ void run_timed(const RenderJob& job) {
                           {"line_method", line_method_name(job.method)},
                           {"bare", job.options.bare},
                           {"gl", session.gl().description()}};
+  if (!timing.passes.empty()) {  // --profile: in the order run
+    nlohmann::json passes = nlohmann::json::array();
+    for (const auto& [name, ms] : timing.passes) passes.push_back({{"pass", name}, {"ms", median(ms)}});
+    stats["passes_ms"] = std::move(passes);
+  }
   if (job.vector_output) {
     nlohmann::json layers = nlohmann::json::array();
     for (const PenTravel::Layer& l : timing.pen.layers)

@@ -92,6 +92,7 @@ RenderJob check_render_job(const RenderOptions& o) {
   static_cast<FrameSequence&>(job) = check_frame_sequence(o, job.view, o.mesh);
   job.video.fps = job.fps;
 
+  if (o.profile && !o.stats) throw Error::in_field("profile", "times the passes of --stats (add --stats)");
   if (o.out.empty()) throw Error::in_field("output", "must not be empty");
   if (o.out == "-") {
     if (!o.stats && o.repeat == 0)
@@ -112,6 +113,8 @@ RenderJob check_render_job(const RenderOptions& o) {
                                              "' draws pixels only (use strokes)");
   if (job.vector_output && o.bare)
     throw Error::in_field("bare", "is for timing PNG renders, not for SVG or PDF");
+  if (o.profile && job.vector_output)
+    throw Error::in_field("profile", "times the passes of a picture, not of an SVG or PDF drawing");
   return job;
 }
 
@@ -183,6 +186,7 @@ PortraitRequest RenderJob::request(int index) const {
   r.lines = !options.no_lines;
   r.blur = !options.no_blur;
   r.bare = options.bare;
+  r.profile = options.profile;
   r.method = method;
   if (options.turntable > 0)
     r.turntable_degrees = 360.0f * static_cast<float>(index) / static_cast<float>(options.turntable),

@@ -26,6 +26,9 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--repeat", o.repeat, "With --stats: render N frames after a warm-up")
       ->check(CLI::Range(1, 100000));
   cmd.add_flag("--stats", o.stats, "Print timing JSON (frame_ms_median) on stdout");
+  cmd.add_flag("--profile", o.profile,
+               "With --stats: time each pass of the frame too (passes_ms, medians; a glFinish after each "
+               "pass, so the frame is a little slower)");
   cmd.add_flag("--bare", o.bare,
                "The floor: the same geometry, one constant color, depth test, nothing else");
   add_defaulted(cmd, "-o,--output", o.out,

@@ -22,7 +22,7 @@ struct RenderOptions : SequenceOptions {
   // The --vector-* options are unset ("", false, negative) until given, so that a drawing's options given
   // for an image are an error; check_render_job fills in their defaults (embed, outline, 1.5).
   std::string vector_shading, vector_strokes;
-  bool no_lines = false, no_blur = false, stats = false, bare = false, vector_hidden = false;
+  bool no_lines = false, no_blur = false, stats = false, profile = false, bare = false, vector_hidden = false;
   float vector_merge = -1.0f, vector_soften = -1.0f;
   int video_crf = -1;  ///< video output; unset (negative) until given
   int repeat = 0;

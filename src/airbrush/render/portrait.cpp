@@ -30,6 +30,7 @@ FrameSettings portrait_frame(const PortraitRequest& request, const FrameBounds& 
   frame.blur = request.blur;
   frame.bare = request.bare;
   frame.part_ids = request.part_ids;
+  frame.profile = request.profile;
   frame.method = request.method;
   Camera& cam = frame.camera;
   cam = frame_view(request, request.framed_to.value_or(bounds), request.turntable_degrees, request.turntable);
@@ -217,6 +218,11 @@ FrameTiming PortraitRenderer::time_frames(const std::shared_ptr<const MeshData>&
     const auto start = std::chrono::steady_clock::now();
     renderer_->render_into(frame, out);
     timing.frame_ms.push_back(ms_since(start));
+    const auto& passes = renderer_->stats().passes;
+    for (std::size_t p = 0; p < passes.size(); ++p) {
+      if (p == timing.passes.size()) timing.passes.push_back({passes[p].name, {}});
+      timing.passes[p].second.push_back(passes[p].ms);
+    }
   }
   timing.stats = renderer_->stats();
   return timing;

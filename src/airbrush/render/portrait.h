@@ -31,6 +31,7 @@ struct PortraitRequest : ViewRequest {
   std::optional<SurfaceColor> color;
   bool lines = true, blur = true, bare = false;
   bool part_ids = false;  ///< keep each pixel's part for PortraitRenderer::part_ids (picking, tests)
+  bool profile = false;   ///< time each pass (FrameSettings::profile; FrameTiming::passes)
   LineMethod method = LineMethod::strokes;
   float turntable_degrees = 0.0f;  ///< the view turned about camera.up around the mesh's centre
   bool turntable = false;          ///< a frame of a turntable: every turn framed alike (frame_camera)
@@ -68,6 +69,8 @@ struct GivenMap {
 struct FrameTiming {
   std::vector<double> frame_ms;  ///< each timed frame, in order
   FrameStats stats;              ///< the last frame's
+  /// Where the request profiles: each pass's name and its time in every timed frame, in the order run.
+  std::vector<std::pair<std::string, std::vector<double>>> passes;
   PenTravel pen;                 ///< a vector drawing's: the last frame's pen travel
 };
 

@@ -22,6 +22,7 @@
 #include "airbrush/shaders/shade_fs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
+#include "airbrush/shaders/tiles_vs_glsl.h"
 #include "airbrush/shading/parameterization.h"
 #include "airbrush/shading/post.h"
 
@@ -39,7 +40,7 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
   gl.surface = GlProgramVariants("surface", k_surface_vs_glsl, k_surface_fs_glsl);
   gl.bare = GlProgramVariants("bare", k_surface_vs_glsl, k_bare_fs_glsl);
   gl.present = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
-  gl.shade = GlProgramVariants("shade", k_present_vs_glsl, k_shade_fs_glsl);
+  gl.shade = GlProgramVariants("shade", k_tiles_vs_glsl, k_shade_fs_glsl);
   gl.present_vao = GlVertexArray::make();
 
   const MeshTopology& t = mesh_->topology();
@@ -298,6 +299,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const glm::vec3 bg = style().background.value_or(glm::vec3(0.0f));
   const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);
   stats_ = {};
+  gl_->timer.start(frame.profile, stats_);
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
@@ -308,6 +310,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glDepthMask(GL_TRUE);
   glStencilMask(0xFF);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl_->timer.end("clear");
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_BLEND);
@@ -327,6 +330,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
   draw_surface(frame, ids);
+  gl_->timer.end("surface");
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
   last_frame_had_ids_ = ids;
@@ -335,22 +339,27 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->parts_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl_->timer.end("resolve parts");
   }
   if (frame.bare) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_->timer.end("resolve color");
     return;
   }
   // Resolve the depth (for hidden lines). The normals are not resolved: the shade pass averages each
   // pixel's samples itself, which on llvmpipe saves a full-screen copy (17 ms at 1920x1080).
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  gl_->timer.end("resolve depth");
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
   glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
   shade_surface(frame, background);
+  gl_->timer.end("shade");
 
   if (stroke_pass_ && !(frame.lines && frame.method == LineMethod::strokes)) stroke_pass_->clear();
   if (frame.lines) draw_lines(frame);
+  if (frame.lines && frame.method != LineMethod::strokes) gl_->timer.end("lines");
   glEnable(GL_DEPTH_TEST);
 }
 
@@ -429,9 +438,11 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   raw.pixels.resize(std::size_t(w) * h);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
+  gl_->timer.end("read back");
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
   if (frame.blur && !frame.bare && style().blur_pixels > 0.0f)
     gaussian_blur_premultiplied(raw, style().blur_pixels);
+  gl_->timer.end("blur");
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);
   parallel_for(0, h, [&](int y) {
@@ -442,6 +453,7 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
       dst[x] = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
     }
   });
+  gl_->timer.end("un-premultiply, flip");
 }
 
 void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y,

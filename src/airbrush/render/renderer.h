@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -73,6 +74,8 @@ struct FrameSettings {
   /// the tracker's last frame (which may have been another mesh of the same topology), so that the pattern
   /// stays on the figure. Owned by the caller; null: a picture alone.
   StrokeTracker* tracker = nullptr;
+  /// Time each pass (FrameStats::passes), a glFinish after each: for profiling, a little slower.
+  bool profile = false;
 };
 
 struct FrameStats {
@@ -82,6 +85,12 @@ struct FrameStats {
   std::size_t strokes_drawn = 0;  ///< the strokes method: strokes drawn ...
   std::size_t stroke_points = 0;  ///< ... and their points
   std::array<std::size_t, kStrokeKindCount> strokes_per_kind{};
+  /// Where FrameSettings::profile asked: each pass's wall time, in the order run.
+  struct PassTime {
+    const char* name;
+    double ms;
+  };
+  std::vector<PassTime> passes;
 };
 
 class Renderer {

@@ -38,28 +38,15 @@ std::string Renderer::shade_defines(const FrameSettings& frame) const {
 
 void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
   const Camera& cam = frame.camera;
-  // Outside the screen rectangle of the mesh's bounding box there is only background: clear, and shade the
-  // rectangle alone.
+  // Outside the tiles that the surface's triangles touch there is only background: clear, and shade those
+  // tiles alone (a figure covers a fifth of a portrait's frame; its bounding box's rectangle, three fifths).
   glClearColor(background.x, background.y, background.z, background.w);
   glClear(GL_COLOR_BUFFER_BIT);
-  glm::vec2 lo(1.0f), hi(-1.0f);
-  bool behind = false;
-  for (int c = 0; c < 8; ++c) {
-    const glm::vec3 corner =
-        bounds().center + bounds().radius * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    const glm::vec4 clip = cam.projection * cam.view * glm::vec4(corner, 1.0f);
-    if (clip.w <= 0.0f) behind = true;
-    lo = glm::min(lo, glm::vec2(clip) / clip.w), hi = glm::max(hi, glm::vec2(clip) / clip.w);
-  }
-  if (behind) lo = glm::vec2(-1.0f), hi = glm::vec2(1.0f);
-  const glm::vec2 size(cam.width, cam.height);
-  const glm::ivec2 p0 =
-      glm::clamp(glm::ivec2(glm::floor((lo * 0.5f + 0.5f) * size)) - 1, glm::ivec2(0), glm::ivec2(size));
-  const glm::ivec2 p1 =
-      glm::clamp(glm::ivec2(glm::ceil((hi * 0.5f + 0.5f) * size)) + 1, glm::ivec2(0), glm::ivec2(size));
-  if (p1.x <= p0.x || p1.y <= p0.y) return;
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
+  ScreenTiles& tiles = gl_->shade_tiles;
+  tiles.reset(cam.width, cam.height);
+  tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
+  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  if (rectangles.empty()) return;
   const GlProgram& shade = gl_->shade.get(shade_defines(frame));
   shade.use();
   // Each sampler on a unit of its own (samplers of different types may not share one).
@@ -80,8 +67,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glUniformMatrix4fv(shade.uniform("u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
   glUniform2f(shade.uniform("u_viewport"), float(cam.width), float(cam.height));
   glUniform4f(shade.uniform("u_background"), background.x, background.y, background.z, background.w);
-  gl_->draw_full_screen();
-  glDisable(GL_SCISSOR_TEST);
+  gl_->tile_quads.draw(rectangles, cam.width, cam.height);
 }
 
 void Renderer::set_shade_uniforms(const FrameSettings& frame, const GlProgram& shade) {

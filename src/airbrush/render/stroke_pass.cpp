@@ -10,17 +10,17 @@
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/look/stroke_texture.h"
 #include "airbrush/render/internal/line_passes.h"
-#include "airbrush/shaders/present_vs_glsl.h"
 #include "airbrush/shaders/stroke_composite_fs_glsl.h"
 #include "airbrush/shaders/stroke_fs_glsl.h"
 #include "airbrush/shaders/stroke_vs_glsl.h"
+#include "airbrush/shaders/tiles_vs_glsl.h"
 
 namespace airbrush {
 
 StrokePass::StrokePass(const RendererGl& gl)
     : LinePass(gl),
       program_("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl),
-      composite_("stroke_composite", k_present_vs_glsl, k_stroke_composite_fs_glsl),
+      composite_("stroke_composite", k_tiles_vs_glsl, k_stroke_composite_fs_glsl),
       vao_(GlVertexArray::make()),
       vertices_(GlBuffer::make()) {
   glBindVertexArray(vao_);
@@ -72,6 +72,7 @@ void StrokePass::read_depth(const Camera& cam, bool part_ids) {
 
 void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   read_depth(f.frame.camera, f.part_ids && mesh.topology().parts.size() > 1);
+  gl_.timer.end("strokes: read depth");
   // Strokes are tracked through a sequence where the look textures them or keeps vanishing ones on.
   bool textured = false;
   for (const DrawStyle& style : f.styles)
@@ -84,7 +85,8 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   }
   find_figure_strokes(mesh, f.frame.camera, f.frame.light_eye, settings, f.style_of_part, &depth_,
                       SearchMethod::hierarchy, strokes_, nullptr, &scratch_);
-  number_strokes(mesh, f, textured);       // tracked, where textured or persisting
+  number_strokes(mesh, f, textured);  // tracked, where textured or persisting
+  gl_.timer.end("strokes: find, chain, track");
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it
   build_strips(f, mesh.bounds());
   if (strip_vertices_.empty()) return;
@@ -96,6 +98,7 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   glDisable(GL_SCISSOR_TEST);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.timer.end("strokes: draw, lay over");
   f.stats.lines_drawn = f.stats.stroke_points;
   f.stats.segments_drawn = f.stats.strokes_drawn;
 }
@@ -168,7 +171,19 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
                     static_cast<GLsizei>(end - begin));
   glBindVertexArray(0);
-  // Over the frame, premultiplied.
+  // Over the frame, premultiplied, on the tiles that the layer's triangles touch (a stroke's layer covers
+  // a tenth of its rectangle, or less).
+  ScreenTiles& tiles = tiles_;
+  tiles.reset(w, h);
+  for (std::size_t s = begin; s < end; ++s)
+    for (GLint v = firsts_[s]; v + 2 < firsts_[s] + counts_[s]; ++v) {
+      const glm::vec2 a = strip_vertices_[std::size_t(v)].position,
+                      b = strip_vertices_[std::size_t(v) + 1].position,
+                      c = strip_vertices_[std::size_t(v) + 2].position;
+      const glm::vec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
+      tiles.mark({lo.x, float(h) - hi.y}, {hi.x, float(h) - lo.y});  // y down to GL's y up
+    }
+  // (still within the scissor: outside the layer's rectangle its texture was not cleared)
   glBindFramebuffer(GL_FRAMEBUFFER, gl_.resolve_fbo);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -180,7 +195,7 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glBindTexture(GL_TEXTURE_2D, gl_.normals_texture);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_layer"), 1);
-  gl_.draw_full_screen();
+  gl_.tile_quads.draw(tiles.rectangles(), w, h);
 }
 
 GLuint StrokePass::stroke_texture(const std::string& spec) {

@@ -40,6 +40,27 @@ TEST(CliRender, StatsIsJsonAloneOnStdout) {
   EXPECT_TRUE(bare["bare"].get<bool>());
 }
 
+TEST(CliRender, ProfileTimesEachPassOfTheStats) {
+  const auto r = run_cli("render builtin:sphere --size 64x64 --repeat 2 --stats --profile -o -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["passes_ms"].is_array());
+  std::vector<std::string> names;
+  for (const auto& p : j["passes_ms"]) {
+    names.push_back(p["pass"].get<std::string>());
+    EXPECT_GE(p["ms"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(names.front(), "clear");
+  EXPECT_NE(std::find(names.begin(), names.end(), "shade"), names.end());
+  EXPECT_FALSE(nlohmann::json::parse(run_cli("render builtin:sphere --size 64x64 --stats -o -").out)
+                   .contains("passes_ms"));
+  for (const char* args : {"--profile -o -", "--profile -o x.png", "--stats --profile -o x.svg"}) {
+    const auto bad = run_cli(std::string("render builtin:sphere --size 64x64 ") + args);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_EQ(bad.err.rfind("airbrush: --profile: ", 0), 0u) << bad.err;
+  }
+}
+
 // A picture's alpha mask (alpha over a half): its bounding box, area and the box's size.
 struct Mask {
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;

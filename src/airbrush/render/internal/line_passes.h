@@ -97,6 +97,7 @@ class StrokePass : public LinePass {
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
   std::vector<Layer> layers_;
+  ScreenTiles tiles_;  ///< a layer's tiles, where it is laid over the frame
   StrokeTracker tracker_;
   int tracked_frame_ = -2;                                   ///< the sequence frame the tracker saw last
   std::vector<std::pair<std::string, GlTexture>> textures_;  ///< stroke textures by spec, made on use

@@ -7,7 +7,10 @@
 #include <memory>
 
 #include "airbrush/render/internal/gl_program.h"
+#include "airbrush/render/internal/pass_timer.h"
+#include "airbrush/render/internal/screen_tiles.h"
 #include "airbrush/render/internal/surface_colors.h"
+#include "airbrush/render/internal/tile_quads.h"
 
 namespace airbrush {
 
@@ -41,6 +44,12 @@ struct RendererGl {
   /// for the line methods (the stencil method's resolved lines, a stroke kind's coverage).
   GlFramebuffer normals_fbo;
   GlTexture normals_texture;
+
+  /// Times the frame's passes where it is profiled (the line passes' too, hence mutable).
+  mutable PassTimer timer;
+  /// The full-screen passes' rectangles (the shade pass's and the strokes' layers'), drawn by tile_quads.
+  ScreenTiles shade_tiles;
+  mutable TileQuads tile_quads;
 
   /// One triangle covering the viewport, for the full-screen passes (their vertex shader is present_vs).
   void draw_full_screen() const {

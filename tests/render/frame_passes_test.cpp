@@ -1,0 +1,191 @@
+// The frame's full-screen passes run on the tiles that the figure touches (ScreenTiles), compiled for the
+// features the frame uses, and timed pass by pass where asked (FrameSettings::profile).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <string>
+
+#include "airbrush/geometry/procedural.h"
+#include "airbrush/render/internal/screen_tiles.h"
+#include "airbrush/render/portrait.h"
+#include "render_support.h"
+
+namespace airbrush {
+namespace {
+
+// Whether window pixel (x, y) lies in one of `rectangles`.
+bool inside(const std::vector<glm::ivec4>& rectangles, int x, int y) {
+  for (const glm::ivec4& r : rectangles)
+    if (x >= r.x && x < r.z && y >= r.y && y < r.w) return true;
+  return false;
+}
+
+TEST(ScreenTiles, EveryPixelATriangleTouchesIsInAMarkedRectangle) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coordinate(-1.2f, 1.2f), offset(-0.05f, 0.05f);
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  for (std::uint32_t t = 0; t < 60; ++t) {  // small triangles scattered over (and off) the frame
+    const glm::vec3 c(coordinate(rng), coordinate(rng), 0.0f);
+    for (int k = 0; k < 3; ++k) positions.push_back(c + glm::vec3(offset(rng), offset(rng), 0.0f));
+    triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+  }
+  ScreenTiles tiles(333, 250);
+  tiles.mark_triangles(positions, triangles, glm::mat4(1.0f));  // mesh coordinates are clip coordinates
+  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  EXPECT_GT(tiles.marked_fraction(), 0.05);
+  EXPECT_LT(tiles.marked_fraction(), 0.6) << "scattered triangles leave most tiles unmarked";
+  // Points across each triangle: the pixel holding each is marked.
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int checked = 0;
+  for (const glm::uvec3& t : triangles)
+    for (int i = 0; i < 200; ++i) {
+      float a = unit(rng), b = unit(rng);
+      if (a + b > 1.0f) a = 1.0f - a, b = 1.0f - b;
+      const glm::vec3 p =
+          positions[t.x] + a * (positions[t.y] - positions[t.x]) + b * (positions[t.z] - positions[t.x]);
+      const int x = int(std::floor((p.x + 1.0f) * 0.5f * 333.0f)),
+                y = int(std::floor((p.y + 1.0f) * 0.5f * 250.0f));
+      if (x < 0 || y < 0 || x >= 333 || y >= 250) continue;
+      ++checked;
+      ASSERT_TRUE(inside(rectangles, x, y)) << x << "," << y;
+    }
+  EXPECT_GT(checked, 5000);
+  // The rectangles are disjoint, within the frame, and cover the marked tiles alone.
+  long long area = 0;
+  for (const glm::ivec4& r : rectangles) {
+    EXPECT_TRUE(r.x >= 0 && r.y >= 0 && r.z <= 333 && r.w <= 250 && r.x < r.z && r.y < r.w);
+    area += (long long)(r.z - r.x) * (r.w - r.y);
+  }
+  long long counted = 0;
+  for (int y = 0; y < 250; ++y)
+    for (int x = 0; x < 333; ++x) counted += inside(rectangles, x, y);
+  EXPECT_EQ(area, counted) << "no pixel in two rectangles";
+}
+
+TEST(ScreenTiles, AVertexBehindTheEyeMarksTheWholeFrame) {
+  ScreenTiles tiles(64, 48);
+  const std::vector<glm::vec3> positions{{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}};
+  glm::mat4 behind(1.0f);
+  behind[3][3] = -1.0f;  // w = -1 for every point
+  tiles.mark_triangles(positions, {{0, 1, 2}}, behind);
+  EXPECT_EQ(tiles.marked_fraction(), 1.0);
+  ASSERT_EQ(tiles.rectangles().size(), 3u) << "one run a row of tiles";
+  tiles.reset(64, 48);
+  EXPECT_EQ(tiles.marked_fraction(), 0.0);
+  EXPECT_TRUE(tiles.rectangles().empty());
+}
+
+// Nine small spheres spread over the frame: each far from the others, in tiles of its own.
+std::shared_ptr<const MeshData> scattered_spheres(float radius) {
+  const Mesh one = make_sphere(48);
+  Mesh all;
+  for (int i = 0; i < 9; ++i) {
+    const glm::vec3 centre(float(i % 3 - 1), float(i / 3 - 1), 0.0f);
+    const auto base = static_cast<std::uint32_t>(all.positions.size());
+    for (const glm::vec3& p : one.positions) all.positions.push_back(centre + radius * p);
+    for (const glm::uvec3& t : one.triangles) all.triangles.push_back(t + base);
+  }
+  return make_mesh_data(build_topology(all));
+}
+
+TEST(FramePasses, ScatteredSpheresAreEachShadedAsDisksAndNothingElseIs) {
+  test::gl();
+  const float radius = 0.08f;
+  const auto mesh = scattered_spheres(radius);
+  PortraitRenderer portrait;
+  Look look = default_look();
+  look.background = std::nullopt;  // transparent: alpha is the coverage
+  look.blur_pixels = 0.0f;
+  PortraitRequest request;
+  request.width = 400, request.height = 300;
+  request.camera.orthographic = true;
+  request.lines = false;
+  const Image image = portrait.render(mesh, look, request);
+  // Each sphere's coverage adds up to its disk's area, the disk measured by the camera itself.
+  const Camera cam = portrait_frame(request, mesh->frame_bounds(), requested_look(look, request)).camera;
+  const auto to_pixels = [&](const glm::vec3& p) {
+    const glm::vec4 c = cam.projection * cam.view * glm::vec4(p, 1.0f);
+    return glm::vec2((c.x / c.w + 1.0f) * 0.5f * 400.0f, (1.0f - c.y / c.w) * 0.5f * 300.0f);
+  };
+  double outside = 0.0;
+  std::vector<double> coverage(9, 0.0);
+  std::vector<glm::vec2> centres;
+  for (int i = 0; i < 9; ++i)
+    centres.push_back(to_pixels(glm::vec3(float(i % 3 - 1), float(i / 3 - 1), 0.0f)));
+  const float pixel_radius = glm::length(to_pixels(glm::vec3(-1.0f + radius, -1.0f, 0.0f)) - centres[0]);
+  ASSERT_GT(pixel_radius, 6.0f);
+  for (int y = 0; y < 300; ++y)
+    for (int x = 0; x < 400; ++x) {
+      const float a = image.pixels[std::size_t(y) * 400 + x].w;
+      bool near = false;
+      for (int i = 0; i < 9; ++i)
+        if (glm::length(glm::vec2(x + 0.5f, y + 0.5f) - centres[std::size_t(i)]) < pixel_radius + 2.0f) {
+          coverage[std::size_t(i)] += a, near = true;
+        }
+      if (!near) outside += a;
+    }
+  const double disk = 3.14159265 * pixel_radius * pixel_radius;
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(coverage[std::size_t(i)] / disk, 1.0, 0.03) << "sphere " << i;
+  EXPECT_EQ(outside, 0.0) << "nothing is drawn away from the spheres";
+}
+
+TEST(FramePasses, AFrameIsTheSameWhateverWasDrawnBeforeIt) {
+  test::gl();
+  const auto mesh = scattered_spheres(0.15f);
+  Look look = default_look();
+  PortraitRequest a, b;
+  a.width = b.width = 160, a.height = b.height = 120;
+  a.turntable = b.turntable = true;
+  a.turntable_degrees = 0.0f, b.turntable_degrees = 40.0f;
+  PortraitRenderer after, fresh;
+  after.render(mesh, look, a);
+  const Image second = after.render(mesh, look, b), alone = fresh.render(mesh, look, b);
+  ASSERT_EQ(second.pixels.size(), alone.pixels.size());
+  for (std::size_t i = 0; i < alone.pixels.size(); ++i)
+    ASSERT_EQ(second.pixels[i], alone.pixels[i])
+        << "pixel " << i << ": a layer or tile kept from the frame before";
+}
+
+TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
+  test::gl();
+  const auto mesh = test::mesh_of("builtin:sphere:64");
+  PortraitRenderer portrait;
+  PortraitRequest request;
+  request.width = 200, request.height = 160;
+  Image out;
+  FrameTiming plain = portrait.time_frames(mesh, default_look(), request, 2, out);
+  EXPECT_TRUE(plain.passes.empty()) << "nothing is timed unless asked";
+  request.profile = true;
+  const FrameTiming timed = portrait.time_frames(mesh, default_look(), request, 3, out);
+  std::vector<std::string> names;
+  for (const auto& [name, ms] : timed.passes) {
+    names.push_back(name);
+    ASSERT_EQ(ms.size(), 3u) << name;
+    for (double t : ms) EXPECT_GE(t, 0.0) << name;
+  }
+  const std::vector<std::string> expected{"clear",
+                                          "surface",
+                                          "resolve depth",
+                                          "shade",
+                                          "strokes: read depth",
+                                          "strokes: find, chain, track",
+                                          "strokes: draw, lay over",
+                                          "read back",
+                                          "blur",
+                                          "un-premultiply, flip"};
+  EXPECT_EQ(names, expected);
+  double sum = 0.0;
+  for (const auto& [name, ms] : timed.passes) sum += ms[2];
+  EXPECT_LE(sum, timed.frame_ms[2] * 1.05 + 0.5) << "the passes are parts of the frame";
+  request.bare = true;
+  const FrameTiming bare = portrait.time_frames(mesh, default_look(), request, 1, out);
+  std::set<std::string> bare_names;
+  for (const auto& [name, ms] : bare.passes) bare_names.insert(name);
+  EXPECT_TRUE(bare_names.count("resolve color") && !bare_names.count("shade"));
+}
+
+}  // namespace
+}  // namespace airbrush
