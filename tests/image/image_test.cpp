@@ -165,5 +165,31 @@ TEST(Blur, KeepsConstantsAndSpreadsAPoint) {
   EXPECT_LT(half.at(11, 0).w, 0.5f);
 }
 
+TEST(Blur, WithinARectangleEqualsTheWholeImagesBlurWhereOutsideIsOneColor) {
+  // A frame: background everywhere but a drawn patch; the blur within the patch grown by its reach.
+  const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+  Image frame(90, 70, background);
+  for (int y = 20; y < 41; ++y)
+    for (int x = 50; x < 77; ++x) frame.at(x, y) = {float(x % 7) / 7.0f, float(y % 5) / 5.0f, 0.5f, 1.0f};
+  for (const float sigma : {0.8f, 2.5f}) {
+    Image whole = frame, part = frame;
+    gaussian_blur_premultiplied(whole, sigma);
+    const int r = gaussian_radius(sigma);
+    EXPECT_EQ(r, int(std::ceil(3.0f * sigma)));
+    gaussian_blur_premultiplied(part, sigma, {50 - r, 20 - r, 77 + r, 41 + r});
+    for (int y = 0; y < 70; ++y)
+      for (int x = 0; x < 90; ++x)
+        for (int c = 0; c < 4; ++c)
+          ASSERT_NEAR(part.at(x, y)[c], whole.at(x, y)[c], 1e-5f) << x << "," << y << " sigma " << sigma;
+  }
+  // Clamped to the image: a rectangle past its edges blurs what lies inside.
+  Image a = frame, b = frame;
+  gaussian_blur_premultiplied(a, 1.5f);
+  gaussian_blur_premultiplied(b, 1.5f, {-10, -10, 200, 200});
+  EXPECT_EQ(a.pixels, b.pixels);
+  gaussian_blur_premultiplied(b, 1.5f, {5, 5, 5, 9});  // empty: nothing
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
 }  // namespace
 }  // namespace airbrush

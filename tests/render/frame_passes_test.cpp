@@ -22,57 +22,89 @@ bool inside(const std::vector<glm::ivec4>& rectangles, int x, int y) {
   return false;
 }
 
-TEST(ScreenTiles, EveryPixelATriangleTouchesIsInAMarkedRectangle) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> coordinate(-1.2f, 1.2f), offset(-0.05f, 0.05f);
+// Small triangles scattered through a box about the origin.
+struct Scatter {
   std::vector<glm::vec3> positions;
   std::vector<glm::uvec3> triangles;
-  for (std::uint32_t t = 0; t < 60; ++t) {  // small triangles scattered over (and off) the frame
-    const glm::vec3 c(coordinate(rng), coordinate(rng), 0.0f);
-    for (int k = 0; k < 3; ++k) positions.push_back(c + glm::vec3(offset(rng), offset(rng), 0.0f));
-    triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+};
+Scatter scatter(int count, float spread, float size, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> coordinate(-spread, spread), offset(-size, size);
+  Scatter s;
+  for (std::uint32_t t = 0; t < std::uint32_t(count); ++t) {
+    const glm::vec3 c(coordinate(rng), coordinate(rng), coordinate(rng));
+    for (int k = 0; k < 3; ++k) s.positions.push_back(c + glm::vec3(offset(rng), offset(rng), offset(rng)));
+    s.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
   }
-  ScreenTiles tiles(333, 250);
-  tiles.mark_triangles(positions, triangles, glm::mat4(1.0f));  // mesh coordinates are clip coordinates
-  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
-  EXPECT_GT(tiles.marked_fraction(), 0.05);
-  EXPECT_LT(tiles.marked_fraction(), 0.6) << "scattered triangles leave most tiles unmarked";
-  // Points across each triangle: the pixel holding each is marked.
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  int checked = 0;
-  for (const glm::uvec3& t : triangles)
-    for (int i = 0; i < 200; ++i) {
-      float a = unit(rng), b = unit(rng);
-      if (a + b > 1.0f) a = 1.0f - a, b = 1.0f - b;
-      const glm::vec3 p =
-          positions[t.x] + a * (positions[t.y] - positions[t.x]) + b * (positions[t.z] - positions[t.x]);
-      const int x = int(std::floor((p.x + 1.0f) * 0.5f * 333.0f)),
-                y = int(std::floor((p.y + 1.0f) * 0.5f * 250.0f));
-      if (x < 0 || y < 0 || x >= 333 || y >= 250) continue;
-      ++checked;
-      ASSERT_TRUE(inside(rectangles, x, y)) << x << "," << y;
-    }
-  EXPECT_GT(checked, 5000);
-  // The rectangles are disjoint, within the frame, and cover the marked tiles alone.
-  long long area = 0;
-  for (const glm::ivec4& r : rectangles) {
-    EXPECT_TRUE(r.x >= 0 && r.y >= 0 && r.z <= 333 && r.w <= 250 && r.x < r.z && r.y < r.w);
-    area += (long long)(r.z - r.x) * (r.w - r.y);
-  }
-  long long counted = 0;
-  for (int y = 0; y < 250; ++y)
-    for (int x = 0; x < 333; ++x) counted += inside(rectangles, x, y);
-  EXPECT_EQ(area, counted) << "no pixel in two rectangles";
+  return s;
 }
 
-TEST(ScreenTiles, AVertexBehindTheEyeMarksTheWholeFrame) {
+TEST(ScreenTiles, EveryPixelATriangleTouchesIsInAMarkedRectangle) {
+  const int w = 333, h = 250;
+  for (const bool orthographic : {false, true})
+    for (const float fov : {30.0f, 100.0f}) {
+      const Scatter s = scatter(80, 0.7f, 0.03f, orthographic ? 3u : 5u);
+      CameraParams params;
+      params.orthographic = orthographic, params.fov_degrees = fov;
+      params.framing = Framing::sphere;
+      const Camera cam = frame_camera(params, BoundingSphere{glm::vec3(0.0f), 1.0f}, w, h);
+      ScreenTiles tiles(w, h);
+      for (const bool by_triangles : {false, true}) {
+        tiles.reset(w, h);
+        if (by_triangles)
+          tiles.mark_triangles(s.positions, s.triangles, cam.projection * cam.view);
+        else
+          tiles.mark_vertex_balls(s.positions, ScreenTiles::longest_edges(s.positions, s.triangles), cam);
+        const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+        EXPECT_GT(tiles.marked_fraction(), 0.02) << fov;
+        if (fov < 90.0f)
+          EXPECT_LT(tiles.marked_fraction(), 0.6) << "scattered triangles leave most tiles unmarked";
+        // Points across each triangle: the pixel holding each is marked.
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        int checked = 0;
+        for (const glm::uvec3& t : s.triangles)
+          for (int i = 0; i < 200; ++i) {
+            float a = unit(rng), b = unit(rng);
+            if (a + b > 1.0f) a = 1.0f - a, b = 1.0f - b;
+            const glm::vec3 p = s.positions[t.x] + a * (s.positions[t.y] - s.positions[t.x]) +
+                                b * (s.positions[t.z] - s.positions[t.x]);
+            const glm::vec4 c = cam.projection * cam.view * glm::vec4(p, 1.0f);
+            const int x = int(std::floor((c.x / c.w + 1.0f) * 0.5f * float(w))),
+                      y = int(std::floor((c.y / c.w + 1.0f) * 0.5f * float(h)));
+            if (x < 0 || y < 0 || x >= w || y >= h) continue;
+            ++checked;
+            ASSERT_TRUE(inside(rectangles, x, y))
+                << x << "," << y << " fov " << fov << " ortho " << orthographic;
+          }
+        EXPECT_GT(checked, 4000);
+        // The rectangles are disjoint, within the frame, and cover the marked tiles alone.
+        long long area = 0, counted = 0;
+        for (const glm::ivec4& r : rectangles) {
+          EXPECT_TRUE(r.x >= 0 && r.y >= 0 && r.z <= w && r.w <= h && r.x < r.z && r.y < r.w);
+          area += (long long)(r.z - r.x) * (r.w - r.y);
+        }
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) counted += inside(rectangles, x, y);
+        EXPECT_EQ(area, counted) << "no pixel in two rectangles";
+      }
+    }
+}
+
+TEST(ScreenTiles, ABallAroundTheEyeOrAVertexBehindItMarksTheWholeFrame) {
+  CameraParams params;
+  params.framing = Framing::sphere;
+  const Camera cam = frame_camera(params, BoundingSphere{glm::vec3(0.0f), 1.0f}, 64, 48);
   ScreenTiles tiles(64, 48);
-  const std::vector<glm::vec3> positions{{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}};
-  glm::mat4 behind(1.0f);
-  behind[3][3] = -1.0f;  // w = -1 for every point
-  tiles.mark_triangles(positions, {{0, 1, 2}}, behind);
+  const std::vector<glm::vec3> positions{cam.eye + 0.01f * cam.forward};
+  tiles.mark_vertex_balls(positions, {0.1f}, cam);
   EXPECT_EQ(tiles.marked_fraction(), 1.0);
   ASSERT_EQ(tiles.rectangles().size(), 3u) << "one run a row of tiles";
+  tiles.reset(64, 48);
+  const std::vector<glm::vec3> behind{cam.eye - cam.forward, cam.eye + cam.forward,
+                                      cam.eye + 2.0f * cam.forward};
+  tiles.mark_triangles(behind, {{0, 1, 2}}, cam.projection * cam.view);
+  EXPECT_EQ(tiles.marked_fraction(), 1.0);
   tiles.reset(64, 48);
   EXPECT_EQ(tiles.marked_fraction(), 0.0);
   EXPECT_TRUE(tiles.rectangles().empty());
@@ -169,6 +201,7 @@ TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
   const std::vector<std::string> expected{"clear",
                                           "surface",
                                           "resolve depth",
+                                          "shade: clear, find tiles",
                                           "shade",
                                           "strokes: read depth",
                                           "strokes: find, chain, track",

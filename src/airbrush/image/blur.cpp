@@ -20,14 +20,20 @@ std::vector<float> gaussian_kernel(float sigma) {
 }
 
 void gaussian_blur_premultiplied(Image& image, float sigma) {
-  if (sigma <= 0.0f || image.empty()) return;
+  gaussian_blur_premultiplied(image, sigma, {0, 0, image.width, image.height});
+}
+
+void gaussian_blur_premultiplied(Image& image, float sigma, const glm::ivec4& rectangle) {
+  const int x0 = std::max(rectangle.x, 0), y0 = std::max(rectangle.y, 0);
+  const int x1 = std::min(rectangle.z, image.width), y1 = std::min(rectangle.w, image.height);
+  if (sigma <= 0.0f || image.empty() || x1 <= x0 || y1 <= y0) return;
   const std::vector<float> kernel = gaussian_kernel(sigma);
   const int radius = static_cast<int>(kernel.size() / 2), taps = 2 * radius + 1;
-  const int w = image.width, h = image.height;
+  const int stride = image.width, w = x1 - x0, h = y1 - y0;
   // Kept between calls (a renderer blurs every frame at one size); grown, never shrunk.
   ThreadScratch<std::vector<glm::vec4>, struct GaussianBlurTag> scratch;
   std::vector<glm::vec4>& tmp_storage = scratch.get();
-  tmp_storage.resize(std::max(tmp_storage.size(), image.pixels.size()));
+  tmp_storage.resize(std::max(tmp_storage.size(), std::size_t(w) * h));
   glm::vec4* tmp = tmp_storage.data();
   // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.
   parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
@@ -35,7 +41,7 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
     // independent sums share each input.
     std::vector<float4> line(std::size_t(w) + 2 * radius + 4);
     for (int y = rows_begin; y != rows_end; ++y) {
-      const glm::vec4* row = &image.pixels[std::size_t(y) * w];
+      const glm::vec4* row = &image.pixels[std::size_t(y0 + y) * stride + x0];
       for (int i = 0; i < radius; ++i) line[i] = load4(row[0]);
       for (int x = 0; x < w; ++x) line[radius + x] = load4(row[x]);
       for (int i = 0; i < radius + 4; ++i) line[radius + w + i] = load4(row[w - 1]);
@@ -55,7 +61,7 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
   parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
     std::vector<const glm::vec4*> src(taps);  // the rows under each tap, clamped at the edges
     for (int y = rows_begin; y != rows_end; ++y) {
-      glm::vec4* out = &image.pixels[std::size_t(y) * w];
+      glm::vec4* out = &image.pixels[std::size_t(y0 + y) * stride + x0];
       for (int i = 0; i < taps; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
       for (int x = 0; x < w; ++x) {
         float4 acc{};
@@ -64,6 +70,10 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
       }
     }
   });
+}
+
+int gaussian_radius(float sigma) {
+  return sigma <= 0.0f ? 0 : std::max(1, static_cast<int>(std::ceil(3.0f * sigma)));
 }
 
 void gaussian_blur(Image& image, float sigma) {

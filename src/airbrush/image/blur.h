@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "airbrush/image/image.h"
 
 namespace airbrush {
@@ -18,5 +20,11 @@ void gaussian_blur(Image& image, float sigma);
 /// The same for an image whose color is already premultiplied by alpha (as a framebuffer's is): no
 /// conversion before or after.
 void gaussian_blur_premultiplied(Image& image, float sigma);
+/// The same within `rectangle` alone (x0, y0, x1, y1 in pixels, clamped to the image), its edges clamped:
+/// where the image is one color outside the rectangle shrunk by gaussian_radius(sigma), as a frame is
+/// outside what was drawn on it, that is the whole image's blur at a fraction of the cost.
+void gaussian_blur_premultiplied(Image& image, float sigma, const glm::ivec4& rectangle);
+/// How far the blur of `sigma` reaches, in pixels (its kernel's half width; 0 for sigma <= 0).
+int gaussian_radius(float sigma);
 
 }  // namespace airbrush

@@ -69,6 +69,7 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, t.triangles.size() * sizeof(glm::uvec3), t.triangles.data(),
                GL_STATIC_DRAW);
   glBindVertexArray(0);
+  vertex_reach_ = ScreenTiles::longest_edges(t.positions, t.triangles);
 
   gl.maps = GlTexture::make();
   gl.layer_of_part = GlBuffer::make();
@@ -300,6 +301,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);
   stats_ = {};
   gl_->timer.start(frame.profile, stats_);
+  gl_->drawn = glm::ivec4(0);
 
   // The surface, multisampled: for the full look its normals (and coverage), for the bare floor its color.
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
@@ -359,7 +361,10 @@ void Renderer::draw_frame(const FrameSettings& frame) {
 
   if (stroke_pass_ && !(frame.lines && frame.method == LineMethod::strokes)) stroke_pass_->clear();
   if (frame.lines) draw_lines(frame);
-  if (frame.lines && frame.method != LineMethod::strokes) gl_->timer.end("lines");
+  if (frame.lines && frame.method != LineMethod::strokes) {
+    gl_->drawn = {0, 0, w, h};  // their lines may be anywhere
+    gl_->timer.end("lines");
+  }
   glEnable(GL_DEPTH_TEST);
 }
 
@@ -440,8 +445,12 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
   gl_->timer.end("read back");
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
-  if (frame.blur && !frame.bare && style().blur_pixels > 0.0f)
-    gaussian_blur_premultiplied(raw, style().blur_pixels);
+  if (frame.blur && !frame.bare && style().blur_pixels > 0.0f && gl_->drawn.z > gl_->drawn.x) {
+    // Only around what was drawn: beyond it the frame is its background, which the blur leaves as it is.
+    const int reach = gaussian_radius(style().blur_pixels);
+    gaussian_blur_premultiplied(raw, style().blur_pixels,
+                                gl_->drawn + glm::ivec4(-reach, -reach, reach, reach));
+  }
   gl_->timer.end("blur");
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);

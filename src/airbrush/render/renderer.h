@@ -176,6 +176,7 @@ class Renderer {
       std::vector<int>(kMaxMaps, 0);  ///< per map layer, as shade_fs takes them
   bool per_part_maps_ = false;        ///< more than one map in use
   int map_count_ = 1;                 ///< the distinct maps in use
+  std::vector<float> vertex_reach_;   ///< per vertex, its longest edge (the shade pass's tiles)
   /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
   /// pixel, its mean color (OKLab, linear).
   std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),

@@ -43,22 +43,66 @@ void ScreenTiles::mark_triangles(const std::vector<glm::vec3>& positions,
   projected_.resize(positions.size());
   const glm::vec2 half(0.5f * float(width_), 0.5f * float(height_));
   std::atomic<bool> behind{false};
-  parallel_for_ranges(std::size_t{0}, positions.size(), 4096, [&](std::size_t lo, std::size_t hi) {
+  parallel_for_ranges(std::size_t{0}, positions.size(), 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       const glm::vec4 c = mesh_to_clip * glm::vec4(positions[i], 1.0f);
       if (!(c.w > 1e-6f)) behind.store(true, std::memory_order_relaxed);
-      const glm::vec2 p = (glm::vec2(c) / c.w + 1.0f) * half;
-      projected_[i] = glm::vec3(p, c.w);
+      projected_[i] = (glm::vec2(c) / c.w + 1.0f) * half;
     }
   });
   if (behind) return mark_all();  // a vertex behind the eye: its triangles' rectangles are unbounded
   parallel_for_ranges(std::size_t{0}, triangles.size(), 4096, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t t = lo; t < hi; ++t) {
-      const glm::vec2 a(projected_[triangles[t].x]), b(projected_[triangles[t].y]),
-          c(projected_[triangles[t].z]);
+      const glm::vec2 a = projected_[triangles[t].x], b = projected_[triangles[t].y],
+                      c = projected_[triangles[t].z];
       mark(glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c)));
     }
   });
+}
+
+std::vector<float> ScreenTiles::longest_edges(const std::vector<glm::vec3>& positions,
+                                              const std::vector<glm::uvec3>& triangles) {
+  std::vector<float> reach(positions.size(), 0.0f);
+  for (const glm::uvec3& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      const float d = glm::distance(positions[a], positions[b]);
+      reach[a] = std::max(reach[a], d), reach[b] = std::max(reach[b], d);
+    }
+  return reach;
+}
+
+void ScreenTiles::mark_vertex_balls(const std::vector<glm::vec3>& positions, const std::vector<float>& reach,
+                                    const Camera& cam) {
+  const glm::mat4 to_clip = cam.projection * cam.view;
+  const glm::mat3 v(cam.view);
+  const float view_scale = std::max({glm::length(v[0]), glm::length(v[1]), glm::length(v[2])});
+  const glm::vec2 scale(std::abs(cam.projection[0][0]), std::abs(cam.projection[1][1]));
+  const glm::vec2 half(0.5f * float(width_), 0.5f * float(height_));
+  const float pixels = std::max(scale.x * half.x, scale.y * half.y);  // a unit at clip w = 1, in pixels
+  // In perspective a ball seen at angle theta off the axis spreads over tan(theta +- its angular radius) on
+  // the image plane, up to (1 + tan^2) times its angular radius: tan at most the frame's corner's, plus the
+  // ball's own angle.
+  const float corner = glm::length(1.0f / glm::max(scale, glm::vec2(1e-6f)));
+  std::atomic<bool> everything{false};
+  parallel_for_ranges(std::size_t{0}, positions.size(), 8192, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const glm::vec4 c = to_clip * glm::vec4(positions[i], 1.0f);
+      const float r = reach[i] * view_scale;
+      float radius = pixels * r;
+      if (!cam.orthographic) {
+        if (!(c.w > r + 1e-6f)) {
+          everything.store(true, std::memory_order_relaxed);
+          return;
+        }
+        const float angle = r / (c.w - r), tan_reach = corner + angle;
+        radius *= (1.0f + tan_reach * tan_reach) / (c.w - r);
+      }
+      const glm::vec2 p = (glm::vec2(c) / c.w + 1.0f) * half;
+      mark(p - radius, p + radius);
+    }
+  });
+  if (everything) mark_all();
 }
 
 double ScreenTiles::marked_fraction() const {

@@ -10,6 +10,11 @@
 #include "airbrush/render/renderer.h"
 
 namespace airbrush {
+namespace {
+
+constexpr std::size_t kExactTilesFaces = 200000;
+
+}  // namespace
 
 std::string Renderer::shade_defines(const FrameSettings& frame) const {
   // A map's parameterization and layout are compiled in where every map in use agrees (one map, most often),
@@ -44,9 +49,16 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glClear(GL_COLOR_BUFFER_BIT);
   ScreenTiles& tiles = gl_->shade_tiles;
   tiles.reset(cam.width, cam.height);
-  tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
+  // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
+  // balls about its vertices.
+  if (topology().face_count() <= kExactTilesFaces)
+    tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
+  else
+    tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
   const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  gl_->add_drawn(rectangles);
   if (rectangles.empty()) return;
+  gl_->timer.end("shade: clear, find tiles");
   const GlProgram& shade = gl_->shade.get(shade_defines(frame));
   shade.use();
   // Each sampler on a unit of its own (samplers of different types may not share one).

@@ -195,7 +195,9 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glBindTexture(GL_TEXTURE_2D, gl_.normals_texture);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_layer"), 1);
-  gl_.tile_quads.draw(tiles.rectangles(), w, h);
+  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  gl_.add_drawn(rectangles);
+  gl_.tile_quads.draw(rectangles, w, h);
 }
 
 GLuint StrokePass::stroke_texture(const std::string& spec) {

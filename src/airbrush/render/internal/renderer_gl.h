@@ -50,6 +50,15 @@ struct RendererGl {
   /// The full-screen passes' rectangles (the shade pass's and the strokes' layers'), drawn by tile_quads.
   ScreenTiles shade_tiles;
   mutable TileQuads tile_quads;
+  /// The bounding rectangle (window pixels x0, y0, x1, y1) of what this frame drew over its background, so
+  /// far: the blur need not go beyond it.
+  mutable glm::ivec4 drawn{0};
+  void add_drawn(const std::vector<glm::ivec4>& rectangles) const {
+    for (const glm::ivec4& r : rectangles)
+      drawn = drawn.z <= drawn.x ? r
+                                 : glm::ivec4(glm::min(glm::ivec2(drawn), glm::ivec2(r)),
+                                              glm::max(glm::ivec2(drawn.z, drawn.w), glm::ivec2(r.z, r.w)));
+  }
 
   /// One triangle covering the viewport, for the full-screen passes (their vertex shader is present_vs).
   void draw_full_screen() const {

@@ -13,6 +13,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "airbrush/lines/camera.h"
+
 namespace airbrush {
 
 class ScreenTiles {
@@ -33,9 +35,19 @@ class ScreenTiles {
   void mark_all();
   /// Marks the tiles that the triangles of `triangles` (indices into `positions`) may cover, drawn with
   /// `mesh_to_clip` into this frame (GL window pixels, y up): each triangle's screen rectangle, in
-  /// parallel. A triangle with a vertex behind the eye marks every tile.
+  /// parallel. A vertex behind the eye marks every tile. Exact, for a light mesh.
   void mark_triangles(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                       const glm::mat4& mesh_to_clip);
+  /// Marks the tiles that a mesh may cover as `cam` draws it (GL window pixels, y up), in parallel: around
+  /// each vertex i, the screen disk of the ball of radius reach[i] about it (its longest edge: every triangle
+  /// lies in the balls of its vertices), each vertex a few tiles at most on a dense mesh. A ball that holds
+  /// the eye marks every tile. Cheaper than mark_triangles on a dense mesh (a vertex pass, in order), and
+  /// as tight where edges are a few pixels long.
+  void mark_vertex_balls(const std::vector<glm::vec3>& positions, const std::vector<float>& reach,
+                         const Camera& cam);
+  /// reach[i] for mark_vertex_balls: the longest edge of `triangles` at each vertex of `positions`.
+  static std::vector<float> longest_edges(const std::vector<glm::vec3>& positions,
+                                          const std::vector<glm::uvec3>& triangles);
   /// The fraction of the tiles marked.
   double marked_fraction() const;
   /// The marked tiles as rectangles in window pixels, x0, y0, x1, y1 each, clamped to the frame: each row's
@@ -47,7 +59,7 @@ class ScreenTiles {
 
   int width_ = 0, height_ = 0, columns_ = 0, rows_ = 0;
   std::vector<std::uint8_t> marked_;  // row-major, rows_ x columns_
-  std::vector<glm::vec3> projected_;  // mark_triangles' scratch: each position's window x, y and clip w
+  std::vector<glm::vec2> projected_;  // mark_triangles' scratch: each position's window x and y
 };
 
 }  // namespace airbrush
