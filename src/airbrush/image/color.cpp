@@ -24,7 +24,7 @@ glm::vec3 linear_to_srgb(glm::vec3 c) {
   return {linear_to_srgb(c.x), linear_to_srgb(c.y), linear_to_srgb(c.z)};
 }
 
-std::uint8_t linear_to_srgb8(float c) {
+const std::uint8_t* linear_to_srgb8_table() {
   // A 65537-entry table over linear light: finer than the steepest part of the curve (12.92 per unit near 0).
   static const std::vector<std::uint8_t> table = [] {
     std::vector<std::uint8_t> t(65537);
@@ -33,9 +33,11 @@ std::uint8_t linear_to_srgb8(float c) {
           static_cast<std::uint8_t>(std::lround(linear_to_srgb(static_cast<float>(i) / 65536.0f) * 255.0f));
     return t;
   }();
-  if (!(c > 0.0f)) return 0;
-  if (c >= 1.0f) return 255;
-  return table[static_cast<std::size_t>(c * 65536.0f + 0.5f)];
+  return table.data();
+}
+
+std::uint8_t linear_to_srgb8(float c) {
+  return linear_to_srgb8(c, linear_to_srgb8_table());
 }
 
 glm::vec3 parse_hex_color(const std::string& text, const std::string& where) {

@@ -19,6 +19,13 @@ glm::vec3 linear_to_srgb(glm::vec3 c);
 /// Linear [0,1] (clamped) to an 8-bit sRGB code, through a table: the same result as rounding linear_to_srgb,
 /// but fast enough for every pixel of a render.
 std::uint8_t linear_to_srgb8(float c);
+/// The table linear_to_srgb8 reads (65537 codes over [0, 1]), and the lookup itself, inline, for loops over
+/// every pixel that fetch the table once.
+const std::uint8_t* linear_to_srgb8_table();
+inline std::uint8_t linear_to_srgb8(float c, const std::uint8_t* table) {
+  c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;  // NaN: 0; without branches, so a loop vectorizes
+  return table[static_cast<int>(c * 65536.0f + 0.5f)];
+}
 
 /// "#rrggbb" or "rrggbb" (sRGB) to linear RGB; throws Error naming `where` otherwise.
 glm::vec3 parse_hex_color(const std::string& text, const std::string& where);

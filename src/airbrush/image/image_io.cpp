@@ -69,10 +69,12 @@ Image read_exr(const std::string& path, long long max_pixels) {
 }
 
 // PNG encoding through libpng rather than stb_image_write: stb filters every row five ways and uses its own
-// deflate, which takes 0.2 s for a 1024x1280 portrait; libpng with the Sub filter and zlib level 3 takes a
+// deflate, which takes 0.2 s for a 1024x1280 portrait; libpng with one filter and zlib level 3 takes a
 // fraction of that, for a file of about the same size. zlib's run-length strategy (matches at distance one
-// only) on top: deflate of a 1024x1280 head 27 -> 16 ms for a file about 9% larger, which is what lets a
-// turntable's encoding hide behind the next frame's rendering on two cores.
+// only) on top: deflate of a 1024x1280 head 27 -> 16 ms for a file about 9% larger. The Up filter rather
+// than Sub: 12.3 against 13.0 ms and 206 against 232 KB on that head (December 2026; measured beside: zlib
+// level 1, 13.5 ms and 254 KB; Huffman codes alone, 28 ms and 759 KB; libdeflate 1.14 at levels 1-6, 38-46
+// ms and 164-205 KB, slower on these mostly empty frames).
 std::string encode_png(const std::vector<png_byte>& rgba, int width, int height, const std::string& path) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -96,7 +98,7 @@ std::string encode_png(const std::vector<png_byte>& rgba, int width, int height,
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_set_filter(png, 0, PNG_FILTER_SUB);
+  png_set_filter(png, 0, PNG_FILTER_UP);
   png_set_compression_level(png, 3);
   png_set_compression_strategy(png, Z_RLE);
   png_set_rows(png, info, rows.data());
