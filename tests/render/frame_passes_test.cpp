@@ -200,7 +200,6 @@ TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
   }
   const std::vector<std::string> expected{"clear",
                                           "surface",
-                                          "resolve depth",
                                           "shade: clear, find tiles",
                                           "shade",
                                           "strokes: read depth",
@@ -213,6 +212,14 @@ TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
   double sum = 0.0;
   for (const auto& [name, ms] : timed.passes) sum += ms[2];
   EXPECT_LE(sum, timed.frame_ms[2] * 1.05 + 0.5) << "the passes are parts of the frame";
+  // The edge methods resolve the depth for their hidden lines; the strokes read the shade pass's.
+  request.method = LineMethod::cpu;
+  std::set<std::string> cpu_names;
+  for (const auto& [name, ms] : portrait.time_frames(mesh, default_look(), request, 1, out).passes)
+    cpu_names.insert(name);
+  EXPECT_TRUE(cpu_names.count("resolve depth") && cpu_names.count("lines") &&
+              !cpu_names.count("strokes: read depth"));
+  request.method = LineMethod::strokes;
   request.bare = true;
   const FrameTiming bare = portrait.time_frames(mesh, default_look(), request, 1, out);
   std::set<std::string> bare_names;

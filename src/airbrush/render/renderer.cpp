@@ -211,7 +211,8 @@ void Renderer::ensure_framebuffers(int width, int height) {
     gl_->msaa_fbo = GlFramebuffer::make();
     gl_->resolve_fbo = GlFramebuffer::make();
     gl_->msaa_color = GlTexture::make();
-    gl_->msaa_depth = GlRenderbuffer::make();
+    gl_->msaa_depth = GlTexture::make();
+    gl_->eye_depth = GlTexture::make();
     gl_->resolve_color = GlTexture::make();
     gl_->depth_fbo = GlFramebuffer::make();
     gl_->depth_texture = GlTexture::make();
@@ -220,12 +221,13 @@ void Renderer::ensure_framebuffers(int width, int height) {
   }
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_color);
   glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA16F, width, height, GL_TRUE);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_depth);
+  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_DEPTH24_STENCIL8, width, height, GL_TRUE);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_color, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE,
+                         gl_->msaa_depth, 0);
   // The part buffer, if any, is made again at the new size when a frame next needs it.
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D_MULTISAMPLE, 0, 0);
@@ -234,6 +236,12 @@ void Renderer::ensure_framebuffers(int width, int height) {
   check_framebuffer("multisampled");
   attach_new_texture(gl_->resolve_fbo, GL_COLOR_ATTACHMENT0, gl_->resolve_color, GL_RGBA16F, width, height,
                      GL_LINEAR, "resolve");
+  glBindTexture(GL_TEXTURE_2D, gl_->eye_depth);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, gl_->eye_depth, 0);
+  check_framebuffer("resolve with eye depth");
   attach_new_texture(gl_->depth_fbo, GL_DEPTH_STENCIL_ATTACHMENT, gl_->depth_texture, GL_DEPTH24_STENCIL8,
                      width, height, GL_NEAREST, "depth");
   attach_new_texture(gl_->normals_fbo, GL_COLOR_ATTACHMENT0, gl_->normals_texture, GL_RGBA16F, width, height,
@@ -349,11 +357,14 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     gl_->timer.end("resolve color");
     return;
   }
-  // Resolve the depth (for hidden lines). The normals are not resolved: the shade pass averages each
-  // pixel's samples itself, which on llvmpipe saves a full-screen copy (17 ms at 1920x1080).
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  gl_->timer.end("resolve depth");
+  // Resolve the depth for the edge methods' hidden lines (the strokes' comes from the shade pass, the
+  // depth cue reads the samples). The normals are not resolved: the shade pass averages each pixel's
+  // samples itself, which on llvmpipe saves a full-screen copy (17 ms at 1920x1080).
+  if (frame.lines && frame.method != LineMethod::strokes) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    gl_->timer.end("resolve depth");
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
   glDisable(GL_DEPTH_TEST);  // from here on the lines test visibility in their shaders
   shade_surface(frame, background);

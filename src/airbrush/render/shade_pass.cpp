@@ -2,6 +2,7 @@
 // (shade_fs.glsl), compiled for the features the frame uses.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -38,7 +39,8 @@ std::string Renderer::shade_defines(const FrameSettings& frame) const {
          define("DEPTH_CUE", style().depth_cue.enabled()) +
          define("ORTHOGRAPHIC", frame.camera.orthographic) +
          define("PARAMETERIZATION", agreed(layer_parameterizations_, false)) +
-         define("LAYERS", agreed(map_layout_, true));
+         define("LAYERS", agreed(map_layout_, true)) +
+         define("EYE_DEPTH", frame.lines && frame.method == LineMethod::strokes);
 }
 
 void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
@@ -47,6 +49,14 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   // tiles alone (a figure covers a fifth of a portrait's frame; its bounding box's rectangle, three fifths).
   glClearColor(background.x, background.y, background.z, background.w);
   glClear(GL_COLOR_BUFFER_BIT);
+  // Where the strokes read the depth, each pixel's eye distance beside its color (none: +infinity).
+  const bool eye_depth = frame.lines && frame.method == LineMethod::strokes;
+  if (eye_depth) {
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, both);
+    const GLfloat none[4] = {std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 1, none);
+  }
   ScreenTiles& tiles = gl_->shade_tiles;
   tiles.reset(cam.width, cam.height);
   // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
@@ -57,7 +67,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
     tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
   const std::vector<glm::ivec4> rectangles = tiles.rectangles();
   gl_->add_drawn(rectangles);
-  if (rectangles.empty()) return;
+  if (rectangles.empty()) return glDrawBuffer(GL_COLOR_ATTACHMENT0);
   gl_->timer.end("shade: clear, find tiles");
   const GlProgram& shade = gl_->shade.get(shade_defines(frame));
   shade.use();
@@ -80,6 +90,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glUniform2f(shade.uniform("u_viewport"), float(cam.width), float(cam.height));
   glUniform4f(shade.uniform("u_background"), background.x, background.y, background.z, background.w);
   gl_->tile_quads.draw(rectangles, cam.width, cam.height);
+  glDrawBuffer(GL_COLOR_ATTACHMENT0);
 }
 
 void Renderer::set_shade_uniforms(const FrameSettings& frame, const GlProgram& shade) {
@@ -95,8 +106,9 @@ void Renderer::set_shade_uniforms(const FrameSettings& frame, const GlProgram& s
   glUniform1i(shade.uniform("u_surface_colors"), 4);
   const DepthCue& cue = style().depth_cue;
   glActiveTexture(GL_TEXTURE6);
-  glBindTexture(GL_TEXTURE_2D, gl_->depth_texture);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa_depth);
   glUniform1i(shade.uniform("u_depth"), 6);
+  glUniform2f(shade.uniform("u_near_far"), frame.camera.near_plane, frame.camera.far_plane);
   glActiveTexture(GL_TEXTURE0);
   if (!cue.enabled()) return;
   if (!maps_have_mips_) {  // the cue's softening reads blurrier levels of the maps

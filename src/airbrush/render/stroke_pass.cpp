@@ -41,24 +41,17 @@ StrokePass::StrokePass(const RendererGl& gl)
 void StrokePass::read_depth(const Camera& cam, bool part_ids) {
   const int w = cam.width, h = cam.height;
   depth_readback_.resize(std::size_t(w) * h);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_.depth_fbo);
+  // The eye distances the shade pass drew beside the picture (DepthRaster::kEmpty where no surface).
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_.resolve_fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_readback_.data());
+  glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, depth_readback_.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   depth_.width = w, depth_.height = h;
   depth_.depth.resize(std::size_t(w) * h);
-  const float n = cam.near_plane, f = cam.far_plane;
-  // GL's rows run bottom-up; the raster's top-down. Window depth 1 is the cleared background.
-  for (int y = 0; y < h; ++y) {
-    const float* src = &depth_readback_[std::size_t(h - 1 - y) * w];
-    float* dst = &depth_.depth[std::size_t(y) * w];
-    for (int x = 0; x < w; ++x) {
-      const float d = src[x];
-      const float z = 2.0f * d - 1.0f;
-      dst[x] = d >= 1.0f          ? DepthRaster::kEmpty
-               : cam.orthographic ? 0.5f * (z * (f - n) + (f + n))
-                                  : 2.0f * n * f / (f + n - z * (f - n));
-    }
-  }
+  // GL's rows run bottom-up; the raster's top-down.
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&depth_readback_[std::size_t(h - 1 - y) * w], w, &depth_.depth[std::size_t(y) * w]);
   // A figure of several parts: each pixel's part too, so that one part hides another's strokes.
   depth_.part.clear();
   if (!part_ids) return;

@@ -36,9 +36,12 @@ struct RendererGl {
   GlTexture layer_of_part_texture;
   GlFramebuffer msaa_fbo, resolve_fbo;
   GlTexture msaa_color;  ///< multisampled: the shade pass reads its samples itself (no resolve pass)
-  GlRenderbuffer msaa_depth;
+  GlTexture msaa_depth;  ///< multisampled depth and stencil: the shade pass reads its first samples
   GlTexture resolve_color;
-  GlFramebuffer depth_fbo;  ///< the surface's depth, resolved, for hidden-line removal
+  /// Beside resolve_color: each pixel's eye-space distance (R32F, +infinity where no surface), drawn by the
+  /// shade pass where the strokes read it (their visibility), which costs less than resolving the depth.
+  GlTexture eye_depth;
+  GlFramebuffer depth_fbo;  ///< the surface's depth, resolved, for the edge methods' hidden-line removal
   GlTexture depth_texture;
   /// The surface's normals, averaged over each pixel's samples; once the surface is shaded, a scratch layer
   /// for the line methods (the stencil method's resolved lines, a stroke kind's coverage).

@@ -17,6 +17,8 @@
 // shade_variant.h): llvmpipe runs both sides of every branch under a mask, so code a uniform turns off
 // still costs every pixel. SAMPLES: the sample count. PER_PART, PER_PIXEL, DEPTH_CUE, ORTHOGRAPHIC: 0 or 1.
 // PARAMETERIZATION, LAYERS: every map's, where they agree, else -1 (read per map from the uniforms).
+// EYE_DEPTH: 1 where the strokes read the surface's depth: a second output, each pixel's eye-space distance
+// (of its first sample, +infinity where that sees no surface), read back in place of a resolve of the depth.
 uniform sampler2DMS u_normals;
 uniform sampler2DArray u_maps;
 const int kMaxMaps = 32;
@@ -27,7 +29,8 @@ uniform bool u_map_per_pixel[kMaxMaps];     // per map: colored by the surface's
 uniform vec3 u_map_mean_lab[kMaxMaps];      // per map: its mean color in OKLab (one layer, per pixel)
 uniform vec3 u_map_mean[kMaxMaps];          // per map: its mean color, linear (the depth cue's fade)
 uniform sampler2DMS u_surface_colors;       // the surface's colors, multisampled (a map per pixel)
-uniform sampler2D u_depth;  // the surface's depth, resolved (u_depth_cue)
+uniform sampler2DMS u_depth;  // the surface's depth, multisampled (its first sample: the depth cue, EYE_DEPTH)
+uniform vec2 u_near_far;      // the camera's clip planes (EYE_DEPTH)
 uniform vec4 u_cue;         // strength, near, far, focus (a negative focus: by depth)
 uniform vec2 u_cue_range;   // the eye distances of the figure's front and its depth
 uniform float u_cue_max_lod;
@@ -36,7 +39,10 @@ uniform usamplerBuffer u_layer_of_part;  // the map layer of each part (u_per_pa
 uniform mat4 u_inverse_projection;
 uniform vec2 u_viewport;
 uniform vec4 u_background;  // premultiplied
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
+#if EYE_DEPTH
+layout(location = 1) out float frag_eye_depth;
+#endif
 
 const float kHalfPi = 1.57079632679;
 
@@ -106,7 +112,21 @@ float depth_cue() {
   return u_cue.x * smoothstep(u_cue.y, max(u_cue.z, u_cue.y + 1e-4), t);
 }
 
+// The eye-space distance of window depth d (1: no surface, +infinity), as the strokes' depth raster holds it.
+float eye_distance(float d) {
+  if (d >= 1.0) return uintBitsToFloat(0x7f800000u);
+  float z = 2.0 * d - 1.0, n = u_near_far.x, f = u_near_far.y;
+#if ORTHOGRAPHIC
+  return 0.5 * (z * (f - n) + (f + n));
+#else
+  return 2.0 * n * f / (f + n - z * (f - n));
+#endif
+}
+
 void main() {
+#if EYE_DEPTH
+  frag_eye_depth = eye_distance(texelFetch(u_depth, ivec2(gl_FragCoord.xy), 0).r);
+#endif
   vec4 g = vec4(0.0);
   for (int s = 0; s < SAMPLES; ++s) g += texelFetch(u_normals, ivec2(gl_FragCoord.xy), s);
   g *= 1.0 / float(SAMPLES);
