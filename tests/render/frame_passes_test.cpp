@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "airbrush/geometry/closed_surface.h"
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/render/internal/screen_tiles.h"
 #include "airbrush/render/portrait.h"
@@ -179,6 +180,68 @@ TEST(FramePasses, AFrameIsTheSameWhateverWasDrawnBeforeIt) {
   for (std::size_t i = 0; i < alone.pixels.size(); ++i)
     ASSERT_EQ(second.pixels[i], alone.pixels[i])
         << "pixel " << i << ": a layer or tile kept from the frame before";
+}
+
+TEST(FramePasses, AClosedSurfaceWithItsBackFacesCulledLooksAsWhenTheyAreDrawn) {
+  test::gl();
+  // The same sphere closed (culled) and opened by one face at its back, out of sight (drawn whole).
+  const Mesh closed = make_sphere(48);
+  Mesh open = closed;
+  std::size_t back = 0;  // the face farthest from a camera looking down -z
+  float best = 1e30f;
+  for (std::size_t f = 0; f < open.triangles.size(); ++f) {
+    const glm::vec3 c = open.positions[open.triangles[f].x] + open.positions[open.triangles[f].y] +
+                        open.positions[open.triangles[f].z];
+    if (c.z < best) best = c.z, back = f;
+  }
+  open.triangles.erase(open.triangles.begin() + std::ptrdiff_t(back));
+  const auto closed_mesh = make_mesh_data(build_topology(closed)),
+             open_mesh = make_mesh_data(build_topology(open));
+  ASSERT_TRUE(is_closed_and_outward(closed_mesh->topology()));
+  ASSERT_FALSE(is_closed_and_outward(open_mesh->topology()));
+  PortraitRequest request;
+  request.width = 160, request.height = 120;
+  request.lines = false;  // the strokes come from the mesh on the CPU, and the hole adds a boundary to them
+  for (const bool bare : {false, true}) {
+    request.bare = bare;
+    PortraitRenderer a, b;
+    Look transparent = default_look();
+    transparent.background = std::nullopt;  // alpha: the coverage
+    const Image culled = a.render(closed_mesh, transparent, request),
+                drawn = b.render(open_mesh, transparent, request);
+    // The coverage is the same everywhere; the colors away from the outline. Near it, grazing front and back
+    // faces lie close in depth and, pushed back by the polygon offset, a back face can win a sample when
+    // drawn (its normal flipped): there the culled picture is the right one.
+    const auto near_outline = [&](int x, int y) {
+      for (int dy = -10; dy <= 10; ++dy)  // the outline's pixels and the blur's reach from them
+        for (int dx = -10; dx <= 10; ++dx) {
+          const int u = std::clamp(x + dx, 0, 159), v = std::clamp(y + dy, 0, 119);
+          if (drawn.at(u, v).w < 0.999f) return true;
+        }
+      return false;
+    };
+    float worst_alpha = 0.0f, worst_inside = 0.0f;
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) {
+        worst_alpha = std::max(worst_alpha, std::abs(culled.at(x, y).w - drawn.at(x, y).w));
+        if (!near_outline(x, y))
+          worst_inside = std::max(worst_inside, glm::length(culled.at(x, y) - drawn.at(x, y)));
+      }
+    EXPECT_LT(worst_alpha, 1.0f / 255.0f) << (bare ? "bare" : "full look");
+    EXPECT_LT(worst_inside, 1.0f / 255.0f) << (bare ? "bare" : "full look");
+  }
+  // From inside the sphere nothing is culled: its inside is what the camera sees.
+  PortraitRequest inside;
+  inside.width = 64, inside.height = 48;
+  inside.camera.eye = glm::vec3(0.0f, 0.0f, 0.2f);
+  inside.camera.target = glm::vec3(0.0f, 0.0f, -1.0f);
+  inside.lines = false;
+  Look look = default_look();
+  look.background = glm::vec3(0.0f);
+  PortraitRenderer c;
+  const Image seen = c.render(closed_mesh, look, inside);
+  EXPECT_GT(seen.at(32, 24).w, 0.99f) << "the far inside wall is drawn";
+  EXPECT_GT(glm::length(glm::vec3(seen.at(32, 24))), 0.02f);
 }
 
 TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {

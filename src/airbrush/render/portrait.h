@@ -71,7 +71,7 @@ struct FrameTiming {
   FrameStats stats;              ///< the last frame's
   /// Where the request profiles: each pass's name and its time in every timed frame, in the order run.
   std::vector<std::pair<std::string, std::vector<double>>> passes;
-  PenTravel pen;                 ///< a vector drawing's: the last frame's pen travel
+  PenTravel pen;  ///< a vector drawing's: the last frame's pen travel
 };
 
 /// `look` as `request` draws it: with request.matcap, that image (orthographic, its disk found) as the

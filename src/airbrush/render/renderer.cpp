@@ -11,6 +11,7 @@
 #include "airbrush/core/error.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/core/parallel.h"
+#include "airbrush/geometry/closed_surface.h"
 #include "airbrush/image/blur.h"
 #include "airbrush/image/color.h"
 #include "airbrush/look/look.h"
@@ -70,6 +71,7 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
                GL_STATIC_DRAW);
   glBindVertexArray(0);
   vertex_reach_ = ScreenTiles::longest_edges(t.positions, t.triangles);
+  closed_ = is_closed_and_outward(t);
 
   gl.maps = GlTexture::make();
   gl.layer_of_part = GlBuffer::make();
@@ -426,6 +428,16 @@ void Renderer::draw_surface(const FrameSettings& frame, bool ids) {
     glPolygonOffset(1.0f, 2.0f);
   }
   if (!frame.surface) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  // A closed, outward surface seen from outside (all of it beyond the near plane): its back faces are all
+  // hidden behind its front faces, and culling them spares llvmpipe their setup (the dragon's surface pass
+  // 310 -> 200 ms). Any other surface draws its back faces, an open mesh's inside.
+  const float view_scale = glm::length(glm::vec3(cam.view[0]));
+  const float centre_depth = -(cam.view * glm::vec4(bounds().center, 1.0f)).z;
+  if (closed_ && centre_depth - bounds().radius * view_scale > cam.near_plane) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+  }
   // The surface's own color where its vertex array has none: white, no texture.
   glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
   glVertexAttrib3f(4, 0.0f, 0.0f, -1.0f);
@@ -437,6 +449,7 @@ void Renderer::draw_surface(const FrameSettings& frame, bool ids) {
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_CULL_FACE);
 }
 
 Image Renderer::render(const FrameSettings& frame) {

@@ -177,6 +177,7 @@ class Renderer {
   bool per_part_maps_ = false;        ///< more than one map in use
   int map_count_ = 1;                 ///< the distinct maps in use
   std::vector<float> vertex_reach_;   ///< per vertex, its longest edge (the shade pass's tiles)
+  bool closed_ = false;               ///< is_closed_and_outward: back faces culled when seen from outside
   /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
   /// pixel, its mean color (OKLab, linear).
   std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),
