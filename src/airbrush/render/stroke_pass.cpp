@@ -14,6 +14,7 @@
 #include "airbrush/shaders/stroke_fs_glsl.h"
 #include "airbrush/shaders/stroke_vs_glsl.h"
 #include "airbrush/shaders/tiles_vs_glsl.h"
+#include "airbrush/shaders/zero_fs_glsl.h"
 
 namespace airbrush {
 
@@ -21,6 +22,7 @@ StrokePass::StrokePass(const RendererGl& gl)
     : LinePass(gl),
       program_("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl),
       composite_("stroke_composite", k_tiles_vs_glsl, k_stroke_composite_fs_glsl),
+      zero_("zero", k_tiles_vs_glsl, k_zero_fs_glsl),
       vao_(GlVertexArray::make()),
       vertices_(GlBuffer::make()) {
   glBindVertexArray(vao_);
@@ -86,9 +88,7 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   glBindBuffer(GL_ARRAY_BUFFER, vertices_);
   glBufferData(GL_ARRAY_BUFFER, strip_vertices_.size() * sizeof(StripVertex), strip_vertices_.data(),
                GL_STREAM_DRAW);
-  glEnable(GL_SCISSOR_TEST);
   for (const Layer& layer : layers_) draw_layer(f, layer);
-  glDisable(GL_SCISSOR_TEST);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.timer.end("strokes: draw, lay over");
@@ -132,40 +132,9 @@ void StrokePass::build_strips(const LineFrame& f, const BoundingSphere& bounds) 
 void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   const std::size_t begin = layer.begin, end = layer.end;
   const int w = f.frame.camera.width, h = f.frame.camera.height;
-  // Only the layer's strips' screen rectangle is cleared, drawn and laid over the frame (full-screen passes
-  // cost the most on a software rasterizer).
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  for (std::size_t v = std::size_t(firsts_[begin]); v < std::size_t(firsts_[end - 1] + counts_[end - 1]); ++v)
-    lo = glm::min(lo, strip_vertices_[v].position), hi = glm::max(hi, strip_vertices_[v].position);
-  const int x0 = std::clamp(int(std::floor(lo.x)) - 1, 0, w), x1 = std::clamp(int(std::ceil(hi.x)) + 1, 0, w);
-  const int y0 = std::clamp(h - int(std::ceil(hi.y)) - 1, 0, h),
-            y1 = std::clamp(h - int(std::floor(lo.y)) + 1, 0, h);
-  if (x1 <= x0 || y1 <= y0) return;
-  glScissor(x0, y0, x1 - x0, y1 - y0);
-  // The layer (the normals' texture, done with once the surface is shaded), coverage by MAX.
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_.normals_fbo);
-  glViewport(0, 0, w, h);
-  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glBlendEquation(GL_MAX);
-  glBlendFunc(GL_ONE, GL_ONE);
-  program_.use();
-  glUniform2f(program_.uniform("u_viewport"), float(w), float(h));
-  const StrokeLook& look = f.styles[layer.style].strokes;
-  const bool textured = !look.texture.empty();
-  glUniform1f(program_.uniform("u_texture_period"), textured ? look.texture_period_pixels : 0.0f);
-  if (textured) {
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, stroke_texture(look.texture));
-    glActiveTexture(GL_TEXTURE0);
-    glUniform1i(program_.uniform("u_texture"), 2);
-  }
-  glBindVertexArray(vao_);
-  glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
-                    static_cast<GLsizei>(end - begin));
-  glBindVertexArray(0);
-  // Over the frame, premultiplied, on the tiles that the layer's triangles touch (a stroke's layer covers
-  // a tenth of its rectangle, or less).
+  // The layer's tiles, those its strips' triangles touch (a tenth of its rectangle or less): only they are
+  // cleared, drawn and laid over the frame (full-screen work costs by the pixel on a software rasterizer:
+  // a silhouette layer's rectangle, cleared, cost the head 7 ms at 1920x1080).
   ScreenTiles& tiles = tiles_;
   tiles.reset(w, h);
   for (std::size_t s = begin; s < end; ++s)
@@ -176,7 +145,36 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
       const glm::vec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
       tiles.mark({lo.x, float(h) - hi.y}, {hi.x, float(h) - lo.y});  // y down to GL's y up
     }
-  // (still within the scissor: outside the layer's rectangle its texture was not cleared)
+  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  if (rectangles.empty()) return;
+  gl_.add_drawn(rectangles);
+  // The layer (the normals' texture, done with once the surface is shaded): its tiles zeroed, then the
+  // strips' coverage by MAX.
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_.normals_fbo);
+  glViewport(0, 0, w, h);
+  glDisable(GL_BLEND);
+  zero_.use();
+  gl_.tile_quads.draw(rectangles, w, h);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_MAX);
+  glBlendFunc(GL_ONE, GL_ONE);
+  const StrokeLook& look = f.styles[layer.style].strokes;
+  const bool textured = !look.texture.empty();
+  const GlProgram& program = program_.get(textured ? "#define TEXTURED 1\n" : "#define TEXTURED 0\n");
+  program.use();
+  glUniform2f(program.uniform("u_viewport"), float(w), float(h));
+  if (textured) {
+    glUniform1f(program.uniform("u_texture_period"), look.texture_period_pixels);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, stroke_texture(look.texture));
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(program.uniform("u_texture"), 2);
+  }
+  glBindVertexArray(vao_);
+  glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
+                    static_cast<GLsizei>(end - begin));
+  glBindVertexArray(0);
+  // Over the frame, premultiplied, on the same tiles.
   glBindFramebuffer(GL_FRAMEBUFFER, gl_.resolve_fbo);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -188,8 +186,6 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glBindTexture(GL_TEXTURE_2D, gl_.normals_texture);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_layer"), 1);
-  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
-  gl_.add_drawn(rectangles);
   gl_.tile_quads.draw(rectangles, w, h);
 }
 

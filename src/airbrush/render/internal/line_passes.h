@@ -85,7 +85,8 @@ class StrokePass : public LinePass {
   /// added); else none (u is then each stroke's arc length).
   void number_strokes(const MeshData& mesh, const LineFrame& f, bool tracked);
 
-  GlProgram program_, composite_;
+  GlProgramVariants program_;  ///< stroke_fs, with the texture where the layer's look has one
+  GlProgram composite_, zero_;
   GlVertexArray vao_;
   GlBuffer vertices_;
   DepthRaster depth_;

@@ -6,9 +6,12 @@ in float v_warm;
 in float v_one_sided;
 in vec2 v_dash;
 // The look's stroke texture (x along the stroke, repeating every u_texture_period pixels of its parameter;
-// y across it), on visible strokes (v_dash.y 0); u_texture_period 0: none.
+// y across it), on visible strokes (v_dash.y 0); compiled in only for a textured layer (TEXTURED 1, defined
+// by the stroke pass: llvmpipe would fetch it for every fragment of every layer otherwise).
+#if TEXTURED
 uniform float u_texture_period;
 uniform sampler2D u_texture;
+#endif
 out vec4 frag_color;
 void main() {
   float half_width = v_profile.y;
@@ -27,10 +30,12 @@ void main() {
     float along = mod(v_dash.x, v_dash.y);
     a *= clamp(min(along, 0.6 * v_dash.y - along) + 0.5, 0.0, 1.0);
   }
-  if (u_texture_period > 0.0 && v_dash.y == 0.0) {
+#if TEXTURED
+  if (v_dash.y == 0.0) {
     float across = clamp(0.5 + 0.5 * v_profile.x / max(half_width, 0.5), 0.0, 1.0);
     a *= texture(u_texture, vec2(v_dash.x / u_texture_period, across)).r;
   }
+#endif
   if (a <= 0.0) discard;
   frag_color = vec4(a, a * v_warm, a * (1.0 - v_warm), a);
 }
