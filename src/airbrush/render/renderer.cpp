@@ -356,6 +356,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   if (frame.bare) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_->drawn = {0, 0, w, h};  // the floor reads all of it back
     gl_->timer.end("resolve color");
     return;
   }
@@ -461,30 +462,45 @@ Image Renderer::render(const FrameSettings& frame) {
 void Renderer::render_into(const FrameSettings& frame, Image& out) {
   draw_frame(frame);
   const int w = frame.camera.width, h = frame.camera.height;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
+  // Only what was drawn (grown by the blur's reach) is read back; the rest of the frame is its background.
+  const bool blur = frame.blur && !frame.bare && style().blur_pixels > 0.0f;
+  const int reach = blur ? gaussian_radius(style().blur_pixels) : 0;
+  glm::ivec4 region =
+      gl_->drawn.z > gl_->drawn.x ? gl_->drawn + glm::ivec4(-reach, -reach, reach, reach) : glm::ivec4(0);
+  region = glm::clamp(region, glm::ivec4(0), glm::ivec4(w, h, w, h));
+  const glm::vec3 bg = style().background.value_or(glm::vec3(0.0f));
+  const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);  // premultiplied, as GL holds it
   Image& raw = readback_;  // kept between frames: fresh pages cost more than the copy on some machines
   raw.width = w, raw.height = h;
   raw.pixels.resize(std::size_t(w) * h);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.pixels.data());
-  gl_->timer.end("read back");
-  // GL's color is premultiplied, as the blur wants it; its rows run bottom-up.
-  if (frame.blur && !frame.bare && style().blur_pixels > 0.0f && gl_->drawn.z > gl_->drawn.x) {
-    // Only around what was drawn: beyond it the frame is its background, which the blur leaves as it is.
-    const int reach = gaussian_radius(style().blur_pixels);
-    gaussian_blur_premultiplied(raw, style().blur_pixels,
-                                gl_->drawn + glm::ivec4(-reach, -reach, reach, reach));
+  if (region.z > region.x && region.w > region.y) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ROW_LENGTH, w);
+    glReadPixels(region.x, region.y, region.z - region.x, region.w - region.y, GL_RGBA, GL_FLOAT,
+                 raw.pixels.data() + std::size_t(region.y) * w + region.x);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   }
+  gl_->timer.end("read back");
+  // GL's color is premultiplied, as the blur wants it; its rows run bottom-up. Only around what was drawn:
+  // beyond it the frame is its background, which the blur leaves as it is.
+  if (blur) gaussian_blur_premultiplied(raw, style().blur_pixels, region);
   gl_->timer.end("blur");
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);
+  const auto straight = [](const glm::vec4& p) {
+    return p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
+  };
+  const glm::vec4 outside = straight(background);
   parallel_for(0, h, [&](int y) {
-    const glm::vec4* src = &raw.pixels[std::size_t(h - 1 - y) * w];
+    const int row = h - 1 - y;  // GL's
+    const glm::vec4* src = &raw.pixels[std::size_t(row) * w];
     glm::vec4* dst = &out.pixels[std::size_t(y) * w];
-    for (int x = 0; x < w; ++x) {
-      const glm::vec4 p = src[x];
-      dst[x] = p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
-    }
+    const bool read = row >= region.y && row < region.w;
+    const int x0 = read ? region.x : w, x1 = read ? region.z : w;
+    std::fill(dst, dst + x0, outside);
+    for (int x = x0; x < x1; ++x) dst[x] = straight(src[x]);
+    std::fill(dst + std::max(x1, x0), dst + w, outside);
   });
   gl_->timer.end("un-premultiply, flip");
 }
