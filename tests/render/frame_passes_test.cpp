@@ -58,8 +58,9 @@ TEST(ScreenTiles, EveryPixelATriangleTouchesIsInAMarkedRectangle) {
           tiles.mark_vertex_balls(s.positions, ScreenTiles::longest_edges(s.positions, s.triangles), cam);
         const std::vector<glm::ivec4> rectangles = tiles.rectangles();
         EXPECT_GT(tiles.marked_fraction(), 0.02) << fov;
-        if (fov < 90.0f)
+        if (fov < 90.0f) {
           EXPECT_LT(tiles.marked_fraction(), 0.6) << "scattered triangles leave most tiles unmarked";
+        }
         // Points across each triangle: the pixel holding each is marked.
         std::mt19937 rng(11);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);

@@ -67,4 +67,9 @@ inline double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uin
   return uni ? static_cast<double>(inter) / static_cast<double>(uni) : 0.0;
 }
 
+/// Rec. 709 luminance of a linear color.
+inline float luminance(const glm::vec4& c) {
+  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
 }  // namespace airbrush::test

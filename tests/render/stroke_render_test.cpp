@@ -15,6 +15,8 @@
 namespace airbrush {
 namespace {
 
+using test::luminance;
+
 using test::bounding_sphere;
 using test::mesh_of;
 
@@ -32,10 +34,6 @@ Look flat_look() {
 SphereMap flat_map() {
   return make_sphere_map(64, Parameterization::orthographic,
                          [](const glm::vec3&) { return glm::vec3(0.8f); });
-}
-
-float luminance(const glm::vec4& c) {
-  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
 }
 
 Image render(Renderer& r, const MeshTopology& t, const CameraParams& cp, int size, bool lines,

@@ -16,6 +16,8 @@
 namespace airbrush {
 namespace {
 
+using test::luminance;
+
 using test::bounding_sphere;
 using test::mesh_of;
 
@@ -29,10 +31,6 @@ Look dashed_look(const std::string& texture, float period) {
   look.strokes.texture = texture;
   look.strokes.texture_period_pixels = period;
   return look;
-}
-
-float luminance(const glm::vec4& c) {
-  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
 }
 
 // The number of dark runs met going once around the circle of `radius` about the picture's centre (the
