@@ -299,6 +299,11 @@ std::vector<std::uint32_t> Renderer::part_ids() const {
   return out;
 }
 
+glm::vec4 Renderer::premultiplied_background() const {
+  // The framebuffers hold premultiplied color, so a transparent background composites correctly.
+  return glm::vec4(style().background.value_or(glm::vec3(0.0f)), style().background ? 1.0f : 0.0f);
+}
+
 void Renderer::draw_frame(const FrameSettings& frame) {
   const Camera& cam = frame.camera;
   if (cam.width < 1 || cam.height < 1 || static_cast<long long>(cam.width) * cam.height > kMaxRenderPixels)
@@ -306,9 +311,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
                                    std::to_string(kMaxRenderPixels / 1000000) + " megapixels");
   const int w = cam.width, h = cam.height;
   ensure_framebuffers(w, h);
-  // The framebuffers hold premultiplied color, so a transparent background composites correctly.
-  const glm::vec3 bg = style().background.value_or(glm::vec3(0.0f));
-  const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);
+  const glm::vec4 background = premultiplied_background();
   stats_ = {};
   gl_->timer.start(frame.profile, stats_);
   gl_->drawn = glm::ivec4(0);
@@ -468,8 +471,7 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   glm::ivec4 region =
       gl_->drawn.z > gl_->drawn.x ? gl_->drawn + glm::ivec4(-reach, -reach, reach, reach) : glm::ivec4(0);
   region = glm::clamp(region, glm::ivec4(0), glm::ivec4(w, h, w, h));
-  const glm::vec3 bg = style().background.value_or(glm::vec3(0.0f));
-  const glm::vec4 background(bg, style().background ? 1.0f : 0.0f);  // premultiplied, as GL holds it
+  const glm::vec4 background = premultiplied_background();
   Image& raw = readback_;  // kept between frames: fresh pages cost more than the copy on some machines
   raw.width = w, raw.height = h;
   raw.pixels.resize(std::size_t(w) * h);

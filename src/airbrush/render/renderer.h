@@ -152,6 +152,8 @@ class Renderer {
   void draw_surface(const FrameSettings& frame, bool ids);
   /// Draws the frame's lines with its method's pass (made on the first frame that asks for it).
   void draw_lines(const FrameSettings& frame);
+  /// The style's background as the framebuffers hold it (premultiplied; alpha 0 where transparent).
+  glm::vec4 premultiplied_background() const;
   /// Looks up the map once per pixel from the resolved normals, into the resolved color.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
