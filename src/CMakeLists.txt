@@ -61,7 +61,7 @@ airbrush_module(core PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json)
 airbrush_module(geometry USES core
   PUBLIC airbrush::core PRIVATE assimp::assimp tinyobjloader::tinyobjloader ZLIB::ZLIB meshoptimizer::meshoptimizer)
 airbrush_module(lines USES core geometry PUBLIC airbrush::geometry)
-airbrush_module(image USES core PUBLIC airbrush::core PRIVATE OpenEXR::OpenEXR PNG::PNG PkgConfig::STB ZLIB::ZLIB)
+airbrush_module(image USES core PUBLIC airbrush::core PRIVATE OpenEXR::OpenEXR PkgConfig::STB ZLIB::ZLIB)
 airbrush_module(shading USES core image PUBLIC airbrush::image)
 airbrush_module(look USES core geometry lines image shading PUBLIC airbrush::lines airbrush::shading)
 add_library(airbrush_core INTERFACE)

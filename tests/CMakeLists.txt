@@ -26,6 +26,8 @@ endfunction()
 file(GLOB AIRBRUSH_CORE_TESTS CONFIGURE_DEPENDS core/*.cpp geometry/*.cpp lines/*.cpp image/*.cpp shading/*.cpp look/*.cpp
   cli/*.cpp)
 airbrush_add_test_suite(airbrush_core_tests SOURCES ${AIRBRUSH_CORE_TESTS} LIBS airbrush_core TIMEOUT 300)
+# libpng and zlib read back what the PNG encoder writes (tests/image/png_encoder_test.cpp).
+target_link_libraries(airbrush_core_tests PRIVATE PNG::PNG ZLIB::ZLIB)
 
 # The vector exporters' own tests (no GL).
 file(GLOB AIRBRUSH_VECTOR_TESTS CONFIGURE_DEPENDS vector/*.cpp)

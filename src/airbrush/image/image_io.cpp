@@ -3,10 +3,7 @@
 #include <ImfArray.h>
 #include <ImfHeader.h>
 #include <ImfRgbaFile.h>
-#include <png.h>
 #include <stb_image.h>
-#include <zlib.h>
-#include <csetjmp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +15,6 @@
 #include "airbrush/core/file_kind.h"
 #include "airbrush/core/read_file.h"
 #include "airbrush/image/color.h"
-#include "airbrush/image/srgb8.h"
 
 namespace airbrush {
 namespace {
@@ -66,45 +62,6 @@ Image read_exr(const std::string& path, long long max_pixels) {
     std::string msg = e.what();
     throw Error(path, "not a readable EXR file (" + msg.substr(0, msg.find('\n')) + ")");
   }
-}
-
-// PNG encoding through libpng rather than stb_image_write: stb filters every row five ways and uses its own
-// deflate, which takes 0.2 s for a 1024x1280 portrait; libpng with one filter and zlib level 3 takes a
-// fraction of that, for a file of about the same size. zlib's run-length strategy (matches at distance one
-// only) on top: deflate of a 1024x1280 head 27 -> 16 ms for a file about 9% larger. The Up filter rather
-// than Sub: 12.3 against 13.0 ms and 206 against 232 KB on that head (December 2026; measured beside: zlib
-// level 1, 13.5 ms and 254 KB; Huffman codes alone, 28 ms and 759 KB; libdeflate 1.14 at levels 1-6, 38-46
-// ms and 164-205 KB, slower on these mostly empty frames).
-std::string encode_png(const std::vector<png_byte>& rgba, int width, int height, const std::string& path) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw Error(path, "PNG encoder could not start", Error::Kind::internal);
-  }
-  std::string out;
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y) rows[y] = const_cast<png_bytep>(rgba.data()) + std::size_t(y) * width * 4;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw Error(path, "PNG encoding failed", Error::Kind::internal);
-  }
-  png_set_write_fn(
-      png, &out,
-      [](png_structp p, png_bytep data, png_size_t n) {
-        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), n);
-      },
-      nullptr);
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_set_filter(png, 0, PNG_FILTER_UP);
-  png_set_compression_level(png, 3);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_rows(png, info, rows.data());
-  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
 }
 
 }  // namespace
@@ -156,12 +113,6 @@ Image decode_image(std::string_view bytes, const std::string& path, long long ma
     stbi_image_free(px);
   }
   return img;
-}
-
-std::string encode_png_srgb(const Image& image, const std::string& where) {
-  std::vector<png_byte> px(image.pixels.size() * 4);
-  pack_srgb8(image, px.data());
-  return encode_png(px, image.width, image.height, where);
 }
 
 void write_image(const Image& image, const std::string& path) {

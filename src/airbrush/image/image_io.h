@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "airbrush/image/image.h"
+#include "airbrush/image/png_encoder.h"  // encode_png_srgb, the bytes write_image writes to a .png
 
 namespace airbrush {
 
@@ -22,11 +23,9 @@ Image read_image(const std::string& path, long long max_pixels = kMaxImagePixels
 /// `where`.
 Image decode_image(std::string_view bytes, const std::string& where, long long max_pixels = kMaxImagePixels);
 
-/// Writes `image` by the extension of `path`: .png (sRGB, 8-bit RGBA) or .exr (linear, half RGBA).
+/// Writes `image` by the extension of `path`: .png (sRGB, 8-bit: RGB where every pixel is opaque, else RGBA;
+/// encode_png_srgb) or .exr (linear, half RGBA).
 /// The file is replaced atomically.
 void write_image(const Image& image, const std::string& path);
-
-/// The bytes of a PNG file of `image` (sRGB, 8-bit RGBA), as write_image writes it; errors name `where`.
-std::string encode_png_srgb(const Image& image, const std::string& where);
 
 }  // namespace airbrush
