@@ -28,6 +28,9 @@ struct HeadTurntable {
   PortraitRenderer portrait;
   std::filesystem::path dir;
   int frames = 0;
+  // One rendering, one waiting, one being written; kept from turntable to turntable, as the CLI keeps its
+  // spare frames (a fresh frame's pages each cost a fault on first touch: 3 x 21 MB, a tenth of a turntable).
+  std::vector<Image> images = std::vector<Image>(3);
 
   void render(int i, Image& into) {
     PortraitRequest r;
@@ -39,7 +42,6 @@ struct HeadTurntable {
   // Every frame to a PNG, each written while the next renders, as `airbrush render --turntable` does.
   void to_pngs() {
     BackgroundWriter writer(1);
-    std::vector<Image> images(3);  // one rendering, one waiting, one being written
     for (int i = 0; i < frames; ++i) {
       Image& image = images[static_cast<std::size_t>(i) % images.size()];
       render(i, image);
@@ -77,22 +79,23 @@ void BM_HeadTurntableToPngVsNoFiles(benchmark::State& state) {
       write_image(image, t->png(i));
     }
   };
-  double p = 0, s = 0, n = 0;
+  double p = 0, s = 0, n = 0, r = 0;
   for (auto _ : state) {
+    // Five pairs, each pipelined then no files under the same load: the median of the pairs' ratios.
     const auto ratio = bench::median_ratio(
-        1, [&] { t->to_pngs(); }, no_files);
-    p = ratio[1], n = ratio[2];
-    s = bench::median_seconds(1, serial);
+        5, [&] { t->to_pngs(); }, no_files);
+    r = ratio[0], p = ratio[1], n = ratio[2];
+    s = bench::median_seconds(3, serial);
   }
   state.counters["no_files_s"] = n;
   state.counters["pipelined_s"] = p;
   state.counters["serial_s"] = s;
-  state.counters["ratio_to_no_files"] = p / n;
+  state.counters["ratio_to_no_files"] = r;
   state.counters["serial_ratio_to_no_files"] = s / n;
   state.counters["fps"] = t->frames / p;
   state.counters["png_kb"] = static_cast<double>(std::filesystem::file_size(t->png(0))) / 1024.0;
 }
-BENCHMARK(BM_HeadTurntableToPngVsNoFiles)->Iterations(3)->Unit(benchmark::kSecond);
+BENCHMARK(BM_HeadTurntableToPngVsNoFiles)->Iterations(1)->Unit(benchmark::kSecond);
 
 // A 360-frame, 1-degree-a-frame turntable of the head at 1024x1280 to one MP4 (H.264, the CLI's settings)
 // against the same turntable to 360 PNGs (pipelined, as the CLI writes them), in the same run.

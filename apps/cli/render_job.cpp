@@ -250,9 +250,9 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
       video.finish();
     });
   } else {
-    // Each picture is encoded and written while the next renders: one waiting at most, so that at most
-    // three frames are alive (rendering, waiting, being written). Files are still written atomically, in
-    // order.
+    // Each picture is encoded and written while the next renders (on the writer's idle-priority thread,
+    // or here where it has fallen behind): one waiting at most, so that at most three frames are alive
+    // (rendering, waiting, being written). Files are still written atomically, started in order.
     BackgroundWriter writer(1);
     each_frame(job, result, on_frame, [&](int i) {
       const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];

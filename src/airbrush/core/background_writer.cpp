@@ -3,7 +3,24 @@
 #include <algorithm>
 #include <utility>
 
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 namespace airbrush {
+namespace {
+
+// This thread at idle priority, where the system allows it (an unprivileged thread may lower its own;
+// where it may not, the writer runs at normal priority, as before).
+void lower_this_thread_to_idle() {
+#ifdef __linux__
+  sched_param none{};
+  (void)pthread_setschedparam(pthread_self(), SCHED_IDLE, &none);
+#endif
+}
+
+}  // namespace
 
 BackgroundWriter::BackgroundWriter(std::size_t waiting)
     : waiting_(std::max<std::size_t>(waiting, 1)), thread_([this] { run(); }) {}
@@ -11,7 +28,9 @@ BackgroundWriter::BackgroundWriter(std::size_t waiting)
 BackgroundWriter::~BackgroundWriter() {
   {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return queue_.empty() && !busy_; });
+    while (!queue_.empty() && !error_) run_oldest(lock);
+    queue_.clear();
+    changed_.wait(lock, [&] { return running_ == 0; });
     stopping_ = true;
   }
   changed_.notify_all();
@@ -22,9 +41,28 @@ void BackgroundWriter::rethrow_locked() {
   if (error_) std::rethrow_exception(error_);
 }
 
+void BackgroundWriter::run_oldest(std::unique_lock<std::mutex>& lock) {
+  std::function<void()> write = std::move(queue_.front());
+  queue_.pop_front();
+  ++running_;
+  lock.unlock();
+  std::exception_ptr failed;
+  try {
+    write();
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  lock.lock();
+  --running_;
+  if (failed && !error_) error_ = failed;
+  changed_.notify_all();
+}
+
 void BackgroundWriter::push(std::function<void()> write) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < waiting_ || error_; });
+  rethrow_locked();
+  // Full: the writer is behind (or starved); the oldest waiting write is done here rather than waited for.
+  if (queue_.size() >= waiting_) run_oldest(lock);
   rethrow_locked();
   queue_.push_back(std::move(write));
   lock.unlock();
@@ -33,33 +71,24 @@ void BackgroundWriter::push(std::function<void()> write) {
 
 void BackgroundWriter::finish() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return (queue_.empty() && !busy_) || error_; });
+  while (!queue_.empty() && !error_) run_oldest(lock);
+  changed_.wait(lock, [&] { return running_ == 0; });
   // After an error the rest of the queue is dropped: the files after a failed one are not written.
-  changed_.wait(lock, [&] { return !busy_; });
   queue_.clear();
   rethrow_locked();
 }
 
 void BackgroundWriter::run() {
+  lower_this_thread_to_idle();
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !queue_.empty() || stopping_; });
     if (queue_.empty()) return;  // stopping, and nothing left
-    std::function<void()> write = std::move(queue_.front());
-    queue_.pop_front();
-    if (error_) continue;  // nothing after a failed write
-    busy_ = true;
-    lock.unlock();
-    std::exception_ptr failed;
-    try {
-      write();
-    } catch (...) {
-      failed = std::current_exception();
+    if (error_) {                // nothing after a failed write
+      queue_.clear();
+      continue;
     }
-    lock.lock();
-    busy_ = false;
-    if (failed && !error_) error_ = failed;
-    changed_.notify_all();
+    run_oldest(lock);
   }
 }
 
