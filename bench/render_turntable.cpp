@@ -28,9 +28,10 @@ struct HeadTurntable {
   PortraitRenderer portrait;
   std::filesystem::path dir;
   int frames = 0;
-  // One rendering, one waiting, one being written; kept from turntable to turntable, as the CLI keeps its
-  // spare frames (a fresh frame's pages each cost a fault on first touch: 3 x 21 MB, a tenth of a turntable).
-  std::vector<Image> images = std::vector<Image>(3);
+  // One rendering, two waiting, one being written, as in the CLI; kept from turntable to turntable, as the
+  // CLI keeps its spare frames (a fresh frame's pages each cost a fault on first touch: a tenth of a
+  // turntable).
+  std::vector<Image> images = std::vector<Image>(4);
 
   void render(int i, Image& into) {
     PortraitRequest r;
@@ -41,7 +42,7 @@ struct HeadTurntable {
   std::string png(int i) const { return (dir / ("head_" + std::to_string(i) + ".png")).string(); }
   // Every frame to a PNG, each written while the next renders, as `airbrush render --turntable` does.
   void to_pngs() {
-    BackgroundWriter writer(1);
+    BackgroundWriter writer(2);
     for (int i = 0; i < frames; ++i) {
       Image& image = images[static_cast<std::size_t>(i) % images.size()];
       render(i, image);

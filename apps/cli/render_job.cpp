@@ -251,9 +251,11 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     });
   } else {
     // Each picture is encoded and written while the next renders (on the writer's idle-priority thread,
-    // or here where it has fallen behind): one waiting at most, so that at most three frames are alive
-    // (rendering, waiting, being written). Files are still written atomically, started in order.
-    BackgroundWriter writer(1);
+    // or here where it has fallen two behind): two waiting at most, so that at most four frames are alive
+    // (rendering, two waiting, being written). One waiting had this thread do a fifth of a turntable's
+    // frames itself, whenever a file's fsync held the writer up. Files are still written atomically,
+    // started in order.
+    BackgroundWriter writer(2);
     each_frame(job, result, on_frame, [&](int i) {
       const std::string file = files.empty() ? "" : files[static_cast<std::size_t>(i - job.frames.first)];
       if (job.vector_output) {

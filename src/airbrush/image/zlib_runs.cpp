@@ -251,6 +251,11 @@ void ZlibRunsEncoder::flush_block(bool last) {
                                                  << lit_len[symbol];
     token_length[256 + n] = std::uint8_t(lit_len[symbol] + kLengthExtra[std::size_t(c)] + 1);
   }
+  // Written through a pointer into room made for the block (a token is 21 bits at most) rather than
+  // appended word by word.
+  std::size_t at = out_.size();
+  out_.resize(at + 3 * token_count_ + 8);
+  char* const room = out_.data();
   std::uint64_t bits = bits_;
   int count = bit_count_;
   for (std::size_t i = 0; i < token_count_; ++i) {
@@ -258,12 +263,14 @@ void ZlibRunsEncoder::flush_block(bool last) {
     bits |= std::uint64_t(token_bits[t]) << count;
     count += token_length[t];
     if (count >= 32) {
-      const char word[4] = {char(bits), char(bits >> 8), char(bits >> 16), char(bits >> 24)};
-      out_.append(word, 4);
+      room[at] = char(bits), room[at + 1] = char(bits >> 8), room[at + 2] = char(bits >> 16);
+      room[at + 3] = char(bits >> 24);
+      at += 4;
       bits >>= 32;
       count -= 32;
     }
   }
+  out_.resize(at);
   bits_ = bits, bit_count_ = count;
   put(lit_code[kEndOfBlock], lit_len[kEndOfBlock]);
   token_count_ = 0;
