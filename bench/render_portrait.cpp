@@ -54,22 +54,23 @@ void BM_DragonFullLookVsBare(benchmark::State& state) {
   };
   render(full);  // warm-up: the upload, the map, shader compilation
   render(bare);
-  std::vector<double> t_full, t_bare;
+  // Pairs in turn (bare, then full, under the same load): the median of the pairs' ratios, steadier on a
+  // noisy machine than the ratio of two medians.
+  std::vector<double> t_full, t_bare, ratios;
   for (auto _ : state) {
     t_bare.push_back(bench::median_seconds(1, [&] { render(bare); }));
     t_full.push_back(bench::median_seconds(1, [&] { render(full); }));
+    ratios.push_back(t_full.back() / t_bare.back());
   }
-  std::sort(t_full.begin(), t_full.end());
-  std::sort(t_bare.begin(), t_bare.end());
-  const double f = t_full[t_full.size() / 2], b = t_bare[t_bare.size() / 2];
-  state.counters["full_ms"] = f * 1e3;
-  state.counters["bare_ms"] = b * 1e3;
-  state.counters["ratio_to_bare"] = f / b;
+  for (std::vector<double>* v : {&t_full, &t_bare, &ratios}) std::sort(v->begin(), v->end());
+  state.counters["full_ms"] = t_full[t_full.size() / 2] * 1e3;
+  state.counters["bare_ms"] = t_bare[t_bare.size() / 2] * 1e3;
+  state.counters["ratio_to_bare"] = ratios[ratios.size() / 2];
   render(full);
   state.counters["strokes"] = static_cast<double>(s->portrait.stats().strokes_drawn);
   state.counters["stroke_points"] = static_cast<double>(s->portrait.stats().stroke_points);
 }
-BENCHMARK(BM_DragonFullLookVsBare)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DragonFullLookVsBare)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 // Where a frame's time goes on this machine (llvmpipe here): the same view of the head and of the dragon
 // at 1920x1080 drawn bare, then with the look's shading alone (no lines, no blur), with its blur, and in

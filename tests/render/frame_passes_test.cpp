@@ -264,7 +264,7 @@ TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
   }
   const std::vector<std::string> expected{"clear",
                                           "surface",
-                                          "shade: clear, find tiles",
+                                          "shade: clear",
                                           "shade",
                                           "strokes: read depth",
                                           "strokes: find, chain, track",

@@ -344,6 +344,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     const GLfloat transparent[4] = {0, 0, 0, 0};
     if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
+  if (!frame.bare) start_finding_shade_tiles(frame);
   draw_surface(frame, ids);
   gl_->timer.end("surface");
   glDrawBuffer(GL_COLOR_ATTACHMENT0);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -154,7 +155,12 @@ class Renderer {
   void draw_lines(const FrameSettings& frame);
   /// The style's background as the framebuffers hold it (premultiplied; alpha 0 where transparent).
   glm::vec4 premultiplied_background() const;
-  /// Looks up the map once per pixel from the resolved normals, into the resolved color.
+  /// Starts finding the shade pass's tiles (the screen rectangles the surface may cover) on another
+  /// thread, from the mesh and the camera alone, to run while this one issues the surface pass (whose
+  /// vertex stage llvmpipe runs on this thread, leaving a core idle).
+  void start_finding_shade_tiles(const FrameSettings& frame);
+  /// Looks up the map once per pixel from the resolved normals, into the resolved color, on the tiles
+  /// start_finding_shade_tiles found.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
   /// Whether this frame keeps each pixel's part.
@@ -179,7 +185,8 @@ class Renderer {
   bool per_part_maps_ = false;        ///< more than one map in use
   int map_count_ = 1;                 ///< the distinct maps in use
   std::vector<float> vertex_reach_;   ///< per vertex, its longest edge (the shade pass's tiles)
-  bool closed_ = false;               ///< is_closed_and_outward: back faces culled when seen from outside
+  std::future<std::vector<glm::ivec4>> shade_tiles_;  ///< start_finding_shade_tiles' rectangles, coming
+  bool closed_ = false;  ///< is_closed_and_outward: back faces culled when seen from outside
   /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
   /// pixel, its mean color (OKLab, linear).
   std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),

@@ -1,7 +1,9 @@
 // The renderer's shade pass: the lit-sphere lookup once per pixel over the surface's multisampled normals
 // (shade_fs.glsl), compiled for the features the frame uses.
+#include <tbb/task_arena.h>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <string>
 
@@ -43,6 +45,23 @@ std::string Renderer::shade_defines(const FrameSettings& frame) const {
          define("EYE_DEPTH", frame.lines && frame.method == LineMethod::strokes);
 }
 
+void Renderer::start_finding_shade_tiles(const FrameSettings& frame) {
+  // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
+  // balls about its vertices. Only the mesh, the camera and the tiles are touched until shade_surface.
+  shade_tiles_ = std::async(std::launch::async, [this, cam = frame.camera] {
+    tbb::task_arena one(1);
+    return one.execute([&] {
+      ScreenTiles& tiles = gl_->shade_tiles;
+      tiles.reset(cam.width, cam.height);
+      if (topology().face_count() <= kExactTilesFaces)
+        tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
+      else
+        tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
+      return tiles.rectangles();
+    });
+  });
+}
+
 void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& background) {
   const Camera& cam = frame.camera;
   // Outside the tiles that the surface's triangles touch there is only background: clear, and shade those
@@ -57,18 +76,10 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
     const GLfloat none[4] = {std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 1, none);
   }
-  ScreenTiles& tiles = gl_->shade_tiles;
-  tiles.reset(cam.width, cam.height);
-  // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
-  // balls about its vertices.
-  if (topology().face_count() <= kExactTilesFaces)
-    tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
-  else
-    tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
-  const std::vector<glm::ivec4> rectangles = tiles.rectangles();
+  const std::vector<glm::ivec4> rectangles = shade_tiles_.get();
   gl_->add_drawn(rectangles);
   if (rectangles.empty()) return glDrawBuffer(GL_COLOR_ATTACHMENT0);
-  gl_->timer.end("shade: clear, find tiles");
+  gl_->timer.end("shade: clear");  // the tiles were found during the surface pass
   const GlProgram& shade = gl_->shade.get(shade_defines(frame));
   shade.use();
   // Each sampler on a unit of its own (samplers of different types may not share one).
