@@ -99,20 +99,24 @@ void BM_HeadTurntableToPngVsNoFiles(benchmark::State& state) {
 BENCHMARK(BM_HeadTurntableToPngVsNoFiles)->Iterations(1)->Unit(benchmark::kSecond);
 
 // A 360-frame, 1-degree-a-frame turntable of the head at 1024x1280 to one MP4 (H.264, the CLI's settings)
-// against the same turntable to 360 PNGs (pipelined, as the CLI writes them), in the same run.
+// against the same turntable to 360 PNGs (pipelined, as the CLI writes them), in the same run; both written
+// as the CLI writes them.
 //
 //   ratio_mp4_to_png = MP4 / PNGs        (issue 29's bound: at most 1.2)
 void BM_HeadTurntableToMp4VsPngs(benchmark::State& state) {
   const auto t = head_turntable(360, "airbrush_bench_mp4");
   if (!t) return state.SkipWithError("../shared/data is absent");
   const std::string mp4 = (t->dir / "turn.mp4").string();
+  // As the CLI writes a video: each frame encoded while the next renders, in turn.
   const auto to_mp4 = [&] {
     VideoWriter video(mp4, mp4, 1024, 1280, VideoSettings{});
-    Image image;
+    BackgroundWriter encoder(2, /*in_turn=*/true);
     for (int i = 0; i < t->frames; ++i) {
+      Image& image = t->images[static_cast<std::size_t>(i) % t->images.size()];
       t->render(i, image);
-      video.add(image);
+      encoder.push([&video, &image] { video.add(image); });
     }
+    encoder.finish();
     video.finish();
   };
   double png_s = 0, mp4_s = 0;

@@ -211,6 +211,11 @@ FrameTiming RenderSession::time(const RenderJob& job, int frames) {
   return timing;
 }
 
+void RenderSession::recycle_frame(Image frame) {
+  std::lock_guard lock(spare_mutex_);
+  spare_.push_back(std::move(frame));
+}
+
 Image RenderSession::spare_frame() {
   std::lock_guard lock(spare_mutex_);
   if (spare_.empty()) return {};
@@ -243,10 +248,18 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
     // One file for all the frames, in place of the old one only once the last frame is in it.
     replace_file_atomically(files.front(), [&](const std::string& temp) {
       VideoWriter video(temp, files.front(), job.view.width, job.view.height, job.video);
+      // Each frame encoded while the next renders, in turn (the encoder takes them one at a time, in
+      // order): two waiting at most.
+      BackgroundWriter encoder(2, /*in_turn=*/true);
       each_frame(job, result, on_frame, [&](int i) {
-        portrait_.render_into(mesh_, look_, request(job, i), frame_);
-        video.add(frame_);
+        Image frame = spare_frame();
+        portrait_.render_into(mesh_, look_, request(job, i), frame);
+        encoder.push([this, &video, frame = std::move(frame)]() mutable {
+          video.add(frame);
+          recycle_frame(std::move(frame));
+        });
       });
+      encoder.finish();
       video.finish();
     });
   } else {
@@ -269,8 +282,7 @@ RenderSession::Result RenderSession::run(const RenderJob& job, const std::functi
       if (!file.empty())
         writer.push([this, file, frame = std::move(frame)]() mutable {
           write_image(frame, file);
-          std::lock_guard lock(spare_mutex_);
-          spare_.push_back(std::move(frame));
+          recycle_frame(std::move(frame));
         });
     });
     writer.finish();

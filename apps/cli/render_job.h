@@ -100,8 +100,9 @@ class RenderSession {
   /// Draws the job's frames in turn by `draw(index)`, counting them into `result`, `on_frame` after each.
   void each_frame(const RenderJob& job, Result& result, const std::function<void()>& on_frame,
                   const std::function<void(int)>& draw);
-  Image spare_frame();  ///< a frame whose file is written, its memory reused, or an empty one
-  Image frame_;         ///< the last timed frame, its memory reused
+  Image spare_frame();              ///< a frame whose file is written, its memory reused, or an empty one
+  void recycle_frame(Image frame);  ///< a frame written, for spare_frame to hand out again
+  Image frame_;                     ///< the last timed frame, its memory reused
   std::mutex spare_mutex_;
   std::vector<Image> spare_;  ///< frames written (by run's writer thread), for the next ones
   std::string warned_for_;    ///< the mesh and look the look's unmatched part rules were last reported for

@@ -122,6 +122,29 @@ TEST(BackgroundWriter, TheFirstErrorComesBackAndNothingIsWrittenAfterIt) {
   EXPECT_EQ(done, std::vector<int>{1}) << "3, queued behind the error, is dropped";
 }
 
+// In turn (a video's frames): each write on the writer's thread, one at a time, in order, the caller
+// waiting where the queue is full, even behind a stalled writer.
+TEST(BackgroundWriter, InTurnWritesOneAtATimeInOrderOnItsThread) {
+  std::vector<int> done;
+  std::atomic<int> running{0}, most_at_once{0};
+  std::atomic<bool> elsewhere{true};
+  const std::thread::id caller = std::this_thread::get_id();
+  BackgroundWriter writer(1, /*in_turn=*/true);
+  for (int i = 0; i < 20; ++i)
+    writer.push([&, i] {
+      most_at_once = std::max(most_at_once.load(), ++running);
+      elsewhere = elsewhere && std::this_thread::get_id() != caller;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      done.push_back(i);
+      --running;
+    });
+  writer.finish();
+  ASSERT_EQ(done.size(), 20u);
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(done[std::size_t(i)], i);
+  EXPECT_EQ(most_at_once, 1);
+  EXPECT_TRUE(elsewhere) << "none on the caller's thread";
+}
+
 TEST(BackgroundWriter, DestroyedUnfinishedItStillWritesWhatWasQueued) {
   std::atomic<int> written{0};
   {

@@ -22,13 +22,16 @@ void lower_this_thread_to_idle() {
 
 }  // namespace
 
-BackgroundWriter::BackgroundWriter(std::size_t waiting)
-    : waiting_(std::max<std::size_t>(waiting, 1)), thread_([this] { run(); }) {}
+BackgroundWriter::BackgroundWriter(std::size_t waiting, bool in_turn)
+    : waiting_(std::max<std::size_t>(waiting, 1)), in_turn_(in_turn), thread_([this] { run(); }) {}
 
 BackgroundWriter::~BackgroundWriter() {
   {
     std::unique_lock lock(mutex_);
-    while (!queue_.empty() && !error_) run_oldest(lock);
+    if (in_turn_)
+      changed_.wait(lock, [&] { return (queue_.empty() || error_) && running_ == 0; });
+    else
+      while (!queue_.empty() && !error_) run_oldest(lock);
     queue_.clear();
     changed_.wait(lock, [&] { return running_ == 0; });
     stopping_ = true;
@@ -61,8 +64,12 @@ void BackgroundWriter::run_oldest(std::unique_lock<std::mutex>& lock) {
 void BackgroundWriter::push(std::function<void()> write) {
   std::unique_lock lock(mutex_);
   rethrow_locked();
-  // Full: the writer is behind (or starved); the oldest waiting write is done here rather than waited for.
-  if (queue_.size() >= waiting_) run_oldest(lock);
+  // Full: the writer is behind (or starved); the oldest waiting write is done here rather than waited for
+  // (in turn, waited for).
+  if (in_turn_)
+    changed_.wait(lock, [&] { return queue_.size() < waiting_ || error_; });
+  else if (queue_.size() >= waiting_)
+    run_oldest(lock);
   rethrow_locked();
   queue_.push_back(std::move(write));
   lock.unlock();
@@ -71,7 +78,10 @@ void BackgroundWriter::push(std::function<void()> write) {
 
 void BackgroundWriter::finish() {
   std::unique_lock lock(mutex_);
-  while (!queue_.empty() && !error_) run_oldest(lock);
+  if (in_turn_)
+    changed_.wait(lock, [&] { return queue_.empty() || error_; });
+  else
+    while (!queue_.empty() && !error_) run_oldest(lock);
   changed_.wait(lock, [&] { return running_ == 0; });
   // After an error the rest of the queue is dropped: the files after a failed one are not written.
   queue_.clear();
@@ -79,7 +89,7 @@ void BackgroundWriter::finish() {
 }
 
 void BackgroundWriter::run() {
-  lower_this_thread_to_idle();
+  if (!in_turn_) lower_this_thread_to_idle();  // in turn the caller may wait on it: never starved
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !queue_.empty() || stopping_; });

@@ -6,7 +6,9 @@
 // threads leave, and never preempts them (a software rasterizer's threads meet at the end of each pass,
 // so one preempted thread holds up all of them). It never holds the caller up either: where the queue is
 // full, the caller runs the oldest waiting write itself, so a writer starved by a busy machine costs the
-// caller no more than writing in turn would.
+// caller no more than writing in turn would. A video's frames, which must reach the encoder one at a time
+// and in order, are written `in_turn`: on the writer's thread alone, at normal priority, the caller
+// waiting where the queue is full.
 #pragma once
 
 #include <condition_variable>
@@ -21,8 +23,9 @@ namespace airbrush {
 
 class BackgroundWriter {
  public:
-  /// At most `waiting` writes queued behind the ones being done (at least 1).
-  explicit BackgroundWriter(std::size_t waiting = 2);
+  /// At most `waiting` writes queued behind the ones being done (at least 1); `in_turn`: one at a time,
+  /// in order, on the writer's thread (above).
+  explicit BackgroundWriter(std::size_t waiting = 2, bool in_turn = false);
   /// Does or waits for the queued writes (their errors, if finish() was not called, are dropped: a
   /// destructor cannot throw; callers that care call finish()).
   ~BackgroundWriter();
@@ -30,11 +33,12 @@ class BackgroundWriter {
   BackgroundWriter& operator=(const BackgroundWriter&) = delete;
 
   /// Queues `write`. Writes start in the order pushed, on the writer's thread, or on the caller's where
-  /// the queue is full (the oldest waiting one, before this returns), so two may run at once. Rethrows
-  /// the first error an earlier write threw (and queues nothing more after one).
+  /// the queue is full (the oldest waiting one, before this returns), so two may run at once; in turn,
+  /// this waits instead. Rethrows the first error an earlier write threw (and queues nothing more after
+  /// one).
   void push(std::function<void()> write);
-  /// Does the queued writes here and waits for the one the writer is doing; rethrows the first error one
-  /// threw.
+  /// Does the queued writes here (in turn: waits for them) and waits for the one the writer is doing;
+  /// rethrows the first error one threw.
   void finish();
 
  private:
@@ -44,6 +48,7 @@ class BackgroundWriter {
   void rethrow_locked();
 
   std::size_t waiting_;
+  bool in_turn_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::function<void()>> queue_;

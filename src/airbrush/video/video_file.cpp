@@ -192,12 +192,27 @@ void VideoWriter::add(const Image& image) {
                 "a frame of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                     " in a video of " + std::to_string(s.width) + "x" + std::to_string(s.height),
                 Error::Kind::internal);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {  // over black, in sRGB
-    const glm::vec4& p = image.pixels[i];
-    const float a = std::clamp(p.w, 0.0f, 1.0f);
-    std::uint8_t* out = &s.rgba[4 * i];
-    out[0] = linear_to_srgb8(p.x * a), out[1] = linear_to_srgb8(p.y * a), out[2] = linear_to_srgb8(p.z * a);
-    out[3] = 255;
+  // Over black, in sRGB. A pixel the same as the one above, float for float (a frame's background, most
+  // of it), takes that one's bytes: a row converted costs 4 ms a 1024x1280 frame, a row copied a tenth.
+  const std::uint8_t* table = linear_to_srgb8_table();
+  const std::size_t w = std::size_t(s.width);
+  for (std::size_t y = 0; y < std::size_t(s.height); ++y) {
+    const glm::vec4* row = &image.pixels[y * w];
+    std::uint8_t* out = &s.rgba[4 * y * w];
+    if (y > 0 && std::memcmp(row, row - w, w * sizeof(glm::vec4)) == 0) {
+      std::memcpy(out, out - 4 * w, 4 * w);
+      continue;
+    }
+    for (std::size_t x = 0; x < w; ++x, out += 4) {
+      const glm::vec4& p = row[x];
+      if (y > 0 && std::memcmp(&p, &row[x - w], sizeof p) == 0) {
+        std::memcpy(out, out - 4 * w, 4);
+        continue;
+      }
+      const float a = std::clamp(p.w, 0.0f, 1.0f);
+      out[0] = linear_to_srgb8(p.x * a, table), out[1] = linear_to_srgb8(p.y * a, table);
+      out[2] = linear_to_srgb8(p.z * a, table), out[3] = 255;
+    }
   }
   s.check(detail::libav().av_frame_make_writable(s.frame), "make a frame");
   if (!s.convert) {  // a GIF: its palette, from the first frame, and each frame mapped to it
