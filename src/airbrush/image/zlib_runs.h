@@ -3,7 +3,7 @@
 // rendered frame's rows, Up-filtered, are about 95% zero bytes in long runs, and zlib's fastest strategy
 // (Z_RLE) still copies every byte into its window, scans it byte by byte and sums it. A 1024x1280 head
 // frame took 18 ms to PNG through libpng and zlib (Z_RLE, level 3; libdeflate 1.14 was slower), more than a
-// turntable can hide behind its rendering (issue 31); through this, 4.6 ms, for a file of 184 KB against
+// turntable can hide behind its rendering (issue 31); through this, 4.4 ms, for a file of 184 KB against
 // 212 KB (December 2026). It skips runs eight bytes at a time, sums them in closed form, and codes each
 // block with Huffman codes of its own, as zlib does. Its matches are runs (distance one), as Z_RLE's; any
 // inflater reads the stream.
@@ -23,7 +23,7 @@ class ZlibRunsEncoder {
   ZlibRunsEncoder(const ZlibRunsEncoder&) = delete;
   ZlibRunsEncoder& operator=(const ZlibRunsEncoder&) = delete;
 
-  /// The next n bytes of the uncompressed stream; runs of one byte (four or more) become matches.
+  /// The next n bytes of the uncompressed stream; a run of the byte before (three or more) becomes matches.
   void add(const std::uint8_t* data, std::size_t n);
   /// The next n bytes of the stream, each `value`: add() of that many, without reading them.
   void add_run(std::uint8_t value, std::size_t n);
