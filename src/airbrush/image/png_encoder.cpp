@@ -59,16 +59,17 @@ bool append_pixels(const Image& image, std::string& out, const std::string& wher
         __builtin_prefetch(reinterpret_cast<const char*>(row + w) + b);
     // The pixels from the first to the last that differ from the row above, float for float (all of the
     // first row); beyond them the row filters to zeros.
+    const glm::vec4* above = y > 0 ? row - w : nullptr;
     std::size_t first = 0, end = w;
-    if (y > 0) {
-      while (first < w && same_bits(row[first], row[first - w])) ++first;
-      while (end > first && same_bits(row[end - 1], row[end - 1 - w])) --end;
+    if (above) {
+      while (first < w && same_bits(row[first], above[first])) ++first;
+      while (end > first && same_bits(row[end - 1], above[end - 1])) --end;
     }
     deflate.add_run(up, 1);
     deflate.add_run(0, channels * first);
     for (std::size_t x = first; x < end; ++x) {
       std::uint8_t* f = &filtered[channels * (x - first)];
-      if (y > 0 && same_bits(row[x], row[x - w])) {
+      if (above && same_bits(row[x], above[x])) {
         std::memset(f, 0, channels);
         continue;
       }

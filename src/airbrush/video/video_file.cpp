@@ -198,15 +198,17 @@ void VideoWriter::add(const Image& image) {
   const std::size_t w = std::size_t(s.width);
   for (std::size_t y = 0; y < std::size_t(s.height); ++y) {
     const glm::vec4* row = &image.pixels[y * w];
+    const glm::vec4* above = y > 0 ? row - w : nullptr;
     std::uint8_t* out = &s.rgba[4 * y * w];
-    if (y > 0 && std::memcmp(row, row - w, w * sizeof(glm::vec4)) == 0) {
-      std::memcpy(out, out - 4 * w, 4 * w);
+    const std::uint8_t* out_above = y > 0 ? out - 4 * w : nullptr;
+    if (above && std::memcmp(row, above, w * sizeof(glm::vec4)) == 0) {
+      std::memcpy(out, out_above, 4 * w);
       continue;
     }
     for (std::size_t x = 0; x < w; ++x, out += 4) {
       const glm::vec4& p = row[x];
-      if (y > 0 && std::memcmp(&p, &row[x - w], sizeof p) == 0) {
-        std::memcpy(out, out - 4 * w, 4);
+      if (above && std::memcmp(&p, &above[x], sizeof p) == 0) {
+        std::memcpy(out, out_above + 4 * x, 4);
         continue;
       }
       const float a = std::clamp(p.w, 0.0f, 1.0f);
