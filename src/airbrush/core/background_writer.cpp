@@ -28,12 +28,7 @@ BackgroundWriter::BackgroundWriter(std::size_t waiting, bool in_turn)
 BackgroundWriter::~BackgroundWriter() {
   {
     std::unique_lock lock(mutex_);
-    if (in_turn_)
-      changed_.wait(lock, [&] { return (queue_.empty() || error_) && running_ == 0; });
-    else
-      while (!queue_.empty() && !error_) run_oldest(lock);
-    queue_.clear();
-    changed_.wait(lock, [&] { return running_ == 0; });
+    drain(lock);
     stopping_ = true;
   }
   changed_.notify_all();
@@ -76,8 +71,7 @@ void BackgroundWriter::push(std::function<void()> write) {
   changed_.notify_all();
 }
 
-void BackgroundWriter::finish() {
-  std::unique_lock lock(mutex_);
+void BackgroundWriter::drain(std::unique_lock<std::mutex>& lock) {
   if (in_turn_)
     changed_.wait(lock, [&] { return queue_.empty() || error_; });
   else
@@ -85,6 +79,11 @@ void BackgroundWriter::finish() {
   changed_.wait(lock, [&] { return running_ == 0; });
   // After an error the rest of the queue is dropped: the files after a failed one are not written.
   queue_.clear();
+}
+
+void BackgroundWriter::finish() {
+  std::unique_lock lock(mutex_);
+  drain(lock);
   rethrow_locked();
 }
 

@@ -45,6 +45,8 @@ class BackgroundWriter {
   void run();
   // Pops the oldest queued write and runs it on this thread, `lock` released meanwhile; an error is kept.
   void run_oldest(std::unique_lock<std::mutex>& lock);
+  // Does (or, in turn, waits for) the queued writes and waits for those running; drops what an error left.
+  void drain(std::unique_lock<std::mutex>& lock);
   void rethrow_locked();
 
   std::size_t waiting_;

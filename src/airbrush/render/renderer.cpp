@@ -367,7 +367,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   // Resolve the depth for the edge methods' hidden lines (the strokes' comes from the shade pass, the
   // depth cue reads the samples). The normals are not resolved: the shade pass averages each pixel's
   // samples itself, which on llvmpipe saves a full-screen copy (17 ms at 1920x1080).
-  if (frame.lines && frame.method != LineMethod::strokes) {
+  if (draws_edge_lines(frame)) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->depth_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     gl_->timer.end("resolve depth");
@@ -377,9 +377,9 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   shade_surface(frame, background);
   gl_->timer.end("shade");
 
-  if (stroke_pass_ && !(frame.lines && frame.method == LineMethod::strokes)) stroke_pass_->clear();
+  if (stroke_pass_ && !draws_strokes(frame)) stroke_pass_->clear();
   if (frame.lines) draw_lines(frame);
-  if (frame.lines && frame.method != LineMethod::strokes) {
+  if (draws_edge_lines(frame)) {
     gl_->drawn = {0, 0, w, h};  // their lines may be anywhere
     gl_->timer.end("lines");
   }

@@ -163,11 +163,19 @@ class Renderer {
   /// start_finding_shade_tiles found.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
 
+  /// Whether this frame draws strokes (which read the shade pass's eye distances) or edge lines (which
+  /// read a resolved depth).
+  static bool draws_strokes(const FrameSettings& frame) {
+    return frame.lines && frame.method == LineMethod::strokes;
+  }
+  static bool draws_edge_lines(const FrameSettings& frame) {
+    return frame.lines && frame.method != LineMethod::strokes;
+  }
   /// Whether this frame keeps each pixel's part.
   /// (and its strokes' visibility tells the parts apart: one part hides another's strokes).
   bool keeps_part_ids(const FrameSettings& frame) const {
     return frame.part_ids || per_part_maps_ || per_pixel_colors_ ||
-           (topology().parts.size() > 1 && frame.lines && frame.method == LineMethod::strokes);
+           (topology().parts.size() > 1 && draws_strokes(frame));
   }
   void ensure_part_buffers(int width, int height);
   /// The surface color target beside the normals, at the framebuffers' size (per-pixel colors only).

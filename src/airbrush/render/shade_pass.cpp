@@ -41,8 +41,7 @@ std::string Renderer::shade_defines(const FrameSettings& frame) const {
          define("DEPTH_CUE", style().depth_cue.enabled()) +
          define("ORTHOGRAPHIC", frame.camera.orthographic) +
          define("PARAMETERIZATION", agreed(layer_parameterizations_, false)) +
-         define("LAYERS", agreed(map_layout_, true)) +
-         define("EYE_DEPTH", frame.lines && frame.method == LineMethod::strokes);
+         define("LAYERS", agreed(map_layout_, true)) + define("EYE_DEPTH", draws_strokes(frame));
 }
 
 void Renderer::start_finding_shade_tiles(const FrameSettings& frame) {
@@ -69,7 +68,7 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
   glClearColor(background.x, background.y, background.z, background.w);
   glClear(GL_COLOR_BUFFER_BIT);
   // Where the strokes read the depth, each pixel's eye distance beside its color (none: +infinity).
-  const bool eye_depth = frame.lines && frame.method == LineMethod::strokes;
+  const bool eye_depth = draws_strokes(frame);
   if (eye_depth) {
     const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, both);
