@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
@@ -189,6 +191,69 @@ TEST(Blur, WithinARectangleEqualsTheWholeImagesBlurWhereOutsideIsOneColor) {
   EXPECT_EQ(a.pixels, b.pixels);
   gaussian_blur_premultiplied(b, 1.5f, {5, 5, 5, 9});  // empty: nothing
   EXPECT_EQ(a.pixels, b.pixels);
+}
+
+// The blur of `r` (clamped to the image) written out plainly: across, then down, its edges clamped.
+Image plain_blur(const Image& image, float sigma, const glm::ivec4& r) {
+  const int x0 = std::max(r.x, 0), y0 = std::max(r.y, 0);
+  const int x1 = std::min(r.z, image.width), y1 = std::min(r.w, image.height);
+  Image across = image, out = image;
+  if (sigma <= 0.0f) return out;
+  const std::vector<float> k = gaussian_kernel(sigma);
+  const int radius = int(k.size() / 2);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      glm::vec4 sum(0.0f);
+      for (int i = -radius; i <= radius; ++i)
+        sum += k[i + radius] * image.at(std::clamp(x + i, x0, x1 - 1), y);
+      across.at(x, y) = sum;
+    }
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      glm::vec4 sum(0.0f);
+      for (int i = -radius; i <= radius; ++i)
+        sum += k[i + radius] * across.at(x, std::clamp(y + i, y0, y1 - 1));
+      out.at(x, y) = sum;
+    }
+  return out;
+}
+
+TEST(Blur, RowByRowEqualsThePlainBlurAndTheBlurInPlace) {
+  // Rectangles taller and shorter than a band and than the kernel, narrower than four pixels, past the
+  // image's edges; each row handed over once; the image untouched; in place, the same to the bit.
+  Image frame(300, 257, glm::vec4(0.0f));
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x)
+      frame.at(x, y) = {float((x * 7 + y * 3) % 11) / 11.0f, float(y % 5) / 5.0f, float(x % 3) / 3.0f,
+                        float((x + y) % 4) / 3.0f};
+  const glm::ivec4 rectangles[] = {
+      {0, 0, 300, 257}, {10, 20, 13, 240}, {-5, 100, 400, 104}, {40, 3, 290, 200}, {7, 7, 8, 8}};
+  for (const float sigma : {0.0f, 0.8f, 2.5f, 9.0f})
+    for (const glm::ivec4& r : rectangles) {
+      const Image expected = plain_blur(frame, sigma, r);
+      Image in_place = frame;
+      gaussian_blur_premultiplied(in_place, sigma, r);
+      const Image before = frame;
+      Image got = frame;
+      std::vector<int> seen(std::size_t(frame.height), 0);
+      const int x0 = std::max(r.x, 0), x1 = std::min(r.z, frame.width);
+      std::mutex m;
+      gaussian_blur_premultiplied_rows(frame, sigma, r, [&](int y, const glm::vec4* row) {
+        std::lock_guard<std::mutex> lock(m);
+        ++seen[std::size_t(y)];
+        std::copy_n(row, x1 - x0, &got.at(x0, y));
+      });
+      for (int y = 0; y < frame.height; ++y) {
+        const bool inside = y >= std::max(r.y, 0) && y < std::min(r.w, frame.height);
+        ASSERT_EQ(seen[std::size_t(y)], inside ? 1 : 0) << "row " << y << " sigma " << sigma;
+      }
+      ASSERT_EQ(frame.pixels, before.pixels);
+      ASSERT_EQ(got.pixels, in_place.pixels) << "sigma " << sigma << " rectangle " << r.x << "," << r.y;
+      for (std::size_t i = 0; i < got.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+          ASSERT_NEAR(got.pixels[i][c], expected.pixels[i][c], 1e-5f)
+              << "pixel " << i << " sigma " << sigma << " rectangle " << r.x << "," << r.y;
+    }
 }
 
 }  // namespace

@@ -270,8 +270,7 @@ TEST(FramePasses, AProfiledFrameNamesItsPassesInOrder) {
                                           "strokes: find, chain, track",
                                           "strokes: draw, lay over",
                                           "read back",
-                                          "blur",
-                                          "un-premultiply, flip"};
+                                          "blur, un-premultiply, flip"};
   EXPECT_EQ(names, expected);
   double sum = 0.0;
   for (const auto& [name, ms] : timed.passes) sum += ms[2];

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
-#include "airbrush/core/float4.h"
 #include "airbrush/core/thread_scratch.h"
 
 namespace airbrush {
@@ -23,52 +23,142 @@ void gaussian_blur_premultiplied(Image& image, float sigma) {
   gaussian_blur_premultiplied(image, sigma, {0, 0, image.width, image.height});
 }
 
+namespace {
+
+// Two RGBA pixels in one register. The loops below are compiled twice, for x86-64's baseline (SSE2: each
+// float8 two registers) and for AVX2 (one), and the machine's is chosen when the program starts: the same
+// multiplies and adds in the same order either way (no fused multiply-add), so the same result to the bit
+// on every machine.
+using float8 = float __attribute__((vector_size(32)));
+
+// load8 and store8 are always inlined, so the warning that a 32-byte vector is passed differently with and
+// without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+[[gnu::always_inline]] inline float8 load8(const glm::vec4* p) {
+  float8 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+[[gnu::always_inline]] inline void store8(glm::vec4* p, float8 r) {
+  std::memcpy(p, &r, sizeof r);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define AIRBRUSH_BLUR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AIRBRUSH_BLUR_CLONES
+#endif
+
+// Pixels are blurred eight at a time: rows are padded to a multiple of this (the padding's values are
+// finite and ignored).
+constexpr int kBlock = 8;
+
+int padded(int w) {
+  return (w + kBlock - 1) / kBlock * kBlock;
+}
+
+// The horizontal blur of `line` (a row with its end pixels repeated `radius` times past either end, and
+// kBlock more past its right) into out[0, padded(w)). The kernel is symmetric: each pair of taps the same
+// distance from the centre is added before it is weighted.
+AIRBRUSH_BLUR_CLONES
+void blur_across(const glm::vec4* line, int w, const float* kernel, int radius, glm::vec4* out) {
+  for (int x = 0; x < w; x += kBlock) {
+    const glm::vec4* c = line + x + radius;  // the centres of pixels x, x + 1, ...
+    float8 a[kBlock / 2];
+    for (int j = 0; j < kBlock / 2; ++j) a[j] = kernel[radius] * load8(c + 2 * j);
+    for (int d = 1; d <= radius; ++d) {
+      const float k = kernel[radius - d];
+      for (int j = 0; j < kBlock / 2; ++j) a[j] += k * (load8(c + 2 * j - d) + load8(c + 2 * j + d));
+    }
+    for (int j = 0; j < kBlock / 2; ++j) store8(out + x + 2 * j, a[j]);
+  }
+}
+
+// The vertical blur of the rows `rows` (2 radius + 1 of them, each padded(w) pixels) into
+// out[0, padded(w)), its taps paired as blur_across's are.
+AIRBRUSH_BLUR_CLONES
+void blur_down(const glm::vec4* const* rows, int w, const float* kernel, int radius, glm::vec4* out) {
+  for (int x = 0; x < w; x += kBlock) {
+    float8 a[kBlock / 2];
+    for (int j = 0; j < kBlock / 2; ++j) a[j] = kernel[radius] * load8(rows[radius] + x + 2 * j);
+    for (int d = 1; d <= radius; ++d) {
+      const float k = kernel[radius - d];
+      const glm::vec4 *above = rows[radius - d] + x, *below = rows[radius + d] + x;
+      for (int j = 0; j < kBlock / 2; ++j) a[j] += k * (load8(above + 2 * j) + load8(below + 2 * j));
+    }
+    for (int j = 0; j < kBlock / 2; ++j) store8(out + x + 2 * j, a[j]);
+  }
+}
+
+// One task's rows: the horizontal blur of each row they need, kept in a ring of 2 radius + 1 rows (a few
+// hundred kilobytes, so the vertical pass reads them from the cache rather than from memory), and a row's
+// output.
+struct BandScratch {
+  std::vector<glm::vec4> line, ring, row;
+  std::vector<const glm::vec4*> sources;  // the ring's rows under each vertical tap
+};
+
+}  // namespace
+
+void gaussian_blur_premultiplied_rows(const Image& image, float sigma, const glm::ivec4& rectangle,
+                                      const BlurredRowFn& row_out) {
+  const int x0 = std::max(rectangle.x, 0), y0 = std::max(rectangle.y, 0);
+  const int x1 = std::min(rectangle.z, image.width), y1 = std::min(rectangle.w, image.height);
+  if (image.empty() || x1 <= x0 || y1 <= y0) return;
+  const int stride = image.width, w = x1 - x0, h = y1 - y0;
+  const glm::vec4* source = image.pixels.data() + std::size_t(y0) * stride + x0;
+  if (sigma <= 0.0f) {
+    parallel_for(0, h, [&](int y) { row_out(y0 + y, source + std::size_t(y) * stride); });
+    return;
+  }
+  const std::vector<float> kernel = gaussian_kernel(sigma);
+  const int radius = static_cast<int>(kernel.size() / 2), taps = 2 * radius + 1;
+  // Bands of rows, each blurred on its own: a band recomputes the horizontal blur of the `radius` rows
+  // beyond either end, so a band is several times that.
+  const std::size_t band = std::size_t(std::max(64, 8 * taps));
+  parallel_for_ranges(int{0}, h, band, [&](int begin, int end) {
+    ThreadScratch<BandScratch, struct GaussianBlurTag> scratch;
+    BandScratch& sc = scratch.get();
+    const int wp = padded(w);
+    sc.line.resize(std::size_t(wp) + 2 * radius + kBlock);
+    sc.ring.resize(std::size_t(taps) * wp);
+    sc.row.resize(std::size_t(wp));
+    sc.sources.resize(std::size_t(taps));
+    const auto ring_row = [&](int y) { return sc.ring.data() + std::size_t(y % taps) * wp; };
+    int next = begin;  // the next row to write
+    for (int y = std::max(begin - radius, 0); y < std::min(end + radius, h); ++y) {
+      const glm::vec4* row = source + std::size_t(y) * stride;
+      glm::vec4* line = sc.line.data();
+      std::fill_n(line, radius, row[0]);
+      std::copy_n(row, w, line + radius);
+      std::fill(line + radius + w, line + sc.line.size(), row[w - 1]);
+      blur_across(line, w, kernel.data(), radius, ring_row(y));
+      // Every row whose rows below (clamped to the last) are now blurred across.
+      for (; next < end && std::min(next + radius, h - 1) <= y; ++next) {
+        for (int i = 0; i < taps; ++i) sc.sources[i] = ring_row(std::clamp(next + i - radius, 0, h - 1));
+        blur_down(sc.sources.data(), w, kernel.data(), radius, sc.row.data());
+        row_out(y0 + next, sc.row.data());
+      }
+    }
+  });
+}
+
 void gaussian_blur_premultiplied(Image& image, float sigma, const glm::ivec4& rectangle) {
   const int x0 = std::max(rectangle.x, 0), y0 = std::max(rectangle.y, 0);
   const int x1 = std::min(rectangle.z, image.width), y1 = std::min(rectangle.w, image.height);
   if (sigma <= 0.0f || image.empty() || x1 <= x0 || y1 <= y0) return;
-  const std::vector<float> kernel = gaussian_kernel(sigma);
-  const int radius = static_cast<int>(kernel.size() / 2), taps = 2 * radius + 1;
-  const int stride = image.width, w = x1 - x0, h = y1 - y0;
-  // Kept between calls (a renderer blurs every frame at one size); grown, never shrunk.
-  ThreadScratch<std::vector<glm::vec4>, struct GaussianBlurTag> scratch;
-  std::vector<glm::vec4>& tmp_storage = scratch.get();
-  tmp_storage.resize(std::max(tmp_storage.size(), std::size_t(w) * h));
-  glm::vec4* tmp = tmp_storage.data();
-  // Horizontal, then vertical; the vertical pass adds whole rows, so it walks memory in order.
-  parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
-    // The row with `radius` copies of its end pixels on either side; four outputs at a time, so four
-    // independent sums share each input.
-    std::vector<float4> line(std::size_t(w) + 2 * radius + 4);
-    for (int y = rows_begin; y != rows_end; ++y) {
-      const glm::vec4* row = &image.pixels[std::size_t(y0 + y) * stride + x0];
-      for (int i = 0; i < radius; ++i) line[i] = load4(row[0]);
-      for (int x = 0; x < w; ++x) line[radius + x] = load4(row[x]);
-      for (int i = 0; i < radius + 4; ++i) line[radius + w + i] = load4(row[w - 1]);
-      glm::vec4* out = tmp + std::size_t(y) * w;
-      for (int x = 0; x < w; x += 4) {
-        const float4* in = &line[x];
-        float4 a0{}, a1{}, a2{}, a3{};
-        for (int m = 0; m < taps; ++m) {
-          const float k = kernel[m];
-          a0 += k * in[m], a1 += k * in[m + 1], a2 += k * in[m + 2], a3 += k * in[m + 3];
-        }
-        const float4 sums[4] = {a0, a1, a2, a3};
-        for (int j = 0; j < 4 && x + j < w; ++j) store4(out[x + j], sums[j]);
-      }
-    }
+  const int stride = image.width, w = x1 - x0;
+  // The rows blurred into a copy (kept between calls; grown, never shrunk), then copied back: a band's
+  // rows are read by its neighbours.
+  ThreadScratch<std::vector<glm::vec4>, struct GaussianBlurCopyTag> scratch;
+  std::vector<glm::vec4>& copy = scratch.get();
+  copy.resize(std::max(copy.size(), std::size_t(w) * (y1 - y0)));
+  gaussian_blur_premultiplied_rows(image, sigma, {x0, y0, x1, y1}, [&](int y, const glm::vec4* row) {
+    std::copy_n(row, w, copy.data() + std::size_t(y - y0) * w);
   });
-  parallel_for_ranges(int{0}, h, 4, [&](int rows_begin, int rows_end) {
-    std::vector<const glm::vec4*> src(taps);  // the rows under each tap, clamped at the edges
-    for (int y = rows_begin; y != rows_end; ++y) {
-      glm::vec4* out = &image.pixels[std::size_t(y0 + y) * stride + x0];
-      for (int i = 0; i < taps; ++i) src[i] = tmp + std::size_t(std::clamp(y + i - radius, 0, h - 1)) * w;
-      for (int x = 0; x < w; ++x) {
-        float4 acc{};
-        for (int i = 0; i < taps; ++i) acc += kernel[i] * load4(src[i][x]);
-        store4(out[x], acc);
-      }
-    }
+  parallel_for(y0, y1, [&](int y) {
+    std::copy_n(copy.data() + std::size_t(y - y0) * w, w, image.pixels.data() + std::size_t(y) * stride + x0);
   });
 }
 

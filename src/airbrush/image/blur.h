@@ -1,6 +1,7 @@
 // gaussian_blur: separable image-space Gaussian blur, alpha-aware.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -24,6 +25,15 @@ void gaussian_blur_premultiplied(Image& image, float sigma);
 /// where the image is one color outside the rectangle shrunk by gaussian_radius(sigma), as a frame is
 /// outside what was drawn on it, that is the whole image's blur at a fraction of the cost.
 void gaussian_blur_premultiplied(Image& image, float sigma, const glm::ivec4& rectangle);
+/// Receives blurred row `y` (an image row) of a rectangle: its pixels from the rectangle's left edge, valid
+/// for the call alone.
+using BlurredRowFn = std::function<void(int y, const glm::vec4* pixels)>;
+/// The blur of gaussian_blur_premultiplied(image, sigma, rectangle), the same to the bit, without
+/// changing `image`: each of the rectangle's rows (clamped to the image) handed to `row_out` once as it
+/// is done, in parallel and in no order, so that the caller writes it wherever it goes (its final form,
+/// in one pass over memory rather than three). sigma <= 0 hands the rows over unblurred.
+void gaussian_blur_premultiplied_rows(const Image& image, float sigma, const glm::ivec4& rectangle,
+                                      const BlurredRowFn& row_out);
 /// How far the blur of `sigma` reaches, in pixels (its kernel's half width; 0 for sigma <= 0).
 int gaussian_radius(float sigma);
 

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "airbrush/core/error.h"
+#include "airbrush/core/float4.h"
 #include "airbrush/core/limits.h"
 #include "airbrush/core/parallel.h"
 #include "airbrush/geometry/closed_surface.h"
@@ -486,26 +487,32 @@ void Renderer::render_into(const FrameSettings& frame, Image& out) {
   }
   gl_->timer.end("read back");
   // GL's color is premultiplied, as the blur wants it; its rows run bottom-up. Only around what was drawn:
-  // beyond it the frame is its background, which the blur leaves as it is.
-  if (blur) gaussian_blur_premultiplied(raw, style().blur_pixels, region);
-  gl_->timer.end("blur");
+  // beyond it the frame is its background, which the blur leaves as it is. Each row is blurred,
+  // un-premultiplied and flipped into `out` in one go (blurred in place, then converted, it went through
+  // memory three times: 8 ms of the dragon's frame rather than 3).
   out.width = w, out.height = h;
   out.pixels.resize(std::size_t(w) * h);
-  const auto straight = [](const glm::vec4& p) {
-    return p.w > 0.0f ? glm::vec4(glm::vec3(p) / p.w, p.w) : glm::vec4(0.0f);
-  };
+  const auto straight =
+      [](const glm::vec4& p) {  // by the reciprocal: three divisions cost a fifth of the pass
+        if (!(p.w > 0.0f)) return glm::vec4(0.0f);
+        glm::vec4 q;
+        store4(q, load4(p) * (1.0f / p.w));
+        q.w = p.w;
+        return q;
+      };
   const glm::vec4 outside = straight(background);
-  parallel_for(0, h, [&](int y) {
-    const int row = h - 1 - y;  // GL's
-    const glm::vec4* src = &raw.pixels[std::size_t(row) * w];
-    glm::vec4* dst = &out.pixels[std::size_t(y) * w];
-    const bool read = row >= region.y && row < region.w;
-    const int x0 = read ? region.x : w, x1 = read ? region.z : w;
-    std::fill(dst, dst + x0, outside);
-    for (int x = x0; x < x1; ++x) dst[x] = straight(src[x]);
-    std::fill(dst + std::max(x1, x0), dst + w, outside);
+  const auto write_row = [&](int row, const glm::vec4* src) {  // GL's row `row`, from region.x
+    glm::vec4* dst = &out.pixels[std::size_t(h - 1 - row) * w];
+    std::fill(dst, dst + region.x, outside);
+    for (int x = region.x; x < region.z; ++x) dst[x] = straight(src[x - region.x]);
+    std::fill(dst + region.z, dst + w, outside);
+  };
+  parallel_for(0, h, [&](int row) {
+    if (row < region.y || row >= region.w) std::fill_n(&out.pixels[std::size_t(h - 1 - row) * w], w, outside);
   });
-  gl_->timer.end("un-premultiply, flip");
+  const float sigma = blur ? style().blur_pixels : 0.0f;
+  gaussian_blur_premultiplied_rows(raw, sigma, region, write_row);
+  gl_->timer.end(blur ? "blur, un-premultiply, flip" : "un-premultiply, flip");
 }
 
 void Renderer::render_to(const FrameSettings& frame, GLuint target, int x, int y,
