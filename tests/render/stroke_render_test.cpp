@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "airbrush/geometry/procedural.h"
 #include "airbrush/look/look.h"
@@ -85,6 +86,49 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
             << "\n";
   EXPECT_GT(mean, 10.0);
   EXPECT_LE(cv, 0.03);
+}
+
+TEST(StrokeRender, EachFramesStrokesAreItsOwnViewsThoughTheirChainsAreFoundDuringTheSurfacePass) {
+  // The view's chains are searched on another thread while the surface is drawn: frames of other views,
+  // frames without lines and bare frames in between leave nothing of theirs in the next one's strokes.
+  test::gl();
+  auto head = mesh_of("builtin:head:48");
+  Renderer turning(head), fresh(head);
+  for (Renderer* r : {&turning, &fresh}) r->set_map(flat_map()), r->set_style(flat_look());
+  const auto view = [&](float degrees) {
+    CameraParams cp;
+    const float a = glm::radians(degrees);
+    cp.view_dir = glm::vec3(std::sin(a), 0.0f, -std::cos(a));
+    return frame_camera(cp, bounding_sphere(head->topology()), 320, 320);
+  };
+  const auto frame = [&](float degrees, bool lines, bool bare) {
+    FrameSettings f;
+    f.lines = lines, f.bare = bare, f.blur = false;
+    f.method = LineMethod::strokes;
+    f.camera = view(degrees);
+    return f;
+  };
+  struct Step {
+    float degrees;
+    bool lines, bare;
+  };
+  const Step steps[] = {{0, true, false}, {60, true, false}, {120, false, false},
+                        {90, true, true}, {30, true, false}, {30, true, false}};
+  for (const Step& step : steps) {
+    turning.render(frame(step.degrees, step.lines, step.bare));
+    if (!step.lines || step.bare) continue;
+    Renderer alone(head);
+    alone.set_map(flat_map()), alone.set_style(flat_look());
+    alone.render(frame(step.degrees, true, false));
+    const std::vector<Stroke>& got = turning.view_strokes();
+    const std::vector<Stroke>& expected = alone.view_strokes();
+    ASSERT_FALSE(expected.empty());
+    ASSERT_EQ(got.size(), expected.size()) << step.degrees << " degrees";
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].kind, expected[i].kind);
+      EXPECT_EQ(got[i].points, expected[i].points) << "stroke " << i << " at " << step.degrees << " degrees";
+    }
+  }
 }
 
 TEST(StrokeRender, AOneSidedContourFadesIntoTheSurface) {

@@ -7,7 +7,9 @@
 #include <map>
 #include <unordered_map>
 
+#include "airbrush/core/error.h"
 #include "airbrush/lines/internal/stroke_emit.h"
+#include "airbrush/lines/internal/view_chains.h"
 #include "airbrush/lines/intersections.h"
 
 namespace airbrush {
@@ -21,48 +23,37 @@ bool wants(const StrokeSettings& s, StrokeKind k) {
   return s.kinds[static_cast<std::size_t>(k)];
 }
 
-// The curves where the figure's parts cross, as strokes of the settings of their first part, where those
-// ask for intersection lines: projected and tested for visibility like any stroke, against the pixels of
-// both parts.
-void intersection_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
-                          const std::vector<StrokeSettings>& settings,
-                          const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
-                          std::vector<Stroke>& out, StrokeStats* stats) {
-  const MeshTopology& t = mesh.topology();
+// The curves where the figure's parts cross, as chains of the settings of their first part, where those
+// ask for intersection lines (projected and tested for visibility like any stroke, against the pixels of
+// both parts): one list per settings.
+std::vector<std::vector<detail::MeshStroke>> intersection_chains(
+    const MeshData& mesh, const StrokeCamera& sc, const std::vector<StrokeSettings>& settings,
+    const std::vector<std::uint32_t>& settings_of_part, StrokeStats& stats) {
+  std::vector<std::vector<detail::MeshStroke>> chains(settings.size());
   const auto settings_of = [&](std::uint32_t part) {
     return part < settings_of_part.size() ? settings_of_part[part] : 0u;
   };
   bool self = false, any = false;
   for (const StrokeSettings& s : settings)
     if (wants(s, StrokeKind::intersection)) any = true, self = self || s.self_intersections;
-  if (!any) return;
+  if (!any) return chains;
   const std::vector<SpaceCurve>& curves = mesh.intersection_curves(self);
-  const StrokeCamera sc = stroke_camera(camera, light_eye);
   for (std::uint32_t s = 0; s < settings.size(); ++s) {
     if (!wants(settings[s], StrokeKind::intersection)) continue;
     std::vector<const SpaceCurve*> mine;
     for (const SpaceCurve& c : curves)
       if (settings_of(c.part) == s && (settings[s].self_intersections || c.part != c.other_part))
         mine.push_back(&c);
-    const detail::Projector proj(sc, depth, settings[s], t);
-    std::vector<std::vector<Stroke>> per(mine.size());
-    std::vector<StrokeStats> counts(mine.size());
-    parallel_for(std::size_t{0}, mine.size(), [&](std::size_t i) {
-      const SpaceCurve& c = *mine[i];
-      detail::MeshStroke m{StrokeKind::intersection, c.closed, c.part, c.points, {}, {}, {}};
-      for (const glm::vec3& n : c.normals)
-        m.warm.push_back(detail::warm_weight(n, sc.light, settings[s].warm_blend));
-      ++counts[i].chains[static_cast<std::size_t>(StrokeKind::intersection)];
-      detail::emit(m, proj, settings[s], per[i], &counts[i], true);
-    });
-    for (std::size_t i = 0; i < mine.size(); ++i) {
-      out.insert(out.end(), std::make_move_iterator(per[i].begin()), std::make_move_iterator(per[i].end()));
-      if (!stats) continue;
-      for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-        stats->chains[k] += counts[i].chains[k], stats->strokes[k] += counts[i].strokes[k];
-      stats->dropped_short += counts[i].dropped_short;
-    }
+    detail::collect_chains(mine.size(), StrokeKind::intersection, chains[s], &stats,
+                           [&](std::size_t i, detail::MeshStroke& m) {
+                             const SpaceCurve& c = *mine[i];
+                             m.closed = c.closed, m.part = c.part, m.positions = c.points;
+                             for (const glm::vec3& n : c.normals)
+                               m.warm.push_back(detail::warm_weight(n, sc.light, settings[s].warm_blend));
+                             return true;
+                           });
   }
+  return chains;
 }
 
 // The surface points of strokes found on `subset` (some of the figure's parts, numbered afresh) in the
@@ -93,23 +84,43 @@ void renumber_surface_points(const MeshData& subset, const MeshData& figure, std
 
 }  // namespace
 
-void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
-                         const std::vector<StrokeSettings>& settings,
-                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
-                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats,
-                         ViewStrokeScratch* scratch) {
+// One settings' parts of the figure, their mesh, and the chains found on it.
+struct FigureStrokeSearch::Group {
+  std::uint32_t settings = 0;
+  std::shared_ptr<const MeshData> subset;
+  std::vector<std::uint32_t> part_in_figure;  ///< the figure's part of each of the subset's
+  std::vector<detail::MeshStroke> chains;
+};
+
+struct FigureStrokeSearch::State {
+  const MeshData* mesh = nullptr;
+  Camera camera;
+  StrokeCamera stroke_camera;
+  std::vector<StrokeSettings> settings;
+  std::vector<std::uint32_t> settings_of_part;
+  std::vector<Group> groups;
+  std::vector<std::vector<detail::MeshStroke>> intersections;  ///< per settings
+  StrokeStats chain_counts;
+  double search_ms = 0.0;
+  bool searched = false;
+};
+
+FigureStrokeSearch::FigureStrokeSearch() : state_(std::make_unique<State>()) {}
+FigureStrokeSearch::~FigureStrokeSearch() = default;
+
+void FigureStrokeSearch::search(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                                const std::vector<StrokeSettings>& settings,
+                                const std::vector<std::uint32_t>& settings_of_part, SearchMethod method,
+                                ViewStrokeScratch* scratch) {
+  const auto start = std::chrono::steady_clock::now();
   ViewStrokeScratch local;
   ViewStrokeScratch& sc = scratch ? *scratch : local;
+  State& st = *state_;
+  st.mesh = &mesh, st.camera = camera, st.stroke_camera = stroke_camera(camera, light_eye);
+  st.settings = settings, st.settings_of_part = settings_of_part;
+  st.chain_counts = StrokeStats{};
   const MeshTopology& t = mesh.topology();
-  const auto start = std::chrono::steady_clock::now();
-  if (!depth) {
-    rasterize_figure_depth(t, camera, sc.depth);
-    depth = &sc.depth;
-  }
-  const double raster_ms = ms_since(start);
-  out.clear();
-  StrokeStats total;
-  std::vector<Stroke> found;
+  std::size_t used = 0;
   for (std::uint32_t s = 0; s < settings.size(); ++s) {
     std::vector<bool> keep(t.parts.size(), false);
     std::vector<std::uint32_t> part_in_figure;
@@ -117,29 +128,63 @@ void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::
       if ((p < settings_of_part.size() ? settings_of_part[p] : 0u) == s)
         keep[p] = true, part_in_figure.push_back(p);
     if (part_in_figure.empty()) continue;
-    StrokeStats part_stats;
-    const std::shared_ptr<const MeshData> subset = mesh.with_parts(keep);
-    find_view_strokes(*subset, camera, light_eye, settings[s], depth, method, found, &part_stats, &sc,
-                      &part_in_figure);
-    if (settings[s].surface_points && subset.get() != &mesh) renumber_surface_points(*subset, mesh, found);
+    if (st.groups.size() <= used) st.groups.emplace_back();
+    Group& g = st.groups[used++];
+    g.settings = s, g.subset = mesh.with_parts(keep), g.part_in_figure = std::move(part_in_figure);
+    g.chains.clear();
+    const MeshData& subset = *g.subset;
+    find_view_chains(subset.search(method), st.stroke_camera, settings[s],
+                     needs_curvature(settings[s]) ? &subset.curvature() : nullptr, g.chains, &st.chain_counts,
+                     sc);
+  }
+  st.groups.resize(used);
+  st.intersections = intersection_chains(mesh, st.stroke_camera, settings, settings_of_part, st.chain_counts);
+  st.search_ms = ms_since(start);
+  st.searched = true;
+}
+
+void FigureStrokeSearch::strokes(const DepthRaster* depth, std::vector<Stroke>& out, StrokeStats* stats,
+                                 ViewStrokeScratch* scratch) {
+  State& st = *state_;
+  if (!st.searched) throw Error("strokes", "no chains: search() first", Error::Kind::internal);
+  st.searched = false;
+  const MeshData& mesh = *st.mesh;
+  const auto start = std::chrono::steady_clock::now();
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
+  if (!depth) {
+    rasterize_figure_depth(mesh.topology(), st.camera, sc.depth);
+    depth = &sc.depth;
+  }
+  const double raster_ms = ms_since(start);
+  out.clear();
+  StrokeStats total = st.chain_counts;
+  std::vector<Stroke> found;
+  for (Group& g : st.groups) {
+    const StrokeSettings& settings = st.settings[g.settings];
+    detail::Projector proj(st.stroke_camera, depth, settings, g.subset->topology());
+    proj.set_raster_parts(&g.part_in_figure);
+    found.clear();
+    detail::emit_all(g.chains, proj, settings, found, &total);
+    if (settings.surface_points && g.subset.get() != &mesh) renumber_surface_points(*g.subset, mesh, found);
     for (Stroke& stroke : found) {
-      stroke.part = part_in_figure[stroke.part];
+      stroke.part = g.part_in_figure[stroke.part];
       out.push_back(std::move(stroke));
     }
-    for (std::size_t k = 0; k < kStrokeKindCount; ++k)
-      total.chains[k] += part_stats.chains[k], total.strokes[k] += part_stats.strokes[k];
-    total.dropped_short += part_stats.dropped_short;
   }
-  intersection_strokes(mesh, camera, light_eye, settings, settings_of_part, depth, out, &total);
+  for (std::uint32_t s = 0; s < st.intersections.size(); ++s) {
+    const detail::Projector proj(st.stroke_camera, depth, st.settings[s], mesh.topology());
+    detail::emit_all(st.intersections[s], proj, st.settings[s], out, &total, true);
+  }
   // Where parts meet on screen, from the raster's parts, as strokes of the nearer part's settings.
   if (!depth->part.empty())
-    for (std::uint32_t s = 0; s < settings.size(); ++s) {
-      if (!wants(settings[s], StrokeKind::part_boundary)) continue;
+    for (std::uint32_t s = 0; s < st.settings.size(); ++s) {
+      if (!wants(st.settings[s], StrokeKind::part_boundary)) continue;
       std::vector<Stroke> edges;
-      part_boundary_strokes(*depth, 2.0f * settings[s].depth_tolerance * camera.radius,
-                            settings[s].min_length_pixels, edges);
+      part_boundary_strokes(*depth, 2.0f * st.settings[s].depth_tolerance * st.camera.radius,
+                            st.settings[s].min_length_pixels, edges);
       for (Stroke& e : edges) {
-        if ((e.part < settings_of_part.size() ? settings_of_part[e.part] : 0u) != s) continue;
+        if ((e.part < st.settings_of_part.size() ? st.settings_of_part[e.part] : 0u) != s) continue;
         ++total.strokes[static_cast<std::size_t>(StrokeKind::part_boundary)];
         out.push_back(std::move(e));
       }
@@ -147,8 +192,18 @@ void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::
   if (stats) {
     *stats = total;
     stats->depth_raster_ms = raster_ms;
-    stats->strokes_ms = ms_since(start) - raster_ms;
+    stats->strokes_ms = st.search_ms + ms_since(start) - raster_ms;
   }
+}
+
+void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+                         const std::vector<StrokeSettings>& settings,
+                         const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
+                         SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats,
+                         ViewStrokeScratch* scratch) {
+  FigureStrokeSearch search;
+  search.search(mesh, camera, light_eye, settings, settings_of_part, method, scratch);
+  search.strokes(depth, out, stats, scratch);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -27,6 +28,33 @@ void find_figure_strokes(const MeshData& mesh, const Camera& camera, const glm::
                          const std::vector<std::uint32_t>& settings_of_part, const DepthRaster* depth,
                          SearchMethod method, std::vector<Stroke>& out, StrokeStats* stats = nullptr,
                          ViewStrokeScratch* scratch = nullptr);
+
+/// find_figure_strokes in two steps, for a caller with something else to do until the depth is ready (the
+/// renderer searches while the surface pass is drawn): search() finds the view's chains on the mesh, which
+/// needs no depth, and strokes() projects them and splits them where their visibility against the depth
+/// changes. The strokes are find_figure_strokes'. Keeps its buffers from view to view.
+class FigureStrokeSearch {
+ public:
+  FigureStrokeSearch();
+  ~FigureStrokeSearch();
+  FigureStrokeSearch(const FigureStrokeSearch&) = delete;
+  FigureStrokeSearch& operator=(const FigureStrokeSearch&) = delete;
+
+  /// Finds the chains of the view, as find_figure_strokes takes it; `mesh` must outlive the strokes() that
+  /// follows.
+  void search(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,
+              const std::vector<StrokeSettings>& settings, const std::vector<std::uint32_t>& settings_of_part,
+              SearchMethod method, ViewStrokeScratch* scratch = nullptr);
+  /// The strokes of the chains the last search() found, visible against `depth` (null: rasterized here on
+  /// the CPU); once per search() (an internal error otherwise). `stats` times both steps.
+  void strokes(const DepthRaster* depth, std::vector<Stroke>& out, StrokeStats* stats = nullptr,
+               ViewStrokeScratch* scratch = nullptr);
+
+ private:
+  struct Group;
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// The edges on screen between pixels of two different parts whose depths there are within `tolerance`
 /// (they meet rather than one hiding the other), chained and smoothed into strokes of kind part_boundary,

@@ -226,4 +226,22 @@ void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, 
   }
 }
 
+void emit_all(std::vector<MeshStroke>& chains, const Projector& proj, const StrokeSettings& settings,
+              std::vector<Stroke>& out, StrokeStats* stats, bool any_part) {
+  const std::size_t n = chains.size();
+  std::vector<std::vector<Stroke>> per(n);
+  std::vector<StrokeStats> counts(n);
+  parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    emit(chains[i], proj, settings, per[i], &counts[i], any_part);
+    chains[i] = MeshStroke{chains[i].kind, false, 0, {}, {}, {}, {}};
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    out.insert(out.end(), std::make_move_iterator(per[i].begin()), std::make_move_iterator(per[i].end()));
+    if (!stats) continue;
+    for (std::size_t k = 0; k < kStrokeKindCount; ++k) stats->strokes[k] += counts[i].strokes[k];
+    stats->dropped_short += counts[i].dropped_short;
+    stats->dropped_loops += counts[i].dropped_loops;
+  }
+}
+
 }  // namespace airbrush::detail

@@ -11,13 +11,14 @@
 #include "airbrush/lines/curvature_lines.h"
 #include "airbrush/lines/extract_lines.h"
 #include "airbrush/lines/internal/stroke_emit.h"
+#include "airbrush/lines/internal/view_chains.h"
 #include "airbrush/lines/line_hierarchy.h"
 #include "airbrush/lines/smooth_contours.h"
 
 namespace airbrush {
 namespace {
 
-using detail::emit_chains;
+using detail::collect_chains;
 using detail::kAhead;
 using detail::MeshStroke;
 using detail::Projector;
@@ -61,15 +62,14 @@ std::uint32_t part_of_face(const MeshTopology& t, std::uint32_t face) {
   return t.parts.size() > 1 ? static_cast<std::uint32_t>(t.part_of(face)) : 0u;
 }
 
-// What every kind's strokes are made with: the search over the mesh, the view, the settings, and where the
-// strokes go.
+// What every kind's chains are made with: the search over the mesh, the view, the settings, and where the
+// chains go.
 struct StrokeContext {
   const LineSearch& search;
   const StrokeCamera& camera;
   const StrokeSettings& settings;
-  const Projector& proj;
   ViewStrokeScratch& sc;
-  std::vector<Stroke>& out;
+  std::vector<MeshStroke>& chains_out;
   StrokeStats* stats;
 
   const MeshTopology& topology() const { return search.topology(); }
@@ -84,26 +84,26 @@ void contour_strokes(const StrokeContext& c) {
   c.search.contours(c.camera.line_view, segments, c.sc.hierarchy);
   std::vector<ContourChain>& chains = c.sc.contour_chains;
   c.search.chain(segments, chains, c.sc.chain);
-  emit_chains(chains.size(), StrokeKind::contour, c.proj, c.settings, c.out, c.stats,
-              [&](std::size_t ci, MeshStroke& m) {
-                const ContourChain& chain = chains[ci];
-                m.closed = chain.closed;
-                if (!chain.segments.empty()) m.part = part_of_face(t, segments[chain.segments[0]].face);
-                const std::size_t np = chain.points.size();
-                m.positions.reserve(np);
-                m.warm.reserve(np);
-                for (std::size_t i = 0; i < std::min(kAhead, np); ++i) prefetch_vertices(t, chain.points[i]);
-                for (std::size_t i = 0; i < np; ++i) {
-                  if (i + kAhead < np) prefetch_vertices(t, chain.points[i + kAhead]);
-                  const ContourPoint& p = chain.points[i];
-                  const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
-                  const float len = glm::length(n);
-                  m.positions.push_back(contour_position(t, p));
-                  m.warm.push_back(c.warm(len > 0.0f ? n / len : n));
-                }
-                if (c.settings.surface_points) m.anchors = chain.points;
-                return true;
-              });
+  collect_chains(
+      chains.size(), StrokeKind::contour, c.chains_out, c.stats, [&](std::size_t ci, MeshStroke& m) {
+        const ContourChain& chain = chains[ci];
+        m.closed = chain.closed;
+        if (!chain.segments.empty()) m.part = part_of_face(t, segments[chain.segments[0]].face);
+        const std::size_t np = chain.points.size();
+        m.positions.reserve(np);
+        m.warm.reserve(np);
+        for (std::size_t i = 0; i < std::min(kAhead, np); ++i) prefetch_vertices(t, chain.points[i]);
+        for (std::size_t i = 0; i < np; ++i) {
+          if (i + kAhead < np) prefetch_vertices(t, chain.points[i + kAhead]);
+          const ContourPoint& p = chain.points[i];
+          const glm::vec3 n = glm::mix(t.vertex_normals[p.edge.x], t.vertex_normals[p.edge.y], p.t);
+          const float len = glm::length(n);
+          m.positions.push_back(contour_position(t, p));
+          m.warm.push_back(c.warm(len > 0.0f ? n / len : n));
+        }
+        if (c.settings.surface_points) m.anchors = chain.points;
+        return true;
+      });
 }
 
 // The polygonal kinds: silhouettes, boundaries, non-manifold edges and creases (kept by hysteresis), each
@@ -140,7 +140,7 @@ void polygonal_strokes(const StrokeContext& c) {
   for (const Source& s : sources) {
     chain_edges(s.edges, t.positions, chains);
     const bool crease = s.kind == StrokeKind::ridge || s.kind == StrokeKind::valley;
-    emit_chains(chains.size(), s.kind, c.proj, c.settings, c.out, c.stats, [&](std::size_t i, MeshStroke& m) {
+    collect_chains(chains.size(), s.kind, c.chains_out, c.stats, [&](std::size_t i, MeshStroke& m) {
       const EdgeChain& chain = chains[i];
       // Hysteresis: a crease chain (every edge of it >= the low angle) is kept where one edge reaches the
       // high one.
@@ -174,7 +174,7 @@ void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float hig
   for (const FadedSegment& f : segments) plain.push_back(f.segment);
   chain_contours(plain, chains, false);
   const float span = std::max(high - low, 1e-6f);
-  emit_chains(chains.size(), kind, c.proj, c.settings, c.out, c.stats, [&](std::size_t ci, MeshStroke& m) {
+  collect_chains(chains.size(), kind, c.chains_out, c.stats, [&](std::size_t ci, MeshStroke& m) {
     const ContourChain& chain = chains[ci];
     float strongest = 0.0f;
     std::vector<float> strength(chain.points.size());
@@ -231,17 +231,10 @@ bool needs_curvature(const StrokeSettings& settings) {
          settings.kinds[static_cast<std::size_t>(StrokeKind::curvature_valley)];
 }
 
-void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
-                        const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
-                        StrokeStats* stats, ViewStrokeScratch* scratch,
-                        const std::vector<std::uint32_t>* raster_parts) {
-  ViewStrokeScratch local;
-  ViewStrokeScratch& sc = scratch ? *scratch : local;
-  out.clear();
-  if (stats) *stats = StrokeStats{};
-  Projector proj(camera, depth, settings, search.topology());
-  proj.set_raster_parts(raster_parts);
-  const StrokeContext context{search, camera, settings, proj, sc, out, stats};
+void find_view_chains(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
+                      const MeshCurvature* curvature, std::vector<MeshStroke>& chains, StrokeStats* stats,
+                      ViewStrokeScratch& scratch) {
+  const StrokeContext context{search, camera, settings, scratch, chains, stats};
   if (context.wanted(StrokeKind::contour)) contour_strokes(context);
   polygonal_strokes(context);
   if (!needs_curvature(settings)) return;
@@ -251,6 +244,21 @@ void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, co
     const MeshCurvature own = estimate_curvature(search.topology());
     curvature_strokes(context, own);
   }
+}
+
+void build_view_strokes(const LineSearch& search, const StrokeCamera& camera, const StrokeSettings& settings,
+                        const DepthRaster* depth, const MeshCurvature* curvature, std::vector<Stroke>& out,
+                        StrokeStats* stats, ViewStrokeScratch* scratch,
+                        const std::vector<std::uint32_t>* raster_parts) {
+  ViewStrokeScratch local;
+  ViewStrokeScratch& sc = scratch ? *scratch : local;
+  out.clear();
+  if (stats) *stats = StrokeStats{};
+  std::vector<MeshStroke> chains;
+  find_view_chains(search, camera, settings, curvature, chains, stats, sc);
+  Projector proj(camera, depth, settings, search.topology());
+  proj.set_raster_parts(raster_parts);
+  detail::emit_all(chains, proj, settings, out, stats);
 }
 
 void find_view_strokes(const MeshData& mesh, const Camera& camera, const glm::vec3& light_eye,

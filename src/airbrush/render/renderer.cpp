@@ -346,6 +346,7 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
   if (!frame.bare) start_finding_shade_tiles(frame);
+  if (!frame.bare && draws_strokes(frame)) stroke_pass().start_search(*mesh_, frame, styles_, style_of_part_);
   draw_surface(frame, ids);
   gl_->timer.end("surface");
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
@@ -387,17 +388,20 @@ void Renderer::draw_frame(const FrameSettings& frame) {
   glEnable(GL_DEPTH_TEST);
 }
 
+StrokePass& Renderer::stroke_pass() {
+  std::unique_ptr<LinePass>& pass = line_passes_[static_cast<std::size_t>(LineMethod::strokes)];
+  if (!pass) {
+    auto strokes = std::make_unique<StrokePass>(*gl_);
+    stroke_pass_ = strokes.get();
+    pass = std::move(strokes);
+  }
+  return *stroke_pass_;
+}
+
 void Renderer::draw_lines(const FrameSettings& frame) {
   std::unique_ptr<LinePass>& pass = line_passes_[static_cast<std::size_t>(frame.method)];
-  if (!pass) {
-    if (frame.method == LineMethod::strokes) {
-      auto strokes = std::make_unique<StrokePass>(*gl_);
-      stroke_pass_ = strokes.get();
-      pass = std::move(strokes);
-    } else {
-      pass = make_edge_line_pass(frame.method, *gl_);
-    }
-  }
+  if (frame.method == LineMethod::strokes) stroke_pass();
+  if (!pass) pass = make_edge_line_pass(frame.method, *gl_);
   const Camera& cam = frame.camera;
   const LineFrame f{frame,
                     style(),

@@ -151,6 +151,8 @@ class Renderer {
   void draw_frame(const FrameSettings& frame);
   /// The surface pass; with `ids`, each sample's part too (and its own color, where a map takes it).
   void draw_surface(const FrameSettings& frame, bool ids);
+  /// The strokes' line pass, made on first use.
+  StrokePass& stroke_pass();
   /// Draws the frame's lines with its method's pass (made on the first frame that asks for it).
   void draw_lines(const FrameSettings& frame);
   /// The style's background as the framebuffers hold it (premultiplied; alpha 0 where transparent).

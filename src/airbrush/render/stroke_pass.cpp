@@ -1,6 +1,7 @@
 // The strokes line method (StrokePass): the lines of the view chained into strokes on the CPU, their
 // visibility sampled against the surface's resolved depth, each drawn as one soft strip into its kind's layer
 // (MAX blending, so nothing is covered twice), each layer then laid over the frame in draw order.
+#include <tbb/task_arena.h>
 #include <algorithm>
 #include <cmath>
 
@@ -65,21 +66,56 @@ void StrokePass::read_depth(const Camera& cam, bool part_ids) {
     std::copy_n(&parts_readback_[std::size_t(h - 1 - y) * w], w, &depth_.part[std::size_t(y) * w]);
 }
 
+namespace {
+
+// Whether `styles` texture their strokes or keep vanishing ones on, which tracks them through a sequence.
+bool tracks_strokes(const std::vector<DrawStyle>& styles) {
+  bool textured = false;
+  for (const DrawStyle& style : styles)
+    textured = textured || !style.strokes.texture.empty() || style.strokes.persist_frames > 0;
+  return textured;
+}
+
+}  // namespace
+
+void StrokePass::prepare_search(const FrameSettings& frame, const std::vector<DrawStyle>& styles,
+                                const std::vector<std::uint32_t>& style_of_part) {
+  const bool textured = tracks_strokes(styles);
+  search_settings_.clear();
+  for (const DrawStyle& style : styles) {
+    search_settings_.push_back(stroke_settings(style));
+    search_settings_.back().keep_hidden = search_settings_.back().keep_hidden || frame.keep_hidden_strokes;
+    search_settings_.back().surface_points = textured && frame.tracker;
+  }
+  search_style_of_part_ = style_of_part;
+}
+
+void StrokePass::start_search(const MeshData& mesh, const FrameSettings& frame,
+                              const std::vector<DrawStyle>& styles,
+                              const std::vector<std::uint32_t>& style_of_part) {
+  prepare_search(frame, styles, style_of_part);
+  searched_ = std::async(std::launch::async, [this, &mesh, camera = frame.camera, light = frame.light_eye] {
+    tbb::task_arena one(1);  // one core: the other is llvmpipe's
+    one.execute([&] {
+      search_.search(mesh, camera, light, search_settings_, search_style_of_part_, SearchMethod::hierarchy,
+                     &scratch_);
+    });
+  });
+}
+
 void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   read_depth(f.frame.camera, f.part_ids && mesh.topology().parts.size() > 1);
   gl_.timer.end("strokes: read depth");
   // Strokes are tracked through a sequence where the look textures them or keeps vanishing ones on.
-  bool textured = false;
-  for (const DrawStyle& style : f.styles)
-    textured = textured || !style.strokes.texture.empty() || style.strokes.persist_frames > 0;
-  std::vector<StrokeSettings> settings;
-  for (const DrawStyle& style : f.styles) {
-    settings.push_back(stroke_settings(style));
-    settings.back().keep_hidden = settings.back().keep_hidden || f.frame.keep_hidden_strokes;
-    settings.back().surface_points = textured && f.frame.tracker;
+  const bool textured = tracks_strokes(f.styles);
+  if (searched_.valid()) {
+    searched_.get();
+  } else {  // not started while the surface was drawn: now, on every core
+    prepare_search(f.frame, f.styles, f.style_of_part);
+    search_.search(mesh, f.frame.camera, f.frame.light_eye, search_settings_, search_style_of_part_,
+                   SearchMethod::hierarchy, &scratch_);
   }
-  find_figure_strokes(mesh, f.frame.camera, f.frame.light_eye, settings, f.style_of_part, &depth_,
-                      SearchMethod::hierarchy, strokes_, nullptr, &scratch_);
+  search_.strokes(&depth_, strokes_, nullptr, &scratch_);
   number_strokes(mesh, f, textured);  // tracked, where textured or persisting
   gl_.timer.end("strokes: find, chain, track");
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it

@@ -144,28 +144,24 @@ class Projector {
 void emit(MeshStroke& m, const Projector& proj, const StrokeSettings& settings, std::vector<Stroke>& out,
           StrokeStats* stats, bool any_part = false);
 
-// Builds (make(i, m) fills chain i's MeshStroke, or returns false to skip it) and emits n chains in
-// parallel, appending their strokes in chain order and adding up their counts.
+// Builds (make(i, m) fills chain i's MeshStroke, or returns false to skip it) n chains of `kind` in
+// parallel and appends those made to `chains` in chain order, counting them in `stats`.
 template <class Make>
-void emit_chains(std::size_t n, StrokeKind kind, const Projector& proj, const StrokeSettings& settings,
-                 std::vector<Stroke>& out, StrokeStats* stats, Make&& make) {
-  std::vector<std::vector<Stroke>> per(n);
-  std::vector<StrokeStats> counts(n);
-  parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    MeshStroke m{kind, false, 0, {}, {}, {}, {}};
-    if (!make(i, m)) return;
-    ++counts[i].chains[static_cast<std::size_t>(kind)];
-    emit(m, proj, settings, per[i], &counts[i]);
-  });
+void collect_chains(std::size_t n, StrokeKind kind, std::vector<MeshStroke>& chains, StrokeStats* stats,
+                    Make&& make) {
+  std::vector<MeshStroke> made(n, MeshStroke{kind, false, 0, {}, {}, {}, {}});
+  std::vector<std::uint8_t> kept(n, 0);
+  parallel_for(std::size_t{0}, n, [&](std::size_t i) { kept[i] = make(i, made[i]) ? 1 : 0; });
   for (std::size_t i = 0; i < n; ++i) {
-    out.insert(out.end(), std::make_move_iterator(per[i].begin()), std::make_move_iterator(per[i].end()));
-    if (!stats) continue;
-    for (std::size_t k = 0; k < kStrokeKindCount; ++k) {
-      stats->chains[k] += counts[i].chains[k];
-      stats->strokes[k] += counts[i].strokes[k];
-    }
-    stats->dropped_short += counts[i].dropped_short;
+    if (!kept[i]) continue;
+    chains.push_back(std::move(made[i]));
+    if (stats) ++stats->chains[static_cast<std::size_t>(kind)];
   }
 }
+
+/// Emits every one of `chains` (emptied as it goes) in parallel, appending their strokes to `out` in chain
+/// order and adding their counts to `stats`.
+void emit_all(std::vector<MeshStroke>& chains, const Projector& proj, const StrokeSettings& settings,
+              std::vector<Stroke>& out, StrokeStats* stats, bool any_part = false);
 
 }  // namespace airbrush::detail

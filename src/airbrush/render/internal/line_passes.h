@@ -2,6 +2,7 @@
 // and scratch). Each draws its lines over the shaded frame. Internal to the renderer.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "airbrush/lines/depth_raster.h"
+#include "airbrush/lines/figure_strokes.h"
 #include "airbrush/lines/mesh_data.h"
 #include "airbrush/lines/stroke.h"
 #include "airbrush/lines/stroke_strips.h"
@@ -60,12 +62,21 @@ std::unique_ptr<LinePass> make_edge_line_pass(LineMethod method, const RendererG
 class StrokePass : public LinePass {
  public:
   explicit StrokePass(const RendererGl& gl);
+  /// Starts finding the chains of `frame`'s view of `mesh` (the part of the stroke search that needs no
+  /// depth) on another thread, to run while this one issues the surface pass (llvmpipe sets its triangles
+  /// up on this thread, leaving a core idle). draw() waits for them; without a start it searches itself.
+  /// `mesh` must outlive the draw().
+  void start_search(const MeshData& mesh, const FrameSettings& frame, const std::vector<DrawStyle>& styles,
+                    const std::vector<std::uint32_t>& style_of_part);
   void draw(const MeshData& mesh, const LineFrame& f) override;
   /// The strokes of the last frame (screen space, that frame's camera).
   const std::vector<Stroke>& strokes() const { return strokes_; }
   void clear() { strokes_.clear(); }
 
  private:
+  /// The stroke settings of `styles` for `frame`, and each part's, for search_.
+  void prepare_search(const FrameSettings& frame, const std::vector<DrawStyle>& styles,
+                      const std::vector<std::uint32_t>& style_of_part);
   /// The resolved surface depth as eye-space depths, for the strokes' visibility.
   void read_depth(const Camera& camera, bool part_ids);
   /// Each stroke's strip, kind by kind in draw order and style by style within a kind, into
@@ -102,6 +113,10 @@ class StrokePass : public LinePass {
   StrokeTracker tracker_;
   int tracked_frame_ = -2;                                   ///< the sequence frame the tracker saw last
   std::vector<std::pair<std::string, GlTexture>> textures_;  ///< stroke textures by spec, made on use
+  FigureStrokeSearch search_;
+  std::vector<StrokeSettings> search_settings_;  ///< what search_ was started with
+  std::vector<std::uint32_t> search_style_of_part_;
+  std::future<void> searched_;  ///< start_search's; last, so that it is waited for before the rest goes
 };
 
 }  // namespace airbrush
