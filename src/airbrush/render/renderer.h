@@ -8,7 +8,6 @@
 #pragma once
 
 #include <array>
-#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "airbrush/core/enum_names.h"
+#include "airbrush/core/side_task.h"
 #include "airbrush/geometry/topology.h"
 #include "airbrush/image/image.h"
 #include "airbrush/lines/camera.h"
@@ -34,6 +34,7 @@ namespace airbrush {
 struct RendererGl;
 class LinePass;
 class StrokePass;
+class ScreenTiles;
 class GlProgram;
 
 enum class LineMethod {
@@ -158,9 +159,11 @@ class Renderer {
   /// The style's background as the framebuffers hold it (premultiplied; alpha 0 where transparent).
   glm::vec4 premultiplied_background() const;
   /// Starts finding the shade pass's tiles (the screen rectangles the surface may cover) on another
-  /// thread, from the mesh and the camera alone, to run while this one issues the surface pass (whose
-  /// vertex stage llvmpipe runs on this thread, leaving a core idle).
+  /// thread (a SideTask), from the mesh and the camera alone, to run while this one issues the surface
+  /// pass (whose vertex stage llvmpipe runs on this thread, leaving a core idle).
   void start_finding_shade_tiles(const FrameSettings& frame);
+  /// The shade pass's tiles of `camera`'s view, marked in `tiles`, as rectangles.
+  std::vector<glm::ivec4> find_shade_tiles(const Camera& camera, ScreenTiles& tiles) const;
   /// Looks up the map once per pixel from the resolved normals, into the resolved color, on the tiles
   /// start_finding_shade_tiles found.
   void shade_surface(const FrameSettings& frame, const glm::vec4& background);
@@ -195,8 +198,7 @@ class Renderer {
   bool per_part_maps_ = false;        ///< more than one map in use
   int map_count_ = 1;                 ///< the distinct maps in use
   std::vector<float> vertex_reach_;   ///< per vertex, its longest edge (the shade pass's tiles)
-  std::future<std::vector<glm::ivec4>> shade_tiles_;  ///< start_finding_shade_tiles' rectangles, coming
-  bool closed_ = false;  ///< is_closed_and_outward: back faces culled when seen from outside
+  bool closed_ = false;               ///< is_closed_and_outward: back faces culled when seen from outside
   /// Per map (as shade_fs takes them): its first layer, its layout (MapLayers), whether it is colored per
   /// pixel, its mean color (OKLab, linear).
   std::vector<int> map_base_ = std::vector<int>(kMaxMaps, 0), map_layout_ = std::vector<int>(kMaxMaps, 0),
@@ -218,6 +220,9 @@ class Renderer {
   std::array<std::unique_ptr<LinePass>, kLineMethodNames.size()> line_passes_;
   StrokePass* stroke_pass_ = nullptr;  ///< line_passes_'s strokes pass, once made
   Image readback_;  ///< the frame as read back (premultiplied, bottom-up), kept between frames
+  /// start_finding_shade_tiles' rectangles, coming. Last, so that its threads (which read the mesh and
+  /// vertex_reach_) end before anything else goes.
+  SideTask<std::vector<glm::ivec4>> shade_tiles_;
 };
 
 }  // namespace airbrush

@@ -1,10 +1,9 @@
 // The renderer's shade pass: the lit-sphere lookup once per pixel over the surface's multisampled normals
 // (shade_fs.glsl), compiled for the features the frame uses.
-#include <tbb/task_arena.h>
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -44,20 +43,22 @@ std::string Renderer::shade_defines(const FrameSettings& frame) const {
          define("LAYERS", agreed(map_layout_, true)) + define("EYE_DEPTH", draws_strokes(frame));
 }
 
-void Renderer::start_finding_shade_tiles(const FrameSettings& frame) {
+std::vector<glm::ivec4> Renderer::find_shade_tiles(const Camera& cam, ScreenTiles& tiles) const {
   // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
-  // balls about its vertices. Only the mesh, the camera and the tiles are touched until shade_surface.
-  shade_tiles_ = std::async(std::launch::async, [this, cam = frame.camera] {
-    tbb::task_arena one(1);
-    return one.execute([&] {
-      ScreenTiles& tiles = gl_->shade_tiles;
-      tiles.reset(cam.width, cam.height);
-      if (topology().face_count() <= kExactTilesFaces)
-        tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
-      else
-        tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
-      return tiles.rectangles();
-    });
+  // balls about its vertices.
+  tiles.reset(cam.width, cam.height);
+  if (topology().face_count() <= kExactTilesFaces)
+    tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
+  else
+    tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
+  return tiles.rectangles();
+}
+
+void Renderer::start_finding_shade_tiles(const FrameSettings& frame) {
+  // Only the mesh (kept by the task) and vertex_reach_ (which outlives it) are read.
+  shade_tiles_.start([this, mesh = mesh_, cam = frame.camera] {
+    ScreenTiles tiles;
+    return find_shade_tiles(cam, tiles);
   });
 }
 
@@ -75,7 +76,9 @@ void Renderer::shade_surface(const FrameSettings& frame, const glm::vec4& backgr
     const GLfloat none[4] = {std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 1, none);
   }
-  const std::vector<glm::ivec4> rectangles = shade_tiles_.get();
+  std::optional<std::vector<glm::ivec4>> found = shade_tiles_.take();
+  if (!found) found = find_shade_tiles(cam, gl_->shade_tiles);  // not found in time (or not started): here
+  const std::vector<glm::ivec4>& rectangles = *found;
   gl_->add_drawn(rectangles);
   if (rectangles.empty()) return glDrawBuffer(GL_COLOR_ATTACHMENT0);
   gl_->timer.end("shade: clear");  // the tiles were found during the surface pass

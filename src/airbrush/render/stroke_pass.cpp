@@ -1,7 +1,6 @@
 // The strokes line method (StrokePass): the lines of the view chained into strokes on the CPU, their
 // visibility sampled against the surface's resolved depth, each drawn as one soft strip into its kind's layer
 // (MAX blending, so nothing is covered twice), each layer then laid over the frame in draw order.
-#include <tbb/task_arena.h>
 #include <algorithm>
 #include <cmath>
 
@@ -78,28 +77,29 @@ bool tracks_strokes(const std::vector<DrawStyle>& styles) {
 
 }  // namespace
 
-void StrokePass::prepare_search(const FrameSettings& frame, const std::vector<DrawStyle>& styles,
-                                const std::vector<std::uint32_t>& style_of_part) {
+std::shared_ptr<StrokePass::SearchJob> StrokePass::search_job(
+    const FrameSettings& frame, const std::vector<DrawStyle>& styles,
+    const std::vector<std::uint32_t>& style_of_part) {
+  std::shared_ptr<SearchJob> job = last_search_ ? std::move(last_search_) : std::make_shared<SearchJob>();
   const bool textured = tracks_strokes(styles);
-  search_settings_.clear();
+  job->settings.clear();
   for (const DrawStyle& style : styles) {
-    search_settings_.push_back(stroke_settings(style));
-    search_settings_.back().keep_hidden = search_settings_.back().keep_hidden || frame.keep_hidden_strokes;
-    search_settings_.back().surface_points = textured && frame.tracker;
+    job->settings.push_back(stroke_settings(style));
+    job->settings.back().keep_hidden = job->settings.back().keep_hidden || frame.keep_hidden_strokes;
+    job->settings.back().surface_points = textured && frame.tracker;
   }
-  search_style_of_part_ = style_of_part;
+  job->style_of_part = style_of_part;
+  return job;
 }
 
-void StrokePass::start_search(const MeshData& mesh, const FrameSettings& frame,
+void StrokePass::start_search(std::shared_ptr<const MeshData> mesh, const FrameSettings& frame,
                               const std::vector<DrawStyle>& styles,
                               const std::vector<std::uint32_t>& style_of_part) {
-  prepare_search(frame, styles, style_of_part);
-  searched_ = std::async(std::launch::async, [this, &mesh, camera = frame.camera, light = frame.light_eye] {
-    tbb::task_arena one(1);  // one core: the other is llvmpipe's
-    one.execute([&] {
-      search_.search(mesh, camera, light, search_settings_, search_style_of_part_, SearchMethod::hierarchy,
-                     &scratch_);
-    });
+  search_.start([job = search_job(frame, styles, style_of_part), mesh = std::move(mesh),
+                 camera = frame.camera, light = frame.light_eye] {
+    job->search.search(*mesh, camera, light, job->settings, job->style_of_part, SearchMethod::hierarchy,
+                       &job->scratch);
+    return job;
   });
 }
 
@@ -108,14 +108,15 @@ void StrokePass::draw(const MeshData& mesh, const LineFrame& f) {
   gl_.timer.end("strokes: read depth");
   // Strokes are tracked through a sequence where the look textures them or keeps vanishing ones on.
   const bool textured = tracks_strokes(f.styles);
-  if (searched_.valid()) {
-    searched_.get();
-  } else {  // not started while the surface was drawn: now, on every core
-    prepare_search(f.frame, f.styles, f.style_of_part);
-    search_.search(mesh, f.frame.camera, f.frame.light_eye, search_settings_, search_style_of_part_,
-                   SearchMethod::hierarchy, &scratch_);
+  std::optional<std::shared_ptr<SearchJob>> taken = search_.take();
+  std::shared_ptr<SearchJob> job = taken ? std::move(*taken) : nullptr;
+  if (!job) {  // not started while the surface was drawn, or not done in time: here, on every core
+    job = search_job(f.frame, f.styles, f.style_of_part);
+    job->search.search(mesh, f.frame.camera, f.frame.light_eye, job->settings, job->style_of_part,
+                       SearchMethod::hierarchy, &job->scratch);
   }
-  search_.strokes(&depth_, strokes_, nullptr, &scratch_);
+  job->search.strokes(&depth_, strokes_, nullptr, &job->scratch);
+  last_search_ = std::move(job);
   number_strokes(mesh, f, textured);  // tracked, where textured or persisting
   gl_.timer.end("strokes: find, chain, track");
   if (f.frame.strokes_as_vectors) return;  // found for an exporter, drawn by it

@@ -2,7 +2,6 @@
 // and scratch). Each draws its lines over the shaded frame. Internal to the renderer.
 #pragma once
 
-#include <future>
 #include <memory>
 #include <string>
 #include <utility>
@@ -11,6 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "airbrush/core/side_task.h"
 #include "airbrush/lines/depth_raster.h"
 #include "airbrush/lines/figure_strokes.h"
 #include "airbrush/lines/mesh_data.h"
@@ -63,20 +63,27 @@ class StrokePass : public LinePass {
  public:
   explicit StrokePass(const RendererGl& gl);
   /// Starts finding the chains of `frame`'s view of `mesh` (the part of the stroke search that needs no
-  /// depth) on another thread, to run while this one issues the surface pass (llvmpipe sets its triangles
-  /// up on this thread, leaving a core idle). draw() waits for them; without a start it searches itself.
-  /// `mesh` must outlive the draw().
-  void start_search(const MeshData& mesh, const FrameSettings& frame, const std::vector<DrawStyle>& styles,
-                    const std::vector<std::uint32_t>& style_of_part);
+  /// depth) on another thread (a SideTask), to run while this one issues the surface pass (llvmpipe sets
+  /// its triangles up on this thread, leaving a core idle). draw() takes them, or searches itself where
+  /// they were not started or not found in time.
+  void start_search(std::shared_ptr<const MeshData> mesh, const FrameSettings& frame,
+                    const std::vector<DrawStyle>& styles, const std::vector<std::uint32_t>& style_of_part);
   void draw(const MeshData& mesh, const LineFrame& f) override;
   /// The strokes of the last frame (screen space, that frame's camera).
   const std::vector<Stroke>& strokes() const { return strokes_; }
   void clear() { strokes_.clear(); }
 
  private:
-  /// The stroke settings of `styles` for `frame`, and each part's, for search_.
-  void prepare_search(const FrameSettings& frame, const std::vector<DrawStyle>& styles,
-                      const std::vector<std::uint32_t>& style_of_part);
+  /// A view's stroke search: its settings, its chains, and the buffers it keeps from frame to frame.
+  struct SearchJob {
+    FigureStrokeSearch search;
+    ViewStrokeScratch scratch;
+    std::vector<StrokeSettings> settings;
+    std::vector<std::uint32_t> style_of_part;
+  };
+  /// A job for `frame` in `styles` (the last frame's, its buffers kept, where it is free).
+  std::shared_ptr<SearchJob> search_job(const FrameSettings& frame, const std::vector<DrawStyle>& styles,
+                                        const std::vector<std::uint32_t>& style_of_part);
   /// The resolved surface depth as eye-space depths, for the strokes' visibility.
   void read_depth(const Camera& camera, bool part_ids);
   /// Each stroke's strip, kind by kind in draw order and style by style within a kind, into
@@ -104,7 +111,6 @@ class StrokePass : public LinePass {
   std::vector<float> depth_readback_;
   std::vector<std::uint32_t> parts_readback_;
   std::vector<Stroke> strokes_;
-  ViewStrokeScratch scratch_;
   std::vector<StripVertex> strip_vertices_;
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
@@ -113,10 +119,8 @@ class StrokePass : public LinePass {
   StrokeTracker tracker_;
   int tracked_frame_ = -2;                                   ///< the sequence frame the tracker saw last
   std::vector<std::pair<std::string, GlTexture>> textures_;  ///< stroke textures by spec, made on use
-  FigureStrokeSearch search_;
-  std::vector<StrokeSettings> search_settings_;  ///< what search_ was started with
-  std::vector<std::uint32_t> search_style_of_part_;
-  std::future<void> searched_;  ///< start_search's; last, so that it is waited for before the rest goes
+  std::shared_ptr<SearchJob> last_search_;                   ///< the last frame's, free again
+  SideTask<std::shared_ptr<SearchJob>> search_;              ///< start_search's
 };
 
 }  // namespace airbrush

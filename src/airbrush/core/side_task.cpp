@@ -1,0 +1,40 @@
+#include "airbrush/core/side_task.h"
+
+#include <ctime>
+
+#include "airbrush/core/parallel.h"
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+namespace airbrush::side_task_detail {
+namespace {
+
+std::chrono::nanoseconds thread_cpu_time() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
+}
+
+}  // namespace
+
+std::chrono::nanoseconds run_at_low_priority(const std::function<void()>& work) {
+#ifdef __linux__
+  // Nice 10 rather than SCHED_IDLE: where the machine is busy with other work, the thread still gets a
+  // tenth of a core's share, so a dropped task ends.
+  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+  const std::chrono::nanoseconds start = thread_cpu_time();
+#ifdef AIRBRUSH_PLAIN_THREADS
+  work();
+#else
+  tbb::task_arena one(1);
+  one.execute(work);
+#endif
+  return thread_cpu_time() - start;
+}
+
+}  // namespace airbrush::side_task_detail
