@@ -22,9 +22,9 @@
 #include "airbrush/shaders/present_fs_glsl.h"
 #include "airbrush/shaders/present_vs_glsl.h"
 #include "airbrush/shaders/shade_fs_glsl.h"
+#include "airbrush/shaders/shade_vs_glsl.h"
 #include "airbrush/shaders/surface_fs_glsl.h"
 #include "airbrush/shaders/surface_vs_glsl.h"
-#include "airbrush/shaders/tiles_vs_glsl.h"
 #include "airbrush/shading/parameterization.h"
 #include "airbrush/shading/post.h"
 
@@ -42,7 +42,7 @@ Renderer::Renderer(std::shared_ptr<const MeshData> mesh)
   gl.surface = GlProgramVariants("surface", k_surface_vs_glsl, k_surface_fs_glsl);
   gl.bare = GlProgramVariants("bare", k_surface_vs_glsl, k_bare_fs_glsl);
   gl.present = GlProgram("present", k_present_vs_glsl, k_present_fs_glsl);
-  gl.shade = GlProgramVariants("shade", k_tiles_vs_glsl, k_shade_fs_glsl);
+  gl.shade = GlProgramVariants("shade", k_shade_vs_glsl, k_shade_fs_glsl);
   gl.present_vao = GlVertexArray::make();
 
   const MeshTopology& t = mesh_->topology();

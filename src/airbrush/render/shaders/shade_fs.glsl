@@ -38,6 +38,7 @@ uniform usampler2D u_parts;              // part + 1 per pixel, 0 where none (u_
 uniform usamplerBuffer u_layer_of_part;  // the map layer of each part (u_per_part)
 uniform mat4 u_inverse_projection;
 uniform vec2 u_viewport;
+noperspective in vec4 v_ray;
 uniform vec4 u_background;  // premultiplied
 layout(location = 0) out vec4 frag_color;
 #if EYE_DEPTH
@@ -138,8 +139,7 @@ void main() {
 #if ORTHOGRAPHIC
   vec3 local = n;
 #else
-  vec4 ray = u_inverse_projection * vec4(gl_FragCoord.xy / u_viewport * 2.0 - 1.0, -1.0, 1.0);
-  vec3 v = normalize(-ray.xyz / ray.w);
+  vec3 v = normalize(-v_ray.xyz / v_ray.w);  // the view ray through this pixel (shade_vs.glsl)
   vec3 x = normalize(vec3(v.z, 0.0, -v.x));
   vec3 y = cross(v, x);
   vec3 local = vec3(dot(x, n), dot(y, n), dot(v, n));
