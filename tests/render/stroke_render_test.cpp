@@ -88,38 +88,47 @@ TEST(StrokeRender, ASpheresContourIsEvenAllAround) {
   EXPECT_LE(cv, 0.03);
 }
 
-TEST(StrokeRender, EachFramesStrokesAreItsOwnViewsThoughTheirChainsAreFoundDuringTheSurfacePass) {
-  // The view's chains are searched on another thread while the surface is drawn: frames of other views,
-  // frames without lines and bare frames in between leave nothing of theirs in the next one's strokes.
+TEST(StrokeRender, EachFrameIsItsOwnThoughItsChainsAreFoundDuringTheSurfacePassAndItsLayersKeptZero) {
+  // The view's chains are searched on another thread while the surface is drawn, and each stroke layer is
+  // left zero by the lay-over that reads it: frames of other views, sizes and line methods, frames without
+  // lines and bare frames in between leave nothing of theirs in the next one's strokes or pixels.
   test::gl();
   auto head = mesh_of("builtin:head:48");
-  Renderer turning(head), fresh(head);
-  for (Renderer* r : {&turning, &fresh}) r->set_map(flat_map()), r->set_style(flat_look());
-  const auto view = [&](float degrees) {
-    CameraParams cp;
-    const float a = glm::radians(degrees);
-    cp.view_dir = glm::vec3(std::sin(a), 0.0f, -std::cos(a));
-    return frame_camera(cp, bounding_sphere(head->topology()), 320, 320);
-  };
-  const auto frame = [&](float degrees, bool lines, bool bare) {
-    FrameSettings f;
-    f.lines = lines, f.bare = bare, f.blur = false;
-    f.method = LineMethod::strokes;
-    f.camera = view(degrees);
-    return f;
-  };
+  Renderer turning(head);
+  turning.set_map(flat_map()), turning.set_style(flat_look());
   struct Step {
     float degrees;
     bool lines, bare;
+    LineMethod method;
+    int size;
   };
-  const Step steps[] = {{0, true, false}, {60, true, false}, {120, false, false},
-                        {90, true, true}, {30, true, false}, {30, true, false}};
+  const auto frame = [&](const Step& step) {
+    CameraParams cp;
+    const float a = glm::radians(step.degrees);
+    cp.view_dir = glm::vec3(std::sin(a), 0.0f, -std::cos(a));
+    FrameSettings f;
+    f.lines = step.lines, f.bare = step.bare, f.blur = false;
+    f.method = step.method;
+    f.camera = frame_camera(cp, bounding_sphere(head->topology()), step.size, step.size);
+    return f;
+  };
+  const LineMethod strokes = LineMethod::strokes;
+  const Step steps[] = {{0, true, false, strokes, 320},
+                        {60, true, false, strokes, 320},
+                        {120, false, false, strokes, 320},
+                        {90, true, true, strokes, 320},
+                        {30, true, false, strokes, 320},
+                        {30, true, false, strokes, 320},
+                        {45, true, false, LineMethod::stencil, 320},
+                        {45, true, false, strokes, 320},
+                        {10, true, false, strokes, 256},
+                        {70, true, false, strokes, 320}};
   for (const Step& step : steps) {
-    turning.render(frame(step.degrees, step.lines, step.bare));
-    if (!step.lines || step.bare) continue;
+    const Image got_image = turning.render(frame(step));
+    if (!step.lines || step.bare || step.method != strokes) continue;
     Renderer alone(head);
     alone.set_map(flat_map()), alone.set_style(flat_look());
-    alone.render(frame(step.degrees, true, false));
+    const Image expected_image = alone.render(frame(step));
     const std::vector<Stroke>& got = turning.view_strokes();
     const std::vector<Stroke>& expected = alone.view_strokes();
     ASSERT_FALSE(expected.empty());
@@ -128,6 +137,8 @@ TEST(StrokeRender, EachFramesStrokesAreItsOwnViewsThoughTheirChainsAreFoundDurin
       EXPECT_EQ(got[i].kind, expected[i].kind);
       EXPECT_EQ(got[i].points, expected[i].points) << "stroke " << i << " at " << step.degrees << " degrees";
     }
+    EXPECT_EQ(got_image.pixels, expected_image.pixels)
+        << step.degrees << " degrees, " << step.size << " pixels";
   }
 }
 

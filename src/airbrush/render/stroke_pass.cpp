@@ -6,6 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "airbrush/core/error.h"
 #include "airbrush/lines/figure_strokes.h"
 #include "airbrush/look/look_strokes.h"
 #include "airbrush/look/stroke_texture.h"
@@ -14,7 +15,6 @@
 #include "airbrush/shaders/stroke_fs_glsl.h"
 #include "airbrush/shaders/stroke_vs_glsl.h"
 #include "airbrush/shaders/tiles_vs_glsl.h"
-#include "airbrush/shaders/zero_fs_glsl.h"
 
 namespace airbrush {
 
@@ -22,7 +22,6 @@ StrokePass::StrokePass(const RendererGl& gl)
     : LinePass(gl),
       program_("strokes", k_stroke_vs_glsl, k_stroke_fs_glsl),
       composite_("stroke_composite", k_tiles_vs_glsl, k_stroke_composite_fs_glsl),
-      zero_("zero", k_tiles_vs_glsl, k_zero_fs_glsl),
       vao_(GlVertexArray::make()),
       vertices_(GlBuffer::make()) {
   glBindVertexArray(vao_);
@@ -185,13 +184,11 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   const std::vector<glm::ivec4> rectangles = tiles.rectangles();
   if (rectangles.empty()) return;
   gl_.add_drawn(rectangles);
-  // The layer (the normals' texture, done with once the surface is shaded): its tiles zeroed, then the
-  // strips' coverage by MAX.
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_.normals_fbo);
+  // The strips' coverage by MAX into the layer, which is zero everywhere between layers: the lay-over
+  // below zeroes each pixel it reads.
+  ensure_layer(w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_);
   glViewport(0, 0, w, h);
-  glDisable(GL_BLEND);
-  zero_.use();
-  gl_.tile_quads.draw(rectangles, w, h);
   glEnable(GL_BLEND);
   glBlendEquation(GL_MAX);
   glBlendFunc(GL_ONE, GL_ONE);
@@ -211,8 +208,13 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glMultiDrawArrays(GL_TRIANGLE_STRIP, firsts_.data() + begin, counts_.data() + begin,
                     static_cast<GLsizei>(end - begin));
   glBindVertexArray(0);
-  // Over the frame, premultiplied, on the same tiles.
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_.resolve_fbo);
+  // Over the frame, premultiplied, on the same tiles; each pixel's layer zeroed in the same pass (a
+  // fragment may read the texel it alone writes, GL 4.5's texture barrier rules): a pass of its own to
+  // zero the tiles cost the dragon's contour layer 1.5 ms.
+  glBindFramebuffer(GL_FRAMEBUFFER, compose_fbo_);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, both);
+  glDisablei(GL_BLEND, 1);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   composite_.use();
@@ -220,10 +222,33 @@ void StrokePass::draw_layer(const LineFrame& f, const Layer& layer) {
   glUniform3fv(composite_.uniform("u_warm_color"), 1, glm::value_ptr(warm.color));
   glUniform3fv(composite_.uniform("u_cool_color"), 1, glm::value_ptr(cool.color));
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, gl_.normals_texture);
+  glBindTexture(GL_TEXTURE_2D, layer_);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(composite_.uniform("u_layer"), 1);
   gl_.tile_quads.draw(rectangles, w, h);
+  glEnablei(GL_BLEND, 1);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_.resolve_fbo);
+}
+
+void StrokePass::ensure_layer(int w, int h) {
+  if (w == layer_width_ && h == layer_height_) return;
+  if (!layer_)
+    layer_ = GlTexture::make(), layer_fbo_ = GlFramebuffer::make(), compose_fbo_ = GlFramebuffer::make();
+  glBindTexture(GL_TEXTURE_2D, layer_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_, 0);
+  const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  glClearBufferfv(GL_COLOR, 0, zero);  // once: from here on each lay-over leaves it zero
+  glBindFramebuffer(GL_FRAMEBUFFER, compose_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gl_.resolve_color, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, layer_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("OpenGL", "the strokes' lay-over framebuffer is incomplete", Error::Kind::internal);
+  layer_width_ = w, layer_height_ = h;
 }
 
 GLuint StrokePass::stroke_texture(const std::string& spec) {

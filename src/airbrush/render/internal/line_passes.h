@@ -96,6 +96,8 @@ class StrokePass : public LinePass {
     std::size_t begin, end;  ///< its draws in firsts_ and counts_
   };
   void draw_layer(const LineFrame& f, const Layer& layer);
+  /// layer_ (zeroed) and its framebuffers at width x height, made again where the size changed.
+  void ensure_layer(int width, int height);
   /// The GL texture of a look's stroke texture (StrokeLook::texture), made on first use.
   GLuint stroke_texture(const std::string& spec);
   /// Gives the frame's strokes their ids and u, carried by the frame's tracker (FrameSettings::tracker)
@@ -104,7 +106,7 @@ class StrokePass : public LinePass {
   void number_strokes(const MeshData& mesh, const LineFrame& f, bool tracked);
 
   GlProgramVariants program_;  ///< stroke_fs, with the texture where the layer's look has one
-  GlProgram composite_, zero_;
+  GlProgram composite_;
   GlVertexArray vao_;
   GlBuffer vertices_;
   DepthRaster depth_;
@@ -116,6 +118,11 @@ class StrokePass : public LinePass {
   std::vector<GLsizei> counts_;
   std::vector<Layer> layers_;
   ScreenTiles tiles_;  ///< a layer's tiles, where it is laid over the frame
+  /// A kind's coverage (RGBA16F: coverage, warm part, cool part), zero between layers; drawn through
+  /// layer_fbo_, laid over the frame (and zeroed) through compose_fbo_ (the frame's color, then it).
+  GlTexture layer_;
+  GlFramebuffer layer_fbo_, compose_fbo_;
+  int layer_width_ = 0, layer_height_ = 0;
   StrokeTracker tracker_;
   int tracked_frame_ = -2;                                   ///< the sequence frame the tracker saw last
   std::vector<std::pair<std::string, GlTexture>> textures_;  ///< stroke textures by spec, made on use

@@ -43,8 +43,8 @@ struct RendererGl {
   GlTexture eye_depth;
   GlFramebuffer depth_fbo;  ///< the surface's depth, resolved, for the edge methods' hidden-line removal
   GlTexture depth_texture;
-  /// The surface's normals, averaged over each pixel's samples; once the surface is shaded, a scratch layer
-  /// for the line methods (the stencil method's resolved lines, a stroke kind's coverage).
+  /// A scratch layer for the edge line methods (the stencil method's resolved lines). The strokes keep a
+  /// layer of their own (StrokePass), which must stay zero between frames.
   GlFramebuffer normals_fbo;
   GlTexture normals_texture;
 
