@@ -55,7 +55,7 @@ TEST(SideTask, AFinishedWorksResultIsTakenOnceAndItsErrorRethrown) {
   EXPECT_THROW(task.take(), std::runtime_error);
 }
 
-TEST(SideTask, AnUnfinishedWorkIsDroppedAndRunsOnToItsEnd) {
+TEST(SideTask, AnUnfinishedWorkIsDroppedAndRunsOnToItsEndWhileNoOtherStarts) {
   std::atomic<bool> release{false}, ended{false};
   {
     SideTask<int> task;
@@ -65,16 +65,39 @@ TEST(SideTask, AnUnfinishedWorkIsDroppedAndRunsOnToItsEnd) {
       return 1;
     });
     EXPECT_FALSE(task.take()) << "not finished, and no work has taken any time yet: dropped at once";
+    // While it runs no other starts: the caller does the work itself.
+    EXPECT_FALSE(task.start([] { return 3; }));
+    EXPECT_FALSE(task.take());
+    release = true;
+    for (int i = 0; i < 60000 && !ended; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_TRUE(ended);
     // The next work's result is its own, not the dropped one's.
-    task.start([] { return 2; });
+    EXPECT_TRUE(task.start([] { return 2; }));
     wait_until_ready(task);
     const std::optional<int> second = task.take();
     ASSERT_TRUE(second);
     EXPECT_EQ(*second, 2);
-    EXPECT_FALSE(ended) << "the dropped work is still waiting";
-    release = true;
-  }  // the destructor waits for the dropped work
+  }
+}
+
+TEST(SideTask, TheDestructorWaitsForADroppedWork) {
+  std::atomic<bool> release{false}, ended{false};
+  std::thread releaser;
+  {
+    SideTask<int> task;
+    task.start([&] {
+      while (!release) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      ended = true;
+      return 1;
+    });
+    EXPECT_FALSE(task.take());
+    releaser = std::thread([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      release = true;
+    });
+  }
   EXPECT_TRUE(ended);
+  releaser.join();
 }
 
 TEST(SideTask, TakeWaitsAsLongAsTheLastWorkTookItsThread) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <numeric>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -93,52 +94,58 @@ TEST(StrokeRender, EachFrameIsItsOwnThoughItsChainsAreFoundDuringTheSurfacePassA
   // left zero by the lay-over that reads it: frames of other views, sizes and line methods, frames without
   // lines and bare frames in between leave nothing of theirs in the next one's strokes or pixels.
   test::gl();
-  auto head = mesh_of("builtin:head:48");
-  Renderer turning(head);
-  turning.set_map(flat_map()), turning.set_style(flat_look());
-  struct Step {
-    float degrees;
-    bool lines, bare;
-    LineMethod method;
-    int size;
-  };
-  const auto frame = [&](const Step& step) {
-    CameraParams cp;
-    const float a = glm::radians(step.degrees);
-    cp.view_dir = glm::vec3(std::sin(a), 0.0f, -std::cos(a));
-    FrameSettings f;
-    f.lines = step.lines, f.bare = step.bare, f.blur = false;
-    f.method = step.method;
-    f.camera = frame_camera(cp, bounding_sphere(head->topology()), step.size, step.size);
-    return f;
-  };
-  const LineMethod strokes = LineMethod::strokes;
-  const Step steps[] = {{0, true, false, strokes, 320},
-                        {60, true, false, strokes, 320},
-                        {120, false, false, strokes, 320},
-                        {90, true, true, strokes, 320},
-                        {30, true, false, strokes, 320},
-                        {30, true, false, strokes, 320},
-                        {45, true, false, LineMethod::stencil, 320},
-                        {45, true, false, strokes, 320},
-                        {10, true, false, strokes, 256},
-                        {70, true, false, strokes, 320}};
-  for (const Step& step : steps) {
-    const Image got_image = turning.render(frame(step));
-    if (!step.lines || step.bare || step.method != strokes) continue;
-    Renderer alone(head);
-    alone.set_map(flat_map()), alone.set_style(flat_look());
-    const Image expected_image = alone.render(frame(step));
-    const std::vector<Stroke>& got = turning.view_strokes();
-    const std::vector<Stroke>& expected = alone.view_strokes();
-    ASSERT_FALSE(expected.empty());
-    ASSERT_EQ(got.size(), expected.size()) << step.degrees << " degrees";
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      EXPECT_EQ(got[i].kind, expected[i].kind);
-      EXPECT_EQ(got[i].points, expected[i].points) << "stroke " << i << " at " << step.degrees << " degrees";
+  // A light head (each frame's work in turn) and a dense one (over the renderer's 200k faces: the chains
+  // and the shade pass's tiles found on side threads).
+  for (const std::string spec : {"builtin:head:48", "builtin:head:128"}) {
+    auto head = mesh_of(spec);
+    if (spec.ends_with("128")) ASSERT_GT(head->topology().face_count(), 200000u);
+    Renderer turning(head);
+    turning.set_map(flat_map()), turning.set_style(flat_look());
+    struct Step {
+      float degrees;
+      bool lines, bare;
+      LineMethod method;
+      int size;
+    };
+    const auto frame = [&](const Step& step) {
+      CameraParams cp;
+      const float a = glm::radians(step.degrees);
+      cp.view_dir = glm::vec3(std::sin(a), 0.0f, -std::cos(a));
+      FrameSettings f;
+      f.lines = step.lines, f.bare = step.bare, f.blur = false;
+      f.method = step.method;
+      f.camera = frame_camera(cp, bounding_sphere(head->topology()), step.size, step.size);
+      return f;
+    };
+    const LineMethod strokes = LineMethod::strokes;
+    const Step steps[] = {{0, true, false, strokes, 320},
+                          {60, true, false, strokes, 320},
+                          {120, false, false, strokes, 320},
+                          {90, true, true, strokes, 320},
+                          {30, true, false, strokes, 320},
+                          {30, true, false, strokes, 320},
+                          {45, true, false, LineMethod::stencil, 320},
+                          {45, true, false, strokes, 320},
+                          {10, true, false, strokes, 256},
+                          {70, true, false, strokes, 320}};
+    for (const Step& step : steps) {
+      const Image got_image = turning.render(frame(step));
+      if (!step.lines || step.bare || step.method != strokes) continue;
+      Renderer alone(head);
+      alone.set_map(flat_map()), alone.set_style(flat_look());
+      const Image expected_image = alone.render(frame(step));
+      const std::vector<Stroke>& got = turning.view_strokes();
+      const std::vector<Stroke>& expected = alone.view_strokes();
+      ASSERT_FALSE(expected.empty());
+      ASSERT_EQ(got.size(), expected.size()) << step.degrees << " degrees";
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].kind, expected[i].kind);
+        EXPECT_EQ(got[i].points, expected[i].points)
+            << "stroke " << i << " at " << step.degrees << " degrees";
+      }
+      EXPECT_EQ(got_image.pixels, expected_image.pixels)
+          << spec << ", " << step.degrees << " degrees, " << step.size << " pixels";
     }
-    EXPECT_EQ(got_image.pixels, expected_image.pixels)
-        << step.degrees << " degrees, " << step.size << " pixels";
   }
 }
 

@@ -40,10 +40,14 @@ class SideTask {
   SideTask(const SideTask&) = delete;
   SideTask& operator=(const SideTask&) = delete;
 
-  /// Starts `work` on a thread of its own. It must own what it writes and what it reads must outlive it (a
-  /// dropped work runs on to its end). The result of a work started before and not taken is dropped.
-  void start(std::function<Result()> work) {
+  /// Starts `work` on a thread of its own, and returns true; or, where a work dropped before is still
+  /// running (the machine is busy), starts nothing and returns false, so that the caller does the work
+  /// itself and threads do not pile up. The work must own what it writes and what it reads must outlive it
+  /// (a dropped work runs on to its end). The result of a work started before and not taken is dropped.
+  bool start(std::function<Result()> work) {
     join_finished();
+    current_.reset();
+    if (!threads_.empty()) return false;
     auto state = std::make_shared<State>();
     std::thread thread([state, work = std::move(work)] {
       std::optional<Result> result;
@@ -61,6 +65,7 @@ class SideTask {
     });
     threads_.push_back({std::move(thread), state});
     current_ = std::move(state);
+    return true;
   }
 
   /// Whether the work last started (and not taken) has finished.

@@ -345,8 +345,10 @@ void Renderer::draw_frame(const FrameSettings& frame) {
     const GLfloat transparent[4] = {0, 0, 0, 0};
     if (colors) glClearBufferfv(GL_COLOR, 2, transparent);
   }
-  if (!frame.bare) start_finding_shade_tiles(frame);
-  if (!frame.bare && draws_strokes(frame)) stroke_pass().start_search(mesh_, frame, styles_, style_of_part_);
+  if (!frame.bare && topology().face_count() > kDenseFaces) {  // on side threads: see kDenseFaces
+    start_finding_shade_tiles(frame);
+    if (draws_strokes(frame)) stroke_pass().start_search(mesh_, frame, styles_, style_of_part_);
+  }
   draw_surface(frame, ids);
   gl_->timer.end("surface");
   glDrawBuffer(GL_COLOR_ATTACHMENT0);

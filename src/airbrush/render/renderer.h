@@ -158,6 +158,11 @@ class Renderer {
   void draw_lines(const FrameSettings& frame);
   /// The style's background as the framebuffers hold it (premultiplied; alpha 0 where transparent).
   glm::vec4 premultiplied_background() const;
+  /// A mesh of more faces than this is dense: the shade pass's tiles come from balls about its vertices,
+  /// and what needs no depth (those tiles, the strokes' chains) is found on side threads during its long
+  /// surface pass. A light mesh's surface pass leaves too little idle time to be worth it: there the same
+  /// work is done in turn (the idle time is the frames' encoder's, in a sequence).
+  static constexpr std::size_t kDenseFaces = 200000;
   /// Starts finding the shade pass's tiles (the screen rectangles the surface may cover) on another
   /// thread (a SideTask), from the mesh and the camera alone, to run while this one issues the surface
   /// pass (whose vertex stage llvmpipe runs on this thread, leaving a core idle).

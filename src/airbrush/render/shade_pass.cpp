@@ -12,11 +12,6 @@
 #include "airbrush/render/renderer.h"
 
 namespace airbrush {
-namespace {
-
-constexpr std::size_t kExactTilesFaces = 200000;
-
-}  // namespace
 
 std::string Renderer::shade_defines(const FrameSettings& frame) const {
   // A map's parameterization and layout are compiled in where every map in use agrees (one map, most often),
@@ -47,7 +42,7 @@ std::vector<glm::ivec4> Renderer::find_shade_tiles(const Camera& cam, ScreenTile
   // A light mesh by its triangles' rectangles; a dense one (where that pass would cost milliseconds) by
   // balls about its vertices.
   tiles.reset(cam.width, cam.height);
-  if (topology().face_count() <= kExactTilesFaces)
+  if (topology().face_count() <= kDenseFaces)
     tiles.mark_triangles(topology().positions, topology().triangles, cam.projection * cam.view);
   else
     tiles.mark_vertex_balls(topology().positions, vertex_reach_, cam);
