@@ -119,14 +119,16 @@ void BM_HeadTurntableToMp4VsPngs(benchmark::State& state) {
     encoder.finish();
     video.finish();
   };
-  double png_s = 0, mp4_s = 0;
+  double png_s = 0, mp4_s = 0, r = 0;
   for (auto _ : state) {
-    const auto ratio = bench::median_ratio(1, to_mp4, [&] { t->to_pngs(); });
-    mp4_s = ratio[1], png_s = ratio[2];
+    // Three pairs, each PNGs then MP4 under the same load: the median of the pairs' ratios (one pair moved
+    // from 1.16 to 1.38 with the machine's load, run to run).
+    const auto ratio = bench::median_ratio(3, to_mp4, [&] { t->to_pngs(); });
+    r = ratio[0], mp4_s = ratio[1], png_s = ratio[2];
   }
   state.counters["pngs_s"] = png_s;
   state.counters["mp4_s"] = mp4_s;
-  state.counters["ratio_mp4_to_png"] = mp4_s / png_s;
+  state.counters["ratio_mp4_to_png"] = r;
   state.counters["mp4_mb"] = static_cast<double>(std::filesystem::file_size(mp4)) / 1048576.0;
 }
 BENCHMARK(BM_HeadTurntableToMp4VsPngs)->Iterations(1)->Unit(benchmark::kSecond);

@@ -3,24 +3,9 @@
 #include <algorithm>
 #include <utility>
 
-#ifdef __linux__
-#include <pthread.h>
-#include <sched.h>
-#endif
+#include "airbrush/core/thread_priority.h"
 
 namespace airbrush {
-namespace {
-
-// This thread at idle priority, where the system allows it (an unprivileged thread may lower its own;
-// where it may not, the writer runs at normal priority, as before).
-void lower_this_thread_to_idle() {
-#ifdef __linux__
-  sched_param none{};
-  (void)pthread_setschedparam(pthread_self(), SCHED_IDLE, &none);
-#endif
-}
-
-}  // namespace
 
 BackgroundWriter::BackgroundWriter(std::size_t waiting, bool in_turn)
     : waiting_(std::max<std::size_t>(waiting, 1)), in_turn_(in_turn), thread_([this] { run(); }) {}
@@ -88,7 +73,12 @@ void BackgroundWriter::finish() {
 }
 
 void BackgroundWriter::run() {
-  if (!in_turn_) lower_this_thread_to_idle();  // in turn the caller may wait on it: never starved
+  // Idle where the caller never waits on it; in turn, where it does, low (a tenth of a core's share at
+  // least, so never starved).
+  if (in_turn_)
+    lower_this_thread_to_low();
+  else
+    lower_this_thread_to_idle();
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !queue_.empty() || stopping_; });

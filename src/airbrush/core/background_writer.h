@@ -7,8 +7,9 @@
 // so one preempted thread holds up all of them). It never holds the caller up either: where the queue is
 // full, the caller runs the oldest waiting write itself, so a writer starved by a busy machine costs the
 // caller no more than writing in turn would. A video's frames, which must reach the encoder one at a time
-// and in order, are written `in_turn`: on the writer's thread alone, at normal priority, the caller
-// waiting where the queue is full.
+// and in order, are written `in_turn`: on the writer's thread alone, at low priority (nice 10: it still
+// gets a tenth of a core where the machine is busy, so the caller, waiting where the queue is full, is
+// never held up for good).
 #pragma once
 
 #include <condition_variable>

@@ -3,12 +3,7 @@
 #include <ctime>
 
 #include "airbrush/core/parallel.h"
-
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
+#include "airbrush/core/thread_priority.h"
 
 namespace airbrush::side_task_detail {
 namespace {
@@ -22,11 +17,9 @@ std::chrono::nanoseconds thread_cpu_time() {
 }  // namespace
 
 std::chrono::nanoseconds run_at_low_priority(const std::function<void()>& work) {
-#ifdef __linux__
-  // Nice 10 rather than SCHED_IDLE: where the machine is busy with other work, the thread still gets a
-  // tenth of a core's share, so a dropped task ends.
-  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
-#endif
+  // Low rather than idle: where the machine is busy with other work, the thread still gets a tenth of a
+  // core's share, so a dropped task ends.
+  lower_this_thread_to_low();
   const std::chrono::nanoseconds start = thread_cpu_time();
 #ifdef AIRBRUSH_PLAIN_THREADS
   work();

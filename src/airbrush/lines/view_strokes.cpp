@@ -78,7 +78,7 @@ struct StrokeContext {
 };
 
 // The smooth contour: its segments chained head to tail, warm by the interpolated normal.
-void contour_strokes(const StrokeContext& c) {
+void find_contour_chains(const StrokeContext& c) {
   const MeshTopology& t = c.topology();
   std::vector<ContourSegment>& segments = c.sc.segments;
   c.search.contours(c.camera.line_view, segments, c.sc.hierarchy);
@@ -108,7 +108,7 @@ void contour_strokes(const StrokeContext& c) {
 
 // The polygonal kinds: silhouettes, boundaries, non-manifold edges and creases (kept by hysteresis), each
 // kind's edges chained straight on through junctions.
-void polygonal_strokes(const StrokeContext& c) {
+void find_polygonal_chains(const StrokeContext& c) {
   const MeshTopology& t = c.topology();
   const bool creases = c.wanted(StrokeKind::ridge) || c.wanted(StrokeKind::valley);
   if (!(creases || c.wanted(StrokeKind::silhouette) || c.wanted(StrokeKind::boundary) ||
@@ -162,10 +162,10 @@ void polygonal_strokes(const StrokeContext& c) {
   }
 }
 
-// Segments of a line from curvature (suggestive contours, curvature ridges or valleys) as strokes of `kind`:
+// Segments of a line from curvature (suggestive contours, curvature ridges or valleys) as chains of `kind`:
 // chained undirected, faded in from `low` to `high` by their strength, and kept where a chain reaches `high`
 // somewhere (hysteresis).
-void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float high) {
+void find_faded_chains(const StrokeContext& c, StrokeKind kind, float low, float high) {
   const MeshTopology& t = c.topology();
   const std::vector<FadedSegment>& segments = c.sc.faded;
   std::vector<ContourSegment>& plain = c.sc.segments;
@@ -205,21 +205,21 @@ void faded_strokes(const StrokeContext& c, StrokeKind kind, float low, float hig
 }
 
 // Suggestive contours and curvature ridges and valleys, from the mesh's curvature.
-void curvature_strokes(const StrokeContext& c, const MeshCurvature& curvature) {
+void find_curvature_chains(const StrokeContext& c, const MeshCurvature& curvature) {
   const MeshTopology& t = c.topology();
   const StrokeSettings& s = c.settings;
   const float radius = c.camera.radius;
   if (c.wanted(StrokeKind::suggestive)) {
     extract_suggestive_contours(t, curvature, c.camera.line_view, s.suggestive_threshold, radius, c.sc.faded);
     // Faded in from the threshold to twice it, as rtsc does.
-    faded_strokes(c, StrokeKind::suggestive, s.suggestive_threshold, 2.0f * s.suggestive_threshold);
+    find_faded_chains(c, StrokeKind::suggestive, s.suggestive_threshold, 2.0f * s.suggestive_threshold);
   }
   const float low = std::min(s.curvature_low_threshold, s.curvature_threshold);
   for (const bool ridge : {true, false}) {
     const StrokeKind kind = ridge ? StrokeKind::curvature_ridge : StrokeKind::curvature_valley;
     if (!c.wanted(kind)) continue;
     extract_curvature_lines(t, curvature, c.camera.line_view, ridge, low, radius, c.sc.faded);
-    faded_strokes(c, kind, low, s.curvature_threshold);
+    find_faded_chains(c, kind, low, s.curvature_threshold);
   }
 }
 
@@ -235,14 +235,14 @@ void find_view_chains(const LineSearch& search, const StrokeCamera& camera, cons
                       const MeshCurvature* curvature, std::vector<MeshStroke>& chains, StrokeStats* stats,
                       ViewStrokeScratch& scratch) {
   const StrokeContext context{search, camera, settings, scratch, chains, stats};
-  if (context.wanted(StrokeKind::contour)) contour_strokes(context);
-  polygonal_strokes(context);
+  if (context.wanted(StrokeKind::contour)) find_contour_chains(context);
+  find_polygonal_chains(context);
   if (!needs_curvature(settings)) return;
   if (curvature) {
-    curvature_strokes(context, *curvature);
+    find_curvature_chains(context, *curvature);
   } else {
     const MeshCurvature own = estimate_curvature(search.topology());
-    curvature_strokes(context, own);
+    find_curvature_chains(context, own);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "airbrush/core/error.h"
@@ -151,6 +152,11 @@ struct VideoWriter::State {
       detail::libav().av_dict_set(&options, "cpu-used", "8", 0);
       detail::libav().av_dict_set(&options, "row-mt", "1", 0);
     }
+    // x264 on the writer's thread alone where cores are few: its own threads, at normal priority, preempt
+    // the renderer's (on two cores a 360-frame turntable took 1.25 times its PNGs' time with them, 1.20
+    // without); on more cores it keeps them, or it would be what the frames wait for.
+    if (f.encoder == std::string("libx264") && std::thread::hardware_concurrency() <= 4)
+      encoder->thread_count = 1;
     const int opened = detail::libav().avcodec_open2(encoder, codec, &options);
     detail::libav().av_dict_free(&options);
     check(opened, "start the encoder");
