@@ -58,34 +58,19 @@ int padded(int w) {
   return (w + kBlock - 1) / kBlock * kBlock;
 }
 
-// The horizontal blur of `line` (a row with its end pixels repeated `radius` times past either end, and
-// kBlock more past its right) into out[0, padded(w)). The kernel is symmetric: each pair of taps the same
-// distance from the centre is added before it is weighted.
+// out[x] = the kernel's weighted sum of sources[i][x] over its 2 radius + 1 taps i, for x in [0, padded(w))
+// (each source that long). The kernel is symmetric: each pair of taps the same distance from the centre is
+// added before it is weighted. Across a row the sources are the row shifted by each tap (its end pixels
+// repeated past either end); down, the rows under each tap.
 AIRBRUSH_BLUR_CLONES
-void blur_across(const glm::vec4* line, int w, const float* kernel, int radius, glm::vec4* out) {
-  for (int x = 0; x < w; x += kBlock) {
-    const glm::vec4* c = line + x + radius;  // the centres of pixels x, x + 1, ...
-    float8 a[kBlock / 2];
-    for (int j = 0; j < kBlock / 2; ++j) a[j] = kernel[radius] * load8(c + 2 * j);
-    for (int d = 1; d <= radius; ++d) {
-      const float k = kernel[radius - d];
-      for (int j = 0; j < kBlock / 2; ++j) a[j] += k * (load8(c + 2 * j - d) + load8(c + 2 * j + d));
-    }
-    for (int j = 0; j < kBlock / 2; ++j) store8(out + x + 2 * j, a[j]);
-  }
-}
-
-// The vertical blur of the rows `rows` (2 radius + 1 of them, each padded(w) pixels) into
-// out[0, padded(w)), its taps paired as blur_across's are.
-AIRBRUSH_BLUR_CLONES
-void blur_down(const glm::vec4* const* rows, int w, const float* kernel, int radius, glm::vec4* out) {
+void weighted_sum(const glm::vec4* const* sources, int w, const float* kernel, int radius, glm::vec4* out) {
   for (int x = 0; x < w; x += kBlock) {
     float8 a[kBlock / 2];
-    for (int j = 0; j < kBlock / 2; ++j) a[j] = kernel[radius] * load8(rows[radius] + x + 2 * j);
+    for (int j = 0; j < kBlock / 2; ++j) a[j] = kernel[radius] * load8(sources[radius] + x + 2 * j);
     for (int d = 1; d <= radius; ++d) {
       const float k = kernel[radius - d];
-      const glm::vec4 *above = rows[radius - d] + x, *below = rows[radius + d] + x;
-      for (int j = 0; j < kBlock / 2; ++j) a[j] += k * (load8(above + 2 * j) + load8(below + 2 * j));
+      const glm::vec4 *before = sources[radius - d] + x, *after = sources[radius + d] + x;
+      for (int j = 0; j < kBlock / 2; ++j) a[j] += k * (load8(before + 2 * j) + load8(after + 2 * j));
     }
     for (int j = 0; j < kBlock / 2; ++j) store8(out + x + 2 * j, a[j]);
   }
@@ -96,6 +81,7 @@ void blur_down(const glm::vec4* const* rows, int w, const float* kernel, int rad
 // output.
 struct BandScratch {
   std::vector<glm::vec4> line, ring, row;
+  std::vector<const glm::vec4*> shifted;  // the line under each horizontal tap
   std::vector<const glm::vec4*> sources;  // the ring's rows under each vertical tap
 };
 
@@ -125,6 +111,8 @@ void gaussian_blur_premultiplied_rows(const Image& image, float sigma, const glm
     sc.ring.resize(std::size_t(taps) * wp);
     sc.row.resize(std::size_t(wp));
     sc.sources.resize(std::size_t(taps));
+    sc.shifted.resize(std::size_t(taps));
+    for (int i = 0; i < taps; ++i) sc.shifted[i] = sc.line.data() + i;
     const auto ring_row = [&](int y) { return sc.ring.data() + std::size_t(y % taps) * wp; };
     int next = begin;  // the next row to write
     for (int y = std::max(begin - radius, 0); y < std::min(end + radius, h); ++y) {
@@ -133,11 +121,11 @@ void gaussian_blur_premultiplied_rows(const Image& image, float sigma, const glm
       std::fill_n(line, radius, row[0]);
       std::copy_n(row, w, line + radius);
       std::fill(line + radius + w, line + sc.line.size(), row[w - 1]);
-      blur_across(line, w, kernel.data(), radius, ring_row(y));
+      weighted_sum(sc.shifted.data(), w, kernel.data(), radius, ring_row(y));
       // Every row whose rows below (clamped to the last) are now blurred across.
       for (; next < end && std::min(next + radius, h - 1) <= y; ++next) {
         for (int i = 0; i < taps; ++i) sc.sources[i] = ring_row(std::clamp(next + i - radius, 0, h - 1));
-        blur_down(sc.sources.data(), w, kernel.data(), radius, sc.row.data());
+        weighted_sum(sc.sources.data(), w, kernel.data(), radius, sc.row.data());
         row_out(y0 + next, sc.row.data());
       }
     }
