@@ -50,8 +50,9 @@ std::vector<glm::ivec4> Renderer::find_shade_tiles(const Camera& cam, ScreenTile
 }
 
 void Renderer::start_finding_shade_tiles(const FrameSettings& frame) {
-  // Only the mesh (kept by the task) and vertex_reach_ (which outlives it) are read.
-  shade_tiles_.start([this, mesh = mesh_, cam = frame.camera] {
+  // Only the renderer's mesh and vertex_reach_ are read, which outlive the task (shade_tiles_ is the
+  // renderer's last member, so it waits for its threads first).
+  shade_tiles_.start([this, cam = frame.camera] {
     ScreenTiles tiles;
     return find_shade_tiles(cam, tiles);
   });
