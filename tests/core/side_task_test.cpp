@@ -69,10 +69,15 @@ TEST(SideTask, AnUnfinishedWorkIsDroppedAndRunsOnToItsEndWhileNoOtherStarts) {
     EXPECT_FALSE(task.start([] { return 3; }));
     EXPECT_FALSE(task.take());
     release = true;
-    for (int i = 0; i < 60000 && !ended; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    ASSERT_TRUE(ended);
-    // The next work's result is its own, not the dropped one's.
-    EXPECT_TRUE(task.start([] { return 2; }));
+    // Once the dropped work's thread has ended (a moment after its work returns), the next one starts,
+    // and its result is its own, not the dropped one's.
+    bool started = false;
+    for (int i = 0; i < 60000 && !started; ++i) {
+      started = task.start([] { return 2; });
+      if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_TRUE(started);
+    EXPECT_TRUE(ended);
     wait_until_ready(task);
     const std::optional<int> second = task.take();
     ASSERT_TRUE(second);
